@@ -1,0 +1,59 @@
+/**
+ * Hermite basis functions in power form (MA 323 course notes, Day 09, §9.1–9.2).
+ *
+ * Rows are basis functions, columns the coefficients of 1, τ, τ², …: `H(τ) = Σ_j row[j] τ^j`.
+ */
+
+import { hornerDerivative } from "./segment";
+import { requireFinite, requireOrder } from "./validate";
+
+/**
+ * Quintic Hermite basis, order H0..H5 = weights of p0, v0, a0, a1, v1, p1 (notes §9.2):
+ * H0 = 1 − 10τ³ + 15τ⁴ − 6τ⁵, H1 = τ − 6τ³ + 8τ⁴ − 3τ⁵, H2 = ½τ² − 3⁄2τ³ + 3⁄2τ⁴ − ½τ⁵,
+ * H3 = ½τ³ − τ⁴ + ½τ⁵, H4 = −4τ³ + 7τ⁴ − 3τ⁵, H5 = 10τ³ − 15τ⁴ + 6τ⁵.
+ */
+export const QUINTIC_BASIS: readonly (readonly number[])[] = Object.freeze([
+  Object.freeze([1, 0, 0, -10, 15, -6]),
+  Object.freeze([0, 1, 0, -6, 8, -3]),
+  Object.freeze([0, 0, 0.5, -1.5, 1.5, -0.5]),
+  Object.freeze([0, 0, 0, 0.5, -1, 0.5]),
+  Object.freeze([0, 0, 0, -4, 7, -3]),
+  Object.freeze([0, 0, 0, 10, -15, 6]),
+]);
+
+/**
+ * Cubic Hermite basis, order H0..H3 = weights of p0, v0, v1, p1 (notes §9.1):
+ * H0 = 1 − 3τ² + 2τ³, H1 = τ − 2τ² + τ³, H2 = −τ² + τ³, H3 = 3τ² − 2τ³.
+ */
+export const CUBIC_BASIS: readonly (readonly number[])[] = Object.freeze([
+  Object.freeze([1, 0, -3, 2]),
+  Object.freeze([0, 1, -2, 1]),
+  Object.freeze([0, 0, -1, 1]),
+  Object.freeze([0, 0, 3, -2]),
+]);
+
+function evaluate(table: readonly (readonly number[])[], t: unknown, derivative: unknown, where: string): number[] {
+  const tau = requireFinite(t, "t", where);
+  const order = requireOrder(derivative, "derivative", where);
+  const degree = table.length - 1;
+  return table.map((row) => hornerDerivative(row, 0, degree, tau, order));
+}
+
+/**
+ * The six quintic Hermite basis functions (or their `derivative`-th derivatives) at `t`:
+ * `[H0, H1, H2, H3, H4, H5]`, the weights of p0, v0, a0, a1, v1, p1. Defined on t ∈ [0, 1];
+ * any finite t extrapolates. Exact coefficients, Horner evaluation: error a few ulp of the
+ * largest term. Derivative orders above 5 give zeros.
+ */
+export function quinticBasis(t: number, derivative = 0): number[] {
+  return evaluate(QUINTIC_BASIS, t, derivative, "quinticBasis");
+}
+
+/**
+ * The four cubic Hermite basis functions (or a derivative) at `t`: `[H0, H1, H2, H3]`, the
+ * weights of p0, v0, v1, p1. Defined on t ∈ [0, 1]; any finite t extrapolates. Horner
+ * evaluation, error a few ulp. Derivative orders above 3 give zeros.
+ */
+export function cubicBasis(t: number, derivative = 0): number[] {
+  return evaluate(CUBIC_BASIS, t, derivative, "cubicBasis");
+}

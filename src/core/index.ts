@@ -1,0 +1,16 @@
+/**
+ * Public API of the Quintic Hermite core: pure math, no DOM. Re-exports only.
+ */
+
+export { add, cross, distance, dot, length, lerp, scale, sub, vec2, type Vec2 } from "./vec";
+export { checkKnot, checkKnots, knot, type Knot } from "./knot";
+export { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, quinticBasis } from "./basis";
+export { handlesFromKnots, knotsFromHandles } from "./handles";
+export { hornerDerivative, quinticBezier, writeQuinticCoefficients } from "./segment";
+export { PiecewiseCurve, type Bounds, type SegmentCoefficients } from "./piecewise";
+export { QuinticSpline } from "./spline";
+export { CubicHermiteSpline, writeCubicCoefficients } from "./cubic";
+export { ARC_LENGTH_TOLERANCE, polynomialRoots, signedCurvature } from "./measure";
+export { gaussLegendre, type QuadratureRule } from "./quadrature";
+export { interpolateSixPoints, shortestAcceleration } from "./exercises";
+export { uniformTimes } from "./times";

@@ -1,0 +1,58 @@
+/**
+ * A Hermite knot: the position, velocity and acceleration a curve must have at one time.
+ */
+
+import { describe, requireFinite, requireList, requireVec2 } from "./validate";
+import type { Vec2 } from "./vec";
+
+/**
+ * Hermite data at time `t`: position `p = c(t)`, velocity `v = c′(t)` (length per unit t)
+ * and acceleration `a = c″(t)` (length per unit t²). Derivatives are with respect to the
+ * global time t, not the local segment parameter.
+ */
+export interface Knot {
+  t: number;
+  p: Vec2;
+  v: Vec2;
+  a: Vec2;
+}
+
+/** A knot at time `t`; velocity and acceleration default to zero. No validation (see `checkKnot`). */
+export function knot(t: number, p: Vec2, v: Vec2 = [0, 0], a: Vec2 = [0, 0]): Knot {
+  return { t, p, v, a };
+}
+
+/**
+ * Checks that `value` is a knot with finite `t` and finite `[x, y]` pairs `p`, `v`, `a`, and
+ * returns a frozen copy. `field` names it in messages (e.g. `knots[2]`), `where` names the caller.
+ */
+export function checkKnot(value: unknown, field: string, where: string): Readonly<Knot> {
+  if (typeof value !== "object" || value === null) {
+    throw new TypeError(`${where}: ${field} must be a knot {t, p, v, a} (got ${describe(value)})`);
+  }
+  const k = value as Record<string, unknown>;
+  const t = requireFinite(k.t, `${field}.t`, where);
+  const p = requireVec2(k.p, `${field}.p`, where);
+  const v = requireVec2(k.v, `${field}.v`, where);
+  const a = requireVec2(k.a, `${field}.a`, where);
+  return Object.freeze({ t, p, v, a });
+}
+
+/**
+ * Checks a knot list: at least `minCount` knots, each valid (see `checkKnot`), times strictly
+ * increasing. Returns a frozen array of frozen copies.
+ */
+export function checkKnots(value: unknown, where: string, minCount = 2): readonly Readonly<Knot>[] {
+  const list = requireList(value, "knots", where, minCount, false);
+  const out: Readonly<Knot>[] = [];
+  for (let i = 0; i < list.length; i++) {
+    const k = checkKnot(list[i], `knots[${i}]`, where);
+    if (i > 0 && !(k.t > out[i - 1].t)) {
+      throw new RangeError(
+        `${where}: knots[${i}].t must be greater than knots[${i - 1}].t (got ${describe(k.t)} after ${describe(out[i - 1].t)})`,
+      );
+    }
+    out.push(k);
+  }
+  return Object.freeze(out);
+}

@@ -1,0 +1,89 @@
+/**
+ * One Hermite segment as power-basis coefficients in its local parameter τ ∈ [0, 1], and
+ * Horner evaluation of a polynomial and its derivatives.
+ *
+ * A segment from knot k0 to knot k1 with h = k1.t − k0.t is the unit Hermite curve of the
+ * data p0, v0·h, a0·h², a1·h², v1·h, p1 (chain rule: d/dτ = h·d/dt), so its τ-derivatives
+ * of order k divided by h^k are the t-derivatives.
+ */
+
+import type { Knot } from "./knot";
+import type { Vec2 } from "./vec";
+
+/** Highest polynomial degree the evaluators support. */
+export const MAX_DEGREE = 5;
+
+/** `FALLING[k * 6 + j] = j·(j−1)···(j−k+1)`: the factor of c_j τ^(j−k) in the k-th derivative. */
+export const FALLING: Float64Array = (() => {
+  const f = new Float64Array((MAX_DEGREE + 1) * (MAX_DEGREE + 1));
+  for (let k = 0; k <= MAX_DEGREE; k++) {
+    for (let j = k; j <= MAX_DEGREE; j++) {
+      let v = 1;
+      for (let m = 0; m < k; m++) v *= j - m;
+      f[k * (MAX_DEGREE + 1) + j] = v;
+    }
+  }
+  return f;
+})();
+
+/** `Σ_{j=0..degree} c[offset + j] x^j` by Horner's rule, any degree. No validation. */
+export function horner(c: ArrayLike<number>, offset: number, degree: number, x: number): number {
+  let r = c[offset + degree];
+  for (let j = degree - 1; j >= 0; j--) r = r * x + c[offset + j];
+  return r;
+}
+
+/**
+ * The `order`-th derivative at `x` of `Σ_{j=0..degree} c[offset + j] x^j`, by Horner's rule on the
+ * differentiated coefficients (degree ≤ 5). Orders above the degree give 0. No validation.
+ */
+export function hornerDerivative(
+  c: ArrayLike<number>,
+  offset: number,
+  degree: number,
+  x: number,
+  order: number,
+): number {
+  if (order > degree) return 0;
+  const row = order * (MAX_DEGREE + 1);
+  let r = 0;
+  for (let j = degree; j >= order; j--) r = r * x + c[offset + j] * FALLING[row + j];
+  return r;
+}
+
+/**
+ * Writes the power-basis coefficients of the quintic segment k0 → k1 in τ ∈ [0, 1] into
+ * `out[offset..offset+11]`: x0..x5 then y0..y5. Exact basis coefficients (notes §9.2); each
+ * c_j is a short sum, rounding a few ulp of the data's magnitude.
+ */
+export function writeQuinticCoefficients(k0: Knot, k1: Knot, out: Float64Array, offset: number): void {
+  const h = k1.t - k0.t;
+  const h2 = h * h;
+  for (let d = 0; d < 2; d++) {
+    const p0 = k0.p[d], v0 = k0.v[d] * h, a0 = k0.a[d] * h2;
+    const p1 = k1.p[d], v1 = k1.v[d] * h, a1 = k1.a[d] * h2;
+    const o = offset + d * 6;
+    out[o] = p0;
+    out[o + 1] = v0;
+    out[o + 2] = 0.5 * a0;
+    out[o + 3] = -10 * p0 - 6 * v0 - 1.5 * a0 + 0.5 * a1 - 4 * v1 + 10 * p1;
+    out[o + 4] = 15 * p0 + 8 * v0 + 1.5 * a0 - a1 + 7 * v1 - 15 * p1;
+    out[o + 5] = -6 * p0 - 3 * v0 - 0.5 * a0 + 0.5 * a1 - 3 * v1 + 6 * p1;
+  }
+}
+
+/**
+ * The six Bézier control points of the quintic segment k0 → k1 (same curve over τ ∈ [0, 1]):
+ * p0, p0 + v0/5, p0 + 2v0/5 + a0/20, p1 − 2v1/5 + a1/20, p1 − v1/5, p1, with v·h and a·h².
+ */
+export function quinticBezier(k0: Knot, k1: Knot): Vec2[] {
+  const h = k1.t - k0.t;
+  const h2 = h * h;
+  const pt = (d: number): number[] => {
+    const p0 = k0.p[d], v0 = k0.v[d] * h, a0 = k0.a[d] * h2;
+    const p1 = k1.p[d], v1 = k1.v[d] * h, a1 = k1.a[d] * h2;
+    return [p0, p0 + v0 / 5, p0 + (2 * v0) / 5 + a0 / 20, p1 - (2 * v1) / 5 + a1 / 20, p1 - v1 / 5, p1];
+  };
+  const xs = pt(0), ys = pt(1);
+  return xs.map((x, i): Vec2 => [x, ys[i]]);
+}

@@ -1,0 +1,33 @@
+/**
+ * The C² piecewise quintic Hermite curve through a list of knots.
+ */
+
+import type { Knot } from "./knot";
+import { PiecewiseCurve } from "./piecewise";
+import { quinticBezier, writeQuinticCoefficients } from "./segment";
+import type { Vec2 } from "./vec";
+
+/**
+ * A chain of quintic Hermite segments, one between each pair of consecutive knots, meeting
+ * each knot's position, velocity and acceleration (derivatives in the global t), hence C² in t
+ * for any knot spacing. Segment i is the notes' unit curve in τ = (t − ti)/h with the data
+ * p, v·h, a·h²; it is converted once to power-basis coefficients and evaluated by Horner.
+ * Immutable: the knots are validated and frozen copies.
+ *
+ * Times: any finite t; outside [start, end] the end segments extrapolate. Derivative orders
+ * 3–5 at an interior knot come from the segment that starts there (the last one at `end`).
+ */
+export class QuinticSpline extends PiecewiseCurve {
+  /** Two or more knots, t strictly increasing, all fields finite; throws RangeError/TypeError otherwise. */
+  constructor(knots: readonly Knot[]) {
+    super("QuinticSpline", 5, knots, writeQuinticCoefficients);
+    if (new.target === QuinticSpline) Object.freeze(this);
+  }
+
+  /** Each segment as its six Bézier control points (same curve on τ ∈ [0, 1]); new arrays each call. */
+  bezier(): Vec2[][] {
+    const out: Vec2[][] = [];
+    for (let i = 0; i < this.segmentCount; i++) out.push(quinticBezier(this.knots[i], this.knots[i + 1]));
+    return out;
+  }
+}

@@ -1,0 +1,24 @@
+/**
+ * Parameter grids for sampling.
+ */
+
+import { requireFinite } from "./validate";
+
+/**
+ * `count` equally spaced times from `from` to `to` inclusive (count ≥ 2; exactly `from` and
+ * `to` at the ends), written into `out` if given (length ≥ count) — e.g. for `sample()`.
+ */
+export function uniformTimes(from: number, to: number, count: number, out = new Float64Array(count)): Float64Array {
+  const where = "uniformTimes";
+  requireFinite(from, "from", where);
+  requireFinite(to, "to", where);
+  if (!Number.isInteger(count) || count < 2) {
+    throw new RangeError(`${where}: count must be a whole number ≥ 2 (got ${String(count)})`);
+  }
+  if (out.length < count) {
+    throw new RangeError(`${where}: out must hold count = ${count} numbers (got length ${out.length})`);
+  }
+  const n = count - 1;
+  for (let i = 0; i <= n; i++) out[i] = i === n ? to : from + ((to - from) * i) / n;
+  return out;
+}

@@ -1,0 +1,481 @@
+import { CubicHermiteSpline, QuinticSpline } from "../core/index";
+import type { Vec2 } from "../core/index";
+import { IDLE, draggedHandle, hitTest, keyMove, shouldZoom, step, wheelZoomFactor } from "../input/index";
+import type { DragState, Effect, InputEvent, PointerKind } from "../input/index";
+import type { AppState, HandleId } from "../model/state";
+import { defaultState } from "../model/defaults";
+import { parseState, serializeState } from "../model/parse-state";
+import { handleIds, handleKey, handleLabel, handlePosition, handleRole } from "../model/handles";
+import { moveHandle } from "../model/edit-handles";
+import { fitView } from "../model/fit-view";
+import { History as UndoHistory } from "../model/history";
+import { lightPalette, darkPalette } from "../view/palette";
+import type { Palette } from "../view/palette";
+import { renderScene } from "../view/render-scene";
+import type { HandleSprite } from "../view/draw-handles";
+import { panView, toScreen, toWorld, viewportFromView, visibleView, zoomView } from "../view/viewport";
+import type { Viewport } from "../view/viewport";
+import { FrameScheduler } from "./frame-scheduler";
+import { SizedCanvas } from "./sized-canvas";
+import { HandleLayer } from "./handle-layer";
+import type { HandleView } from "./handle-layer";
+import { buildLayout } from "./layout";
+import type { Layout } from "./layout";
+import { SidePanels } from "./side-panels";
+import { AttributeConfig, OBSERVED_ATTRIBUTES } from "./attribute-config";
+import stylesText from "./styles.css?inline";
+
+/** How a state change is reported: `input` while it happens, `change` when an edit ends. */
+export type CommitKind = "input" | "change" | "silent";
+
+let sheet: CSSStyleSheet | null = null;
+function styleSheet(): CSSStyleSheet {
+  if (!sheet) {
+    sheet = new CSSStyleSheet();
+    sheet.replaceSync(stylesText);
+  }
+  return sheet;
+}
+
+/**
+ * <quintic-hermite-applet>: drag q0..q5 (or a chain's knot handles) and watch the quintic
+ * Hermite curve, its basis functions and its numbers answer. State in, state out:
+ * `getState()`, `setState(state)`, and `input` / `change` events with the state as detail.
+ */
+export class QuinticHermiteApplet extends HTMLElement {
+  static readonly observedAttributes = OBSERVED_ATTRIBUTES;
+
+  private state: AppState = defaultState();
+  private readonly history = new UndoHistory<AppState>(this.state);
+  private readonly layout: Layout;
+  private readonly stage: SizedCanvas;
+  private readonly handles: HandleLayer;
+  private readonly panels: SidePanels;
+  private readonly scheduler = new FrameScheduler(() => this.draw());
+  private readonly config: AttributeConfig;
+  private machine: DragState = IDLE;
+  private dragStart: AppState | null = null;
+  private hovered: HandleId | null = null;
+  private focused: HandleId | null = null;
+  private splineCache: { knots: AppState["knots"]; spline: QuinticSpline } | null = null;
+  private cubicCache: { knots: AppState["knots"]; spline: CubicHermiteSpline } | null = null;
+  private darkQuery: MediaQueryList | null = null;
+  private fitPending = true;
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: "open", delegatesFocus: false });
+    root.adoptedStyleSheets = [styleSheet()];
+    this.layout = buildLayout();
+    root.append(this.layout.root);
+    // Native `input` events are composed and would escape the shadow root looking like ours.
+    root.addEventListener("input", (ev) => ev.stopPropagation());
+    this.stage = new SizedCanvas(this.layout.canvas, () => {
+      if (this.fitPending && this.stage.width > 0) this.fitNow("silent");
+      this.scheduler.request();
+    });
+    this.handles = new HandleLayer(
+      (id, ev) => this.onHandleKey(id, ev),
+      (id) => {
+        this.focused = id;
+        this.scheduler.request();
+      },
+    );
+    this.layout.stage.append(this.handles.root);
+    this.panels = new SidePanels(this.layout, {
+      state: () => this.state,
+      spline: () => this.spline(),
+      commit: (next, kind) => this.commit(next, kind),
+      palette: () => this.palette(),
+      readonly: () => this.config.readonly,
+    });
+    this.panels.onRedraw(() => this.scheduler.request());
+    this.config = new AttributeConfig(this, this.layout.alert);
+    this.wireStage();
+    this.wireToolbar();
+  }
+
+  connectedCallback(): void {
+    this.stage.connect();
+    this.panels.connect();
+    this.darkQuery = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
+    this.darkQuery?.addEventListener("change", this.onSchemeChange);
+    this.applyTheme();
+    this.scheduler.request();
+  }
+
+  disconnectedCallback(): void {
+    this.stage.disconnect();
+    this.panels.disconnect();
+    this.darkQuery?.removeEventListener("change", this.onSchemeChange);
+    this.scheduler.cancel();
+  }
+
+  attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
+    this.config.apply(name, value);
+  }
+
+  /** A deep copy of the current state (plain JSON, version 1). */
+  getState(): AppState {
+    return structuredClone(serializeState(this.state));
+  }
+
+  /**
+   * Replaces the state after validating it; throws an Error naming the bad field and leaves
+   * the applet unchanged when the state is invalid. Becomes one undo step; fires no event.
+   */
+  setState(input: unknown): void {
+    const parsed = parseState(input);
+    if (!parsed.ok) throw new Error(`setState: ${parsed.error}`);
+    this.fitPending = false;
+    this.commit(parsed.value, "silent");
+    this.history.push(this.state);
+  }
+
+  /** Re-frames the view on the curve and all handles. */
+  fit(): void {
+    this.fitNow("change");
+  }
+
+  /** Undo the last edit, if any. */
+  undo(): void {
+    const s = this.history.undo();
+    if (s) this.commit(s, "change", false);
+  }
+
+  /** Redo the last undone edit, if any. */
+  redo(): void {
+    const s = this.history.redo();
+    if (s) this.commit(s, "change", false);
+  }
+
+  /** Draws a pending frame now (for screenshots and tests); returns frames drawn so far. */
+  flush(): number {
+    this.scheduler.flush();
+    return this.scheduler.frames;
+  }
+
+  /** @internal State replacement used by attribute handling: no history, events optional. */
+  replaceState(next: AppState, opts: { fit?: boolean } = {}): void {
+    if (opts.fit) this.fitPending = true;
+    this.state = next;
+    this.history.reset(next);
+    if (this.fitPending && this.stage.width > 0) this.fitNow("silent");
+    this.refresh();
+  }
+
+  /** @internal The current state without copying (read-only use). */
+  currentState(): AppState {
+    return this.state;
+  }
+
+  /** @internal Re-applies theme and options after an attribute change. */
+  optionsChanged(): void {
+    this.applyTheme();
+    this.refresh();
+  }
+
+  private commit(next: AppState, kind: CommitKind, record = true): void {
+    if (next === this.state && kind === "silent") return;
+    this.state = next;
+    if (kind === "change" && record) this.history.push(next);
+    this.refresh();
+    if (kind !== "silent") this.emit(kind);
+  }
+
+  private refresh(): void {
+    this.panels.update();
+    this.layout.undo.disabled = !this.history.canUndo;
+    this.layout.redo.disabled = !this.history.canRedo;
+    this.scheduler.request();
+  }
+
+  private emit(kind: "input" | "change"): void {
+    this.dispatchEvent(new CustomEvent(kind, { detail: this.getState(), bubbles: true, composed: true }));
+  }
+
+  private fitNow(kind: CommitKind): void {
+    this.fitPending = false;
+    const aspect = this.stage.width > 0 && this.stage.height > 0 ? this.stage.width / this.stage.height : undefined;
+    this.commit(fitView(this.state, aspect), kind, kind === "change");
+  }
+
+  private spline(): QuinticSpline {
+    const knots = this.state.knots;
+    if (this.splineCache?.knots !== knots) this.splineCache = { knots, spline: new QuinticSpline(knots) };
+    return this.splineCache.spline;
+  }
+
+  private cubic(): CubicHermiteSpline | null {
+    if (!this.state.basis.cubic) return null;
+    const knots = this.state.knots;
+    if (this.cubicCache?.knots !== knots) this.cubicCache = { knots, spline: new CubicHermiteSpline(knots) };
+    return this.cubicCache.spline;
+  }
+
+  private viewport(): Viewport {
+    return viewportFromView(this.state.view, this.stage.width, this.stage.height, this.stage.dpr);
+  }
+
+  private palette(): Palette {
+    return this.isDark() ? darkPalette : lightPalette;
+  }
+
+  private isDark(): boolean {
+    const theme = this.config.theme;
+    return theme === "dark" || (theme === "auto" && !!this.darkQuery?.matches);
+  }
+
+  private readonly onSchemeChange = (): void => this.applyTheme();
+
+  private applyTheme(): void {
+    const p = this.palette();
+    const el = this.layout.root;
+    el.classList.toggle("dark", this.isDark());
+    const vars: Record<string, string> = {
+      "--qh-bg": p.background,
+      "--qh-canvas": p.background,
+      "--qh-fg": p.text,
+      "--qh-muted": p.textMuted,
+      "--qh-position": p.position,
+      "--qh-velocity": p.velocity,
+      "--qh-acceleration": p.acceleration,
+      "--qh-focus": p.focus,
+      "--qh-warning": p.warning,
+      "--qh-accent": p.focus,
+      "--qh-border": this.isDark() ? "#3a4350" : "#d5dae1",
+      "--qh-border-strong": this.isDark() ? "#5b6675" : "#9aa4b1",
+      "--qh-panel": this.isDark() ? "#181c22" : "#f6f8fa",
+      "--qh-alert-bg": this.isDark() ? "#3b1d1d" : "#fff1f0",
+    };
+    for (const [k, v] of Object.entries(vars)) el.style.setProperty(k, v);
+    this.scheduler.request();
+    this.panels.redraw();
+  }
+
+  // ——— drawing ———
+
+  private sprites(vp: Viewport): HandleSprite[] {
+    const s = this.state;
+    const dragged = draggedHandle(this.machine);
+    return handleIds(s).map((id) => {
+      const key = handleKey(id);
+      const knot = s.knots[id.knot];
+      return {
+        id,
+        kind: id.kind,
+        screen: toScreen(vp, handlePosition(s, id)),
+        from: id.kind === "p" ? undefined : toScreen(vp, knot.p),
+        label: s.mode === "segment" ? handleLabel(s, id) : shortLabel(id),
+        hovered: !!this.hovered && handleKey(this.hovered) === key,
+        focused: !!this.focused && handleKey(this.focused) === key,
+        active: !!dragged && handleKey(dragged) === key,
+        locked: this.config.isLocked(id),
+      };
+    });
+  }
+
+  private draw(): void {
+    const ctx = this.stage.context();
+    if (!ctx) return;
+    const vp = this.viewport();
+    const sprites = this.sprites(vp);
+    renderScene(ctx, {
+      viewport: vp,
+      palette: this.palette(),
+      spline: this.spline(),
+      cubic: this.cubic(),
+      handles: sprites,
+      cursorT: this.state.t,
+      piecewise: this.state.mode === "piecewise",
+    });
+    this.handles.update(sprites.map((sp) => this.handleView(sp)));
+    this.panels.draw();
+  }
+
+  private handleView(sp: HandleSprite): HandleView {
+    const s = this.state;
+    const [x, y] = handlePosition(s, sp.id);
+    const label = handleLabel(s, sp.id);
+    const role = s.mode === "segment" ? `: ${handleRole(sp.id)}` : "";
+    return {
+      id: sp.id,
+      key: handleKey(sp.id),
+      name: `${label}${role}, x ${x.toFixed(2)}, y ${y.toFixed(2)}`,
+      screen: sp.screen,
+      disabled: this.config.readonly || !!sp.locked,
+    };
+  }
+
+  // ——— pointer input ———
+
+  private wireStage(): void {
+    const canvas = this.layout.canvas;
+    canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
+    canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
+    canvas.addEventListener("pointerup", (ev) => this.onPointer(ev, "up"));
+    canvas.addEventListener("pointercancel", (ev) => this.onPointer(ev, "cancel"));
+    canvas.addEventListener("pointerleave", () => {
+      if (this.hovered && this.machine.kind === "idle") {
+        this.hovered = null;
+        this.scheduler.request();
+      }
+    });
+    canvas.addEventListener("wheel", (ev) => this.onWheel(ev), { passive: false });
+    canvas.addEventListener("contextmenu", (ev) => {
+      if (this.machine.kind !== "idle") ev.preventDefault();
+    });
+    this.addEventListener("keydown", (ev) => this.onHostKey(ev));
+  }
+
+  private hitPoints(vp: Viewport): { id: HandleId; screen: Vec2 }[] {
+    if (this.config.readonly) return [];
+    return handleIds(this.state)
+      .filter((id) => !this.config.isLocked(id))
+      .map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
+  }
+
+  private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
+    const pos = this.stage.pointer(ev) as Vec2;
+    const vp = this.viewport();
+    let input: InputEvent;
+    if (type === "down") {
+      if (!this.matches(":focus-within")) this.layout.stage.focus({ preventScroll: true });
+      const points = this.hitPoints(vp);
+      const hit = hitTest(points, pos);
+      const handleScreen = hit ? points.find((p) => handleKey(p.id) === handleKey(hit))!.screen : null;
+      input = { type: "down", pointerId: ev.pointerId, pos, button: ev.button, pointerType: pointerKind(ev.pointerType), hit, handleScreen };
+    } else if (type === "hover") {
+      input = { type: "hover", pos, hit: hitTest(this.hitPoints(vp), pos) };
+    } else if (type === "cancel") {
+      input = { type: "cancel", pointerId: ev.pointerId };
+    } else {
+      input = { type, pointerId: ev.pointerId, pos };
+    }
+    this.run(input, vp);
+    if (type === "hover") {
+      const hit = (input as { hit: HandleId | null }).hit;
+      const changed = (hit ? handleKey(hit) : "") !== (this.hovered ? handleKey(this.hovered) : "");
+      this.hovered = hit;
+      if (changed) this.scheduler.request();
+    }
+  }
+
+  private run(input: InputEvent, vp: Viewport): void {
+    const { state, effects } = step(this.machine, input);
+    this.machine = state;
+    for (const effect of effects) vp = this.execute(effect, vp);
+  }
+
+  private execute(effect: Effect, vp: Viewport): Viewport {
+    const canvas = this.layout.canvas;
+    switch (effect.type) {
+      case "capture":
+        try {
+          canvas.setPointerCapture(effect.pointerId);
+        } catch {
+          /* the pointer may already be gone */
+        }
+        break;
+      case "release":
+        if (canvas.hasPointerCapture(effect.pointerId)) canvas.releasePointerCapture(effect.pointerId);
+        break;
+      case "drag-start":
+        this.dragStart = this.state;
+        this.handles.button(handleKey(effect.id))?.focus({ preventScroll: true });
+        break;
+      case "drag":
+        this.commit(moveHandle(this.state, effect.id, toWorld(vp, effect.handleScreen)), "input");
+        break;
+      case "drag-end":
+        this.dragStart = null;
+        this.commit(this.state, "change");
+        this.announce(effect.id);
+        break;
+      case "drag-cancel":
+        if (this.dragStart) this.commit(this.dragStart, "change", false);
+        this.dragStart = null;
+        break;
+      case "pan":
+        this.commit({ ...this.state, view: panView(vp, effect.dx, effect.dy) }, "silent");
+        return this.viewport();
+      case "pinch":
+        this.commit({ ...this.state, view: zoomView(vp, effect.factor, effect.center) }, "silent");
+        return this.viewport();
+      case "cursor":
+        canvas.style.cursor = effect.cursor;
+        break;
+      case "click":
+        break;
+    }
+    return vp;
+  }
+
+  private onWheel(ev: WheelEvent): void {
+    if (!shouldZoom(this.matches(":focus-within"), ev.ctrlKey)) return;
+    ev.preventDefault();
+    const factor = wheelZoomFactor(ev.deltaY, ev.deltaMode as 0 | 1 | 2, ev.ctrlKey);
+    const vp = this.viewport();
+    this.commit({ ...this.state, view: zoomView(vp, factor, this.stage.pointer(ev) as Vec2) }, "silent");
+  }
+
+  // ——— keyboard ———
+
+  private onHandleKey(id: HandleId, ev: KeyboardEvent): void {
+    if (this.config.readonly || this.config.isLocked(id)) return;
+    const span = visibleSpan(visibleView(this.viewport()));
+    const pos = handlePosition(this.state, id);
+    const next = keyMove(pos, ev.key, { shift: ev.shiftKey, alt: ev.altKey }, span);
+    if (!next) return;
+    ev.preventDefault();
+    this.commit(moveHandle(this.state, id, next), "change");
+    this.announce(id);
+  }
+
+  private onHostKey(ev: KeyboardEvent): void {
+    if (ev.key === "Escape" && this.machine.kind !== "idle") {
+      ev.preventDefault();
+      this.run({ type: "escape" }, this.viewport());
+      return;
+    }
+    const mod = ev.ctrlKey || ev.metaKey;
+    if (mod && (ev.key === "z" || ev.key === "Z") && !isTextField(ev)) {
+      ev.preventDefault();
+      if (ev.shiftKey) this.redo();
+      else this.undo();
+    } else if (mod && (ev.key === "y" || ev.key === "Y") && !isTextField(ev)) {
+      ev.preventDefault();
+      this.redo();
+    }
+  }
+
+  private announce(id: HandleId): void {
+    const [x, y] = handlePosition(this.state, id);
+    this.layout.live.textContent = `${handleLabel(this.state, id)} at x ${x.toFixed(2)}, y ${y.toFixed(2)}`;
+  }
+
+  private wireToolbar(): void {
+    const l = this.layout;
+    l.fit.addEventListener("click", () => this.fit());
+    l.undo.addEventListener("click", () => this.undo());
+    l.redo.addEventListener("click", () => this.redo());
+  }
+}
+
+function pointerKind(t: string): PointerKind {
+  return t === "touch" || t === "pen" ? t : "mouse";
+}
+
+function visibleSpan(v: { xmin: number; xmax: number; ymin: number; ymax: number }): number {
+  return Math.min(v.xmax - v.xmin, v.ymax - v.ymin);
+}
+
+function shortLabel(id: HandleId): string {
+  return `${id.kind}${id.knot}`;
+}
+
+function isTextField(ev: KeyboardEvent): boolean {
+  const t = ev.composedPath()[0];
+  return t instanceof HTMLInputElement && t.type === "text";
+}
+

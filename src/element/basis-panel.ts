@@ -1,0 +1,112 @@
+import { basisRole } from "../view/palette";
+import { basisPlotLayout, drawBasisPlot } from "../view/draw-basis-plot";
+import { setBasis, setCursor, toggleBasisFunction } from "../model/commands";
+import { h } from "./dom";
+import { checkbox } from "./layout";
+import type { PanelHost } from "./panel-host";
+import { SizedCanvas } from "./sized-canvas";
+
+/**
+ * The basis-function panel: a plot of H0..H5 on τ ∈ [0, 1] for the segment under the cursor,
+ * one checkbox per function (names "H0" … "H5"), and a cursor that can be dragged along the plot.
+ */
+export class BasisPanel {
+  readonly root: HTMLElement;
+  private readonly plot: SizedCanvas;
+  private readonly toggles: HTMLInputElement[] = [];
+  private readonly caption = h("h3", { text: "Basis functions" });
+
+  constructor(private readonly host: PanelHost, private readonly requestDraw: () => void) {
+    const canvas = h("canvas", { class: "plot", role: "img", "aria-label": "Quintic Hermite basis functions H0 to H5 on [0, 1]" });
+    this.plot = new SizedCanvas(canvas, requestDraw);
+    const toggleRow = h("div", { class: "toggles", role: "group", "aria-label": "Show basis functions" });
+    for (let i = 0; i < 6; i++) {
+      const swatch = h("span", { class: `swatch role-${basisRole(i)}`, "aria-hidden": "true" });
+      const { label, input } = checkbox(`H${i}`, [swatch]);
+      input.addEventListener("change", () => host.commit(toggleBasisFunction(host.state(), i), "change"));
+      this.toggles.push(input);
+      toggleRow.append(label);
+    }
+    this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, canvas, toggleRow]);
+    this.wireCursorDrag(canvas);
+  }
+
+  connect(): void {
+    this.plot.connect();
+  }
+
+  disconnect(): void {
+    this.plot.disconnect();
+  }
+
+  /** Syncs the checkboxes and visibility with the state. */
+  update(): void {
+    const s = this.host.state();
+    this.root.hidden = !s.basis.visible;
+    s.basis.quintic.forEach((on, i) => (this.toggles[i].checked = on));
+  }
+
+  /** Draws the plot (call inside the frame). */
+  draw(): void {
+    const s = this.host.state();
+    if (!s.basis.visible) return;
+    this.plot.measure();
+    const ctx = this.plot.context();
+    if (!ctx) return;
+    const { tau, label } = this.local();
+    drawBasisPlot(ctx, {
+      width: this.plot.width,
+      height: this.plot.height,
+      palette: this.host.palette(),
+      quintic: s.basis.quintic,
+      cubic: s.basis.cubic,
+      t: tau,
+      segmentLabel: label,
+    });
+  }
+
+  /** The cursor as the local τ of its segment, and a caption naming the segment in piecewise mode. */
+  private local(): { tau: number; label?: string } {
+    const s = this.host.state();
+    const spline = this.host.spline();
+    const i = spline.segmentIndex(s.t);
+    const t0 = s.knots[i].t;
+    const t1 = s.knots[i + 1].t;
+    const tau = Math.min(1, Math.max(0, (s.t - t0) / (t1 - t0)));
+    return { tau, label: s.mode === "piecewise" ? `segment ${i} (knots ${i}–${i + 1})` : undefined };
+  }
+
+  private wireCursorDrag(canvas: HTMLCanvasElement): void {
+    let dragging = -1;
+    const move = (ev: PointerEvent) => {
+      const s = this.host.state();
+      const spline = this.host.spline();
+      const i = spline.segmentIndex(s.t);
+      const layout = basisPlotLayout(this.plot.width, this.plot.height);
+      const tau = Math.min(1, Math.max(0, layout.xToTau(this.plot.pointer(ev)[0])));
+      const t = s.knots[i].t + tau * (s.knots[i + 1].t - s.knots[i].t);
+      this.host.commit(setCursor(s, t), "input");
+    };
+    canvas.addEventListener("pointerdown", (ev) => {
+      if (ev.button !== 0) return;
+      dragging = ev.pointerId;
+      canvas.setPointerCapture(ev.pointerId);
+      move(ev);
+    });
+    canvas.addEventListener("pointermove", (ev) => {
+      if (ev.pointerId === dragging) move(ev);
+    });
+    const end = (ev: PointerEvent) => {
+      if (ev.pointerId !== dragging) return;
+      dragging = -1;
+      this.host.commit(this.host.state(), "change");
+    };
+    canvas.addEventListener("pointerup", end);
+    canvas.addEventListener("pointercancel", end);
+  }
+}
+
+/** Shows or hides the whole basis panel (the "Basis functions" checkbox). */
+export function setBasisVisible(host: PanelHost, visible: boolean): void {
+  host.commit(setBasis(host.state(), { visible }), "change");
+}

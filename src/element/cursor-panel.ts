@@ -1,0 +1,55 @@
+import { quinticBasis } from "../core/index";
+import { setCursor } from "../model/commands";
+import { h, setText } from "./dom";
+import type { PanelHost } from "./panel-host";
+
+const STEPS = 1000;
+
+/**
+ * The t slider (accessible name "t") over the whole curve, with c(t) and, for the segment
+ * under the cursor, each weight H_i(τ) as numbers.
+ */
+export class CursorPanel {
+  readonly root: HTMLElement;
+  private readonly slider = h("input", { type: "range", "aria-label": "t", min: "0", max: "1", step: "any" });
+  private readonly value = h("output", { "aria-hidden": "true" });
+  private readonly point = h("div", { class: "readout" });
+  private readonly weights = h("div", { class: "readout weights" });
+
+  constructor(private readonly host: PanelHost) {
+    this.root = h("section", { class: "panel cursor", "aria-label": "Cursor" }, [
+      h("h3", { text: "Cursor" }),
+      h("div", { class: "slider-row" }, [this.slider, this.value]),
+      this.point,
+      this.weights,
+    ]);
+    this.slider.addEventListener("input", () => host.commit(setCursor(host.state(), Number(this.slider.value)), "input"));
+    this.slider.addEventListener("change", () => host.commit(setCursor(host.state(), Number(this.slider.value)), "change"));
+  }
+
+  /** Syncs the slider range and the readouts with the state. */
+  update(): void {
+    const s = this.host.state();
+    const spline = this.host.spline();
+    const start = spline.start;
+    const end = spline.end;
+    const step = (end - start) / STEPS;
+    setAttr(this.slider, "min", String(start));
+    setAttr(this.slider, "max", String(end));
+    setAttr(this.slider, "step", String(step));
+    if (!this.slider.matches(":active")) this.slider.value = String(s.t);
+    setAttr(this.slider, "aria-valuetext", `t = ${s.t.toFixed(3)}`);
+    setText(this.value, `t = ${s.t.toFixed(3)}`);
+    const [x, y] = spline.point(s.t);
+    setText(this.point, `c(t) = (${x.toFixed(3)}, ${y.toFixed(3)})`);
+    const i = spline.segmentIndex(s.t);
+    const tau = Math.min(1, Math.max(0, (s.t - s.knots[i].t) / (s.knots[i + 1].t - s.knots[i].t)));
+    const hs = quinticBasis(tau);
+    const names = ["p0", "v0", "a0", "a1", "v1", "p1"];
+    setText(this.weights, hs.map((v, k) => `H${k} = ${v.toFixed(3)} (${names[k]})`).join(" · "));
+  }
+}
+
+function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}

@@ -1,0 +1,114 @@
+import type { Vec2 } from "../core/index";
+import { moveHandle, setKnotTime, setKnotValue } from "../model/commands";
+import { handleIds, handleLabel, handlePosition } from "../model/handles";
+import { parseNumberInput } from "../model/number-input";
+import type { AppState, HandleId } from "../model/state";
+import { h } from "./dom";
+import { NumberGrid } from "./number-grid";
+import type { NumberField, NumberRow } from "./number-grid";
+import type { PanelHost } from "./panel-host";
+
+const FIELD_NAMES = { p: "position", v: "velocity", a: "acceleration" } as const;
+
+/**
+ * The numbers behind the picture, editable: in segment mode p0, v0, a0, p1, v1, a1 and q0..q5;
+ * in piecewise mode each knot's t, p, v, a. Typing a valid number applies it at once.
+ */
+export class DataPanel {
+  readonly root: HTMLElement;
+  private readonly grid = new NumberGrid("Hermite data and handles");
+
+  constructor(private readonly host: PanelHost) {
+    this.root = h("section", { class: "panel data", "aria-label": "Data" }, [h("h3", { text: "Data" }), this.grid.root]);
+  }
+
+  /** Rebuilds rows when the mode or knot count changed, else refreshes the values. */
+  update(): void {
+    const s = this.host.state();
+    const rows = s.mode === "segment" ? this.segmentRows(s) : this.chainRows(s);
+    this.grid.update(rows, `${s.mode}:${s.knots.length}:${this.host.readonly()}`);
+    for (const input of this.root.querySelectorAll("input")) input.readOnly = this.host.readonly();
+  }
+
+  private segmentRows(s: AppState): NumberRow[] {
+    const vectorRows: NumberRow[] = [];
+    const names = [
+      ["p0", 0, "p"],
+      ["v0", 0, "v"],
+      ["a0", 0, "a"],
+      ["p1", 1, "p"],
+      ["v1", 1, "v"],
+      ["a1", 1, "a"],
+    ] as const;
+    for (const [label, knot, field] of names) {
+      vectorRows.push({ label, title: `${FIELD_NAMES[field]} at p${knot}`, fields: this.vectorFields(label, knot, field) });
+    }
+    const handleRows: NumberRow[] = handleIds(s).map((id, i) => ({
+      label: handleLabel(s, id),
+      fields: this.handleFields(handleLabel(s, id), id),
+      separator: i === 0,
+    }));
+    return [...vectorRows, ...handleRows];
+  }
+
+  private chainRows(s: AppState): NumberRow[] {
+    const rows: NumberRow[] = [];
+    s.knots.forEach((_, k) => {
+      rows.push({ label: `knot ${k}`, fields: [this.timeField(k)], separator: k > 0 });
+      for (const field of ["p", "v", "a"] as const) {
+        rows.push({ label: `${field}${k}`, title: `knot ${k} ${FIELD_NAMES[field]}`, fields: this.vectorFields(`knot ${k} ${field}`, k, field) });
+      }
+    });
+    return rows;
+  }
+
+  private vectorFields(name: string, knot: number, field: "p" | "v" | "a"): NumberField[] {
+    return [0, 1].map((axis) => ({
+      name: `${name} ${axis ? "y" : "x"}`,
+      get: () => this.host.state().knots[knot][field][axis],
+      set: (text: string, final: boolean) => {
+        if (this.host.readonly()) return "The applet is read-only.";
+        const parsed = parseNumberInput(text, `${name} ${axis ? "y" : "x"}`);
+        if (!parsed.ok) return parsed.error;
+        const s = this.host.state();
+        const old = s.knots[knot][field];
+        const value: Vec2 = axis ? [old[0], parsed.value] : [parsed.value, old[1]];
+        this.host.commit(setKnotValue(s, knot, field, value), final ? "change" : "input");
+        return null;
+      },
+    }));
+  }
+
+  private handleFields(name: string, id: HandleId): NumberField[] {
+    return [0, 1].map((axis) => ({
+      name: `${name} ${axis ? "y" : "x"}`,
+      get: () => handlePosition(this.host.state(), id)[axis],
+      set: (text: string, final: boolean) => {
+        if (this.host.readonly()) return "The applet is read-only.";
+        const parsed = parseNumberInput(text, `${name} ${axis ? "y" : "x"}`);
+        if (!parsed.ok) return parsed.error;
+        const s = this.host.state();
+        const old = handlePosition(s, id);
+        const pos: Vec2 = axis ? [old[0], parsed.value] : [parsed.value, old[1]];
+        this.host.commit(moveHandle(s, id, pos), final ? "change" : "input");
+        return null;
+      },
+    }));
+  }
+
+  private timeField(k: number): NumberField {
+    return {
+      name: `knot ${k} t`,
+      get: () => this.host.state().knots[k].t,
+      set: (text: string, final: boolean) => {
+        if (this.host.readonly()) return "The applet is read-only.";
+        const parsed = parseNumberInput(text, `knot ${k} t`);
+        if (!parsed.ok) return parsed.error;
+        const next = setKnotTime(this.host.state(), k, parsed.value);
+        if (!next.ok) return next.error;
+        this.host.commit(next.value, final ? "change" : "input");
+        return null;
+      },
+    };
+  }
+}

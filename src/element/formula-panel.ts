@@ -1,0 +1,55 @@
+import { h, setText } from "./dom";
+import type { PanelHost } from "./panel-host";
+
+const SUPERSCRIPTS = ["", "", "²", "³", "⁴", "⁵"];
+
+/**
+ * The curve's polynomial in power form, x(t) and y(t) with current coefficients (in piecewise
+ * mode: the segment under the cursor, in its local τ), and the arc length, updated live.
+ */
+export class FormulaPanel {
+  readonly root: HTMLElement;
+  private readonly caption = h("h3", { text: "Power form" });
+  private readonly x = h("p", { class: "formula" });
+  private readonly y = h("p", { class: "formula" });
+  private readonly length = h("p", { class: "readout arc-length" });
+
+  constructor(private readonly host: PanelHost) {
+    this.root = h("section", { class: "panel formula-panel", "aria-label": "Power form and arc length" }, [this.caption, this.x, this.y, this.length]);
+  }
+
+  /** Recomputes the coefficients and the arc length. */
+  update(): void {
+    const s = this.host.state();
+    const spline = this.host.spline();
+    const i = s.mode === "segment" ? 0 : spline.segmentIndex(s.t);
+    const c = spline.coefficients(i);
+    const v = s.mode === "segment" ? "t" : "τ";
+    setText(this.caption, s.mode === "segment" ? "Power form" : `Power form, segment ${i} (τ = (t − ${fmt(s.knots[i].t)}) / ${fmt(s.knots[i + 1].t - s.knots[i].t)})`);
+    setText(this.x, `x(${v}) = ${polynomial(c.x, v)}`);
+    setText(this.y, `y(${v}) = ${polynomial(c.y, v)}`);
+    setText(this.length, `Arc length: ${fmt(spline.arcLength(), 6)}`);
+  }
+}
+
+/** b0 + b1 v + … + b5 v⁵ with 4 significant digits, zero terms dropped, signs folded. */
+export function polynomial(coeffs: ArrayLike<number>, v: string): string {
+  const terms: string[] = [];
+  for (let k = 0; k < coeffs.length; k++) {
+    const c = coeffs[k];
+    if (Math.abs(c) < 1e-12) continue;
+    const mag = fmt(Math.abs(c));
+    const power = k === 0 ? "" : `${v}${SUPERSCRIPTS[k] ?? `^${k}`}`;
+    const body = k === 0 ? mag : mag === "1" ? power : `${mag}${power}`;
+    terms.push(terms.length === 0 ? (c < 0 ? `−${body}` : body) : `${c < 0 ? "−" : "+"} ${body}`);
+  }
+  return terms.length ? terms.join(" ") : "0";
+}
+
+function fmt(v: number, digits = 4): string {
+  if (!Number.isFinite(v)) return "–";
+  if (Math.abs(v) < 1e-12) return "0";
+  const a = Math.abs(v);
+  if (a >= 1e6 || a < 1e-3) return v.toExponential(digits - 1).replace("-", "−");
+  return String(Number(v.toPrecision(digits))).replace("-", "−");
+}

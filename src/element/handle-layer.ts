@@ -1,0 +1,69 @@
+import type { Vec2 } from "../core/index";
+import type { HandleId } from "../model/state";
+import { h } from "./dom";
+
+/** One focusable handle as the layer shows it. */
+export interface HandleView {
+  id: HandleId;
+  key: string;
+  /** Accessible name; begins with the handle's label, e.g. "q1: velocity at p0, x 1.00, y 0.50". */
+  name: string;
+  /** Position in CSS px within the stage. */
+  screen: Vec2;
+  disabled: boolean;
+}
+
+/**
+ * The focusable elements placed over the canvas handles, in tab order. They take no pointer
+ * events (the canvas hit-tests); they exist for keyboard users, screen readers and tests.
+ */
+export class HandleLayer {
+  readonly root = h("div", { class: "handles" });
+  private buttons = new Map<string, HTMLButtonElement>();
+  private order: string[] = [];
+
+  constructor(private readonly onKey: (id: HandleId, ev: KeyboardEvent) => void, private readonly onFocus: (id: HandleId | null) => void) {}
+
+  /** Brings the buttons in line with `views` (created, reordered, renamed, moved). */
+  update(views: readonly HandleView[]): void {
+    const keys = views.map((v) => v.key);
+    const sameOrder = keys.length === this.order.length && keys.every((k, i) => k === this.order[i]);
+    if (!sameOrder) this.rebuild(views);
+    for (const view of views) {
+      const button = this.buttons.get(view.key)!;
+      if (button.getAttribute("aria-label") !== view.name) button.setAttribute("aria-label", view.name);
+      const x = clampPx(view.screen[0]);
+      const y = clampPx(view.screen[1]);
+      button.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      button.setAttribute("aria-disabled", String(view.disabled));
+    }
+  }
+
+  /** The button for a handle, if it exists. */
+  button(key: string): HTMLButtonElement | undefined {
+    return this.buttons.get(key);
+  }
+
+  private rebuild(views: readonly HandleView[]): void {
+    const focusedKey = [...this.buttons].find(([, b]) => b.matches(":focus"))?.[0];
+    this.root.replaceChildren();
+    this.buttons.clear();
+    for (const view of views) {
+      const button = h("button", { type: "button", class: "handle", "data-handle": view.key, "aria-roledescription": "draggable point" });
+      const id = view.id;
+      button.addEventListener("keydown", (ev) => this.onKey(id, ev));
+      button.addEventListener("focus", () => this.onFocus(id));
+      button.addEventListener("blur", () => this.onFocus(null));
+      this.buttons.set(view.key, button);
+      this.root.append(button);
+    }
+    this.order = views.map((v) => v.key);
+    if (focusedKey) this.buttons.get(focusedKey)?.focus({ preventScroll: true });
+  }
+}
+
+/** Keeps CSS transforms finite and within what browsers lay out. */
+function clampPx(v: number): number {
+  if (!Number.isFinite(v)) return -1000;
+  return Math.max(-1e5, Math.min(1e5, v));
+}

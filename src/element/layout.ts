@@ -1,0 +1,72 @@
+import { h } from "./dom";
+
+/** The element's shadow DOM, built once, with references to the parts the code drives. */
+export interface Layout {
+  root: HTMLElement;
+  alert: HTMLElement;
+  toolbar: HTMLElement;
+  fit: HTMLButtonElement;
+  undo: HTMLButtonElement;
+  redo: HTMLButtonElement;
+  basisToggle: HTMLInputElement;
+  cubicToggle: HTMLInputElement;
+  piecewiseToggle: HTMLInputElement;
+  piecewiseTools: HTMLElement;
+  main: HTMLElement;
+  stage: HTMLElement;
+  canvas: HTMLCanvasElement;
+  side: HTMLElement;
+  live: HTMLElement;
+}
+
+/** A labelled checkbox; the accessible name is the label text. */
+export function checkbox(label: string, extra: (Node | string)[] = []): { label: HTMLLabelElement; input: HTMLInputElement } {
+  const input = h("input", { type: "checkbox" });
+  return { input, label: h("label", { class: "check" }, [input, ...extra, label]) };
+}
+
+/** A toolbar button. */
+export function toolButton(text: string, title?: string): HTMLButtonElement {
+  return h("button", { type: "button", class: "tool", title, text });
+}
+
+/** Builds the static structure: toolbar, stage (canvas + handle layer), side panel, live region. */
+export function buildLayout(): Layout {
+  const fit = toolButton("Fit", "Frame the curve and all handles");
+  const undo = toolButton("Undo", "Undo (Ctrl+Z)");
+  const redo = toolButton("Redo", "Redo (Ctrl+Shift+Z)");
+  const basis = checkbox("Basis functions");
+  const cubic = checkbox("Cubic basis");
+  const piecewise = checkbox("Piecewise");
+  const piecewiseTools = h("div", { class: "group piecewise-tools", hidden: true });
+  const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
+    h("div", { class: "group" }, [basis.label, cubic.label, piecewise.label]),
+    piecewiseTools,
+    h("div", { class: "spacer" }),
+    h("div", { class: "group" }, [undo, redo, fit]),
+  ]);
+  const canvas = h("canvas", { class: "scene", role: "img", "aria-label": "Quintic Hermite curve with its handles" });
+  const stage = h("div", { class: "stage", tabindex: "-1" }, [canvas]);
+  const side = h("div", { class: "side" });
+  const main = h("div", { class: "main" }, [stage, side]);
+  const alert = h("div", { class: "alert", role: "alert", hidden: true });
+  const live = h("div", { class: "sr-only", "aria-live": "polite" });
+  const root = h("div", { class: "applet" }, [alert, toolbar, main, live]);
+  return {
+    root,
+    alert,
+    toolbar,
+    fit,
+    undo,
+    redo,
+    basisToggle: basis.input,
+    cubicToggle: cubic.input,
+    piecewiseToggle: piecewise.input,
+    piecewiseTools,
+    main,
+    stage,
+    canvas,
+    side,
+    live,
+  };
+}

@@ -1,0 +1,45 @@
+import { h } from "./dom";
+
+const SVG = "http://www.w3.org/2000/svg";
+
+function shape(kind: "p" | "v" | "a" | "curve" | "cubic"): SVGSVGElement {
+  const svg = document.createElementNS(SVG, "svg");
+  svg.setAttribute("viewBox", "0 0 14 14");
+  svg.setAttribute("aria-hidden", "true");
+  svg.setAttribute("class", kind === "p" || kind === "v" || kind === "a" ? `role-${kind}` : kind);
+  const el =
+    kind === "p"
+      ? document.createElementNS(SVG, "circle")
+      : kind === "v"
+        ? document.createElementNS(SVG, "rect")
+        : kind === "a"
+          ? document.createElementNS(SVG, "polygon")
+          : document.createElementNS(SVG, "line");
+  const attrs: Record<string, string> =
+    kind === "p"
+      ? { cx: "7", cy: "7", r: "5" }
+      : kind === "v"
+        ? { x: "2.5", y: "2.5", width: "9", height: "9" }
+        : kind === "a"
+          ? { points: "7,1.5 12.5,12 1.5,12" }
+          : { x1: "1", y1: "7", x2: "13", y2: "7", "stroke-width": "2.5", "stroke-dasharray": kind === "cubic" ? "3 2" : "" };
+  for (const [k, v] of Object.entries(attrs)) if (v) el.setAttribute(k, v);
+  el.setAttribute(kind === "curve" || kind === "cubic" ? "stroke" : "fill", "currentColor");
+  svg.append(el);
+  return svg;
+}
+
+/** The legend: which shape and colour is a position, a velocity and an acceleration handle. */
+export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; segmentNames: HTMLElement[] } {
+  const names = [h("span", { text: "position p0, p1 (q0, q3)" }), h("span", { text: "velocity v0, v1 (q1, q4)" }), h("span", { text: "acceleration a0, a1 (q2, q5)" })];
+  const cubic = h("span", { class: "key cubic-key", hidden: true }, [shape("cubic"), "cubic Hermite (same p, v)"]);
+  const root = h("div", { class: "legend", role: "list", "aria-label": "Legend" }, [
+    h("span", { class: "key", role: "listitem" }, [shape("p"), names[0]]),
+    h("span", { class: "key", role: "listitem" }, [shape("v"), names[1]]),
+    h("span", { class: "key", role: "listitem" }, [shape("a"), names[2]]),
+    h("span", { class: "key curve-key", role: "listitem" }, [shape("curve"), "quintic curve"]),
+    cubic,
+  ]);
+  cubic.setAttribute("role", "listitem");
+  return { root, cubic, segmentNames: names };
+}

@@ -1,0 +1,56 @@
+/**
+ * A canvas whose backing store follows its CSS box × devicePixelRatio (via ResizeObserver),
+ * so drawing stays sharp on high-DPI screens. `onResize` is called when the size changes.
+ */
+export class SizedCanvas {
+  /** CSS px size of the canvas box. */
+  width = 0;
+  height = 0;
+  dpr = 1;
+  private observer: ResizeObserver | null = null;
+
+  constructor(readonly canvas: HTMLCanvasElement, private readonly onResize: () => void) {}
+
+  /** Starts observing; call when the element is connected. */
+  connect(): void {
+    if (this.observer) return;
+    this.observer = new ResizeObserver(() => this.measure());
+    this.observer.observe(this.canvas);
+    this.measure();
+  }
+
+  /** Stops observing; call when the element is disconnected. */
+  disconnect(): void {
+    this.observer?.disconnect();
+    this.observer = null;
+  }
+
+  /** Re-reads the CSS size and device pixel ratio; resizes the backing store when they changed. */
+  measure(): void {
+    const w = this.canvas.clientWidth;
+    const h = this.canvas.clientHeight;
+    const dpr = Math.min(4, Math.max(1, globalThis.devicePixelRatio || 1));
+    if (w === this.width && h === this.height && dpr === this.dpr) return;
+    this.width = w;
+    this.height = h;
+    this.dpr = dpr;
+    this.canvas.width = Math.max(1, Math.round(w * dpr));
+    this.canvas.height = Math.max(1, Math.round(h * dpr));
+    this.onResize();
+  }
+
+  /** A 2D context with the CSS-px transform set, or null when the canvas has no size. */
+  context(): CanvasRenderingContext2D | null {
+    if (this.width <= 0 || this.height <= 0) return null;
+    const ctx = this.canvas.getContext("2d");
+    if (!ctx) return null;
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    return ctx;
+  }
+
+  /** Pointer position in CSS px relative to the canvas content box (borders subtracted). */
+  pointer(ev: { clientX: number; clientY: number }): [number, number] {
+    const rect = this.canvas.getBoundingClientRect();
+    return [ev.clientX - rect.left - this.canvas.clientLeft, ev.clientY - rect.top - this.canvas.clientTop];
+  }
+}

@@ -1,0 +1,57 @@
+import type { HandleId } from "../model/state";
+import type { Vec2 } from "./types";
+
+/** The pointer kinds of the Pointer Events spec (`PointerEvent.pointerType`). */
+export type PointerKind = "mouse" | "touch" | "pen";
+
+/** A CSS cursor the canvas should show. */
+export type Cursor = "grab" | "grabbing" | "default" | "move";
+
+/**
+ * A pointer or key event as a plain object, built by the element from the DOM event.
+ * Positions are CSS px relative to the canvas. `hit` is the handle under the pointer
+ * (null on empty space, or when the applet is locked/readonly); `handleScreen` is that
+ * handle's centre at pickup (null when `hit` is null).
+ * - `down`: pointerdown. `hover`: pointermove with no button pressed.
+ * - `move`/`up`/`cancel`: pointermove with a button, pointerup, pointercancel.
+ * - `escape`: the Escape key while the applet has focus.
+ */
+export type InputEvent =
+  | {
+      type: "down";
+      pointerId: number;
+      pos: Vec2;
+      button: number;
+      pointerType: PointerKind;
+      hit: HandleId | null;
+      handleScreen: Vec2 | null;
+    }
+  | { type: "hover"; pos: Vec2; hit: HandleId | null }
+  | { type: "move"; pointerId: number; pos: Vec2 }
+  | { type: "up"; pointerId: number; pos: Vec2 }
+  | { type: "cancel"; pointerId: number }
+  | { type: "escape" };
+
+/**
+ * What the element should do, in order. Positions and deltas are CSS px.
+ * - `capture`/`release`: set/release pointer capture on the canvas.
+ * - `drag-start`: mark history (the state to restore on `drag-cancel`).
+ * - `drag`: put handle `id` at `handleScreen` (pickup position + total pointer delta).
+ * - `drag-end`: commit the drag (one undo step, a `change` event).
+ * - `drag-cancel`: restore the state from drag start.
+ * - `pan`: move the view so content follows the pointer by (dx, dy) since the last pan.
+ * - `pinch`: zoom by `factor` (> 1 in) about `center`, incremental since the last pinch.
+ * - `click`: a press and release that never moved beyond the click distance.
+ * - `cursor`: set the canvas cursor.
+ */
+export type Effect =
+  | { type: "capture"; pointerId: number }
+  | { type: "release"; pointerId: number }
+  | { type: "drag-start"; id: HandleId }
+  | { type: "drag"; id: HandleId; handleScreen: Vec2 }
+  | { type: "drag-end"; id: HandleId }
+  | { type: "drag-cancel"; id: HandleId }
+  | { type: "pan"; dx: number; dy: number }
+  | { type: "pinch"; factor: number; center: Vec2 }
+  | { type: "click"; pos: Vec2; hit: HandleId | null }
+  | { type: "cursor"; cursor: Cursor };

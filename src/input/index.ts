@@ -1,0 +1,15 @@
+// The input layer's public API: pure functions from plain events to what to do.
+export type { Vec2 } from "./types";
+export type { Cursor, Effect, InputEvent, PointerKind } from "./events";
+export { HIT_RADIUS, hitCurve, hitTest, type CurveHit, type HitPoint } from "./hit-test";
+export {
+  CLICK_DISTANCE,
+  IDLE,
+  draggedHandle,
+  step,
+  type DragState,
+  type PinchPointer,
+  type StepResult,
+} from "./drag-machine";
+export { keyMove, keyStep, keyStepSize, snapToStep, type StepMods } from "./keyboard";
+export { WHEEL_ZOOM_MAX, WHEEL_ZOOM_RATE, shouldZoom, wheelZoomFactor } from "./wheel";

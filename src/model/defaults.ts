@@ -1,0 +1,40 @@
+import { knotsFromHandles, type Knot, type Vec2 } from "../core/index";
+import { fittedView } from "./fit-view";
+import type { AppState, BasisState } from "./state";
+
+/**
+ * The default segment's handles q0..q5: an S-shaped quintic from (0, 0) to (4, 0), point-symmetric
+ * about (2, 0), with steep end velocities (1, 5) and accelerations that pull the ends apart,
+ * so every handle sits in its own place and each basis function visibly matters.
+ */
+export const DEFAULT_HANDLES: readonly Vec2[] = [[0, 0], [1, 5], [3, -3], [4, 0], [5, 5], [1, 3]];
+
+/** Basis panel shown, all six quintic functions visible, cubic comparison off. */
+export function defaultBasis(): BasisState {
+  return { visible: true, quintic: [true, true, true, true, true, true], cubic: false };
+}
+
+/** Evenly spaced knot times 0, 1, …, n − 1. */
+export function defaultKnotTimes(n: number): number[] {
+  return Array.from({ length: n }, (_, i) => i);
+}
+
+/** The default segment's two knots (t = 0 and 1), fresh objects on every call. */
+export function defaultKnots(): Knot[] {
+  return knotsFromHandles(DEFAULT_HANDLES).map((k) => ({ t: k.t, p: k.p, v: k.v, a: k.a }));
+}
+
+/** The applet's starting state: the default segment, view fitted with margin, cursor t = 0.5. */
+export function defaultState(): AppState {
+  const knots = defaultKnots();
+  return {
+    version: 1,
+    mode: "segment",
+    knots,
+    chain: null,
+    basis: defaultBasis(),
+    view: fittedView(knots),
+    t: 0.5,
+    motion: false,
+  };
+}

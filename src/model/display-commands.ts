@@ -1,0 +1,55 @@
+import { clampToRange } from "./knot-ops";
+import { MAX_VIEW } from "./limits";
+import type { AppState, BasisState, ViewState } from "./state";
+
+/**
+ * Changes the basis panel: any of visible, quintic (six booleans; other lengths are ignored)
+ * and cubic. Display only — the curve is unchanged.
+ */
+export function setBasis(state: AppState, partial: Partial<BasisState>): AppState {
+  const quintic =
+    partial.quintic !== undefined && partial.quintic.length === 6 ? partial.quintic.map(Boolean) : state.basis.quintic;
+  return {
+    ...state,
+    basis: {
+      visible: partial.visible ?? state.basis.visible,
+      quintic,
+      cubic: partial.cubic ?? state.basis.cubic,
+    },
+  };
+}
+
+/** Shows or hides basis function H_index (0..5, the notes' order); other indices return `state`. */
+export function toggleBasisFunction(state: AppState, index: number): AppState {
+  if (!Number.isInteger(index) || index < 0 || index > 5) return state;
+  const quintic = state.basis.quintic.slice();
+  quintic[index] = !quintic[index];
+  return { ...state, basis: { ...state.basis, quintic } };
+}
+
+/** Turns the cubic Hermite comparison overlay on or off. */
+export function setCubic(state: AppState, cubic: boolean): AppState {
+  return { ...state, basis: { ...state.basis, cubic } };
+}
+
+/**
+ * Sets the view rectangle. A view that is not finite, exceeds ±MAX_VIEW or is degenerate
+ * (xmin ≥ xmax or ymin ≥ ymax) is refused: `state` is returned unchanged.
+ */
+export function setView(state: AppState, view: ViewState): AppState {
+  const { xmin, xmax, ymin, ymax } = view;
+  const within = [xmin, xmax, ymin, ymax].every((x) => Number.isFinite(x) && Math.abs(x) <= MAX_VIEW);
+  if (!within || !(xmin < xmax) || !(ymin < ymax)) return state;
+  return { ...state, view: { xmin: xmin + 0, xmax: xmax + 0, ymin: ymin + 0, ymax: ymax + 0 } };
+}
+
+/** Moves the t cursor, clamped into [t_0, t_last]; NaN returns `state`. */
+export function setCursor(state: AppState, t: number): AppState {
+  if (Number.isNaN(t)) return state;
+  return { ...state, t: clampToRange(state.knots, t) + 0 };
+}
+
+/** Shows or hides the |c′|, |c″|, |c‴| motion plots. */
+export function setMotion(state: AppState, motion: boolean): AppState {
+  return { ...state, motion };
+}

@@ -1,0 +1,32 @@
+import { sub, type Knot, type Vec2 } from "../core/index";
+import { clampVec } from "./knot-ops";
+import type { AppState, HandleId } from "./state";
+
+/**
+ * Sets one of knot `index`'s vectors: "p" its position, "v" its velocity, "a" its acceleration
+ * (v, a w.r.t. global t). Coordinates are clamped to ±MAX_COORD; a NaN coordinate keeps the old
+ * value. An index outside the knots returns `state` itself. The chain (segment mode) is untouched.
+ */
+export function setKnotValue(state: AppState, index: number, field: "p" | "v" | "a", value: Vec2): AppState {
+  const old = state.knots[index];
+  if (!Number.isInteger(index) || old === undefined) return state;
+  const knot: Knot = { ...old, [field]: clampVec(value, old[field]) };
+  const knots = state.knots.slice();
+  knots[index] = knot;
+  return { ...state, knots };
+}
+
+/**
+ * Moves handle `id` to world point `pos`. A position handle moves p and keeps v and a, so its
+ * vector handles travel with it; a velocity or acceleration handle sets v = pos − p or a = pos − p.
+ */
+export function moveHandle(state: AppState, id: HandleId, pos: Vec2): AppState {
+  const knot = state.knots[id.knot];
+  if (knot === undefined) return state;
+  return setKnotValue(state, id.knot, id.kind, id.kind === "p" ? pos : sub(pos, knot.p));
+}
+
+/** Places handle `id` at world point `pos` (typed coordinates, keyboard); same rules as moveHandle. */
+export function setHandlePosition(state: AppState, id: HandleId, pos: Vec2): AppState {
+  return moveHandle(state, id, pos);
+}

@@ -1,0 +1,65 @@
+import { QuinticSpline, type Knot } from "../core/index";
+import { MAX_VIEW, MIN_VIEW_SPAN, VIEW_MARGIN } from "./limits";
+import type { AppState, ViewState } from "./state";
+
+/** The bounding box of the curve through `knots` and of all their handles (p, p + v, p + a). */
+function contentBounds(knots: readonly Knot[]): ViewState {
+  let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
+  const include = (x: number, y: number): void => {
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+    xmin = Math.min(xmin, x); xmax = Math.max(xmax, x);
+    ymin = Math.min(ymin, y); ymax = Math.max(ymax, y);
+  };
+  for (const k of knots) {
+    include(k.p[0], k.p[1]);
+    include(k.p[0] + k.v[0], k.p[1] + k.v[1]);
+    include(k.p[0] + k.a[0], k.p[1] + k.a[1]);
+  }
+  try {
+    const b = new QuinticSpline(knots).bounds();
+    include(b.xmin, b.ymin);
+    include(b.xmax, b.ymax);
+  } catch {
+    // A spline the core refuses still has handles to frame.
+  }
+  if (xmin > xmax) return { xmin: -1, xmax: 1, ymin: -1, ymax: 1 };
+  return { xmin, xmax, ymin, ymax };
+}
+
+/** The centre of [lo, hi], clamped so that a view of span ≤ MAX_VIEW around it stays within ±MAX_VIEW. */
+function centreOf(lo: number, hi: number): number {
+  return Math.max(-MAX_VIEW / 2, Math.min(MAX_VIEW / 2, lo / 2 + hi / 2));
+}
+
+/** Smallest span around `centre` whose ends are distinct doubles with room to spare. */
+function minSpan(centre: number): number {
+  return Math.max(MIN_VIEW_SPAN, Math.abs(centre) * 1e-9);
+}
+
+/**
+ * A view framing the curve and every handle with a margin of VIEW_MARGIN × the larger span on
+ * each side. With `aspect` (canvas width / height, finite and > 0) the shorter side is widened so
+ * the view has that aspect. Never degenerate (span ≥ MIN_VIEW_SPAN, relative to the centre's
+ * magnitude too) and always finite within ±MAX_VIEW, so extreme data give a view, not NaN.
+ */
+export function fittedView(knots: readonly Knot[], aspect?: number): ViewState {
+  const b = contentBounds(knots);
+  const cx = centreOf(b.xmin, b.xmax);
+  const cy = centreOf(b.ymin, b.ymax);
+  const margin = VIEW_MARGIN * Math.max(b.xmax - b.xmin, b.ymax - b.ymin);
+  let spanX = Math.max(minSpan(cx), b.xmax - b.xmin + 2 * margin);
+  let spanY = Math.max(minSpan(cy), b.ymax - b.ymin + 2 * margin);
+  if (aspect !== undefined && Number.isFinite(aspect) && aspect > 0) {
+    if (spanX / spanY < aspect) spanX = spanY * aspect;
+    else spanY = spanX / aspect;
+  }
+  // Only extreme data (or aspects) reach these clamps; the aspect then gives way.
+  spanX = Math.min(MAX_VIEW, Math.max(minSpan(cx), spanX));
+  spanY = Math.min(MAX_VIEW, Math.max(minSpan(cy), spanY));
+  return { xmin: cx - spanX / 2, xmax: cx + spanX / 2, ymin: cy - spanY / 2, ymax: cy + spanY / 2 };
+}
+
+/** The state with its view fitted to the curve and handles (see fittedView). */
+export function fitView(state: AppState, aspect?: number): AppState {
+  return { ...state, view: fittedView(state.knots, aspect) };
+}

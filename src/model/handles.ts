@@ -1,0 +1,64 @@
+import type { Knot, Vec2 } from "../core/index";
+import type { AppState, HandleId } from "./state";
+
+const KINDS = ["p", "v", "a"] as const;
+const KIND_NAMES = { p: "position", v: "velocity", a: "acceleration" } as const;
+
+/** Every handle in tab order: knot 0's p, v, a, then knot 1's, … (segment mode: q0..q5). */
+export function handleIds(state: AppState): HandleId[] {
+  const ids: HandleId[] = [];
+  for (let knot = 0; knot < state.knots.length; knot++) {
+    for (const kind of KINDS) ids.push({ knot, kind });
+  }
+  return ids;
+}
+
+/** The world point where `knot`'s handle of `kind` is drawn: p, p + v or p + a. */
+export function knotHandlePosition(knot: Knot, kind: HandleId["kind"]): Vec2 {
+  if (kind === "p") return knot.p;
+  const d = kind === "v" ? knot.v : knot.a;
+  return [knot.p[0] + d[0], knot.p[1] + d[1]];
+}
+
+/** The world point of handle `id` (its knot must exist in `state`). */
+export function handlePosition(state: AppState, id: HandleId): Vec2 {
+  return knotHandlePosition(state.knots[id.knot], id.kind);
+}
+
+/** The handle's segment-mode number: q0..q5 = knot 0's p, v, a, knot 1's p, v, a. */
+export function segmentHandleNumber(id: HandleId): number {
+  return id.knot * 3 + KINDS.indexOf(id.kind);
+}
+
+/** The name shown and spoken for a handle: "q0".."q5" in segment mode, "knot 2 velocity" in piecewise mode. */
+export function handleLabel(state: AppState, id: HandleId): string {
+  return state.mode === "segment" ? `q${segmentHandleNumber(id)}` : `knot ${id.knot} ${KIND_NAMES[id.kind]}`;
+}
+
+/** What a segment handle controls: "position p0", "velocity at p0", "acceleration at p1", …. */
+export function handleRole(id: HandleId): string {
+  const p = `p${id.knot}`;
+  return id.kind === "p" ? `position ${p}` : `${KIND_NAMES[id.kind]} at ${p}`;
+}
+
+/** A stable string key for a handle, also its attribute label: "p0", "v3", "a1". */
+export function handleKey(id: HandleId): string {
+  return `${id.kind}${id.knot}`;
+}
+
+/**
+ * The handle named by `label`: "q0".."q5" (segment numbering) or pN / vN / aN (knot N's position,
+ * velocity, acceleration; N a non-negative integer without leading zeros). Null if not a label.
+ */
+export function handleIdFromLabel(label: string): HandleId | null {
+  const m = /^([qpva])(0|[1-9]\d{0,5})$/.exec(label);
+  if (m === null) return null;
+  const n = Number(m[2]);
+  if (m[1] === "q") return n <= 5 ? { knot: Math.floor(n / 3), kind: KINDS[n % 3] } : null;
+  return { knot: n, kind: m[1] as HandleId["kind"] };
+}
+
+/** Whether the two ids name the same handle. */
+export function sameHandle(a: HandleId, b: HandleId): boolean {
+  return a.knot === b.knot && a.kind === b.kind;
+}

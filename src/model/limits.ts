@@ -1,0 +1,17 @@
+/**
+ * Bounds that keep every state drawable: coordinates, vectors and knot times are finite and at
+ * most `MAX_COORD` in magnitude, so sums, products with h and h² and canvas transforms stay finite.
+ */
+export const MAX_COORD = 1e9;
+
+/** The view rectangle's coordinates are at most this in magnitude (a chain's curve may reach past MAX_COORD). */
+export const MAX_VIEW = 1e12;
+
+/** Most knots a chain may hold (999 segments); longer arrays are rejected before they are read. */
+export const MAX_KNOTS = 1000;
+
+/** Smallest width or height of a fitted view, in world units. */
+export const MIN_VIEW_SPAN = 1e-6;
+
+/** Fraction of the content's larger span added on every side by fitView. */
+export const VIEW_MARGIN = 0.08;

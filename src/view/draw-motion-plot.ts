@@ -1,0 +1,180 @@
+import { hornerDerivative, type Knot } from "../core/index";
+import type { Ctx2D } from "./ctx";
+import { drawLabel, uiFont } from "./label";
+import { formatTick, niceStep } from "./nice-step";
+import type { Palette } from "./palette";
+import { clearPanel, linearMap, type LinearMap, type PlotRect } from "./plot-frame";
+import { strokePolyline } from "./polyline";
+import { clampPx } from "./safe";
+
+/** What the motion plot needs of a spline (QuinticSpline fits). */
+export interface MotionCurve {
+  readonly knots: readonly Knot[];
+  readonly degree: number;
+  readonly start: number;
+  readonly end: number;
+  coefficients(i: number): { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> };
+  derivative(t: number, order: number): readonly [number, number];
+}
+
+/** Input of {@link drawMotionPlot}. Sizes in CSS px. */
+export interface MotionPlotOptions {
+  width: number;
+  height: number;
+  palette: Palette;
+  spline: MotionCurve;
+  /** Global t of the cursor; non-finite hides it. */
+  t: number;
+}
+
+/** Samples of |c^(k)| on one segment's closed interval [t_i, t_{i+1}]. */
+export interface MotionPiece {
+  readonly t: Float64Array;
+  readonly v: Float64Array;
+}
+
+/** Layout of the motion plot: three stacked panels (|c′|, |c″|, |c‴|) sharing one t axis. */
+export interface MotionPlotLayout {
+  readonly panels: readonly PlotRect[];
+  readonly time: LinearMap;
+  /** Pointer x (CSS px) → global t, clamped to [t0, t1]. */
+  xToT(x: number): number;
+  /** Global t → x (CSS px). */
+  tToX(t: number): number;
+}
+
+/** The three stacked panels for a width × height CSS px canvas showing t ∈ [t0, t1]. */
+export function motionPlotLayout(width: number, height: number, t0: number, t1: number): MotionPlotLayout {
+  const w = Math.max(1, width);
+  const h = Math.max(1, height);
+  const left = 44;
+  const right = Math.max(left + 1, w - 10);
+  const top = 6;
+  const bottom = Math.max(top + 3, h - 20);
+  const gap = 8;
+  const ph = Math.max(1, (bottom - top - 2 * gap) / 3);
+  const panels: PlotRect[] = [0, 1, 2].map((k) => ({
+    left,
+    right,
+    top: top + k * (ph + gap),
+    bottom: top + k * (ph + gap) + ph,
+  }));
+  const time = linearMap(t0, t1, left, right);
+  const lo = Math.min(t0, t1);
+  const hi = Math.max(t0, t1);
+  return {
+    panels,
+    time,
+    xToT: (x) => Math.min(hi, Math.max(lo, time.fromPx(x))),
+    tToX: (t) => time.toPx(t),
+  };
+}
+
+/**
+ * |d^k c/dt^k| sampled on each segment separately, `perSegment` + 1 uniform samples on its
+ * closed interval, from that segment's own polynomial (so at an interior knot the left piece ends
+ * with the left limit and the right piece starts with the right limit: c‴ jumps show as jumps).
+ */
+export function motionSeries(spline: MotionCurve, order: number, perSegment = 64): MotionPiece[] {
+  const knots = spline.knots;
+  const d = spline.degree;
+  const n = Math.max(1, Math.floor(perSegment));
+  const out: MotionPiece[] = [];
+  for (let i = 0; i + 1 < knots.length; i++) {
+    const t0 = knots[i].t;
+    const h = knots[i + 1].t - t0;
+    const c = spline.coefficients(i);
+    const s = Math.pow(h, order);
+    const ts = new Float64Array(n + 1);
+    const vs = new Float64Array(n + 1);
+    for (let k = 0; k <= n; k++) {
+      const tau = k / n;
+      ts[k] = k === n ? knots[i + 1].t : t0 + tau * h;
+      const x = hornerDerivative(c.x, 0, d, tau, order) / s;
+      const y = hornerDerivative(c.y, 0, d, tau, order) / s;
+      vs[k] = Math.hypot(x, y);
+    }
+    out.push({ t: ts, v: vs });
+  }
+  return out;
+}
+
+const NAMES = ["|c′(t)|", "|c″(t)|", "|c‴(t)|"];
+
+/**
+ * Draws |c′|, |c″| and |c‴| along the whole chain in three stacked panels (each scaled to its
+ * own maximum, labelled, value at the cursor printed), knots as vertical lines, and the t cursor.
+ * Each segment is its own polyline, so the jump of c‴ at a knot is a visible break.
+ */
+export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
+  const { palette, spline } = o;
+  const L = motionPlotLayout(o.width, o.height, spline.start, spline.end);
+  clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
+  const colors = [palette.velocity, palette.acceleration, palette.text];
+  const per = Math.max(16, Math.ceil((L.panels[0].right - L.panels[0].left) / Math.max(1, spline.knots.length - 1) / 2));
+  const cursor = Number.isFinite(o.t) ? Math.min(spline.end, Math.max(spline.start, o.t)) : null;
+  const cx = cursor === null ? 0 : clampPx(L.tToX(cursor));
+  const small = uiFont(11);
+
+  for (let k = 0; k < 3; k++) {
+    const rect = L.panels[k];
+    const pieces = motionSeries(spline, k + 1, per);
+    let max = 0;
+    for (const p of pieces) for (const v of p.v) if (Number.isFinite(v) && v > max) max = v;
+    const step = niceStep(max > 0 ? max : 1, 2);
+    const vmax = max > 0 ? Math.ceil((max * 1.02) / step) * step : 1;
+    const y = linearMap(0, vmax, rect.bottom, rect.top);
+
+    ctx.save();
+    ctx.setLineDash([]);
+    ctx.lineWidth = 1;
+    ctx.strokeStyle = palette.gridMajor;
+    ctx.beginPath();
+    ctx.rect(rect.left + 0.5, rect.top + 0.5, rect.right - rect.left - 1, rect.bottom - rect.top - 1);
+    ctx.stroke();
+    ctx.beginPath();
+    for (const kn of spline.knots) {
+      const x = Math.round(clampPx(L.tToX(kn.t))) + 0.5;
+      ctx.moveTo(x, rect.top);
+      ctx.lineTo(x, rect.bottom);
+    }
+    ctx.stroke();
+    ctx.restore();
+    drawLabel(ctx, formatTick(vmax, step), rect.left - 4, rect.top + 1, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "top" });
+    drawLabel(ctx, "0", rect.left - 4, rect.bottom, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "bottom" });
+
+    for (const p of pieces) {
+      const pts = new Float64Array(2 * p.t.length);
+      for (let j = 0; j < p.t.length; j++) {
+        pts[2 * j] = L.tToX(p.t[j]);
+        pts[2 * j + 1] = y.toPx(p.v[j]);
+      }
+      strokePolyline(ctx, pts, { color: colors[k], width: 2 });
+    }
+
+    let label = NAMES[k];
+    if (cursor !== null) {
+      const d = spline.derivative(cursor, k + 1);
+      const mag = Math.hypot(d[0], d[1]);
+      if (Number.isFinite(mag)) label += ` = ${formatTick(mag, niceStep(vmax, 100))}`;
+    }
+    drawLabel(ctx, label, rect.left + 6, rect.top + 4, { color: colors[k], halo: palette.background, font: uiFont(12, "600"), baseline: "top" });
+  }
+
+  const bottom = L.panels[2].bottom;
+  const tickStep = niceStep(spline.end - spline.start, 5);
+  for (let v = Math.ceil(spline.start / tickStep) * tickStep, n = 0; v <= spline.end + tickStep * 1e-9 && n < 50; v += tickStep, n++) {
+    drawLabel(ctx, formatTick(v, tickStep), L.tToX(v), bottom + 4, { color: palette.textMuted, halo: palette.background, font: small, align: "center", baseline: "top" });
+  }
+  if (cursor !== null) {
+    ctx.save();
+    ctx.setLineDash([]);
+    ctx.strokeStyle = palette.cursor;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.moveTo(cx, L.panels[0].top);
+    ctx.lineTo(cx, bottom);
+    ctx.stroke();
+    ctx.restore();
+  }
+}

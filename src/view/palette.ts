@@ -1,0 +1,76 @@
+/**
+ * Colours for one theme. One hue per role, shared by handle, arrow, basis function and toggle:
+ * position (p0, p1; H0, H5), velocity (v0, v1; H1, H4), acceleration (a0, a1; H2, H3).
+ * Role hues follow Okabe & Ito's colour-blind-safe set (blue, vermillion, bluish green),
+ * darkened/lightened so text in them is ≥ 4.5:1 on the background (tests/unit/view/palette.test.ts).
+ */
+export interface Palette {
+  background: string;
+  grid: string;
+  gridMajor: string;
+  axis: string;
+  text: string;
+  textMuted: string;
+  curve: string;
+  cubic: string;
+  position: string;
+  velocity: string;
+  acceleration: string;
+  cursor: string;
+  focus: string;
+  warning: string;
+}
+
+/** Light theme (white background). */
+export const lightPalette: Readonly<Palette> = Object.freeze({
+  background: "#ffffff",
+  grid: "#eef1f4",
+  gridMajor: "#d5dbe1",
+  axis: "#7d8590",
+  text: "#1f2328",
+  textMuted: "#59636e",
+  curve: "#1f2328",
+  cubic: "#6e7781",
+  position: "#0b63b6",
+  velocity: "#b84a00",
+  acceleration: "#00775a",
+  cursor: "#b3267a",
+  focus: "#6e3fd1",
+  warning: "#8a5a00",
+});
+
+/** Dark theme (near-black background). */
+export const darkPalette: Readonly<Palette> = Object.freeze({
+  background: "#0d1117",
+  grid: "#171c23",
+  gridMajor: "#2a313a",
+  axis: "#6e7681",
+  text: "#e6edf3",
+  textMuted: "#9aa4ae",
+  curve: "#e6edf3",
+  cubic: "#9aa4ae",
+  position: "#58a6ff",
+  velocity: "#ff8c4a",
+  acceleration: "#2fc79b",
+  cursor: "#f778ba",
+  focus: "#c8a6ff",
+  warning: "#e3b341",
+});
+
+/** A handle role: position, velocity or acceleration. */
+export type Role = "p" | "v" | "a";
+
+/** The colour of a role in palette `p`. */
+export function roleColor(p: Palette, kind: Role): string {
+  return kind === "p" ? p.position : kind === "v" ? p.velocity : p.acceleration;
+}
+
+/** The role of quintic basis function H_i (notes' order p0, v0, a0, a1, v1, p1): H0,H5 → p; H1,H4 → v; H2,H3 → a. */
+export function basisRole(i: number): Role {
+  return i === 0 || i === 5 ? "p" : i === 1 || i === 4 ? "v" : "a";
+}
+
+/** The role of cubic basis function H_i³ (order p0, v0, v1, p1): H0,H3 → p; H1,H2 → v. */
+export function cubicBasisRole(i: number): Role {
+  return i === 0 || i === 3 ? "p" : "v";
+}

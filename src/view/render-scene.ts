@@ -1,0 +1,52 @@
+import type { CubicHermiteSpline, QuinticSpline } from "../core/index";
+import type { Ctx2D } from "./ctx";
+import { drawCubicCurve, drawCurve, drawKnotTicks } from "./draw-curve";
+import { drawCursor } from "./draw-cursor";
+import { drawGrid } from "./draw-grid";
+import { drawHandles, type HandleSprite } from "./draw-handles";
+import { drawLegend } from "./draw-legend";
+import type { Palette } from "./palette";
+import type { Viewport } from "./viewport";
+
+/** Everything the main canvas shows, in one config object (excalidraw's render-from-config). */
+export interface Scene {
+  viewport: Viewport;
+  palette: Palette;
+  spline: QuinticSpline;
+  /** The cubic comparison curve (same p, v), or null when not shown. */
+  cubic: CubicHermiteSpline | null;
+  /** Handles in draw order (see `handleSprites`). */
+  handles: HandleSprite[];
+  /** Global t of the cursor on the curve, or null for none. */
+  cursorT: number | null;
+  /** Piecewise mode: mark the interior knots on the curve. */
+  piecewise: boolean;
+  showLegend?: boolean;
+  /** Draw c′(t), c″(t) arrows at the cursor. */
+  cursorVectors?: boolean;
+}
+
+/**
+ * Draws the main canvas: background, grid, dashed cubic, quintic curve, knot ticks (piecewise),
+ * arrows and handles, cursor, legend. Reads `scene` only. The caller sizes the canvas to
+ * width·dpr × height·dpr device px and calls `ctx.setTransform(dpr, 0, 0, dpr, 0, 0)` first: all
+ * coordinates here are CSS px.
+ */
+export function renderScene(ctx: Ctx2D, scene: Scene): void {
+  const { viewport: vp, palette } = scene;
+  ctx.save();
+  ctx.globalAlpha = 1;
+  ctx.setLineDash([]);
+  ctx.fillStyle = palette.background;
+  ctx.fillRect(0, 0, vp.width, vp.height);
+  drawGrid(ctx, vp, palette);
+  if (scene.cubic) drawCubicCurve(ctx, scene.cubic, vp, palette);
+  drawCurve(ctx, scene.spline, vp, palette);
+  if (scene.piecewise) drawKnotTicks(ctx, scene.spline, vp, palette);
+  drawHandles(ctx, scene.handles, palette);
+  if (scene.cursorT !== null && Number.isFinite(scene.cursorT)) {
+    drawCursor(ctx, scene.spline, vp, scene.cursorT, palette, { vectors: scene.cursorVectors });
+  }
+  if (scene.showLegend) drawLegend(ctx, palette, { cubic: scene.cubic !== null, piecewise: scene.piecewise });
+  ctx.restore();
+}

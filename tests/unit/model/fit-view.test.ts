@@ -1,0 +1,77 @@
+import fc from "fast-check";
+import { describe, expect, test } from "vitest";
+import { QuinticSpline, type Knot } from "../../../src/core/index";
+import { defaultState } from "../../../src/model/defaults";
+import { fittedView, fitView } from "../../../src/model/fit-view";
+import { handleIds, handlePosition } from "../../../src/model/handles";
+import { MAX_COORD, MAX_VIEW, MIN_VIEW_SPAN } from "../../../src/model/limits";
+import { deepFreeze, stateArb } from "./helpers";
+
+describe("fitView", () => {
+  test("frames the curve and every handle with a margin", () => {
+    fc.assert(
+      fc.property(stateArb, fc.option(fc.double({ min: 0.2, max: 5, noNaN: true }), { nil: undefined }), (s0, aspect) => {
+        const s = fitView(deepFreeze(s0), aspect);
+        const v = s.view;
+        const w = v.xmax - v.xmin;
+        const h = v.ymax - v.ymin;
+        const inset = 0.05 * Math.min(w, h) / (aspect === undefined ? 1 : Math.max(aspect, 1 / aspect));
+        const inside = ([x, y]: readonly [number, number]): void => {
+          expect(x).toBeGreaterThanOrEqual(v.xmin + inset * 0.5);
+          expect(x).toBeLessThanOrEqual(v.xmax - inset * 0.5);
+          expect(y).toBeGreaterThanOrEqual(v.ymin + inset * 0.5);
+          expect(y).toBeLessThanOrEqual(v.ymax - inset * 0.5);
+        };
+        for (const id of handleIds(s)) inside(handlePosition(s, id));
+        const spline = new QuinticSpline(s.knots);
+        const t0 = s.knots[0].t, t1 = s.knots[s.knots.length - 1].t;
+        for (let i = 0; i <= 50; i++) inside(spline.point(t0 + ((t1 - t0) * i) / 50));
+        if (aspect !== undefined) expect(Math.abs(w / h - aspect)).toBeLessThanOrEqual(1e-6 * aspect);
+      }),
+    );
+  });
+
+  test("the default view has an 8% margin around the handles", () => {
+    const v = defaultState().view;
+    // Handles span x ∈ [0, 5], y ∈ [−3, 5]; the curve lies inside; margin 0.08 × 8.
+    expect(v.xmin).toBeCloseTo(-0.64, 12);
+    expect(v.xmax).toBeCloseTo(5.64, 12);
+    expect(v.ymin).toBeCloseTo(-3.64, 12);
+    expect(v.ymax).toBeCloseTo(5.64, 12);
+  });
+
+  test("never degenerate, always finite, even for extreme data", () => {
+    const zero: Knot[] = [
+      { t: 0, p: [3, 3], v: [0, 0], a: [0, 0] },
+      { t: 1, p: [3, 3], v: [0, 0], a: [0, 0] },
+    ];
+    const z = fittedView(zero);
+    expect(z.xmax - z.xmin).toBeGreaterThanOrEqual(MIN_VIEW_SPAN);
+    expect(z.xmin).toBeLessThan(3);
+    const M = MAX_COORD;
+    const huge: Knot[] = [
+      { t: -M, p: [M, -M], v: [M, M], a: [-M, M] },
+      { t: M, p: [-M, M], v: [M, -M], a: [M, M] },
+    ];
+    const far: Knot[] = [
+      { t: 0, p: [M, M], v: [0, 0], a: [0, 0] },
+      { t: 1e-9, p: [M, M], v: [0, 0], a: [0, 0] },
+    ];
+    for (const ks of [huge, far]) {
+      for (const aspect of [undefined, 1e-9, 1e9, 1.5]) {
+        const v = fittedView(ks, aspect);
+        for (const x of Object.values(v)) {
+          expect(Number.isFinite(x)).toBe(true);
+          expect(Math.abs(x)).toBeLessThanOrEqual(MAX_VIEW);
+        }
+        expect(v.xmin).toBeLessThan(v.xmax);
+        expect(v.ymin).toBeLessThan(v.ymax);
+      }
+    }
+  });
+
+  test("ignores an unusable aspect", () => {
+    const s = defaultState();
+    for (const a of [0, -1, NaN, Infinity]) expect(fitView(s, a).view).toEqual(s.view);
+  });
+});

@@ -1,0 +1,106 @@
+import { describe, expect, it } from "vitest";
+import fc from "fast-check";
+import { quinticBasis } from "../../../src/core/index";
+import { basisPlotLayout, basisValueRange, drawBasisPlot } from "../../../src/view/draw-basis-plot";
+import { darkPalette, lightPalette, type Palette } from "../../../src/view/palette";
+import { numbersIn, recordingCtx } from "./fake-ctx";
+
+function draw(quintic: boolean[], cubic: boolean, palette: Palette = lightPalette, t = 0.3) {
+  const { ctx, ops } = recordingCtx();
+  drawBasisPlot(ctx, { width: 480, height: 220, palette, quintic, cubic, t, segmentLabel: "segment 1 of 1" });
+  return ops;
+}
+
+/** Strokes of curves (many lineTo since the last beginPath) grouped as colour|dash. */
+function curveStrokes(ops: ReturnType<typeof draw>): string[] {
+  const out: string[] = [];
+  let lines = 0;
+  for (const op of ops) {
+    if (op.name === "beginPath") lines = 0;
+    if (op.name === "lineTo") lines++;
+    if (op.name === "stroke" && lines > 20) out.push(`${op.strokeStyle}|${op.dash.join(",")}`);
+  }
+  return out;
+}
+
+describe("drawBasisPlot", () => {
+  it("draws each shown quintic function once in its role colour, hidden ones not at all", () => {
+    fc.assert(
+      fc.property(fc.array(fc.boolean(), { minLength: 6, maxLength: 6 }), fc.constantFrom(lightPalette, darkPalette), (shown, p) => {
+        const strokes = curveStrokes(draw(shown, false, p));
+        const role = [p.position, p.velocity, p.acceleration, p.acceleration, p.velocity, p.position];
+        const expected = shown.flatMap((on, i) => (on ? [`${role[i]}|${i <= 2 ? "" : "7,4"}`] : [])).sort();
+        expect(strokes.sort()).toEqual(expected);
+        const texts = draw(shown, false, p).filter((o) => o.name === "fillText").map((o) => String(o.args[0]));
+        for (let i = 0; i < 6; i++) {
+          expect(texts.includes(`H${i}`)).toBe(shown[i]);
+          expect(texts.some((s) => s.startsWith(`H${i} = `))).toBe(shown[i]);
+        }
+      }),
+      { numRuns: 40 },
+    );
+  });
+
+  it("adds four dotted cubic functions (p, v, v, p colours) when cubic is on", () => {
+    const strokes = curveStrokes(draw([false, false, false, false, false, false], true));
+    const p = lightPalette;
+    expect(strokes.sort()).toEqual([p.position, p.velocity, p.velocity, p.position].map((c) => `${c}|2,3`).sort());
+  });
+
+  it("prints the cursor values", () => {
+    const texts = draw([true, true, false, false, false, false], false, lightPalette, 0.5)
+      .filter((o) => o.name === "fillText")
+      .map((o) => String(o.args[0]));
+    expect(texts).toContain("H0 = 0.500");
+    expect(texts).toContain(`H1 = ${quinticBasis(0.5)[1].toFixed(3)}`);
+    expect(texts).toContain("τ = 0.500");
+  });
+
+  it("places the dot of a shown function at its value", () => {
+    const ops = draw([true, false, false, false, false, false], false, lightPalette, 0.25);
+    const L = basisPlotLayout(480, 220, basisValueRange([true, false, false, false, false, false], false));
+    const dot = ops.find((o) => o.name === "arc" && o.args[2] === 3.5);
+    expect(dot).toBeDefined();
+    expect(dot!.args[0]).toBeCloseTo(L.tauToX(0.25), 9);
+    expect(dot!.args[1]).toBeCloseTo(L.value.toPx(quinticBasis(0.25)[0]), 9);
+  });
+
+  it("passes only finite numbers, whatever t and size", () => {
+    for (const t of [NaN, -5, 0, 1, 7, Infinity]) {
+      for (const [w, h] of [[0, 0], [100, 60], [1000, 400]]) {
+        const { ctx, ops } = recordingCtx();
+        drawBasisPlot(ctx, { width: w, height: h, palette: darkPalette, quintic: [true, true, true, true, true, true], cubic: true, t });
+        for (const n of numbersIn(ops)) expect(Number.isFinite(n)).toBe(true);
+      }
+    }
+  });
+});
+
+describe("basisPlotLayout", () => {
+  it("maps τ ↔ x and value ↔ y as inverses, τ = 0 at the left, value up", () => {
+    const L = basisPlotLayout(400, 200);
+    expect(L.tauToX(0)).toBe(L.rect.left);
+    expect(L.tauToX(1)).toBe(L.rect.right);
+    expect(L.value.toPx(1)).toBeLessThan(L.value.toPx(0));
+    fc.assert(
+      fc.property(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -0.3, max: 1.2, noNaN: true }), (tau, v) => {
+        expect(L.xToTau(L.tauToX(tau))).toBeCloseTo(tau, 12);
+        expect(L.value.fromPx(L.value.toPx(v))).toBeCloseTo(v, 12);
+      }),
+    );
+    expect(L.xToTau(-100)).toBe(0);
+    expect(L.xToTau(10000)).toBe(1);
+  });
+
+  it("has a value range covering [0, 1] and the extrema of the shown functions", () => {
+    const all = basisValueRange([true, true, true, true, true, true], true);
+    let lo = 0;
+    for (let k = 0; k <= 1000; k++) lo = Math.min(lo, ...quinticBasis(k / 1000));
+    expect(lo).toBeLessThan(-0.15); // H4's minimum
+    expect(all.min).toBeLessThan(lo);
+    expect(all.max).toBeGreaterThan(1);
+    const p = basisValueRange([true, false, false, false, false, true], false);
+    expect(p.min).toBeLessThan(0);
+    expect(p.min).toBeGreaterThan(all.min);
+  });
+});

@@ -1,0 +1,66 @@
+import { describe, expect, it } from "vitest";
+import { QuinticSpline } from "../../../src/core/index";
+import { drawMotionPlot, motionPlotLayout, motionSeries } from "../../../src/view/draw-motion-plot";
+import { lightPalette } from "../../../src/view/palette";
+import { numbersIn, recordingCtx } from "./fake-ctx";
+
+const chain = new QuinticSpline([
+  { t: 0, p: [0, 0], v: [1, 2], a: [0, -3] },
+  { t: 0.6, p: [1, 1], v: [2, 0], a: [-4, 1] },
+  { t: 1.7, p: [3, 0], v: [0, -1], a: [2, 2] },
+]);
+
+describe("motionSeries", () => {
+  it("|c′| and |c″| are continuous at a knot; |c‴| jumps", () => {
+    const [v1, a1, j1] = [1, 2, 3].map((k) => motionSeries(chain, k, 32));
+    const left = (s: typeof v1) => s[0].v[s[0].v.length - 1];
+    const right = (s: typeof v1) => s[1].v[0];
+    expect(v1[0].t[32]).toBe(0.6);
+    expect(v1[1].t[0]).toBe(0.6);
+    expect(left(v1)).toBeCloseTo(right(v1), 9);
+    expect(left(a1)).toBeCloseTo(right(a1), 9);
+    expect(Math.abs(left(j1) - right(j1))).toBeGreaterThan(1);
+  });
+
+  it("matches the spline's derivatives inside segments", () => {
+    const s = motionSeries(chain, 3, 10);
+    const d = chain.derivative(s[1].t[4], 3);
+    expect(s[1].v[4]).toBeCloseTo(Math.hypot(d[0], d[1]), 9);
+  });
+});
+
+describe("drawMotionPlot", () => {
+  it("draws the jump of |c‴| as a break: two pieces meeting the knot line at different heights", () => {
+    const { ctx, ops } = recordingCtx();
+    drawMotionPlot(ctx, { width: 500, height: 300, palette: lightPalette, spline: chain, t: 0.9 });
+    const L = motionPlotLayout(500, 300, chain.start, chain.end);
+    const xKnot = L.tToX(0.6);
+    // Third panel, the |c‴| strokes: polylines in palette.text that start with moveTo.
+    const panel = L.panels[2];
+    const pieces: { x: number; y: number }[][] = [];
+    let cur: { x: number; y: number }[] | null = null;
+    for (const op of ops) {
+      if (op.name === "beginPath") cur = [];
+      if ((op.name === "moveTo" || op.name === "lineTo") && cur) cur.push({ x: op.args[0] as number, y: op.args[1] as number });
+      if (op.name === "stroke" && cur && op.strokeStyle === lightPalette.text && cur.length > 10 && cur[0].y >= panel.top - 1 && cur[0].y <= panel.bottom + 1) pieces.push(cur);
+    }
+    expect(pieces.length).toBe(2);
+    const end = pieces[0][pieces[0].length - 1];
+    const start = pieces[1][0];
+    expect(end.x).toBeCloseTo(xKnot, 9);
+    expect(start.x).toBeCloseTo(xKnot, 9);
+    expect(Math.abs(end.y - start.y)).toBeGreaterThan(3);
+  });
+
+  it("labels the three plots and maps pointer x back to t", () => {
+    const { ctx, ops } = recordingCtx();
+    drawMotionPlot(ctx, { width: 500, height: 300, palette: lightPalette, spline: chain, t: 0.9 });
+    const texts = ops.filter((o) => o.name === "fillText").map((o) => String(o.args[0]));
+    for (const n of ["|c′(t)|", "|c″(t)|", "|c‴(t)|"]) expect(texts.some((s) => s.startsWith(n))).toBe(true);
+    for (const n of numbersIn(ops)) expect(Number.isFinite(n)).toBe(true);
+    const L = motionPlotLayout(500, 300, 0, 1.7);
+    expect(L.xToT(L.tToX(1.234))).toBeCloseTo(1.234, 12);
+    expect(L.xToT(-50)).toBe(0);
+    expect(L.xToT(5000)).toBe(1.7);
+  });
+});
