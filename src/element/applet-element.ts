@@ -1,12 +1,12 @@
 import { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { Vec2 } from "../core/index";
-import { IDLE, draggedHandle, hitTest, keyMove, shouldZoom, step, wheelZoomFactor } from "../input/index";
+import { HIT_RADIUS, IDLE, draggedHandle, hitTest, keyMove, nearestT, shouldZoom, step, wheelZoomFactor } from "../input/index";
 import type { DragState, Effect, InputEvent, PointerKind } from "../input/index";
 import type { AppState, HandleId } from "../model/state";
 import { defaultState } from "../model/defaults";
 import { parseState, serializeState } from "../model/parse-state";
 import { handleIds, handleKey, handleLabel, handlePosition, handleRole } from "../model/handles";
-import { moveHandle } from "../model/edit-handles";
+import { appendKnotAt, moveHandle, removeKnot, splitSegment } from "../model/commands";
 import { fitView } from "../model/fit-view";
 import { History as UndoHistory } from "../model/history";
 import { lightPalette, darkPalette } from "../view/palette";
@@ -183,10 +183,8 @@ export class QuinticHermiteApplet extends HTMLElement {
     if (kind !== "silent") this.emit(kind);
   }
 
+  /** Marks everything for the next frame: canvas, plots and the DOM readouts update there, once. */
   private refresh(): void {
-    this.panels.update();
-    this.layout.undo.disabled = !this.history.canUndo;
-    this.layout.redo.disabled = !this.history.canRedo;
     this.scheduler.request();
   }
 
@@ -276,20 +274,24 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   private draw(): void {
+    this.panels.update();
+    this.layout.undo.disabled = !this.history.canUndo;
+    this.layout.redo.disabled = !this.history.canRedo;
     const ctx = this.stage.context();
-    if (!ctx) return;
-    const vp = this.viewport();
-    const sprites = this.sprites(vp);
-    renderScene(ctx, {
-      viewport: vp,
-      palette: this.palette(),
-      spline: this.spline(),
-      cubic: this.cubic(),
-      handles: sprites,
-      cursorT: this.state.t,
-      piecewise: this.state.mode === "piecewise",
-    });
-    this.handles.update(sprites.map((sp) => this.handleView(sp)));
+    if (ctx) {
+      const vp = this.viewport();
+      const sprites = this.sprites(vp);
+      renderScene(ctx, {
+        viewport: vp,
+        palette: this.palette(),
+        spline: this.spline(),
+        cubic: this.cubic(),
+        handles: sprites,
+        cursorT: this.state.t,
+        piecewise: this.state.mode === "piecewise",
+      });
+      this.handles.update(sprites.map((sp) => this.handleView(sp)));
+    }
     this.panels.draw();
   }
 
@@ -322,6 +324,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       }
     });
     canvas.addEventListener("wheel", (ev) => this.onWheel(ev), { passive: false });
+    canvas.addEventListener("dblclick", (ev) => this.onDoubleClick(ev));
     canvas.addEventListener("contextmenu", (ev) => {
       if (this.machine.kind !== "idle") ev.preventDefault();
     });
@@ -419,10 +422,47 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.commit({ ...this.state, view: zoomView(vp, factor, this.stage.pointer(ev) as Vec2) }, "silent");
   }
 
+  /**
+   * Piecewise mode: double-clicking the curve splits its segment there (shape unchanged);
+   * double-clicking empty canvas appends a knot at that point.
+   */
+  private onDoubleClick(ev: MouseEvent): void {
+    if (this.state.mode !== "piecewise" || this.config.readonly) return;
+    const pos = this.stage.pointer(ev) as Vec2;
+    const vp = this.viewport();
+    if (hitTest(this.hitPoints(vp), pos)) return;
+    ev.preventDefault();
+    const spline = this.spline();
+    let best: { t: number; distance: number } | null = null;
+    for (let k = 0; k < spline.segmentCount; k++) {
+      const hit = nearestT((t) => toScreen(vp, spline.point(t)), this.state.knots[k].t, this.state.knots[k + 1].t, pos, 48);
+      if (hit && (!best || hit.distance < best.distance)) best = hit;
+    }
+    if (best && best.distance <= HIT_RADIUS) {
+      const seg = spline.segmentIndex(best.t);
+      const t0 = this.state.knots[seg].t;
+      const t1 = this.state.knots[seg + 1].t;
+      const margin = (t1 - t0) * 1e-3;
+      if (best.t > t0 + margin && best.t < t1 - margin) this.commit(splitSegment(this.state, best.t), "change");
+      return;
+    }
+    this.commit(appendKnotAt(this.state, toWorld(vp, pos)), "change");
+  }
+
   // ——— keyboard ———
 
   private onHandleKey(id: HandleId, ev: KeyboardEvent): void {
     if (this.config.readonly || this.config.isLocked(id)) return;
+    if ((ev.key === "Delete" || ev.key === "Backspace") && this.state.mode === "piecewise") {
+      ev.preventDefault();
+      if (this.state.knots.length <= 2) return;
+      this.commit(removeKnot(this.state, id.knot), "change");
+      this.layout.live.textContent = `Knot ${id.knot} removed; ${this.state.knots.length} knots left`;
+      this.scheduler.flush();
+      const next = handleIds(this.state).find((h) => h.knot === Math.min(id.knot, this.state.knots.length - 1) && h.kind === "p");
+      if (next) this.handles.button(handleKey(next))?.focus({ preventScroll: true });
+      return;
+    }
     const span = visibleSpan(visibleView(this.viewport()));
     const pos = handlePosition(this.state, id);
     const next = keyMove(pos, ev.key, { shift: ev.shiftKey, alt: ev.altKey }, span);

@@ -4,6 +4,7 @@ import { setBasis, setCursor, toggleBasisFunction } from "../model/commands";
 import { h } from "./dom";
 import { checkbox } from "./layout";
 import type { PanelHost } from "./panel-host";
+import { scrubbable } from "./plot-drag";
 import { SizedCanvas } from "./sized-canvas";
 
 /**
@@ -77,32 +78,16 @@ export class BasisPanel {
   }
 
   private wireCursorDrag(canvas: HTMLCanvasElement): void {
-    let dragging = -1;
-    const move = (ev: PointerEvent) => {
-      const s = this.host.state();
-      const spline = this.host.spline();
-      const i = spline.segmentIndex(s.t);
-      const layout = basisPlotLayout(this.plot.width, this.plot.height);
-      const tau = Math.min(1, Math.max(0, layout.xToTau(this.plot.pointer(ev)[0])));
-      const t = s.knots[i].t + tau * (s.knots[i + 1].t - s.knots[i].t);
-      this.host.commit(setCursor(s, t), "input");
-    };
-    canvas.addEventListener("pointerdown", (ev) => {
-      if (ev.button !== 0) return;
-      dragging = ev.pointerId;
-      canvas.setPointerCapture(ev.pointerId);
-      move(ev);
-    });
-    canvas.addEventListener("pointermove", (ev) => {
-      if (ev.pointerId === dragging) move(ev);
-    });
-    const end = (ev: PointerEvent) => {
-      if (ev.pointerId !== dragging) return;
-      dragging = -1;
-      this.host.commit(this.host.state(), "change");
-    };
-    canvas.addEventListener("pointerup", end);
-    canvas.addEventListener("pointercancel", end);
+    scrubbable(
+      canvas,
+      (ev) => {
+        const s = this.host.state();
+        const i = this.host.spline().segmentIndex(s.t);
+        const tau = Math.min(1, Math.max(0, basisPlotLayout(this.plot.width, this.plot.height).xToTau(this.plot.pointer(ev)[0])));
+        this.host.commit(setCursor(s, s.knots[i].t + tau * (s.knots[i + 1].t - s.knots[i].t)), "input");
+      },
+      () => this.host.commit(this.host.state(), "change"),
+    );
   }
 }
 

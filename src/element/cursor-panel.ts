@@ -1,8 +1,10 @@
 import { quinticBasis } from "../core/index";
 import { setCursor } from "../model/commands";
+import { niceStep } from "../view/nice-step";
 import { h, setText } from "./dom";
 import type { PanelHost } from "./panel-host";
 
+/** About this many slider steps over the curve, each a round 1, 2 or 5 × 10^k. */
 const STEPS = 1000;
 
 /**
@@ -33,7 +35,7 @@ export class CursorPanel {
     const spline = this.host.spline();
     const start = spline.start;
     const end = spline.end;
-    const step = (end - start) / STEPS;
+    const step = niceStep(end - start, STEPS);
     setAttr(this.slider, "min", String(start));
     setAttr(this.slider, "max", String(end));
     setAttr(this.slider, "step", String(step));

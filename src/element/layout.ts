@@ -12,6 +12,10 @@ export interface Layout {
   cubicToggle: HTMLInputElement;
   piecewiseToggle: HTMLInputElement;
   piecewiseTools: HTMLElement;
+  motionToggle: HTMLInputElement;
+  addSegment: HTMLButtonElement;
+  removeSegment: HTMLButtonElement;
+  spacing: HTMLSelectElement;
   main: HTMLElement;
   stage: HTMLElement;
   canvas: HTMLCanvasElement;
@@ -38,9 +42,17 @@ export function buildLayout(): Layout {
   const basis = checkbox("Basis functions");
   const cubic = checkbox("Cubic basis");
   const piecewise = checkbox("Piecewise");
-  const piecewiseTools = h("div", { class: "group piecewise-tools", hidden: true });
+  const motion = checkbox("Motion plots");
+  const addSegment = toolButton("Add segment", "Append a knot after the last one");
+  const removeSegment = toolButton("Remove segment", "Remove the last knot (never below one segment)");
+  const spacing = h("select", { "aria-label": "Knot spacing", title: "Knot times" }, [
+    h("option", { value: "", text: "Knot times…" }),
+    h("option", { value: "uniform", text: "Uniform: 0, 1, 2, …" }),
+    h("option", { value: "chord", text: "By chord length" }),
+  ]);
+  const piecewiseTools = h("div", { class: "group piecewise-tools", hidden: true }, [addSegment, removeSegment, spacing]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
-    h("div", { class: "group" }, [basis.label, cubic.label, piecewise.label]),
+    h("div", { class: "group" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
     h("div", { class: "spacer" }),
     h("div", { class: "group" }, [undo, redo, fit]),
@@ -63,6 +75,10 @@ export function buildLayout(): Layout {
     cubicToggle: cubic.input,
     piecewiseToggle: piecewise.input,
     piecewiseTools,
+    motionToggle: motion.input,
+    addSegment,
+    removeSegment,
+    spacing,
     main,
     stage,
     canvas,

@@ -29,10 +29,16 @@ function shape(kind: "p" | "v" | "a" | "curve" | "cubic"): SVGSVGElement {
   return svg;
 }
 
+/** Legend texts per mode: segment handles are q0..q5, a chain's are each knot k's p, v, a. */
+export const LEGEND_TEXT = {
+  segment: ["position p0, p1 (q0, q3)", "velocity v0, v1 (q1, q4)", "acceleration a0, a1 (q2, q5)", "cubic Hermite (same p, v)"],
+  piecewise: ["position pₖ of knot k", "velocity vₖ (handle at pₖ + vₖ)", "acceleration aₖ (handle at pₖ + aₖ)", "C¹ cubic Hermite chain (same p, v)"],
+} as const;
+
 /** The legend: which shape and colour is a position, a velocity and an acceleration handle. */
 export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; segmentNames: HTMLElement[] } {
-  const names = [h("span", { text: "position p0, p1 (q0, q3)" }), h("span", { text: "velocity v0, v1 (q1, q4)" }), h("span", { text: "acceleration a0, a1 (q2, q5)" })];
-  const cubic = h("span", { class: "key cubic-key", hidden: true }, [shape("cubic"), "cubic Hermite (same p, v)"]);
+  const names = LEGEND_TEXT.segment.map((text) => h("span", { text }));
+  const cubic = h("span", { class: "key cubic-key", hidden: true }, [shape("cubic"), names[3]]);
   const root = h("div", { class: "legend", role: "list", "aria-label": "Legend" }, [
     h("span", { class: "key", role: "listitem" }, [shape("p"), names[0]]),
     h("span", { class: "key", role: "listitem" }, [shape("v"), names[1]]),

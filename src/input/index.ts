@@ -13,3 +13,4 @@ export {
 } from "./drag-machine";
 export { keyMove, keyStep, keyStepSize, snapToStep, type StepMods } from "./keyboard";
 export { WHEEL_ZOOM_MAX, WHEEL_ZOOM_RATE, shouldZoom, wheelZoomFactor } from "./wheel";
+export { nearestT, type NearestT } from "./nearest-t";

@@ -1,0 +1,37 @@
+import { hornerDerivative } from "./segment";
+import type { PiecewiseCurve } from "./piecewise";
+
+/** The jump of c^(order) at an interior knot: right limit − left limit, per axis, in units of t^−order. */
+export interface KnotJump {
+  /** Knot index (1 … knots.length − 2). */
+  knot: number;
+  /** |right − left| for orders 0..3: position, velocity, acceleration, jerk. */
+  magnitude: [number, number, number, number];
+}
+
+/**
+ * The jumps in c, c′, c″ and c‴ at each interior knot, from each side's own polynomial
+ * (left segment at τ = 1, right segment at τ = 0, derivatives divided by h^k). For a quintic
+ * Hermite chain the first three are zero up to rounding and c‴ generally jumps (the chain is
+ * C² and no more). Exact up to floating-point rounding of the power-basis evaluation.
+ */
+export function knotJumps(curve: PiecewiseCurve): KnotJump[] {
+  const out: KnotJump[] = [];
+  const knots = curve.knots;
+  for (let k = 1; k < knots.length - 1; k++) {
+    const left = curve.coefficients(k - 1);
+    const right = curve.coefficients(k);
+    const hl = knots[k].t - knots[k - 1].t;
+    const hr = knots[k + 1].t - knots[k].t;
+    const magnitude = [0, 0, 0, 0] as [number, number, number, number];
+    for (let order = 0; order < 4; order++) {
+      const lx = hornerDerivative(left.x, 0, curve.degree, 1, order) / hl ** order;
+      const ly = hornerDerivative(left.y, 0, curve.degree, 1, order) / hl ** order;
+      const rx = hornerDerivative(right.x, 0, curve.degree, 0, order) / hr ** order;
+      const ry = hornerDerivative(right.y, 0, curve.degree, 0, order) / hr ** order;
+      magnitude[order] = Math.hypot(rx - lx, ry - ly);
+    }
+    out.push({ knot: k, magnitude });
+  }
+  return out;
+}

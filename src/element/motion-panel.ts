@@ -1,0 +1,83 @@
+import { knotJumps } from "../core/jumps";
+import { setCursor } from "../model/commands";
+import { drawMotionPlot, motionPlotLayout } from "../view/draw-motion-plot";
+import { h, setText } from "./dom";
+import type { PanelHost } from "./panel-host";
+import { scrubbable } from "./plot-drag";
+import { SizedCanvas } from "./sized-canvas";
+
+/** Most knots listed in the jump readout; a longer chain lists the largest c‴ jumps. */
+const MAX_ROWS = 12;
+
+/**
+ * Motion along the whole curve: |c′(t)|, |c″(t)|, |c‴(t)| with knots marked and the t cursor
+ * (drag along the plot to move it), and a readout of the jumps in c, c′, c″, c‴ at each
+ * interior knot — the first three zero up to rounding, c‴ not: the chain is C² and no more.
+ */
+export class MotionPanel {
+  readonly root: HTMLElement;
+  private readonly plot: SizedCanvas;
+  private readonly table = h("table", { class: "data jumps" });
+  private readonly note = h("p", { class: "readout" });
+
+  constructor(private readonly host: PanelHost, requestDraw: () => void) {
+    const canvas = h("canvas", { class: "plot motion", role: "img", "aria-label": "Speed |c′(t)|, acceleration |c″(t)| and jerk |c‴(t)| along the curve" });
+    this.plot = new SizedCanvas(canvas, requestDraw);
+    this.root = h("section", { class: "panel motion-panel", "aria-label": "Motion" }, [h("h3", { text: "Motion |c′|, |c″|, |c‴|" }), canvas, this.note, this.table]);
+    this.wireCursor(canvas);
+  }
+
+  connect(): void {
+    this.plot.connect();
+  }
+
+  disconnect(): void {
+    this.plot.disconnect();
+  }
+
+  /** Shows the panel when motion plots are on; refreshes the jump readout. */
+  update(): void {
+    const s = this.host.state();
+    this.root.hidden = !s.motion;
+    if (!s.motion) return;
+    const jumps = knotJumps(this.host.spline());
+    if (jumps.length === 0) {
+      setText(this.note, "One segment: no interior knots, so no jumps.");
+      this.table.replaceChildren();
+      return;
+    }
+    const rows = jumps.length > MAX_ROWS ? [...jumps].sort((a, b) => b.magnitude[3] - a.magnitude[3]).slice(0, MAX_ROWS).sort((a, b) => a.knot - b.knot) : jumps;
+    setText(this.note, jumps.length > MAX_ROWS ? `Jumps at the ${MAX_ROWS} knots with the largest jerk jump (of ${jumps.length}):` : "Jumps at the interior knots:");
+    const head = h("tr", {}, ["knot", "Δc", "Δc′", "Δc″", "Δc‴"].map((t) => h("th", { scope: "col", text: t })));
+    const body = rows.map((j) => h("tr", {}, [h("th", { scope: "row", text: String(j.knot) }), ...j.magnitude.map((m) => h("td", { text: fmtJump(m) }))]));
+    this.table.replaceChildren(head, ...body);
+  }
+
+  /** Draws the plot (inside the frame). */
+  draw(): void {
+    if (!this.host.state().motion) return;
+    this.plot.measure();
+    const ctx = this.plot.context();
+    if (!ctx) return;
+    drawMotionPlot(ctx, { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.spline(), t: this.host.state().t });
+  }
+
+  private wireCursor(canvas: HTMLCanvasElement): void {
+    scrubbable(
+      canvas,
+      (ev) => {
+        const spline = this.host.spline();
+        const t = motionPlotLayout(this.plot.width, this.plot.height, spline.start, spline.end).xToT(this.plot.pointer(ev)[0]);
+        this.host.commit(setCursor(this.host.state(), t), "input");
+      },
+      () => this.host.commit(this.host.state(), "change"),
+    );
+  }
+}
+
+/** A jump magnitude: "0" below 1e-9 of rounding, else 3 significant digits. */
+function fmtJump(m: number): string {
+  if (!Number.isFinite(m)) return "–";
+  if (m < 1e-9) return m === 0 ? "0" : `${m.toExponential(0)} ≈ 0`;
+  return String(Number(m.toPrecision(3)));
+}

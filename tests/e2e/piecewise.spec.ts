@@ -1,0 +1,183 @@
+import { expect, test, type Page } from "@playwright/test";
+import { QuinticSpline, type Knot } from "../../src/core/index";
+import { knotJumps } from "../../src/core/jumps";
+import { getState, handleCenter, mouseDrag, setState, settle, watchErrors, worldToPage } from "./helpers";
+
+/** C² check with the core: at every interior knot c, c′, c″ agree from both sides (relative 1e-9). */
+function expectC2(knots: Knot[]): void {
+  const spline = new QuinticSpline(knots);
+  const scale = Math.max(1, ...knots.flatMap((k) => [...k.p, ...k.v, ...k.a].map(Math.abs)));
+  for (const j of knotJumps(spline)) {
+    for (let order = 0; order < 3; order++) expect(j.magnitude[order]).toBeLessThan(1e-9 * scale * 10 ** order);
+  }
+}
+
+async function toPiecewise(page: Page): Promise<void> {
+  await page.getByRole("checkbox", { name: "Piecewise" }).check();
+  await expect(page.getByRole("button", { name: "Add segment" })).toBeVisible();
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+});
+
+test("switching to piecewise and back loses nothing", async ({ page }) => {
+  const watch = watchErrors(page);
+  const segment = await getState(page);
+  await toPiecewise(page);
+  const chain1 = await getState(page);
+  expect(chain1.mode).toBe("piecewise");
+  expect(chain1.knots).toEqual(segment.knots);
+  await page.getByRole("button", { name: "Add segment" }).click();
+  await page.getByRole("button", { name: "Add segment" }).click();
+  const chain = await getState(page);
+  expect(chain.knots.length).toBe(4);
+  expectC2(chain.knots);
+
+  await page.getByRole("checkbox", { name: "Piecewise" }).uncheck();
+  const back = await getState(page);
+  expect(back.mode).toBe("segment");
+  expect(back.knots).toEqual(chain.knots.slice(0, 2));
+  // The segment's handles are q0..q5 again.
+  await expect(page.getByRole("button", { name: /^q5: acceleration at p1/ })).toBeVisible();
+
+  await page.getByRole("checkbox", { name: "Piecewise" }).check();
+  const again = await getState(page);
+  expect(again.knots).toEqual(chain.knots);
+  watch.expectClean();
+});
+
+test("add and remove segments, never below one", async ({ page }) => {
+  await toPiecewise(page);
+  const add = page.getByRole("button", { name: "Add segment" });
+  const remove = page.getByRole("button", { name: "Remove segment" });
+  await add.click();
+  await add.click();
+  await add.click();
+  expect((await getState(page)).knots.map((k) => k.t)).toEqual([0, 1, 2, 3, 4]);
+  for (let i = 0; i < 3; i++) await remove.click();
+  expect((await getState(page)).knots.length).toBe(2);
+  await expect(remove).toBeDisabled();
+  await expect(page.getByRole("button", { name: /^knot 1 acceleration/ })).toBeVisible();
+});
+
+test("knot handles have their names and drag like q0..q5", async ({ page }) => {
+  await toPiecewise(page);
+  await page.getByRole("button", { name: "Add segment" }).click();
+  await page.getByRole("button", { name: "Fit" }).click();
+  await settle(page);
+  const before = await getState(page);
+  // Dragging knot 1's position carries its vector handles.
+  const p1 = await handleCenter(page, /^knot 1 position,/);
+  await mouseDrag(page, p1, { x: p1.x + 20, y: p1.y - 30 });
+  const mid = await getState(page);
+  expect(mid.knots[1].v).toEqual(before.knots[1].v);
+  expect(mid.knots[1].a).toEqual(before.knots[1].a);
+  expect(mid.knots[1].p[1]).toBeGreaterThan(before.knots[1].p[1]);
+  const at = await worldToPage(page, mid.knots[1].p);
+  expect(Math.abs(at.x - (p1.x + 20))).toBeLessThan(1.5);
+  expectC2(mid.knots);
+
+  // Dragging knot 2's velocity handle changes only v2.
+  const v2 = await handleCenter(page, /^knot 2 velocity,/);
+  await mouseDrag(page, v2, { x: v2.x - 25, y: v2.y + 10 });
+  const after = await getState(page);
+  expect(after.knots[2].p).toEqual(mid.knots[2].p);
+  expect(after.knots[2].a).toEqual(mid.knots[2].a);
+  expect(after.knots[2].v[0]).toBeLessThan(mid.knots[2].v[0]);
+  expect(after.knots.slice(0, 2)).toEqual(mid.knots.slice(0, 2));
+  expectC2(after.knots);
+
+  // Keyboard: arrows move the focused knot handle; Delete removes its knot.
+  const a1 = page.getByRole("button", { name: /^knot 1 acceleration,/ });
+  await a1.focus();
+  await page.keyboard.press("ArrowLeft");
+  const moved = await getState(page);
+  expect(moved.knots[1].a[0]).toBeLessThan(after.knots[1].a[0]);
+  await page.keyboard.press("Delete");
+  const removed = await getState(page);
+  expect(removed.knots.length).toBe(2);
+  expect(removed.knots[1]).toEqual(moved.knots[2]);
+});
+
+test("double-clicking the curve splits its segment without changing its shape", async ({ page }) => {
+  await toPiecewise(page);
+  const before = await getState(page);
+  const spline = new QuinticSpline(before.knots);
+  const at = await worldToPage(page, spline.point(0.3));
+  await page.mouse.dblclick(at.x, at.y);
+  const after = await getState(page);
+  expect(after.knots.length).toBe(3);
+  const t = after.knots[1].t;
+  expect(t).toBeGreaterThan(0.25);
+  expect(t).toBeLessThan(0.35);
+  const split = new QuinticSpline(after.knots);
+  for (let i = 0; i <= 40; i++) {
+    const ti = i / 40;
+    const [x0, y0] = spline.point(ti);
+    const [x1, y1] = split.point(ti);
+    expect(Math.hypot(x1 - x0, y1 - y0)).toBeLessThan(1e-9);
+  }
+  expectC2(after.knots);
+});
+
+test("double-clicking empty canvas appends a knot there", async ({ page }) => {
+  await toPiecewise(page);
+  const target: [number, number] = [6, -2];
+  const at = await worldToPage(page, target);
+  await page.mouse.dblclick(at.x, at.y);
+  const after = await getState(page);
+  expect(after.knots.length).toBe(3);
+  expect(Math.abs(after.knots[2].p[0] - target[0])).toBeLessThan(0.05);
+  expect(Math.abs(after.knots[2].p[1] - target[1])).toBeLessThan(0.05);
+  expect(after.knots[2].t).toBeGreaterThan(after.knots[1].t);
+});
+
+test("chord-length spacing and typed times keep the chain C²", async ({ page }) => {
+  await toPiecewise(page);
+  await page.getByRole("button", { name: "Add segment" }).click();
+  await page.getByRole("combobox", { name: "Knot spacing" }).selectOption("chord");
+  const chord = await getState(page);
+  const dt = chord.knots.slice(1).map((k, i) => k.t - chord.knots[i].t);
+  const dl = chord.knots.slice(1).map((k, i) => Math.hypot(k.p[0] - chord.knots[i].p[0], k.p[1] - chord.knots[i].p[1]));
+  expect(Math.abs(dt[0] / dt[1] - dl[0] / dl[1])).toBeLessThan(1e-9);
+  expectC2(chord.knots);
+
+  const t1 = page.getByRole("textbox", { name: "knot 1 t" });
+  await t1.fill("0.5");
+  await t1.press("Enter");
+  const typed = await getState(page);
+  expect(typed.knots[1].t).toBe(0.5);
+  expectC2(typed.knots);
+  await t1.fill("-3");
+  await expect(t1).toHaveAttribute("aria-invalid", "true");
+  expect((await getState(page)).knots[1].t).toBe(0.5);
+});
+
+test("motion plots and jump readout show C² and no more", async ({ page }) => {
+  await toPiecewise(page);
+  await page.getByRole("button", { name: "Add segment" }).click();
+  const s = await getState(page);
+  // Make the second segment different so c‴ jumps at knot 1.
+  s.knots[2] = { ...s.knots[2], a: [5, 1] };
+  expect(await setState(page, s)).toBeNull();
+  await page.getByRole("checkbox", { name: "Motion plots" }).check();
+  const table = page.locator("quintic-hermite-applet table.jumps");
+  await expect(table).toBeVisible();
+  const cells = await table.locator("tr").nth(1).locator("td").allTextContents();
+  expect(cells).toHaveLength(4);
+  for (const c of cells.slice(0, 3)) expect(c === "0" || c.endsWith("≈ 0")).toBe(true);
+  expect(Number(cells[3])).toBeGreaterThan(0.01);
+});
+
+test("the t slider runs over the whole chain and the basis panel follows the segment", async ({ page }) => {
+  await toPiecewise(page);
+  await page.getByRole("button", { name: "Add segment" }).click();
+  await page.getByRole("button", { name: "Add segment" }).click();
+  const slider = page.getByRole("slider", { name: "t" });
+  await expect(slider).toHaveAttribute("max", "3");
+  await slider.fill("2.5");
+  expect((await getState(page)).t).toBe(2.5);
+  await expect(page.locator("quintic-hermite-applet .formula-panel h3")).toContainText("segment 2");
+});
