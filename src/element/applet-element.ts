@@ -15,6 +15,7 @@ import { renderScene } from "../view/render-scene";
 import type { HandleSprite } from "../view/draw-handles";
 import { panView, toScreen, toWorld, viewportFromView, visibleView, zoomView } from "../view/viewport";
 import type { Viewport } from "../view/viewport";
+import { BackdropLayer } from "./backdrop-layer";
 import { FrameScheduler } from "./frame-scheduler";
 import { SizedCanvas } from "./sized-canvas";
 import { HandleLayer } from "./handle-layer";
@@ -52,6 +53,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly handles: HandleLayer;
   private readonly panels: SidePanels;
   private readonly scheduler = new FrameScheduler(() => this.draw());
+  private readonly backdrop = new BackdropLayer();
   private readonly config: AttributeConfig;
   private machine: DragState = IDLE;
   private dragStart: AppState | null = null;
@@ -253,27 +255,45 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   // ——— drawing ———
 
-  private sprites(vp: Viewport): HandleSprite[] {
+  /**
+   * The handles as the view draws them. With many handles (long chains) only positions are
+   * labelled, and beyond that only the hovered, focused and dragged ones; handles whose arrow
+   * lies wholly off-canvas are not drawn (their focusable buttons still exist).
+   */
+  private sprites(vp: Viewport, forDrawing = true): HandleSprite[] {
     const s = this.state;
     const dragged = draggedHandle(this.machine);
-    return handleIds(s).map((id) => {
+    const ids = handleIds(s);
+    const labelAll = ids.length <= LABEL_ALL_MAX;
+    const labelPositions = ids.length <= LABEL_POSITIONS_MAX;
+    const out: HandleSprite[] = [];
+    for (const id of ids) {
       const key = handleKey(id);
       const knot = s.knots[id.knot];
-      return {
+      const screen = toScreen(vp, handlePosition(s, id));
+      const from = id.kind === "p" ? undefined : toScreen(vp, knot.p);
+      if (forDrawing && offCanvas(vp, screen, from)) continue;
+      const hovered = !!this.hovered && handleKey(this.hovered) === key;
+      const focused = !!this.focused && handleKey(this.focused) === key;
+      const active = !!dragged && handleKey(dragged) === key;
+      const labelled = labelAll || hovered || focused || active || (labelPositions && id.kind === "p");
+      out.push({
         id,
         kind: id.kind,
-        screen: toScreen(vp, handlePosition(s, id)),
-        from: id.kind === "p" ? undefined : toScreen(vp, knot.p),
-        label: s.mode === "segment" ? handleLabel(s, id) : shortLabel(id),
-        hovered: !!this.hovered && handleKey(this.hovered) === key,
-        focused: !!this.focused && handleKey(this.focused) === key,
-        active: !!dragged && handleKey(dragged) === key,
+        screen,
+        from,
+        label: labelled ? (s.mode === "segment" ? handleLabel(s, id) : shortLabel(id)) : "",
+        hovered,
+        focused,
+        active,
         locked: this.config.isLocked(id),
-      };
-    });
+      });
+    }
+    return out;
   }
 
   private draw(): void {
+    if (this.scheduler.frames === 1) performance.mark("qh:first-frame");
     this.panels.update();
     this.layout.undo.disabled = !this.history.canUndo;
     this.layout.redo.disabled = !this.history.canRedo;
@@ -281,16 +301,18 @@ export class QuinticHermiteApplet extends HTMLElement {
     if (ctx) {
       const vp = this.viewport();
       const sprites = this.sprites(vp);
+      const palette = this.palette();
       renderScene(ctx, {
         viewport: vp,
-        palette: this.palette(),
+        palette,
+        backdrop: this.backdrop.get(vp, palette),
         spline: this.spline(),
         cubic: this.cubic(),
         handles: sprites,
         cursorT: this.state.t,
         piecewise: this.state.mode === "piecewise",
       });
-      this.handles.update(sprites.map((sp) => this.handleView(sp)));
+      this.handles.update((sprites.length === handleIds(this.state).length ? sprites : this.sprites(vp, false)).map((sp) => this.handleView(sp)));
     }
     this.panels.draw();
   }
@@ -500,6 +522,21 @@ export class QuinticHermiteApplet extends HTMLElement {
     l.undo.addEventListener("click", () => this.undo());
     l.redo.addEventListener("click", () => this.redo());
   }
+}
+
+/** Up to this many handles every handle is labelled; up to LABEL_POSITIONS_MAX only positions. */
+const LABEL_ALL_MAX = 30;
+const LABEL_POSITIONS_MAX = 90;
+
+/** Whether a handle and its arrow lie wholly outside the canvas (with a margin for shapes and labels). */
+function offCanvas(vp: Viewport, p: Vec2, from?: Vec2): boolean {
+  const m = 40;
+  const out = (q: Vec2) => (q[0] < -m ? 1 : q[0] > vp.width + m ? 2 : 0) | (q[1] < -m ? 4 : q[1] > vp.height + m ? 8 : 0);
+  const a = out(p);
+  if (a === 0) return false;
+  if (!from) return true;
+  // Cohen–Sutherland trivial reject: both ends beyond the same edge.
+  return (a & out(from)) !== 0;
 }
 
 function pointerKind(t: string): PointerKind {

@@ -21,6 +21,8 @@ export class HandleLayer {
   readonly root = h("div", { class: "handles" });
   private buttons = new Map<string, HTMLButtonElement>();
   private order: string[] = [];
+  /** Last transform written per button, so unchanged handles cost no style write. */
+  private readonly transforms = new Map<string, string>();
 
   constructor(private readonly onKey: (id: HandleId, ev: KeyboardEvent) => void, private readonly onFocus: (id: HandleId | null) => void) {}
 
@@ -34,8 +36,13 @@ export class HandleLayer {
       if (button.getAttribute("aria-label") !== view.name) button.setAttribute("aria-label", view.name);
       const x = clampPx(view.screen[0]);
       const y = clampPx(view.screen[1]);
-      button.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
-      button.setAttribute("aria-disabled", String(view.disabled));
+      const transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      if (this.transforms.get(view.key) !== transform) {
+        button.style.transform = transform;
+        this.transforms.set(view.key, transform);
+      }
+      const disabled = String(view.disabled);
+      if (button.getAttribute("aria-disabled") !== disabled) button.setAttribute("aria-disabled", disabled);
     }
   }
 
@@ -48,6 +55,7 @@ export class HandleLayer {
     const focusedKey = [...this.buttons].find(([, b]) => b.matches(":focus"))?.[0];
     this.root.replaceChildren();
     this.buttons.clear();
+    this.transforms.clear();
     for (const view of views) {
       const button = h("button", { type: "button", class: "handle", "data-handle": view.key, "aria-roledescription": "draggable point" });
       const id = view.id;

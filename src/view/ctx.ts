@@ -16,6 +16,7 @@ export type Ctx2D = Pick<
   | "fill"
   | "stroke"
   | "fillRect"
+  | "drawImage"
   | "fillText"
   | "strokeText"
   | "measureText"

@@ -22,8 +22,20 @@ export interface Scene {
   /** Piecewise mode: mark the interior knots on the curve. */
   piecewise: boolean;
   showLegend?: boolean;
+  /**
+   * A pre-rendered background + grid for this viewport and palette (a static layer, redrawn
+   * only when the view, size or theme changes); drawn with drawImage instead of drawGrid.
+   */
+  backdrop?: CanvasImageSource | null;
   /** Draw c′(t), c″(t) arrows at the cursor. */
   cursorVectors?: boolean;
+}
+
+/** The static layer: background fill and grid with axes and tick labels. */
+export function drawBackdrop(ctx: Ctx2D, vp: Viewport, palette: Palette): void {
+  ctx.fillStyle = palette.background;
+  ctx.fillRect(0, 0, vp.width, vp.height);
+  drawGrid(ctx, vp, palette);
 }
 
 /**
@@ -37,9 +49,11 @@ export function renderScene(ctx: Ctx2D, scene: Scene): void {
   ctx.save();
   ctx.globalAlpha = 1;
   ctx.setLineDash([]);
-  ctx.fillStyle = palette.background;
-  ctx.fillRect(0, 0, vp.width, vp.height);
-  drawGrid(ctx, vp, palette);
+  if (scene.backdrop) {
+    ctx.drawImage(scene.backdrop, 0, 0, vp.width, vp.height);
+  } else {
+    drawBackdrop(ctx, vp, palette);
+  }
   if (scene.cubic) drawCubicCurve(ctx, scene.cubic, vp, palette);
   drawCurve(ctx, scene.spline, vp, palette);
   if (scene.piecewise) drawKnotTicks(ctx, scene.spline, vp, palette);
