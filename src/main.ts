@@ -1,12 +1,16 @@
 import "./element/register";
 import type { QuinticHermiteApplet } from "./element/applet-element";
+import { reportFrameHeight } from "./embed/frame-height";
+import { wireShareBar } from "./embed/share-bar";
 import { decodeHash, encodeHash } from "./model/hash";
 import type { AppState } from "./model/state";
 
 // The standalone page: the element plus URL-hash sync, so a reload or a shared link gives
 // the same applet. A link that can't be read shows a visible error and the default curve.
+// `?embed` hides the page chrome (for iframes); framed, the page reports its height.
 const applet = document.getElementById("applet") as QuinticHermiteApplet;
 const errorBox = document.getElementById("page-error") as HTMLElement;
+const byId = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
 
 function showError(message: string): void {
   errorBox.textContent = message;
@@ -39,3 +43,9 @@ applet.addEventListener("change", (ev) => writeHash((ev as CustomEvent<AppState>
 window.addEventListener("hashchange", () => {
   if (location.hash.replace(/^#/, "") !== lastWritten) loadFromHash();
 });
+wireShareBar(
+  { copyLink: byId("copy-link"), embed: byId("open-embed"), link: byId("share-link"), status: byId("share-status") },
+  () => applet.getState(),
+  writeHash,
+);
+reportFrameHeight();

@@ -90,6 +90,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       commit: (next, kind) => this.commit(next, kind),
       palette: () => this.palette(),
       readonly: () => this.config.readonly,
+      isLocked: (id) => this.config.isLocked(id),
     });
     this.panels.onRedraw(() => this.scheduler.request());
     this.config = new AttributeConfig(this, this.layout.alert);

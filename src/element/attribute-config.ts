@@ -1,4 +1,5 @@
 import { knotsFromHandles } from "../core/index";
+import type { Knot } from "../core/index";
 import {
   parseBasisAttr,
   parseControlsAttr,
@@ -16,7 +17,7 @@ import { defaultBasis, defaultKnots } from "../model/defaults";
 import { setBasis, setCubic, setMode, setView } from "../model/commands";
 import { handleKey } from "../model/handles";
 import type { Result } from "../model/result";
-import type { AppState, HandleId } from "../model/state";
+import type { AppState, HandleId, Mode } from "../model/state";
 import { setText } from "./dom";
 
 /** The attributes the element reads; all optional and live. */
@@ -27,7 +28,13 @@ export interface AttributeHost {
   currentState(): AppState;
   replaceState(next: AppState, opts?: { fit?: boolean }): void;
   optionsChanged(): void;
-  hasAttribute(name: string): boolean;
+  getAttribute(name: string): string | null;
+}
+
+/** A curve read from the `handles` or `knots` attribute. */
+interface Curve {
+  mode: Mode;
+  knots: Knot[];
 }
 
 /**
@@ -53,25 +60,16 @@ export class AttributeConfig {
   apply(name: string, value: string | null): void {
     this.errors.delete(name);
     const s = this.host.currentState();
-    const fit = !this.host.hasAttribute("view");
     switch (name) {
-      case "handles": {
-        const q = this.read(name, value, parseHandlesAttr);
-        const knots = q ? knotsFromHandles(q) : defaultKnots();
-        this.host.replaceState(setMode({ ...s, mode: "segment", chain: null, knots, t: clampT(s.t, 0, 1) }, "segment"), { fit });
+      case "handles":
+      case "knots":
+        this.applyCurve(name, value);
         break;
-      }
-      case "knots": {
-        const knots = this.read(name, value, parseKnotsAttr);
-        if (knots) this.host.replaceState({ ...s, mode: "piecewise", chain: null, knots, t: clampT(s.t, knots[0].t, knots[knots.length - 1].t) }, { fit });
-        else if (value !== null) this.host.replaceState({ ...s, mode: "segment", chain: null, knots: defaultKnots(), t: 0.5 }, { fit });
+      case "mode":
+        this.host.replaceState(setMode(s, this.modeAttr(this.host.getAttribute("knots") !== null ? "piecewise" : "segment", true)), {
+          fit: this.autoFit(),
+        });
         break;
-      }
-      case "mode": {
-        const mode = this.read(name, value, parseModeAttr) ?? (this.host.hasAttribute("knots") ? "piecewise" : "segment");
-        this.host.replaceState(setMode(s, mode), { fit });
-        break;
-      }
       case "basis": {
         const quintic = this.read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
         this.host.replaceState(setBasis(s, { quintic }));
@@ -106,6 +104,46 @@ export class AttributeConfig {
     this.showErrors();
   }
 
+  /**
+   * `handles` or `knots` changed. The changed attribute wins when it is valid; when it is
+   * removed or bad, the other one (if present and valid) or the default segment takes over.
+   * A present `mode` attribute applies on top (knots + mode="segment" edits the first segment).
+   */
+  private applyCurve(name: "handles" | "knots", value: string | null): void {
+    const s = this.host.currentState();
+    const other = name === "handles" ? "knots" : "handles";
+    const curve = this.curve(name, value, true) ?? this.curve(other, this.host.getAttribute(other), false);
+    const mode = curve?.mode ?? "segment";
+    const knots = curve?.knots ?? defaultKnots();
+    const t = clampT(s.t, knots[0].t, knots[knots.length - 1].t);
+    const next: AppState = { ...s, mode, chain: null, knots, t };
+    this.host.replaceState(setMode(next, this.modeAttr(mode, false)), { fit: this.autoFit() });
+  }
+
+  /** The curve an attribute describes; a bad value is recorded as an error only when `report`. */
+  private curve(name: "handles" | "knots", value: string | null, report: boolean): Curve | null {
+    if (value === null) return null;
+    if (name === "handles") {
+      const q = report ? this.read(name, value, parseHandlesAttr) : okValue(parseHandlesAttr(value));
+      return q ? { mode: "segment", knots: knotsFromHandles(q) } : null;
+    }
+    const knots = report ? this.read(name, value, parseKnotsAttr) : okValue(parseKnotsAttr(value));
+    return knots ? { mode: "piecewise", knots } : null;
+  }
+
+  /** The `mode` attribute's mode, or `fallback` when it is absent (or bad). */
+  private modeAttr(fallback: Mode, report: boolean): Mode {
+    const value = this.host.getAttribute("mode");
+    if (value === null) return fallback;
+    return (report ? this.read("mode", value, parseModeAttr) : okValue(parseModeAttr(value))) ?? fallback;
+  }
+
+  /** Re-frame after a curve change unless a valid `view` attribute fixes the view. */
+  private autoFit(): boolean {
+    const view = this.host.getAttribute("view");
+    return view === null || !parseViewAttr(view).ok;
+  }
+
   /** Parses a present attribute; records its error and returns null when it is bad or absent. */
   private read<T>(name: string, value: string | null, parse: (v: string) => Result<T>): T | null {
     if (value === null) return null;
@@ -120,6 +158,10 @@ export class AttributeConfig {
     setText(this.alert, text);
     this.alert.hidden = text === "";
   }
+}
+
+function okValue<T>(r: Result<T>): T | null {
+  return r.ok ? r.value : null;
 }
 
 function clampT(t: number, lo: number, hi: number): number {

@@ -67,7 +67,8 @@ export class DataPanel {
       name: `${name} ${axis ? "y" : "x"}`,
       get: () => this.host.state().knots[knot][field][axis],
       set: (text: string, final: boolean) => {
-        if (this.host.readonly()) return "The applet is read-only.";
+        const blocked = this.blocked({ knot, kind: field });
+        if (blocked) return blocked;
         const parsed = parseNumberInput(text, `${name} ${axis ? "y" : "x"}`);
         if (!parsed.ok) return parsed.error;
         const s = this.host.state();
@@ -84,7 +85,8 @@ export class DataPanel {
       name: `${name} ${axis ? "y" : "x"}`,
       get: () => handlePosition(this.host.state(), id)[axis],
       set: (text: string, final: boolean) => {
-        if (this.host.readonly()) return "The applet is read-only.";
+        const blocked = this.blocked(id);
+        if (blocked) return blocked;
         const parsed = parseNumberInput(text, `${name} ${axis ? "y" : "x"}`);
         if (!parsed.ok) return parsed.error;
         const s = this.host.state();
@@ -94,6 +96,13 @@ export class DataPanel {
         return null;
       },
     }));
+  }
+
+  /** Why a handle's numbers can't be edited (read-only applet, locked handle), or null. */
+  private blocked(id: HandleId): string | null {
+    if (this.host.readonly()) return "The applet is read-only.";
+    if (this.host.isLocked(id)) return `${handleLabel(this.host.state(), id)} is locked.`;
+    return null;
   }
 
   private timeField(k: number): NumberField {

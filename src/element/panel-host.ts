@@ -1,5 +1,5 @@
 import type { QuinticSpline } from "../core/index";
-import type { AppState } from "../model/state";
+import type { AppState, HandleId } from "../model/state";
 import type { Palette } from "../view/palette";
 
 /** How a state change is reported: `input` while it happens, `change` when an edit ends. */
@@ -12,4 +12,6 @@ export interface PanelHost {
   commit(next: AppState, kind: CommitKind): void;
   palette(): Palette;
   readonly(): boolean;
+  /** Whether a handle is locked (the `locked` attribute): it cannot be moved, not even by typing. */
+  isLocked(id: HandleId): boolean;
 }

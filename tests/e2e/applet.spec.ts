@@ -215,3 +215,18 @@ test("a broken link shows an alert and the default curve", async ({ page }) => {
   expect(s.knots).toEqual(fresh.knots);
   watch.expectClean();
 });
+
+test("a locked handle cannot be moved by typing either", async ({ page }) => {
+  await applet(page).evaluate((el) => el.setAttribute("locked", "q0"));
+  const before = await getState(page);
+  const p0x = page.getByRole("textbox", { name: "p0 x" });
+  await p0x.fill("2.5");
+  await expect(p0x).toHaveAttribute("aria-invalid", "true");
+  await expect(applet(page).locator(".field-error")).toContainText("q0 is locked");
+  const q0x = page.getByRole("textbox", { name: "q0 x" });
+  await q0x.fill("3");
+  expect((await getState(page)).knots).toEqual(before.knots);
+  // An unlocked vector can still be typed.
+  await page.getByRole("textbox", { name: "v0 x" }).fill("2");
+  expect((await getState(page)).knots[0].v[0]).toBe(2);
+});

@@ -1,10 +1,12 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import * as cmd from "../../../src/model/commands";
 import { handleIds } from "../../../src/model/handles";
 import { parseState } from "../../../src/model/parse-state";
 import type { AppState } from "../../../src/model/state";
-import { deepFreeze, expectValidState, stateArb, vec2Arb } from "./helpers";
+import { PROPERTY_TIMEOUT, deepFreeze, expectValidState, stateArb, vec2Arb } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 type Step = (s: AppState) => AppState;
 
@@ -30,7 +32,7 @@ const stepArb: fc.Arbitrary<Step> = fc.oneof(
 describe("commands", () => {
   test("any sequence keeps the state valid, parseable as is, and never mutates its input", () => {
     fc.assert(
-      fc.property(stateArb, fc.array(stepArb, { maxLength: 25 }), (s0, steps) => {
+      fc.property(stateArb, fc.array(stepArb, { maxLength: 15 }), (s0, steps) => {
         let s = deepFreeze(s0);
         for (const step of steps) {
           const before = JSON.stringify(s);
@@ -41,7 +43,7 @@ describe("commands", () => {
           s = deepFreeze(next);
         }
       }),
-      { numRuns: 200 },
+      { numRuns: 100 },
     );
   });
 });

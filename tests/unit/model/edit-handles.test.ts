@@ -1,11 +1,13 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import { defaultState } from "../../../src/model/defaults";
 import { moveHandle, setHandlePosition, setKnotValue } from "../../../src/model/edit-handles";
 import { handleIds, handlePosition } from "../../../src/model/handles";
 import { parseState } from "../../../src/model/parse-state";
 import type { HandleId } from "../../../src/model/state";
-import { deepFreeze, expectClose, stateArb, vec2Arb } from "./helpers";
+import { PROPERTY_TIMEOUT, deepFreeze, expectClose, stateArb, vec2Arb } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 describe("moveHandle", () => {
   test("a position handle carries its vector handles", () => {

@@ -1,11 +1,13 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline, type Knot } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
 import { fittedView, fitView } from "../../../src/model/fit-view";
 import { handleIds, handlePosition } from "../../../src/model/handles";
 import { MAX_COORD, MAX_VIEW, MIN_VIEW_SPAN } from "../../../src/model/limits";
-import { deepFreeze, stateArb } from "./helpers";
+import { PROPERTY_TIMEOUT, deepFreeze, stateArb } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 describe("fitView", () => {
   test("frames the curve and every handle with a margin", () => {

@@ -1,8 +1,10 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import { defaultState } from "../../../src/model/defaults";
 import { decodeHash, encodeHash } from "../../../src/model/hash";
-import { stateArb } from "./helpers";
+import { PROPERTY_TIMEOUT, stateArb } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 describe("encodeHash / decodeHash", () => {
   test("round-trips the default state exactly, with or without '#'", () => {

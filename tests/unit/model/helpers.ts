@@ -116,3 +116,9 @@ export function expectClose(a: Vec2, b: Vec2, tol = 1e-9): void {
     expect(Math.abs(a[i] - b[i])).toBeLessThanOrEqual(tol * (1 + Math.abs(a[i]) + Math.abs(b[i])));
   }
 }
+
+/**
+ * Timeout for files with property tests: a few hundred generated cases take well under a second
+ * alone, but several times Vitest's 5 s default on a loaded machine running other suites.
+ */
+export const PROPERTY_TIMEOUT = 30_000;

@@ -1,5 +1,5 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import {
   beginMark,
   canRedo,
@@ -13,7 +13,9 @@ import {
   replace,
   undo,
 } from "../../../src/model/history";
-import { deepFreeze } from "./helpers";
+import { PROPERTY_TIMEOUT, deepFreeze } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 describe("History", () => {
   test("push, undo, redo", () => {

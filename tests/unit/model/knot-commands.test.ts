@@ -1,5 +1,5 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
 import {
@@ -14,7 +14,9 @@ import {
 import { setMode } from "../../../src/model/mode";
 import { parseState } from "../../../src/model/parse-state";
 import type { AppState } from "../../../src/model/state";
-import { chainArb, deepFreeze, expectClose, expectValidState, stateArb, vec2Arb } from "./helpers";
+import { PROPERTY_TIMEOUT, chainArb, deepFreeze, expectClose, expectValidState, stateArb, vec2Arb } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 function piecewise(knots: AppState["knots"], t = knots[0].t): AppState {
   return { ...defaultState(), mode: "piecewise", knots, t };

@@ -1,5 +1,5 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
 import { moveHandle } from "../../../src/model/edit-handles";
@@ -7,7 +7,9 @@ import { addSegment } from "../../../src/model/knot-commands";
 import { setMode } from "../../../src/model/mode";
 import { parseState } from "../../../src/model/parse-state";
 import type { AppState } from "../../../src/model/state";
-import { chainArb, deepFreeze, expectClose, stateArb } from "./helpers";
+import { PROPERTY_TIMEOUT, chainArb, deepFreeze, expectClose, stateArb } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 function piecewise(knots: AppState["knots"]): AppState {
   return { ...defaultState(), mode: "piecewise", knots, t: knots[0].t };

@@ -1,9 +1,11 @@
 import fc from "fast-check";
-import { describe, expect, test } from "vitest";
+import { describe, expect, test, vi } from "vitest";
 import { defaultState } from "../../../src/model/defaults";
 import { encodeHash } from "../../../src/model/hash";
 import { parseState, serializeState } from "../../../src/model/parse-state";
-import { deepFreeze, expectValidState, stateArb } from "./helpers";
+import { PROPERTY_TIMEOUT, deepFreeze, expectValidState, stateArb } from "./helpers";
+
+vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
 
 /** A fresh, JSON-shaped valid piecewise state to mutate. */
 function base(): Record<string, any> {
@@ -170,7 +172,7 @@ describe("parseState rejects, naming the field", () => {
     knots.length = 2 ** 31;
     const t0 = performance.now();
     expect(errorOf({ ...base(), knots })).toContain("at most 1000 knots");
-    expect(performance.now() - t0).toBeLessThan(100);
+    expect(performance.now() - t0).toBeLessThan(2000); // reading 2³¹ entries would take minutes
   });
 });
 

@@ -1,0 +1,34 @@
+#!/usr/bin/env node
+/**
+ * Size budget of the embeddable element: gzips dist/quintic-hermite-applet.js (zlib level 9),
+ * prints raw and gzipped sizes, and exits 1 when the gzipped size is over 25 KB (25 × 1024 bytes).
+ * Usage: node scripts/check-size.mjs [file] — the file defaults to dist/quintic-hermite-applet.js.
+ */
+import { readFileSync } from "node:fs";
+import { resolve } from "node:path";
+import { gzipSync } from "node:zlib";
+
+/** The budget in bytes, gzipped. */
+export const BUDGET = 25 * 1024;
+
+/** Raw and gzip -9 sizes of `file` in bytes. */
+export function measure(file) {
+  const raw = readFileSync(file);
+  return { raw: raw.length, gzip: gzipSync(raw, { level: 9 }).length };
+}
+
+const isMain = process.argv[1] && resolve(process.argv[1]) === resolve(import.meta.filename);
+if (isMain) {
+  const file = resolve(process.argv[2] ?? "dist/quintic-hermite-applet.js");
+  let size;
+  try {
+    size = measure(file);
+  } catch (e) {
+    console.error(`check-size: cannot read ${file} (${e.message}); run the build first`);
+    process.exit(1);
+  }
+  const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+  const over = size.gzip > BUDGET;
+  console.log(`${file}: ${kb(size.raw)} raw, ${kb(size.gzip)} gzipped (budget ${kb(BUDGET)}) — ${over ? "OVER BUDGET" : "ok"}`);
+  process.exit(over ? 1 : 0);
+}

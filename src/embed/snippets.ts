@@ -1,0 +1,75 @@
+import { encodeHash } from "../model/hash";
+import { handleIds, handlePosition } from "../model/handles";
+import { serializeState } from "../model/parse-state";
+import type { AppState } from "../model/state";
+
+/** The single-file element module an instructor puts next to the course page. */
+export const MODULE_FILE = "quintic-hermite-applet.js";
+
+/** Starting height of an embedded iframe in CSS px; the height message then sizes it exactly. */
+export const IFRAME_HEIGHT = 640;
+
+/** An HTML attribute value quoted and escaped (single quotes when the value holds double quotes). */
+export function quoteAttr(value: string): string {
+  const amp = value.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
+  if (amp.includes('"') && !amp.includes("'")) return `'${amp}'`;
+  return `"${amp.replace(/"/g, "&quot;")}"`;
+}
+
+/** The `handles` attribute text for a segment: q0..q5 as "x,y" pairs (shortest round-trip numbers). */
+export function handlesAttr(state: AppState): string {
+  return handleIds(state)
+    .slice(0, 6)
+    .map((id) => handlePosition(state, id).map((x) => String(x + 0)).join(","))
+    .join(" ");
+}
+
+/** The `basis` attribute text, or null when all six functions show (the default). */
+export function basisAttr(state: AppState): string | null {
+  const on = state.basis.quintic.flatMap((shown, i) => (shown ? [String(i)] : []));
+  if (on.length === 6) return null;
+  return on.length === 0 ? "none" : on.join(" ");
+}
+
+/**
+ * The element attributes that reproduce `state`'s curve and display: `handles` in segment mode
+ * or `knots` (JSON) in piecewise mode, plus `basis` and `cubic` when not the defaults.
+ */
+export function elementAttributes(state: AppState): [name: string, value: string][] {
+  const s = serializeState(state);
+  const attrs: [string, string][] =
+    s.mode === "segment" ? [["handles", handlesAttr(s)]] : [["knots", JSON.stringify(s.knots)]];
+  const basis = basisAttr(s);
+  if (basis !== null) attrs.push(["basis", basis]);
+  if (s.basis.cubic) attrs.push(["cubic", ""]);
+  return attrs;
+}
+
+/** The copy-paste element snippet: the module script tag and the configured element tag. */
+export function elementSnippet(state: AppState, moduleSrc: string = MODULE_FILE): string {
+  const attrs = elementAttributes(state)
+    .map(([name, value]) => (value === "" ? ` ${name}` : ` ${name}=${quoteAttr(value)}`))
+    .join("");
+  return `<script type="module" src=${quoteAttr(moduleSrc)}></script>\n<quintic-hermite-applet${attrs}></quintic-hermite-applet>`;
+}
+
+/** The standalone page's URL for `state` in embed mode: `?embed` (no page chrome) and the state hash. */
+export function embedUrl(pageUrl: string, state: AppState): string {
+  const url = new URL(pageUrl);
+  url.search = "?embed";
+  url.hash = encodeHash(state);
+  return url.href;
+}
+
+/** The page's URL that reopens `state` (the hash replaced, the query kept). */
+export function shareUrl(pageUrl: string, state: AppState): string {
+  const url = new URL(pageUrl);
+  url.hash = encodeHash(state);
+  return url.href;
+}
+
+/** The copy-paste iframe snippet for `state`. */
+export function iframeSnippet(pageUrl: string, state: AppState): string {
+  const src = quoteAttr(embedUrl(pageUrl, state));
+  return `<iframe src=${src} title="Quintic Hermite applet" width="100%" height="${IFRAME_HEIGHT}" loading="lazy"></iframe>`;
+}

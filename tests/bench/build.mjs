@@ -1,0 +1,61 @@
+/**
+ * Builds what the benchmarks measure into a private temporary folder (other builds of dist/ may
+ * run at the same time): the core as one Node-importable ES module, the site and the
+ * single-file element, and a blank Vite page for the start-up comparison.
+ */
+import { mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join, resolve } from "node:path";
+import { build } from "vite";
+
+/** The repository root. */
+export const ROOT = resolve(import.meta.dirname, "../..");
+
+/** A fresh temporary folder for one bench run; `cleanup()` removes it. */
+export function makeWorkDir() {
+  const dir = mkdtempSync(join(tmpdir(), "qh-bench-"));
+  return { dir, cleanup: () => rmSync(dir, { recursive: true, force: true }) };
+}
+
+/** Builds src/core/index.ts (unminified, es2022) to `<dir>/core/core.mjs`; returns its path. */
+export async function buildCore(dir) {
+  const outDir = join(dir, "core");
+  await build({
+    root: ROOT,
+    configFile: false,
+    logLevel: "warn",
+    build: {
+      target: "es2022",
+      outDir,
+      minify: false,
+      emptyOutDir: true,
+      lib: { entry: join(ROOT, "src/core/index.ts"), formats: ["es"], fileName: () => "core.mjs" },
+    },
+  });
+  return join(outDir, "core.mjs");
+}
+
+/**
+ * Builds into `<dir>/site`: the standalone page index.html (the settings of vite.config.ts,
+ * without its other pages, so work in progress elsewhere cannot break the bench), the element
+ * with vite.lib.config.ts, and the blank page at `blank/index.html`.
+ */
+export async function buildSite(dir) {
+  const outDir = join(dir, "site");
+  await build({
+    root: ROOT,
+    configFile: false,
+    base: "./",
+    logLevel: "warn",
+    build: { target: "es2022", outDir, emptyOutDir: true, rollupOptions: { input: { index: join(ROOT, "index.html") } } },
+  });
+  await build({ root: ROOT, configFile: join(ROOT, "vite.lib.config.ts"), logLevel: "warn", build: { outDir, emptyOutDir: false } });
+  await build({
+    root: join(ROOT, "tests/bench/blank"),
+    configFile: false,
+    base: "./",
+    logLevel: "warn",
+    build: { target: "es2022", outDir: join(outDir, "blank"), emptyOutDir: false },
+  });
+  return outDir;
+}

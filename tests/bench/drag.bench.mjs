@@ -1,0 +1,150 @@
+/**
+ * Drawing: a scripted drag of one handle with every plot shown, in headless Chromium at
+ * 1280×800, for one segment and for a 200-segment chain. Main-thread busy time comes from the
+ * browser's own metrics (CDP Performance.getMetrics TaskDuration/ScriptDuration deltas over the
+ * drag, divided by elapsed time) and the Long Animation Frames API; frames drawn are the
+ * element's own counter (`flush()`), compared with pointer moves and browser frames.
+ */
+import { newPage } from "./browser.mjs";
+import { fmt, median, printTable, verdict } from "./harness.mjs";
+import { installProbe } from "./probe.mjs";
+
+const ALL_PLOTS = { visible: true, quintic: [true, true, true, true, true, true], cubic: true };
+
+/** A 201-knot piecewise state (200 segments) with every plot shown. */
+export function chainState(segments = 200) {
+  const knots = Array.from({ length: segments + 1 }, (_, i) => ({
+    t: i,
+    p: [i * 0.5, 3 * Math.sin(i * 0.3)],
+    v: [0.5, 0.9 * Math.cos(i * 0.3)],
+    a: [0, -0.27 * Math.sin(i * 0.3)],
+  }));
+  return { version: 1, mode: "piecewise", knots, basis: ALL_PLOTS, motion: true };
+}
+
+/** Per-frame percentiles of a list of numbers. */
+function pct(xs, p) {
+  if (!xs.length) return NaN;
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(p * s.length))];
+}
+
+const metric = (m, name) => m.metrics.find((x) => x.name === name)?.value ?? NaN;
+
+/** Drags handle `key` around a circle for `ms` milliseconds; returns the measured figures. */
+async function dragOnce(browser, url, state, key, ms) {
+  const { context, page } = await newPage(browser);
+  try {
+    await page.addInitScript(installProbe);
+    await page.goto(`${url}index.html`);
+    const applet = page.locator("quintic-hermite-applet").first();
+    await applet.evaluate(async (el, s) => {
+      await customElements.whenDefined("quintic-hermite-applet");
+      if (s) el.setState(s);
+      else el.setState({ ...el.getState(), basis: { visible: true, quintic: [true, true, true, true, true, true], cubic: true } });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    }, state);
+    const c = await applet.evaluate((el, k) => {
+      const b = el.shadowRoot.querySelector(`[data-handle="${k}"]`).getBoundingClientRect();
+      return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+    }, key);
+    const cdp = await context.newCDPSession(page);
+    await cdp.send("Performance.enable", { timeDomain: "timeTicks" });
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    const frames0 = await applet.evaluate((el) => { window.__qh.start(); return el.flush(); });
+    const m0 = await cdp.send("Performance.getMetrics");
+    const t0 = Date.now();
+    let sent = 0;
+    for (;;) {
+      const dt = Date.now() - t0;
+      if (dt >= ms) break;
+      const a = (2 * Math.PI * dt) / 1000;
+      await page.mouse.move(c.x + 60 * Math.sin(a), c.y - 60 + 60 * Math.cos(a));
+      sent++;
+    }
+    await page.mouse.up();
+    const m1 = await cdp.send("Performance.getMetrics");
+    const w = await applet.evaluate(async (el) => {
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const win = window.__qh.stop();
+      const afterDrag = el.flush();
+      await new Promise((r) => setTimeout(r, 500));
+      return { ...win, afterDrag, afterIdle: el.flush() };
+    });
+    const elapsed = metric(m1, "Timestamp") - metric(m0, "Timestamp");
+    const gaps = w.frames.slice(1).map((t, i) => t - w.frames[i]);
+    return {
+      busy: (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / elapsed,
+      script: (metric(m1, "ScriptDuration") - metric(m0, "ScriptDuration")) / elapsed,
+      elapsedMs: elapsed * 1000,
+      frameMs: median(gaps),
+      cbP95: pct(w.cb, 0.95),
+      cbMax: Math.max(0, ...w.cb),
+      loaf: w.loaf.length,
+      loafMax: Math.max(0, ...w.loaf.map((e) => e.duration)),
+      loafUnsupported: w.loafUnsupported,
+      sent,
+      moves: w.moves,
+      browserFrames: w.frames.length,
+      drawn: w.afterDrag - frames0,
+      idleDrawn: w.afterIdle - w.afterDrag,
+    };
+  } finally {
+    await context.close();
+  }
+}
+
+/** Runs both drag scenarios `trials` times each (interleaved) and prints one table. */
+export async function runDragBench(browser, url, opts = {}) {
+  const smoke = !!opts.smoke;
+  const ms = smoke ? 300 : 2000;
+  const trials = smoke ? 1 : 3;
+  const cases = [
+    { name: "1 segment (q3)", state: null, key: "p1" },
+    { name: "200-segment chain (p100)", state: chainState(200), key: "p100" },
+  ];
+  const runs = cases.map(() => []);
+  for (let r = 0; r < trials; r++) {
+    for (let k = 0; k < cases.length; k++) {
+      const i = (k + r) % cases.length;
+      runs[i].push(await dragOnce(browser, url, cases[i].state, cases[i].key, ms));
+    }
+  }
+  const results = cases.map((c, i) => {
+    const rs = runs[i];
+    const pick = (f) => median(rs.map(f));
+    return {
+      name: c.name,
+      busy: pick((x) => x.busy),
+      script: pick((x) => x.script),
+      frameMs: pick((x) => x.frameMs),
+      cbP95: pick((x) => x.cbP95),
+      cbMax: Math.max(...rs.map((x) => x.cbMax)),
+      loaf: Math.max(...rs.map((x) => x.loaf)),
+      loafMax: Math.max(...rs.map((x) => x.loafMax)),
+      loafUnsupported: rs.some((x) => x.loafUnsupported),
+      moves: pick((x) => x.moves),
+      browserFrames: pick((x) => x.browserFrames),
+      drawn: pick((x) => x.drawn),
+      idleDrawn: Math.max(...rs.map((x) => x.idleDrawn)),
+    };
+  });
+  printTable(`Drawing: ${ms / 1000} s drag, every plot shown, 1280×800, median of ${trials}`, [
+    "case", "main busy", "script", "frame ms", "rAF cb p95/max ms", "LoAF (max ms)", "moves", "frames", "drawn", "idle +", "status",
+  ], results.map((x) => [
+    x.name,
+    `${fmt(100 * x.busy, 1)}%`,
+    `${fmt(100 * x.script, 1)}%`,
+    fmt(x.frameMs, 1),
+    `${fmt(x.cbP95, 1)}/${fmt(x.cbMax, 1)}`,
+    x.loafUnsupported ? "n/a" : `${x.loaf} (${fmt(x.loafMax, 0)})`,
+    String(x.moves),
+    String(x.browserFrames),
+    String(x.drawn),
+    String(x.idleDrawn),
+    verdict(x.busy < 0.25 && x.loaf === 0 && x.idleDrawn === 0 && x.drawn <= x.browserFrames + 2),
+  ]));
+  console.log("  target: main busy < 25% of elapsed, no long animation frames, drawn ≤ frames, idle + = 0");
+  return results;
+}

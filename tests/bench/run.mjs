@@ -1,0 +1,90 @@
+#!/usr/bin/env node
+/**
+ * `npm run bench` / `npm run bench:smoke` (`--smoke`: tiny iteration counts, to check that
+ * every benchmark runs and prints). Builds into a temporary folder, then runs the core, size,
+ * drawing and start-up benchmarks. Exits non-zero only when a benchmark crashed, never on
+ * slowness. `--only=core,size,drag,startup` runs a subset.
+ */
+import { execFileSync } from "node:child_process";
+import { cpus } from "node:os";
+import { join } from "node:path";
+import { pathToFileURL } from "node:url";
+import { measure, BUDGET } from "../../scripts/check-size.mjs";
+import { buildCore, buildSite, makeWorkDir } from "./build.mjs";
+import { launch } from "./browser.mjs";
+import { runCoreBench } from "./core.bench.mjs";
+import { runDragBench } from "./drag.bench.mjs";
+import { fmt, printTable, verdict } from "./harness.mjs";
+import { serve } from "./serve.mjs";
+import { runStartupBench } from "./startup.bench.mjs";
+
+const smoke = process.argv.includes("--smoke");
+const only = process.argv.find((a) => a.startsWith("--only="))?.slice(7).split(",");
+const wants = (name) => !only || only.includes(name);
+const work = makeWorkDir();
+const failures = [];
+
+/** Runs one benchmark, recording a crash instead of stopping the others. */
+async function step(name, fn) {
+  if (!wants(name)) return;
+  try {
+    await fn();
+  } catch (e) {
+    failures.push(name);
+    console.error(`\n[bench] ${name} crashed: ${e?.stack ?? e}`);
+  }
+}
+
+let nprocs = "?";
+try {
+  nprocs = execFileSync("nproc", { encoding: "utf8" }).trim();
+} catch {
+  nprocs = String(cpus().length);
+}
+console.log(`Machine: ${nprocs} CPUs, ${cpus()[0]?.model ?? "unknown CPU"}, node ${process.version}${smoke ? " — SMOKE run (tiny counts, figures meaningless)" : ""}`);
+
+try {
+  await step("core", async () => {
+    const core = await import(pathToFileURL(await buildCore(work.dir)).href);
+    runCoreBench(core, { smoke });
+  });
+  let site = null;
+  if (wants("size") || wants("drag") || wants("startup")) {
+    await step("build", async () => {
+      site = await buildSite(work.dir);
+    });
+  }
+  await step("size", async () => {
+    if (!site) throw new Error("site build failed");
+    const s = measure(join(site, "quintic-hermite-applet.js"));
+    printTable("Size: quintic-hermite-applet.js (gzip -9)", ["file", "raw KB", "gzip KB", "budget", "status"], [
+      ["quintic-hermite-applet.js", fmt(s.raw / 1024, 1), fmt(s.gzip / 1024, 1), `${fmt(BUDGET / 1024, 0)} KB`, verdict(s.gzip <= BUDGET)],
+    ]);
+  });
+  if (site && (wants("drag") || wants("startup"))) {
+    const server = await serve(site);
+    let browser = null;
+    try {
+      await step("browser", async () => {
+        const launched = await launch();
+        browser = launched.browser;
+        console.log(`\nBrowser: Chromium ${launched.version} (headless), served at ${server.url}`);
+      });
+      if (browser) {
+        await step("drag", () => runDragBench(browser, server.url, { smoke }));
+        await step("startup", () => runStartupBench(browser, server.url, { smoke }));
+      }
+    } finally {
+      await browser?.close();
+      await server.close();
+    }
+  }
+} finally {
+  work.cleanup();
+}
+
+if (failures.length) {
+  console.error(`\n[bench] crashed: ${failures.join(", ")}`);
+  process.exit(1);
+}
+console.log("\n[bench] all benchmarks ran (figures are printed, not asserted)");
