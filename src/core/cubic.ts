@@ -19,8 +19,9 @@ export function writeCubicCoefficients(k0: Knot, k1: Knot, out: Float64Array, of
     const o = offset + d * 4;
     out[o] = p0;
     out[o + 1] = v0;
-    out[o + 2] = 3 * p1 - 3 * p0 - 2 * v0 - v1;
-    out[o + 3] = -2 * p1 + 2 * p0 + v0 + v1;
+    const dp = p1 - p0; // as in the quintic: rounding relative to the segment's size
+    out[o + 2] = 3 * dp - 2 * v0 - v1;
+    out[o + 3] = -2 * dp + v0 + v1;
   }
 }
 

@@ -5,6 +5,7 @@
 
 import { QUINTIC_BASIS } from "./basis";
 import { checkKnot, type Knot } from "./knot";
+import { ARC_LENGTH_TOLERANCE, segmentArcLength } from "./measure";
 import { gaussLegendre } from "./quadrature";
 import { hornerDerivative, writeQuinticCoefficients } from "./segment";
 import { describe, requireFinite, requireList, requireVec2 } from "./validate";
@@ -82,9 +83,10 @@ const RULE = gaussLegendre(8);
  * current value, with backtracking (Armijo) line search and a gradient-step fallback, on L
  * discretized by a fixed 32 × 8-point Gauss–Legendre rule; gradient ∫ g (c′/|c′|) dτ and
  * Hessian ∫ g² (I − uuᵀ)/|c′| dτ by the same rule (terms where |c′| = 0 are dropped; the
- * Hessian's 1/|c′| is capped). Length at the result within ~1e-12 relative of the minimum for
- * smooth optima (required: 1e-6). The minimizer need not be unique (e.g. a straight segment);
- * then some minimizer is returned.
+ * Hessian's 1/|c′| is capped); then a compass-search polish on the adaptive arc length (see
+ * `segmentArcLength`), which also handles minima on a cusp (collinear data), where the length
+ * is not smooth. Length at the result within ~1e-10 relative of the minimum (required: 1e-6).
+ * The minimizer need not be unique (e.g. a straight segment); then some minimizer is returned.
  */
 export function shortestAcceleration(k0: Knot, k1: Knot, which: "a0" | "a1"): Vec2 {
   const where = "shortestAcceleration";
@@ -128,7 +130,10 @@ export function shortestAcceleration(k0: Knot, k1: Knot, which: "a0" | "a1"): Ve
   const start = which === "a0" ? a.a : b.a;
   let ax = start[0] * h2, ay = start[1] * h2;
   let f = length(ax, ay);
-  for (let iter = 0; iter < 200; iter++) {
+  let gsum = 0;
+  for (let q = 0; q < m; q++) gsum += W[q] * Math.abs(G[q]);
+  const reach = Math.hypot(ax, ay) + f / gsum; // an A that changes the length by about itself
+  for (let iter = 0; iter < 50; iter++) {
     // gradient and Hessian of the discretized length at (ax, ay)
     let gx = 0, gy = 0, hxx = 0, hxy = 0, hyy = 0;
     const floor = 1e-9 * f;
@@ -148,13 +153,19 @@ export function shortestAcceleration(k0: Knot, k1: Knot, which: "a0" | "a1"): Ve
     if (gg === 0) break;
     const mu = 1e-12 * (hxx + hyy) + Number.MIN_VALUE;
     const det = (hxx + mu) * (hyy + mu) - hxy * hxy;
-    const sx = -((hyy + mu) * gx - hxy * gy) / det;
-    const sy = -(-hxy * gx + (hxx + mu) * gy) / det;
+    let sx = -((hyy + mu) * gx - hxy * gy) / det;
+    let sy = -(-hxy * gx + (hxx + mu) * gy) / det;
+    const sn = Math.hypot(sx, sy);
+    if (sn > reach) {
+      // a near-singular Hessian (collinear data) asks for a huge step: cap it at the problem's scale
+      sx *= reach / sn;
+      sy *= reach / sn;
+    }
     // Backtracking line search along (dx, dy); true if it found a strictly shorter curve.
     const descend = (dx: number, dy: number): boolean => {
       const slope = dx * gx + dy * gy;
       if (!(slope < 0)) return false;
-      for (let step = 1, k = 0; k < 80; k++, step *= 0.5) {
+      for (let step = 1, k = 0; k < 40; k++, step *= 0.5) {
         const nx = ax + step * dx, ny = ay + step * dy;
         const fn = length(nx, ny);
         if (fn <= f + 1e-4 * step * slope) {
@@ -167,8 +178,43 @@ export function shortestAcceleration(k0: Knot, k1: Knot, which: "a0" | "a1"): Ve
       }
       return false;
     };
-    // Newton first; else steepest descent, scaled so a full step would remove all the length at this slope.
-    if (!descend(sx, sy) && !descend((-gx * f) / gg, (-gy * f) / gg)) break;
+    // Newton first; else steepest descent, a full step being the problem's scale.
+    const before = f;
+    if (!descend(sx, sy) && !descend((-gx * reach) / Math.sqrt(gg), (-gy * reach) / Math.sqrt(gg))) break;
+    if (before - f <= 1e-15 * before) break;
+  }
+
+  // Polish on the accurate (adaptive) length. The fixed rule misjudges the length near a cusp,
+  // and where the data are collinear the minimum sits on such a kink (seen: 1e-6 too long).
+  // Compass search with 8 directions, rotated by the golden angle after every shrink; the step
+  // doubles after a success and halves after a failure, down to 1e-10 of the problem's scale.
+  const trial = new Float64Array(12);
+  const accurate = (x: number, y: number): number => {
+    for (let j = 0; j < 6; j++) {
+      trial[j] = coeffs[j] + gRow[j] * x;
+      trial[6 + j] = coeffs[6 + j] + gRow[j] * y;
+    }
+    return segmentArcLength(trial, 0, 6, 5, 0, 1, ARC_LENGTH_TOLERANCE * 1e-3 * f + Number.MIN_VALUE);
+  };
+  let step = 1e-3 * reach;
+  let best = accurate(ax, ay);
+  const noise = 1e-13 * best; // the accurate length's own tolerance: smaller "gains" are noise
+  let turn = 0;
+  for (let evals = 0; step > 1e-10 * reach && evals < 800; ) {
+    let bx = ax, by = ay, bf = best;
+    for (let k = 0; k < 8; k++, evals++) {
+      const th = turn + (k * Math.PI) / 4;
+      const x = ax + step * Math.cos(th), y = ay + step * Math.sin(th);
+      const fx = accurate(x, y);
+      if (fx < bf) { bx = x; by = y; bf = fx; }
+    }
+    if (bf < best - noise) {
+      ax = bx; ay = by; best = bf;
+      step = Math.min(2 * step, reach);
+    } else {
+      step *= 0.5;
+      turn += 2.399963229728653;
+    }
   }
   return [ax / h2, ay / h2];
 }

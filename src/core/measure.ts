@@ -17,34 +17,72 @@ export const ARC_LENGTH_TOLERANCE = 1e-10;
 /** Deepest bisection of the adaptive rule (a piece 2^-48 of its start); then it accepts. */
 const MAX_DEPTH = 48;
 
+/**
+ * Most bisections per piece: a guard against rounding noise that no tolerance can beat (e.g.
+ * subnormal data), which would otherwise make the recursion exponential. Never reached by the
+ * tests' random data at the default tolerance except in such degenerate cases.
+ */
+const MAX_SPLITS = 2000;
+let splitsLeft = 0;
+
 const RULE = gaussLegendre(8);
 
-/** Speed |dc/dτ| at τ (τ-units: length per unit τ); hypot, so no overflow. */
-export function speedAt(c: ArrayLike<number>, ox: number, oy: number, degree: number, tau: number): number {
-  return Math.hypot(hornerDerivative(c, ox, degree, tau, 1), hornerDerivative(c, oy, degree, tau, 1));
+/** Scratch for the derivative coefficients x′ (0..4) and y′ (6..10) of the segment being measured. */
+const D = new Float64Array(12);
+
+function loadDerivative(c: ArrayLike<number>, ox: number, oy: number, degree: number): void {
+  D.fill(0);
+  for (let j = 1; j <= degree; j++) {
+    D[j - 1] = j * c[ox + j];
+    D[6 + j - 1] = j * c[oy + j];
+  }
 }
 
-/** ∫_a^b |dc/dτ| dτ by one 8-point Gauss–Legendre rule (exact if the speed were a degree ≤ 15 polynomial). */
-export function gaussSpeed(c: ArrayLike<number>, ox: number, oy: number, degree: number, a: number, b: number): number {
+/** |(x′, y′)| at τ from the loaded derivative coefficients: sqrt of squares, hypot if that over/underflows. */
+function loadedSpeed(tau: number, n: number): number {
+  let x = D[n], y = D[6 + n];
+  for (let j = n - 1; j >= 0; j--) {
+    x = x * tau + D[j];
+    y = y * tau + D[6 + j];
+  }
+  const s = Math.sqrt(x * x + y * y);
+  return s === Infinity || (s < 1e-150 && s !== 0) || (s === 0 && (x !== 0 || y !== 0)) ? Math.hypot(x, y) : s;
+}
+
+/** 8-point Gauss–Legendre on [a, b] of the loaded speed (degree n − 1 derivative). */
+function gaussLoaded(a: number, b: number, n: number): number {
   const half = 0.5 * (b - a);
   const mid = 0.5 * (a + b);
   const { nodes, weights } = RULE;
   let s = 0;
-  for (let i = 0; i < nodes.length; i++) s += weights[i] * speedAt(c, ox, oy, degree, mid + half * nodes[i]);
+  for (let i = 0; i < nodes.length; i++) s += weights[i] * loadedSpeed(mid + half * nodes[i], n);
   return s * half;
 }
 
-function adapt(
-  c: ArrayLike<number>, ox: number, oy: number, degree: number,
-  a: number, b: number, whole: number, tol: number, depth: number,
-): number {
+/** ∫_a^b |dc/dτ| dτ by one 8-point Gauss–Legendre rule (exact if the speed were a degree ≤ 15 polynomial). */
+export function gaussSpeed(c: ArrayLike<number>, ox: number, oy: number, degree: number, a: number, b: number): number {
+  if (degree < 1) return 0;
+  loadDerivative(c, ox, oy, degree);
+  return gaussLoaded(a, b, degree - 1);
+}
+
+/**
+ * Adaptive bisection of ∫_a^b speed (see `segmentArcLength`). `sa`, `sb` are the speeds at the
+ * ends. A piece with an end much slower than its mean speed (a near-cusp at or next to that end,
+ * a feature narrower than the rule's node spacing that both estimates can miss together) is
+ * bisected regardless, to depth 40, until it is narrower than the feature.
+ */
+function adapt(n: number, a: number, b: number, whole: number, tol: number, depth: number, sa: number, sb: number): number {
   const m = 0.5 * (a + b);
-  const left = gaussSpeed(c, ox, oy, degree, a, m);
-  const right = gaussSpeed(c, ox, oy, degree, m, b);
+  const left = gaussLoaded(a, m, n);
+  const right = gaussLoaded(m, b, n);
   const both = left + right;
-  if (depth >= MAX_DEPTH || Math.abs(both - whole) <= tol) return both;
-  return adapt(c, ox, oy, degree, a, m, left, 0.5 * tol, depth + 1) +
-    adapt(c, ox, oy, degree, m, b, right, 0.5 * tol, depth + 1);
+  const diff = Math.abs(both - whole);
+  const slowEnd = Math.min(sa, sb) < 1e-3 * (both / (b - a)) && depth < 40;
+  // accept: within tolerance, at rounding level (1e-14 of the piece), too deep, or out of budget
+  if ((!slowEnd && (diff <= tol || diff <= 1e-14 * both)) || depth >= MAX_DEPTH || --splitsLeft <= 0) return both;
+  const sm = loadedSpeed(m, n);
+  return adapt(n, a, m, left, 0.5 * tol, depth + 1, sa, sm) + adapt(n, m, b, right, 0.5 * tol, depth + 1, sm, sb);
 }
 
 /**
@@ -70,21 +108,25 @@ export function speedExtrema(c: ArrayLike<number>, ox: number, oy: number, degre
  * has a kink, and nearly so at near-cusps; so [a, b] is first cut at the speed's local extrema
  * (see `speedExtrema`), and each piece is integrated by adaptive Gauss–Legendre: the 8-point rule
  * on a piece is compared with the rule on its two halves, and halves whose difference exceeds
- * their share of `tol` (split in proportion to width) are bisected again, to depth 48.
- * A feature narrower than the pieces that the comparison does not see can still be missed: the
- * cut at extrema is what makes that unlikely.
+ * their share of `tol` (split in proportion to width) are bisected again, to depth 48. Pieces
+ * with an end much slower than their mean are bisected regardless (see `adapt`): with the cuts,
+ * that puts every near-cusp at a piece end and resolves it, which the two-estimate comparison
+ * alone can miss (seen: 1e-9 relative, from a near-cusp of width 3e-4 at a knot).
  */
 export function segmentArcLength(
   c: ArrayLike<number>, ox: number, oy: number, degree: number,
   a: number, b: number, tol: number,
 ): number {
-  if (!(b > a)) return 0;
+  if (!(b > a) || degree < 1) return 0;
   const cuts = [a, ...speedExtrema(c, ox, oy, degree, a, b), b];
+  loadDerivative(c, ox, oy, degree);
   let total = 0;
   for (let i = 0; i + 1 < cuts.length; i++) {
     const lo = cuts[i], hi = cuts[i + 1];
     const share = (tol * (hi - lo)) / (b - a);
-    total += adapt(c, ox, oy, degree, lo, hi, gaussSpeed(c, ox, oy, degree, lo, hi), share, 0);
+    splitsLeft = MAX_SPLITS;
+    const n = degree - 1;
+    total += adapt(n, lo, hi, gaussLoaded(lo, hi, n), share, 0, loadedSpeed(lo, n), loadedSpeed(hi, n));
   }
   return total;
 }
@@ -121,25 +163,50 @@ export function polynomialRoots(c: ArrayLike<number>, o: number, degree: number,
   const f = (x: number): number => horner(c, o, n, x);
   const roots: number[] = [];
   for (let i = 0; i + 1 < cuts.length; i++) {
-    let a = cuts[i], b = cuts[i + 1];
-    let fa = f(a);
+    const a = cuts[i], b = cuts[i + 1];
+    const fa = f(a);
     const fb = f(b);
     if (fa === 0) {
       if (roots.length === 0 || roots[roots.length - 1] !== a) roots.push(a);
       continue;
     }
     if (fb === 0 || (fa < 0) === (fb < 0)) continue;
-    for (let iter = 0; iter < 200; iter++) {
-      const m = 0.5 * (a + b);
-      if (m <= a || m >= b) break;
-      const fm = f(m);
-      if (fm === 0) { a = b = m; break; }
-      if ((fm < 0) === (fa < 0)) { a = m; fa = fm; } else b = m;
-    }
-    roots.push(Math.abs(f(a)) <= Math.abs(f(b)) ? a : b);
+    roots.push(refineRoot(c, o, n, d, a, b, fa < 0));
   }
   if (f(hi) === 0 && roots[roots.length - 1] !== hi) roots.push(hi);
   return roots;
+}
+
+/**
+ * The root of a polynomial of degree n (coefficients at c[o..]; derivative coefficients d[0..n−1])
+ * in [a, b], where it changes sign (f(a) < 0 iff `negAtA`): Newton's method kept inside the
+ * shrinking bracket, bisecting whenever Newton would leave it or converge slowly (Numerical
+ * Recipes `rtsafe`). Quadratic convergence at simple roots, to ~1 ulp.
+ */
+function refineRoot(c: ArrayLike<number>, o: number, n: number, d: ArrayLike<number>, a: number, b: number, negAtA: boolean): number {
+  let x = 0.5 * (a + b);
+  let dxOld = b - a, dx = dxOld;
+  for (let iter = 0; iter < 100; iter++) {
+    const fx = horner(c, o, n, x);
+    if (fx === 0) return x;
+    if (fx < 0 === negAtA) a = x;
+    else b = x;
+    const dfx = horner(d, 0, n - 1, x);
+    const newton = x - fx / dfx;
+    let next: number;
+    if (!(newton > a && newton < b) || Math.abs(2 * fx) > Math.abs(dxOld * dfx)) {
+      dxOld = dx;
+      dx = 0.5 * (b - a);
+      next = a + dx;
+    } else {
+      dxOld = dx;
+      dx = x - newton;
+      next = newton;
+    }
+    if (next === x || !(b > a) || Math.abs(dx) <= 2.2e-16 * Math.abs(x)) return next;
+    x = next;
+  }
+  return x;
 }
 
 /**

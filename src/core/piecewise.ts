@@ -197,6 +197,7 @@ export abstract class PiecewiseCurve {
     const times = this.times, widths = this.widths, c = this.coeffs, stride = this.stride;
     const last = times.length - 2;
     const row = order * (MAX_DEGREE + 1);
+    const fall = FALLING; // one binding lookup, not one per term
     let i = 0;
     let t0 = times[0], next = times[1], h = widths[0], scale = 1 / Math.pow(h, order);
     let ox = 0, oy = d + 1;
@@ -218,8 +219,17 @@ export abstract class PiecewiseCurve {
       }
       const tau = (t - t0) / h;
       let x = 0, y = 0;
+      if (order === 0) {
+        for (let j = d; j >= 0; j--) {
+          x = x * tau + c[ox + j];
+          y = y * tau + c[oy + j];
+        }
+        out[2 * k] = x;
+        out[2 * k + 1] = y;
+        continue;
+      }
       for (let j = d; j >= order; j--) {
-        const f = FALLING[row + j];
+        const f = fall[row + j];
         x = x * tau + c[ox + j] * f;
         y = y * tau + c[oy + j] * f;
       }

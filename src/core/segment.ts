@@ -53,8 +53,9 @@ export function hornerDerivative(
 
 /**
  * Writes the power-basis coefficients of the quintic segment k0 → k1 in τ ∈ [0, 1] into
- * `out[offset..offset+11]`: x0..x5 then y0..y5. Exact basis coefficients (notes §9.2); each
- * c_j is a short sum, rounding a few ulp of the data's magnitude.
+ * `out[offset..offset+11]`: x0..x5 then y0..y5. Exact basis coefficients (notes §9.2), so
+ * c0 = p0, c1 = v0·h, c2 = a0·h²/2 and c3..c5 are short sums in p1 − p0, v·h, a·h²: rounding a
+ * few ulp of the segment's own size (translation does not add error beyond c0).
  */
 export function writeQuinticCoefficients(k0: Knot, k1: Knot, out: Float64Array, offset: number): void {
   const h = k1.t - k0.t;
@@ -66,9 +67,12 @@ export function writeQuinticCoefficients(k0: Knot, k1: Knot, out: Float64Array, 
     out[o] = p0;
     out[o + 1] = v0;
     out[o + 2] = 0.5 * a0;
-    out[o + 3] = -10 * p0 - 6 * v0 - 1.5 * a0 + 0.5 * a1 - 4 * v1 + 10 * p1;
-    out[o + 4] = 15 * p0 + 8 * v0 + 1.5 * a0 - a1 + 7 * v1 - 15 * p1;
-    out[o + 5] = -6 * p0 - 3 * v0 - 0.5 * a0 + 0.5 * a1 - 3 * v1 + 6 * p1;
+    // written in dp = p1 − p0 (exact when p0 ≈ p1), so rounding scales with the segment's
+    // size, not its distance from the origin
+    const dp = p1 - p0;
+    out[o + 3] = 10 * dp - 6 * v0 - 4 * v1 - 1.5 * a0 + 0.5 * a1;
+    out[o + 4] = -15 * dp + 8 * v0 + 7 * v1 + 1.5 * a0 - a1;
+    out[o + 5] = 6 * dp - 3 * v0 - 3 * v1 - 0.5 * a0 + 0.5 * a1;
   }
 }
 

@@ -11,20 +11,24 @@ const along = (t: number, u: Vec2, s: number, ds: number, dds: number, origin: V
   a: [dds * u[0], dds * u[1]],
 });
 
-/** Polyline length with n chords, Richardson-extrapolated from n and 2n (chord error ∝ 1/n²). */
-function polylineLength(s: QuinticSpline, from: number, to: number, n: number): number {
-  const chords = (m: number): number => {
-    let sum = 0;
-    let prev = s.point(from);
-    for (let k = 1; k <= m; k++) {
-      const q = s.point(from + ((to - from) * k) / m);
+/**
+ * Polyline length with n equal-τ chords per segment. It underestimates by about
+ * (1/n)²·∫|c″⊥|²/(24|c′|) dτ per segment, bounded even near cusps (the integrand's spike there has
+ * area ~|c″|), so with n = 20000 the relative error is ≲ 1e-8 for this test's data. (No
+ * Richardson step: at a cusp the chord error is not a smooth function of 1/n.)
+ */
+function polylineLength(s: QuinticSpline, n: number): number {
+  let sum = 0;
+  for (let i = 0; i < s.segmentCount; i++) {
+    const t0 = s.knots[i].t, t1 = s.knots[i + 1].t;
+    let prev = s.point(t0);
+    for (let k = 1; k <= n; k++) {
+      const q = s.point(k === n ? t1 : t0 + ((t1 - t0) * k) / n);
       sum += Math.hypot(q[0] - prev[0], q[1] - prev[1]);
       prev = q;
     }
-    return sum;
-  };
-  const a = chords(n), b = chords(2 * n);
-  return (4 * b - a) / 3;
+  }
+  return sum;
 }
 
 describe("arcLength: closed forms (relative error ≤ 1e-9 claimed, tested at 1e-12 where smooth)", () => {
@@ -77,6 +81,26 @@ describe("arcLength: closed forms (relative error ≤ 1e-9 claimed, tested at 1e
     expectClose(s.arcLength(), exact, 1e-10 * exact);
   });
 
+  it("regression: a straight motion that overshoots by 1e-5 near a knot (once missed by 2e-5)", () => {
+    // Segment 2 (t ∈ [0.1, 0.2042]) rises from −9.87 to 0 but arrives moving down (v1 < 0), so it
+    // overshoots 0 slightly and comes back; the length is the total variation of y.
+    const h = 0.20421810547214564 - 0.1;
+    const y0 = -9.874725341840605, v1 = -0.038513183582805484 * h;
+    const y = (s: number): number => y0 * (1 - 10 * s ** 3 + 15 * s ** 4 - 6 * s ** 5) + v1 * (-4 * s ** 3 + 7 * s ** 4 - 3 * s ** 5);
+    const dy = (s: number): number => y0 * (-30 * s ** 2 + 60 * s ** 3 - 30 * s ** 4) + v1 * (-12 * s ** 2 + 28 * s ** 3 - 15 * s ** 4);
+    let lo = 0.5, hi = 1 - 1e-9; // dy > 0 at 0.5, < 0 just before 1
+    for (let k = 0; k < 200; k++) { const m = (lo + hi) / 2; if (dy(m) > 0) lo = m; else hi = m; }
+    const peak = y(lo);
+    const exact = -y0 + (peak - y0) + (peak - y(1));
+    const s = new QuinticSpline([
+      { t: 0, p: [0, 0], v: [0, 0], a: [0, 0] },
+      { t: 0.1, p: [0, y0], v: [0, 0], a: [0, 0] },
+      { t: 0.20421810547214564, p: [0, 0], v: [0, -0.038513183582805484], a: [0, 0] },
+    ]);
+    expect(peak).toBeGreaterThan(1e-6);
+    expectClose(s.arcLength(), exact, 1e-9 * exact);
+  });
+
   it("is additive over from/to, antisymmetric, zero on an empty interval, and splits at knots", () => {
     fc.assert(
       fc.property(knotsArb(5), fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 3, maxLength: 3 }), (ks, fr) => {
@@ -94,12 +118,12 @@ describe("arcLength: closed forms (relative error ≤ 1e-9 claimed, tested at 1e
     );
   });
 
-  it("agrees with an independent polyline sum (20000 chords, Richardson) to 1e-6 relative", () => {
+  it("agrees with an independent polyline sum (20000 chords per segment) to 1e-6 relative", () => {
     fc.assert(
       fc.property(knotsArb(3), (ks) => {
         const s = new QuinticSpline(ks);
         const L = s.arcLength();
-        const P = polylineLength(s, s.start, s.end, 10000);
+        const P = polylineLength(s, 20000);
         // floor for near-degenerate random data (lengths ~1e-14): rounding of the chord sum
         expectClose(L, P, 1e-6 * L + 1e-12 * dataScale(ks));
       }),
@@ -115,9 +139,10 @@ describe("arcLength: closed forms (relative error ≤ 1e-9 claimed, tested at 1e
         const moved = ks.map((k) => ({ t: k.t, p: ((q) => [q[0] + dx, q[1] + dy] as Vec2)(rot(k.p)), v: rot(k.v), a: rot(k.a) }));
         const L = new QuinticSpline(ks).arcLength();
         const M = new QuinticSpline(moved).arcLength();
+        // the floor: moving p by up to ~70 rounds it by ~1e-14, which is all a tiny curve has
         expectClose(M, L, 1e-9 * L + 1e-12 * dataScale(ks));
         const scaled = ks.map((k) => ({ t: k.t, p: [3 * k.p[0], 3 * k.p[1]] as Vec2, v: [3 * k.v[0], 3 * k.v[1]] as Vec2, a: [3 * k.a[0], 3 * k.a[1]] as Vec2 }));
-        expectClose(new QuinticSpline(scaled).arcLength(), 3 * L, 3e-9 * L);
+        expectClose(new QuinticSpline(scaled).arcLength(), 3 * L, 3e-9 * L + 3e-12 * dataScale(ks));
       }),
     );
   });

@@ -1,0 +1,82 @@
+/**
+ * Small dense-polynomial helpers (power basis, coefficient j of τ^j at index j) for the
+ * analyses in `analysis.ts`. Internal to the core; not re-exported.
+ */
+
+import { polynomialRoots } from "./measure";
+import type { PiecewiseCurve } from "./piecewise";
+
+/** Coefficients of the k-th derivative of Σ c[j] τ^j (length max(1, n − k)). */
+export function polyDerivative(c: ArrayLike<number>, k: number): Float64Array {
+  const n = c.length;
+  const out = new Float64Array(Math.max(1, n - k));
+  for (let j = k; j < n; j++) {
+    let f = 1;
+    for (let r = 0; r < k; r++) f *= j - r;
+    out[j - k] = c[j] * f;
+  }
+  return out;
+}
+
+/** The product of two polynomials. */
+export function polyMul(a: ArrayLike<number>, b: ArrayLike<number>): Float64Array {
+  const out = new Float64Array(a.length + b.length - 1);
+  for (let i = 0; i < a.length; i++) for (let j = 0; j < b.length; j++) out[i + j] += a[i] * b[j];
+  return out;
+}
+
+/** The sum of two polynomials. */
+export function polyAdd(a: ArrayLike<number>, b: ArrayLike<number>): Float64Array {
+  const out = new Float64Array(Math.max(a.length, b.length));
+  for (let i = 0; i < a.length; i++) out[i] += a[i];
+  for (let i = 0; i < b.length; i++) out[i] += b[i];
+  return out;
+}
+
+/** Σ c[j] x^j by Horner. */
+export function polyEval(c: ArrayLike<number>, x: number): number {
+  let s = 0;
+  for (let j = c.length - 1; j >= 0; j--) s = s * x + c[j];
+  return s;
+}
+
+/** Real roots in [lo, hi] (ascending) of Σ c[j] τ^j; [] for the zero polynomial. */
+export function polyRoots(c: ArrayLike<number>, lo = 0, hi = 1): number[] {
+  return polynomialRoots(c, 0, c.length - 1, lo, hi);
+}
+
+/** One segment of a piecewise curve as plain data: times, width and x(τ), y(τ) coefficients. */
+export interface SegmentData {
+  i: number;
+  t0: number;
+  t1: number;
+  h: number;
+  x: Float64Array;
+  y: Float64Array;
+}
+
+/** The curve's segments (copies of the coefficients). */
+export function segments(curve: PiecewiseCurve): SegmentData[] {
+  const out: SegmentData[] = [];
+  for (let i = 0; i < curve.segmentCount; i++) {
+    const c = curve.coefficients(i);
+    const t0 = curve.knots[i].t, t1 = curve.knots[i + 1].t;
+    out.push({ i, t0, t1, h: t1 - t0, x: Float64Array.from(c.x), y: Float64Array.from(c.y) });
+  }
+  return out;
+}
+
+/** Global time of local τ in a segment: exactly t0 at τ = 0 and t1 at τ = 1. */
+export function timeAt(seg: SegmentData, tau: number): number {
+  if (tau <= 0) return seg.t0;
+  if (tau >= 1) return seg.t1;
+  return Math.min(seg.t1, seg.t0 + tau * seg.h);
+}
+
+/** Sorted, de-duplicated numbers within [0, 1], always including 0 and 1. */
+export function breakpoints(extra: readonly number[]): number[] {
+  const all = [0, 1, ...extra.filter((x) => x >= 0 && x <= 1)].sort((a, b) => a - b);
+  const out: number[] = [];
+  for (const x of all) if (out.length === 0 || x !== out[out.length - 1]) out.push(x);
+  return out;
+}
