@@ -75,6 +75,9 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.stage = new SizedCanvas(this.layout.canvas, () => {
       if (this.fitPending && this.stage.width > 0) this.fitNow("silent");
       this.scheduler.request();
+      // The first size arrives in a ResizeObserver callback, after layout and before paint:
+      // drawing right away puts the curve into the page's first paint instead of a frame later.
+      if (this.scheduler.frames === 0) this.scheduler.flush();
     });
     this.handles = new HandleLayer(
       (id, ev) => this.onHandleKey(id, ev),
@@ -99,11 +102,11 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   connectedCallback(): void {
-    this.stage.connect();
-    this.panels.connect();
     this.darkQuery = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
     this.darkQuery?.addEventListener("change", this.onSchemeChange);
     this.applyTheme();
+    this.panels.connect();
+    this.stage.connect();
     this.scheduler.request();
   }
 
