@@ -2,11 +2,14 @@ import "./element/register";
 import type { QuinticHermiteApplet } from "./element/applet-element";
 import { reportFrameHeight } from "./embed/frame-height";
 import { wireShareBar } from "./embed/share-bar";
+import { readSavedWork, saveWork } from "./embed/saved-work";
 import { decodeHash, encodeHash } from "./model/hash";
 import type { AppState } from "./model/state";
 
 // The standalone page: the element plus URL-hash sync, so a reload or a shared link gives
 // the same applet. A link that can't be read shows a visible error and the default curve.
+// Local storage keeps the last work as a fallback when the hash is gone; a bad link never
+// overwrites it (only the user's own edits are saved).
 // `?embed` hides the page chrome (for iframes); framed, the page reports its height.
 const applet = document.getElementById("applet") as QuinticHermiteApplet;
 const errorBox = document.getElementById("page-error") as HTMLElement;
@@ -19,7 +22,10 @@ function showError(message: string): void {
 
 function loadFromHash(): void {
   const hash = location.hash.replace(/^#/, "");
-  if (!hash) return;
+  if (!hash) {
+    restoreSavedWork();
+    return;
+  }
   const parsed = decodeHash(hash);
   if (!parsed.ok) {
     showError(`This link could not be read (${parsed.error}). Showing the default curve instead.`);
@@ -29,12 +35,23 @@ function loadFromHash(): void {
   applet.setState(parsed.value);
 }
 
+/** No hash: bring back the last work from local storage, if it is still valid. */
+function restoreSavedWork(): void {
+  const saved = readSavedWork();
+  if (!saved) return;
+  const parsed = decodeHash(saved);
+  if (!parsed.ok) return;
+  applet.setState(parsed.value);
+  writeHash(parsed.value);
+}
+
 let lastWritten = "";
 function writeHash(state: AppState): void {
   const hash = encodeHash(state);
   if (hash === lastWritten) return;
   lastWritten = hash;
   history.replaceState(null, "", `#${hash}`);
+  saveWork(hash);
 }
 
 if (new URLSearchParams(location.search).has("embed")) document.body.classList.add("embed");

@@ -2,11 +2,12 @@ import { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { Vec2 } from "../core/index";
 import { HIT_RADIUS, IDLE, draggedHandle, hitTest, keyMove, nearestT, shouldZoom, step, wheelZoomFactor } from "../input/index";
 import type { DragState, Effect, InputEvent, PointerKind } from "../input/index";
-import type { AppState, HandleId } from "../model/state";
+import type { AppState, HandleId, ViewState } from "../model/state";
 import { defaultState } from "../model/defaults";
 import { parseState, serializeState } from "../model/parse-state";
 import { handleIds, handleKey, handleLabel, handlePosition, handleRole } from "../model/handles";
-import { appendKnotAt, moveHandle, removeKnot, splitSegment } from "../model/commands";
+import { appendKnotAt, moveHandle, removeKnot, setView, splitSegment } from "../model/commands";
+import { MIN_VIEW_SPAN } from "../model/limits";
 import { fitView } from "../model/fit-view";
 import { History as UndoHistory } from "../model/history";
 import { lightPalette, darkPalette } from "../view/palette";
@@ -364,12 +365,22 @@ export class QuinticHermiteApplet extends HTMLElement {
       .map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
   }
 
+  /** Whether the handle nearest `pos` (within the hit radius) is a locked one. */
+  private lockedHit(vp: Viewport, pos: Vec2): boolean {
+    if (this.config.locked.size === 0) return false;
+    const all = handleIds(this.state).map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
+    const hit = hitTest(all, pos);
+    return !!hit && this.config.isLocked(hit);
+  }
+
   private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
     const pos = this.stage.pointer(ev) as Vec2;
     const vp = this.viewport();
     let input: InputEvent;
     if (type === "down") {
       if (!this.matches(":focus-within")) this.layout.stage.focus({ preventScroll: true });
+      // Pressing a locked handle does nothing (not even a pan): the student sees it is held.
+      if (!this.config.readonly && this.lockedHit(vp, pos)) return;
       const points = this.hitPoints(vp);
       const hit = hitTest(points, pos);
       const handleScreen = hit ? points.find((p) => handleKey(p.id) === handleKey(hit))!.screen : null;
@@ -382,6 +393,9 @@ export class QuinticHermiteApplet extends HTMLElement {
       input = { type, pointerId: ev.pointerId, pos };
     }
     this.run(input, vp);
+    // A gesture ended: bring canvas and handle elements up to date now, so whatever reads them
+    // next (a test, a screen reader) sees the final positions, not the previous frame's.
+    if (type === "up" || type === "cancel") this.scheduler.flush();
     if (type === "hover") {
       const hit = (input as { hit: HandleId | null }).hit;
       const changed = (hit ? handleKey(hit) : "") !== (this.hovered ? handleKey(this.hovered) : "");
@@ -426,10 +440,10 @@ export class QuinticHermiteApplet extends HTMLElement {
         this.dragStart = null;
         break;
       case "pan":
-        this.commit({ ...this.state, view: panView(vp, effect.dx, effect.dy) }, "silent");
+        this.setViewSilently(panView(vp, effect.dx, effect.dy));
         return this.viewport();
       case "pinch":
-        this.commit({ ...this.state, view: zoomView(vp, effect.factor, effect.center) }, "silent");
+        this.setViewSilently(zoomView(vp, effect.factor, effect.center));
         return this.viewport();
       case "cursor":
         canvas.style.cursor = effect.cursor;
@@ -445,7 +459,17 @@ export class QuinticHermiteApplet extends HTMLElement {
     ev.preventDefault();
     const factor = wheelZoomFactor(ev.deltaY, ev.deltaMode as 0 | 1 | 2, ev.ctrlKey);
     const vp = this.viewport();
-    this.commit({ ...this.state, view: zoomView(vp, factor, this.stage.pointer(ev) as Vec2) }, "silent");
+    this.setViewSilently(zoomView(vp, factor, this.stage.pointer(ev) as Vec2));
+  }
+
+  /**
+   * Pan/zoom: a view change that is no edit (no history, no event). Views narrower than
+   * MIN_VIEW_SPAN or beyond MAX_VIEW are refused, so zooming can't reach float breakdown.
+   */
+  private setViewSilently(view: ViewState): void {
+    const span = Math.min(view.xmax - view.xmin, view.ymax - view.ymin);
+    if (!(span >= MIN_VIEW_SPAN)) return;
+    this.commit(setView(this.state, view), "silent");
   }
 
   /**
@@ -496,6 +520,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     ev.preventDefault();
     this.commit(moveHandle(this.state, id, next), "change");
     this.announce(id);
+    this.scheduler.flush();
   }
 
   private onHostKey(ev: KeyboardEvent): void {

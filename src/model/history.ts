@@ -16,7 +16,7 @@ export interface HistoryValue<S> {
 }
 
 /** Default number of undo steps kept. */
-export const HISTORY_LIMIT = 200;
+export const HISTORY_LIMIT = 1000;
 
 /** A history holding only `present`. */
 export function createHistory<S>(present: S, limit: number = HISTORY_LIMIT): HistoryValue<S> {

@@ -32,6 +32,7 @@ export async function settle(page: Page, selector = "quintic-hermite-applet"): P
 
 /** The page coordinates of a handle: the centre of its focusable element over the canvas. */
 export async function handleCenter(page: Page, name: string | RegExp, scope?: Locator): Promise<{ x: number; y: number }> {
+  await settle(page);
   const root = scope ?? page;
   const button = root.getByRole("button", { name: typeof name === "string" ? new RegExp(`^${name}[:,]`) : name });
   const box = await button.boundingBox();

@@ -54,7 +54,7 @@ describe("History", () => {
     expect(canUndo(h)).toBe(false);
     h = redo(redo(redo(h)));
     expect(h.present).toBe(10);
-    expect(createHistory(0).limit).toBe(200);
+    expect(createHistory(0).limit).toBe(1000);
   });
 
   test("a drag is one entry: begin, replace many times, commit", () => {
