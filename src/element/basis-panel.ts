@@ -51,7 +51,6 @@ export class BasisPanel {
   draw(): void {
     const s = this.host.state();
     if (!s.basis.visible) return;
-    this.plot.measure();
     const ctx = this.plot.context();
     if (!ctx) return;
     const { tau, label } = this.local();

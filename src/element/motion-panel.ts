@@ -56,7 +56,6 @@ export class MotionPanel {
   /** Draws the plot (inside the frame). */
   draw(): void {
     if (!this.host.state().motion) return;
-    this.plot.measure();
     const ctx = this.plot.context();
     if (!ctx) return;
     drawMotionPlot(ctx, { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.spline(), t: this.host.state().t });
