@@ -14,3 +14,33 @@ export { ARC_LENGTH_TOLERANCE, polynomialRoots, signedCurvature } from "./measur
 export { gaussLegendre, type QuadratureRule } from "./quadrature";
 export { interpolateSixPoints, shortestAcceleration } from "./exercises";
 export { uniformTimes } from "./times";
+export {
+  chordDeviation,
+  closestPoint,
+  interiorMinSpeed,
+  limitViolations,
+  obstacleHits,
+  sampleTimes,
+  selfIntersection,
+  selfIntersects,
+  type ChordDeviation,
+  type ClosestPoint,
+  type LimitReport,
+  type MotionLimits,
+  type ObstacleHit,
+  type Rect,
+  type SelfCrossing,
+  type TInterval,
+  type TValue,
+} from "./analysis";
+export {
+  curvatureComb,
+  motionProfile,
+  parabolaAt,
+  parabolaControls,
+  playbackElapsed,
+  playbackT,
+  quadraticBezier,
+  type MotionProfile,
+  type PlaybackPosition,
+} from "./motion";

@@ -29,6 +29,20 @@ export interface QuinticHermiteState {
   t: number;
   /** Piecewise mode: show the |c′|, |c″|, |c‴| plots. */
   motion: boolean;
+  /** Play: seconds for t to run from start to end; loop or stop at the end. */
+  play: { duration: number; loop: boolean };
+  /** Show the curvature comb on the curve. */
+  comb: boolean;
+  /** Figure 7: three quintic paths whose points control a moving parabola, or null. */
+  figure7: { paths: [QuinticHermiteKnot, QuinticHermiteKnot][] } | null;
+  /** Exercise 1: six points and their times, or null. */
+  sixPoints: { points: QuinticHermiteVec2[]; times: number[] } | null;
+  /** Exercise 3: the time interval [t0, t1] the segment is read on (knots stay at 0 and 1). */
+  interval: [number, number];
+  /** Optional maximum speed and acceleration (null: none). */
+  limits: { speed: number | null; acceleration: number | null };
+  /** Rectangular obstacles in world units. */
+  obstacles: { xmin: number; ymin: number; xmax: number; ymax: number }[];
 }
 
 /** Events: `input` while a handle moves, `change` when an edit ends; detail is the new state. */

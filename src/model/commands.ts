@@ -14,3 +14,26 @@ export {
 } from "./knot-commands";
 export { setBasis, setCubic, setCursor, setMotion, setView, toggleBasisFunction } from "./display-commands";
 export { fitView, fittedView } from "./fit-view";
+export {
+  addObstacle,
+  figure7Splines,
+  moveObstacle,
+  removeObstacle,
+  resizeObstacle,
+  setComb,
+  setFigure7,
+  setFigure7Value,
+  setLimits,
+  setPlay,
+} from "./motion-commands";
+export {
+  clearSixPoints,
+  loadSixPoints,
+  scaledData,
+  setInterval,
+  setSixPoints,
+  setTimeInterval,
+  shortestAccelerationCommand,
+  type ScaledData,
+  type ShortestAccelerationResult,
+} from "./exercise-commands";

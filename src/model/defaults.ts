@@ -1,6 +1,7 @@
 import { knotsFromHandles, type Knot, type Vec2 } from "../core/index";
 import { fittedView } from "./fit-view";
-import type { AppState, BasisState } from "./state";
+import { DEFAULT_DURATION } from "./limits";
+import type { AppState, BasisState, LimitsState, PlayState } from "./state";
 
 /**
  * The default segment's handles q0..q5: an S-shaped quintic from (0, 0) to (4, 0), point-symmetric
@@ -19,12 +20,30 @@ export function defaultKnotTimes(n: number): number[] {
   return Array.from({ length: n }, (_, i) => i);
 }
 
+/** Playback: 4 seconds, no loop. */
+export function defaultPlay(): PlayState {
+  return { duration: DEFAULT_DURATION, loop: false };
+}
+
+/** No motion limits. */
+export function defaultLimits(): LimitsState {
+  return { speed: null, acceleration: null };
+}
+
+/** The default times of exercise 1's six points: 0, 0.2, …, 1. */
+export function defaultSixTimes(): number[] {
+  return [0, 0.2, 0.4, 0.6, 0.8, 1];
+}
+
 /** The default segment's two knots (t = 0 and 1), fresh objects on every call. */
 export function defaultKnots(): Knot[] {
   return knotsFromHandles(DEFAULT_HANDLES).map((k) => ({ t: k.t, p: k.p, v: k.v, a: k.a }));
 }
 
-/** The applet's starting state: the default segment, view fitted with margin, cursor t = 0.5. */
+/**
+ * The applet's starting state: the default segment, view fitted with margin, cursor t = 0.5;
+ * play 4 s without loop, no comb, no figure 7, no six points, interval [0, 1], no limits, no obstacles.
+ */
 export function defaultState(): AppState {
   const knots = defaultKnots();
   return {
@@ -36,5 +55,12 @@ export function defaultState(): AppState {
     view: fittedView(knots),
     t: 0.5,
     motion: false,
+    play: defaultPlay(),
+    comb: false,
+    figure7: null,
+    sixPoints: null,
+    interval: [0, 1],
+    limits: defaultLimits(),
+    obstacles: [],
   };
 }

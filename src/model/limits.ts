@@ -15,3 +15,17 @@ export const MIN_VIEW_SPAN = 1e-6;
 
 /** Fraction of the content's larger span added on every side by fitView. */
 export const VIEW_MARGIN = 0.08;
+
+/** Shortest and longest playback duration, in seconds; the default. */
+export const MIN_DURATION = 0.5;
+export const MAX_DURATION = 120;
+export const DEFAULT_DURATION = 4;
+
+/** Most obstacles a state may hold. */
+export const MAX_OBSTACLES = 100;
+
+/** Largest speed or acceleration limit (larger limits could never be reached by drawable data). */
+export const MAX_LIMIT = 1e12;
+
+/** Shortest exercise-3 interval t1 − t0 (so v/h and a/h² stay finite for any stored data). */
+export const MIN_INTERVAL = 1e-9;

@@ -4,6 +4,7 @@ import { defaultBasis } from "./defaults";
 import { fittedView } from "./fit-view";
 import { MAX_VIEW } from "./limits";
 import { parseKnots } from "./parse-knots";
+import { parseFigure7, parseInterval, parseLimits, parseObstacles, parsePlay, parseSixPoints } from "./parse-extras";
 import { err, ok, type Result } from "./result";
 import type { AppState, BasisState, Mode, ViewState } from "./state";
 
@@ -110,7 +111,42 @@ function parseUnchecked(input: unknown): Result<AppState> {
     motion = r.value;
   }
 
-  return ok({ version: 1, mode: mode.value, knots: k, chain, basis: basis.value, view, t, motion });
+  const play = parsePlay(rec.play);
+  if (!play.ok) return play;
+  let comb = false;
+  if (rec.comb !== undefined) {
+    const r = readBoolean(rec.comb, "comb");
+    if (!r.ok) return r;
+    comb = r.value;
+  }
+  const figure7 = parseFigure7(rec.figure7);
+  if (!figure7.ok) return figure7;
+  const sixPoints = parseSixPoints(rec.sixPoints);
+  if (!sixPoints.ok) return sixPoints;
+  const interval = parseInterval(rec.interval);
+  if (!interval.ok) return interval;
+  const limits = parseLimits(rec.limits);
+  if (!limits.ok) return limits;
+  const obstacles = parseObstacles(rec.obstacles);
+  if (!obstacles.ok) return obstacles;
+
+  return ok({
+    version: 1,
+    mode: mode.value,
+    knots: k,
+    chain,
+    basis: basis.value,
+    view,
+    t,
+    motion,
+    play: play.value,
+    comb,
+    figure7: figure7.value,
+    sixPoints: sixPoints.value,
+    interval: interval.value,
+    limits: limits.value,
+    obstacles: obstacles.value,
+  });
 }
 
 /**
@@ -119,7 +155,10 @@ function parseUnchecked(input: unknown): Result<AppState> {
  * knot times are errors whose message starts with the field path, e.g.
  * `knots[1].v[0]: expected a finite number, got "abc"`.
  * Lenient where it is harmless: `basis` (or any of its fields), `view` (fitted to the curve),
- * `t` (middle of the range), `motion` (false) and `chain` (null) may be missing; segment-mode
+ * `t` (middle of the range), `motion` (false) and `chain` (null) may be missing, and so may the
+ * motion-and-exercises fields (defaults: play {duration 4, loop false}, comb false, figure7 null,
+ * sixPoints null (its times default to 0, 0.2, …, 1), interval [0, 1], limits {speed null,
+ * acceleration null}, obstacles []; play and limits may be partial); segment-mode
  * knots may omit t; `t` is clamped into the knots' range; `chain` is dropped in piecewise mode;
  * unknown fields are ignored; −0 becomes 0. Never throws; the result shares nothing with `input`.
  */
@@ -147,5 +186,15 @@ export function serializeState(state: AppState): AppState {
     view: { xmin: state.view.xmin, xmax: state.view.xmax, ymin: state.view.ymin, ymax: state.view.ymax },
     t: state.t,
     motion: state.motion,
+    play: { duration: state.play.duration, loop: state.play.loop },
+    comb: state.comb,
+    figure7: state.figure7 === null ? null : { paths: state.figure7.paths.map((p) => copyKnots(p) as [Knot, Knot]) },
+    sixPoints:
+      state.sixPoints === null
+        ? null
+        : { points: state.sixPoints.points.map((p) => [p[0], p[1]] as const), times: [...state.sixPoints.times] },
+    interval: [state.interval[0], state.interval[1]],
+    limits: { speed: state.limits.speed, acceleration: state.limits.acceleration },
+    obstacles: state.obstacles.map((o) => ({ xmin: o.xmin, ymin: o.ymin, xmax: o.xmax, ymax: o.ymax })),
   };
 }

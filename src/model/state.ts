@@ -1,4 +1,4 @@
-import type { Knot } from "../core/index";
+import type { Knot, Rect, Vec2 } from "../core/index";
 
 /** Which curve the applet edits: one quintic segment (q0..q5) or a C² chain of segments. */
 export type Mode = "segment" | "piecewise";
@@ -39,7 +39,51 @@ export interface AppState {
   t: number;
   /** Piecewise mode: show the |c′|, |c″|, |c‴| plots along the chain. */
   motion: boolean;
+  /** "Play": the time a run from start to end takes, and whether it repeats. */
+  play: PlayState;
+  /** Draw the curvature comb on the curve. Display only. */
+  comb: boolean;
+  /** Figure 7's moving parabola: three control-point paths, or null when not shown. */
+  figure7: Figure7State | null;
+  /** Exercise 1's six points and times, or null. The curve is set from them by `loadSixPoints`. */
+  sixPoints: SixPointsState | null;
+  /**
+   * Exercise 3: the segment's time interval [t0, t1] (t0 < t1, finite, |t| ≤ MAX_COORD, t1 − t0 ≥
+   * MIN_INTERVAL). Display only: the stored knots stay at t = 0 and 1 (the unit data, v·h, a·h²);
+   * `scaledData` gives the same curve's data w.r.t. t on [t0, t1]. Default [0, 1].
+   */
+  interval: [number, number];
+  /** Optional motion limits (null = none; positive finite ≤ MAX_LIMIT when set). */
+  limits: LimitsState;
+  /** Rectangular obstacles, at most MAX_OBSTACLES, each finite with xmin < xmax, ymin < ymax. */
+  obstacles: ObstacleState[];
 }
+
+/** Playback settings: `duration` seconds for t to run from start to end (MIN_DURATION..MAX_DURATION, default 4); `loop` repeats (default false). */
+export interface PlayState {
+  duration: number;
+  loop: boolean;
+}
+
+/** Figure 7: `paths[i]` is control point p_i's quintic Hermite path, two knots at t = 0 and 1; exactly 3 paths. */
+export interface Figure7State {
+  paths: [Knot, Knot][];
+}
+
+/** Exercise 1: six points (|coordinate| ≤ MAX_COORD) and their six strictly increasing times. */
+export interface SixPointsState {
+  points: Vec2[];
+  times: number[];
+}
+
+/** Maximum speed |c′| (length per unit t) and acceleration |c″| (per unit t²); null = no limit. */
+export interface LimitsState {
+  speed: number | null;
+  acceleration: number | null;
+}
+
+/** An obstacle: an axis-aligned rectangle in world units. */
+export type ObstacleState = Rect;
 
 /** Identifies one draggable handle: knot index and which of its three handles. */
 export interface HandleId {

@@ -52,6 +52,39 @@ export function expectValidState(state: AppState): void {
   finite(state.t, Infinity);
   expect(state.t).toBeGreaterThanOrEqual(state.knots[0].t);
   expect(state.t).toBeLessThanOrEqual(state.knots[state.knots.length - 1].t);
+  // motion and exercises
+  expect(state.play.duration).toBeGreaterThanOrEqual(0.5);
+  expect(state.play.duration).toBeLessThanOrEqual(120);
+  expect(typeof state.play.loop).toBe("boolean");
+  expect(typeof state.comb).toBe("boolean");
+  if (state.figure7 !== null) {
+    expect(state.figure7.paths).toHaveLength(3);
+    for (const path of state.figure7.paths) chain(path, true);
+  }
+  if (state.sixPoints !== null) {
+    expect(state.sixPoints.points).toHaveLength(6);
+    state.sixPoints.points.forEach(vec);
+    expect(state.sixPoints.times).toHaveLength(6);
+    state.sixPoints.times.forEach((t, i) => {
+      finite(t, MAX_COORD);
+      if (i > 0) expect(t).toBeGreaterThan(state.sixPoints!.times[i - 1]);
+    });
+  }
+  expect(state.interval).toHaveLength(2);
+  state.interval.forEach((t) => finite(t, MAX_COORD));
+  expect(state.interval[1] - state.interval[0]).toBeGreaterThanOrEqual(1e-9);
+  for (const l of [state.limits.speed, state.limits.acceleration]) {
+    if (l !== null) {
+      finite(l, 1e12);
+      expect(l).toBeGreaterThan(0);
+    }
+  }
+  expect(state.obstacles.length).toBeLessThanOrEqual(100);
+  for (const o of state.obstacles) {
+    for (const x of [o.xmin, o.ymin, o.xmax, o.ymax]) finite(x, MAX_COORD);
+    expect(o.xmin).toBeLessThan(o.xmax);
+    expect(o.ymin).toBeLessThan(o.ymax);
+  }
 }
 
 const coord = fc.double({ min: -100, max: 100, noNaN: true, noDefaultInfinity: true }).map((x) => (x === 0 ? 0 : x));
@@ -73,6 +106,43 @@ export function chainArb(maxKnots = 7): fc.Arbitrary<Knot[]> {
     });
 }
 
+const clean0 = (x: number): number => (x === 0 ? 0 : x);
+const rectArb = fc
+  .tuple(coord, coord, fc.double({ min: 0.01, max: 50, noNaN: true }), fc.double({ min: 0.01, max: 50, noNaN: true }))
+  .map(([x, y, w, h]) => ({ xmin: x, ymin: y, xmax: x + w, ymax: y + h }));
+const limitArb = fc.option(fc.double({ min: 1e-3, max: 1e6, noNaN: true }), { nil: null });
+
+/** Valid values of the motion-and-exercises fields of AppState (random play, comb, interval, limits, obstacles, figure 7, six points). */
+export const extrasArb = fc
+  .record({
+    duration: fc.double({ min: 0.5, max: 120, noNaN: true }),
+    loop: fc.boolean(),
+    comb: fc.boolean(),
+    t0: fc.double({ min: -100, max: 100, noNaN: true }).map(clean0),
+    span: fc.double({ min: 0.01, max: 100, noNaN: true }),
+    speed: limitArb,
+    acceleration: limitArb,
+    obstacles: fc.array(rectArb, { maxLength: 4 }),
+    figure7: fc.option(fc.array(fc.tuple(vec2Arb, vec2Arb, vec2Arb, vec2Arb, vec2Arb, vec2Arb), { minLength: 3, maxLength: 3 }), { nil: null }),
+    six: fc.option(fc.array(vec2Arb, { minLength: 6, maxLength: 6 }), { nil: null }),
+  })
+  .map((r) => ({
+    play: { duration: r.duration, loop: r.loop },
+    comb: r.comb,
+    figure7:
+      r.figure7 === null
+        ? null
+        : {
+            paths: r.figure7.map(
+              (q) => [{ t: 0, p: q[0], v: q[1], a: q[2] }, { t: 1, p: q[3], v: q[4], a: q[5] }] as [Knot, Knot],
+            ),
+          },
+    sixPoints: r.six === null ? null : { points: r.six, times: [0, 0.2, 0.4, 0.6, 0.8, 1] },
+    interval: [r.t0, r.t0 + r.span] as [number, number],
+    limits: { speed: r.speed, acceleration: r.acceleration },
+    obstacles: r.obstacles,
+  }));
+
 /** A valid state in either mode; segment states may carry a chain. */
 export const stateArb: fc.Arbitrary<AppState> = fc
   .record({
@@ -85,6 +155,7 @@ export const stateArb: fc.Arbitrary<AppState> = fc
     cubic: fc.boolean(),
     motion: fc.boolean(),
     tau: fc.double({ min: 0, max: 1, noNaN: true }),
+    extras: extrasArb,
   })
   .map((r): AppState => {
     const knots: Knot[] =
@@ -107,6 +178,7 @@ export const stateArb: fc.Arbitrary<AppState> = fc
       view: { xmin: -500, xmax: 500, ymin: -400, ymax: 400 },
       t: clean(Math.min(t1, Math.max(t0, t0 + r.tau * (t1 - t0)))),
       motion: r.motion,
+      ...r.extras,
     };
   });
 

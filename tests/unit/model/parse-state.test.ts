@@ -39,9 +39,10 @@ describe("parseState accepts", () => {
     expect(parseState(s)).toEqual({ ok: true, value: s });
   });
 
-  test("a valid piecewise state as given", () => {
+  test("a valid piecewise state as given (the motion-and-exercises fields, missing, get their defaults)", () => {
     const r = parseState(base());
-    expect(r.ok && r.value).toEqual(base());
+    const extras = { play: { duration: 4, loop: false }, comb: false, figure7: null, sixPoints: null, interval: [0, 1], limits: { speed: null, acceleration: null }, obstacles: [] };
+    expect(r.ok && r.value).toEqual({ ...base(), ...extras });
   });
 
   test("a hand-written partial segment state, filling defaults and fitting the view", () => {
