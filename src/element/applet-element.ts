@@ -134,6 +134,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   setState(input: unknown): void {
     const parsed = parseState(input);
     if (!parsed.ok) throw new Error(`setState: ${parsed.error}`);
+    this.endGesture();
     this.fitPending = false;
     this.commit(parsed.value, "silent");
     this.history.push(this.state);
@@ -162,8 +163,20 @@ export class QuinticHermiteApplet extends HTMLElement {
     return this.scheduler.frames;
   }
 
+  /** Drops a gesture in progress (the state it started from is being replaced). */
+  private endGesture(): void {
+    if (this.machine.kind === "idle") return;
+    const m = this.machine;
+    for (const id of m.kind === "pinching" ? [m.a.pointerId, m.b.pointerId] : [m.pointerId]) {
+      if (this.layout.canvas.hasPointerCapture(id)) this.layout.canvas.releasePointerCapture(id);
+    }
+    this.machine = IDLE;
+    this.dragStart = null;
+  }
+
   /** @internal State replacement used by attribute handling: no history, events optional. */
   replaceState(next: AppState, opts: { fit?: boolean } = {}): void {
+    this.endGesture();
     if (opts.fit) this.fitPending = true;
     this.state = next;
     this.history.reset(next);
@@ -506,6 +519,9 @@ export class QuinticHermiteApplet extends HTMLElement {
     if ((ev.key === "Delete" || ev.key === "Backspace") && this.state.mode === "piecewise") {
       ev.preventDefault();
       if (this.state.knots.length <= 2) return;
+      // A drag in progress ends here (as it stands), so it can't go on with a knot that is gone.
+      if (this.machine.kind === "dragging") this.history.push(this.state);
+      this.endGesture();
       this.commit(removeKnot(this.state, id.knot), "change");
       this.layout.live.textContent = `Knot ${id.knot} removed; ${this.state.knots.length} knots left`;
       this.scheduler.flush();
@@ -541,6 +557,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   private announce(id: HandleId): void {
+    if (id.knot >= this.state.knots.length) return;
     const [x, y] = handlePosition(this.state, id);
     this.layout.live.textContent = `${handleLabel(this.state, id)} at x ${x.toFixed(2)}, y ${y.toFixed(2)}`;
   }

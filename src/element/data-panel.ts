@@ -10,6 +10,15 @@ import type { PanelHost } from "./panel-host";
 
 const FIELD_NAMES = { p: "position", v: "velocity", a: "acceleration" } as const;
 
+/** A long chain lists this many knots at a time (a window around the cursor), so typing stays instant. */
+const MAX_KNOT_ROWS = 12;
+
+/** First knot of the window: the cursor's segment a third of the way down the list. */
+function windowStart(s: AppState, segment: number): number {
+  if (s.knots.length <= MAX_KNOT_ROWS) return 0;
+  return Math.max(0, Math.min(s.knots.length - MAX_KNOT_ROWS, segment - 3));
+}
+
 /**
  * The numbers behind the picture, editable: in segment mode p0, v0, a0, p1, v1, a1 and q0..q5;
  * in piecewise mode each knot's t, p, v, a. Typing a valid number applies it at once.
@@ -17,16 +26,21 @@ const FIELD_NAMES = { p: "position", v: "velocity", a: "acceleration" } as const
 export class DataPanel {
   readonly root: HTMLElement;
   private readonly grid = new NumberGrid("Hermite data and handles");
+  private readonly note = h("p", { class: "readout", hidden: true });
 
   constructor(private readonly host: PanelHost) {
-    this.root = h("section", { class: "panel data", "aria-label": "Data" }, [h("h3", { text: "Data" }), this.grid.root]);
+    this.root = h("section", { class: "panel data", "aria-label": "Data" }, [h("h3", { text: "Data" }), this.note, this.grid.root]);
   }
 
   /** Rebuilds rows when the mode or knot count changed, else refreshes the values. */
   update(): void {
     const s = this.host.state();
-    const rows = s.mode === "segment" ? this.segmentRows(s) : this.chainRows(s);
-    this.grid.update(rows, `${s.mode}:${s.knots.length}:${this.host.readonly()}`);
+    const first = s.mode === "segment" ? 0 : windowStart(s, this.host.spline().segmentIndex(s.t));
+    const rows = s.mode === "segment" ? this.segmentRows(s) : this.chainRows(s, first);
+    this.grid.update(rows, `${s.mode}:${s.knots.length}:${first}:${this.host.readonly()}`);
+    const shown = Math.min(s.knots.length, first + MAX_KNOT_ROWS) - first;
+    this.note.hidden = s.mode === "segment" || shown === s.knots.length;
+    this.note.textContent = `Knots ${first}–${first + shown - 1} of ${s.knots.length}, around the t cursor (move it to see others).`;
     for (const input of this.root.querySelectorAll("input")) input.readOnly = this.host.readonly();
   }
 
@@ -51,14 +65,15 @@ export class DataPanel {
     return [...vectorRows, ...handleRows];
   }
 
-  private chainRows(s: AppState): NumberRow[] {
+  private chainRows(s: AppState, first: number): NumberRow[] {
     const rows: NumberRow[] = [];
-    s.knots.forEach((_, k) => {
+    const last = Math.min(s.knots.length, first + MAX_KNOT_ROWS);
+    for (let k = first; k < last; k++) {
       rows.push({ label: `knot ${k}`, fields: [this.timeField(k)], separator: k > 0 });
       for (const field of ["p", "v", "a"] as const) {
         rows.push({ label: `${field}${k}`, title: `knot ${k} ${FIELD_NAMES[field]}`, fields: this.vectorFields(`knot ${k} ${field}`, k, field) });
       }
-    });
+    }
     return rows;
   }
 

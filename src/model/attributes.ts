@@ -14,6 +14,9 @@ export type ControlsMode = "full" | "minimal" | "none";
 /** Colour theme; "auto" follows prefers-color-scheme. */
 export type Theme = "light" | "dark" | "auto";
 
+/** Longest value read for the short attributes (handles, view): six pairs of long numbers fit easily. */
+export const MAX_SHORT_ATTRIBUTE = 2000;
+
 function shown(value: string): string {
   return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
 }
@@ -30,7 +33,12 @@ function oneOf<T extends string>(name: string, choices: readonly T[], value: str
  * spaces around the comma are allowed. Numbers as parseNumberInput reads them.
  */
 export function parseHandlesAttr(value: string): Result<Vec2[]> {
-  const text = value.trim().replace(/\s*,\s*/g, ",");
+  if (value.length > MAX_SHORT_ATTRIBUTE) return err(`handles: too long (${value.length} characters; at most ${MAX_SHORT_ATTRIBUTE})`);
+  // Spaces around commas are allowed; split/trim instead of /\s*,\s*/, which backtracks quadratically.
+  const text = value
+    .split(",")
+    .map((part) => part.trim())
+    .join(",");
   const pairs = text === "" ? [] : text.split(/\s+/);
   if (pairs.length !== 6) {
     return err(`handles: expected six "x,y" pairs (q0..q5), got ${pairs.length}`);
@@ -136,6 +144,7 @@ export function parseControlsAttr(value: string): Result<ControlsMode> {
 
 /** `view="xmin xmax ymin ymax"`: four finite numbers (whitespace or commas) with xmin < xmax, ymin < ymax. */
 export function parseViewAttr(value: string): Result<ViewState> {
+  if (value.length > MAX_SHORT_ATTRIBUTE) return err(`view: too long (${value.length} characters; at most ${MAX_SHORT_ATTRIBUTE})`);
   const tokens = value.trim().split(/[\s,]+/).filter((s) => s !== "");
   if (tokens.length !== 4) return err(`view: expected four numbers "xmin xmax ymin ymax", got ${shown(value)}`);
   const names = ["xmin", "xmax", "ymin", "ymax"] as const;

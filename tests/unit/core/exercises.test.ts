@@ -154,7 +154,10 @@ describe("Exercise 5: shortestAcceleration", () => {
         const b1: Knot = { t: 1, p: p1, v: v1, a: which === "a0" ? other : [0, 0] };
         const best = shortestAcceleration(b0, b1, which);
         const L = lengthWith(which, best, b0, b1);
-        expect(L).toBeLessThanOrEqual(lengthWith(which, [0, 0], b0, b1) + 1e-12);
+        // Both lengths come from arcLength, accurate to 1e-9 relative each: when the start is
+        // already optimal, the two may differ by that much without the optimizer getting worse.
+        const L0 = lengthWith(which, [0, 0], b0, b1);
+        expect(L).toBeLessThanOrEqual(L0 + 2e-9 * L0 + 1e-12);
         for (let k = 0; k < 8; k++) {
           const th = (2 * Math.PI * k) / 8;
           expect(lengthWith(which, [best[0] + 0.01 * Math.cos(th), best[1] + 0.01 * Math.sin(th)], b0, b1)).toBeGreaterThanOrEqual(L - 1e-6);
