@@ -7,6 +7,7 @@ import { defaultState } from "../model/defaults";
 import { parseState, serializeState } from "../model/parse-state";
 import { handleIds, handleKey, handleLabel, handlePosition, handleRole } from "../model/handles";
 import { appendKnotAt, moveHandle, removeKnot, setView, splitSegment } from "../model/commands";
+import { removeObstacle, setComb, setPlay } from "../model/motion-commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
 import { fitView } from "../model/fit-view";
 import { History as UndoHistory } from "../model/history";
@@ -16,7 +17,12 @@ import { renderScene } from "../view/render-scene";
 import type { HandleSprite } from "../view/draw-handles";
 import { panView, toScreen, toWorld, viewportFromView, visibleView, zoomView } from "../view/viewport";
 import type { Viewport } from "../view/viewport";
+import type { Ctx2D } from "../view/ctx";
 import { BackdropLayer } from "./backdrop-layer";
+import { ObstacleTool } from "./obstacle-tool";
+import { Player } from "./player";
+import { SceneOverlays } from "./scene-overlays";
+import { exportCanvasPng } from "./export-png";
 import { FrameScheduler } from "./frame-scheduler";
 import { SizedCanvas } from "./sized-canvas";
 import { HandleLayer } from "./handle-layer";
@@ -55,6 +61,9 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly panels: SidePanels;
   private readonly scheduler = new FrameScheduler(() => this.draw());
   private readonly backdrop = new BackdropLayer();
+  private readonly overlays = new SceneOverlays();
+  private readonly obstacles: ObstacleTool;
+  private readonly player: Player;
   private readonly config: AttributeConfig;
   private machine: DragState = IDLE;
   private dragStart: AppState | null = null;
@@ -97,6 +106,16 @@ export class QuinticHermiteApplet extends HTMLElement {
       isLocked: (id) => this.config.isLocked(id),
     });
     this.panels.onRedraw(() => this.scheduler.request());
+    const host = {
+      state: () => this.state,
+      spline: () => this.spline(),
+      commit: (next: AppState, kind: CommitKind) => this.commit(next, kind),
+      palette: () => this.palette(),
+      readonly: () => this.config.readonly,
+      isLocked: (id: HandleId) => this.config.isLocked(id),
+    };
+    this.player = new Player(host, () => this.syncPlayButton());
+    this.obstacles = new ObstacleTool({ ...host, say: (m) => (this.layout.live.textContent = m) });
     this.config = new AttributeConfig(this, this.layout.alert);
     this.wireStage();
     this.wireToolbar();
@@ -315,6 +334,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.panels.update();
     this.layout.undo.disabled = !this.history.canUndo;
     this.layout.redo.disabled = !this.history.canRedo;
+    this.syncMotionTools();
     const ctx = this.stage.context();
     if (ctx) {
       const vp = this.viewport();
@@ -328,11 +348,24 @@ export class QuinticHermiteApplet extends HTMLElement {
         cubic: this.cubic(),
         handles: sprites,
         cursorT: this.state.t,
+        cursorVectors: this.player.playing || this.state.motion,
+        overlays: this.overlayLayers(vp, palette),
         piecewise: this.state.mode === "piecewise",
       });
       this.handles.update((sprites.length === handleIds(this.state).length ? sprites : this.sprites(vp, false)).map((sp) => this.handleView(sp)));
     }
     this.panels.draw();
+  }
+
+  private overlayLayers(vp: Viewport, palette: Palette): ((ctx: Ctx2D) => void)[] {
+    this.overlays.selectedObstacle = this.obstacles.selected;
+    const layers = this.overlays.layers(this.state, this.spline(), vp, palette);
+    const draft = this.obstacles.draft;
+    if (draft) {
+      const preview = { ...this.state, obstacles: [...this.state.obstacles, draft] };
+      layers.push(...this.overlays.layers(preview, this.spline(), vp, palette).slice(0, 1));
+    }
+    return layers;
   }
 
   private handleView(sp: HandleSprite): HandleView {
@@ -389,6 +422,14 @@ export class QuinticHermiteApplet extends HTMLElement {
   private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
     const pos = this.stage.pointer(ev) as Vec2;
     const vp = this.viewport();
+    if (type !== "down" && type !== "hover" && this.obstacles.owns(ev.pointerId)) {
+      if (type === "move") this.obstacles.move(toWorld(vp, pos));
+      else if (type === "up") this.obstacles.up();
+      else this.obstacles.cancel();
+      this.syncObstacleButton();
+      this.scheduler.request();
+      return;
+    }
     let input: InputEvent;
     if (type === "down") {
       if (!this.matches(":focus-within")) this.layout.stage.focus({ preventScroll: true });
@@ -396,6 +437,12 @@ export class QuinticHermiteApplet extends HTMLElement {
       if (!this.config.readonly && this.lockedHit(vp, pos)) return;
       const points = this.hitPoints(vp);
       const hit = hitTest(points, pos);
+      if (!hit && !this.config.readonly && ev.button === 0 && this.obstacles.down(ev.pointerId, toWorld(vp, pos))) {
+        this.layout.canvas.setPointerCapture(ev.pointerId);
+        this.syncObstacleButton();
+        this.scheduler.request();
+        return;
+      }
       const handleScreen = hit ? points.find((p) => handleKey(p.id) === handleKey(hit))!.screen : null;
       input = { type: "down", pointerId: ev.pointerId, pos, button: ev.button, pointerType: pointerKind(ev.pointerType), hit, handleScreen };
     } else if (type === "hover") {
@@ -540,6 +587,15 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   private onHostKey(ev: KeyboardEvent): void {
+    const onStage = ev.composedPath()[0] === this.layout.stage;
+    if ((ev.key === "Delete" || ev.key === "Backspace") && onStage && this.obstacles.selected !== null && !this.config.readonly) {
+      ev.preventDefault();
+      const i = this.obstacles.selected;
+      this.obstacles.selected = null;
+      this.commit(removeObstacle(this.state, i), "change");
+      this.layout.live.textContent = `Obstacle ${i + 1} removed`;
+      return;
+    }
     if (ev.key === "Escape" && this.machine.kind !== "idle") {
       ev.preventDefault();
       this.run({ type: "escape" }, this.viewport());
@@ -567,6 +623,43 @@ export class QuinticHermiteApplet extends HTMLElement {
     l.fit.addEventListener("click", () => this.fit());
     l.undo.addEventListener("click", () => this.undo());
     l.redo.addEventListener("click", () => this.redo());
+    l.play.addEventListener("click", () => this.player.toggle());
+    l.loop.addEventListener("change", () => this.commit(setPlay(this.state, { loop: l.loop.checked }), "change"));
+    l.duration.addEventListener("change", () => {
+      const d = Number(l.duration.value);
+      if (Number.isFinite(d)) this.commit(setPlay(this.state, { duration: d }), "change");
+      l.duration.value = String(this.state.play.duration);
+    });
+    l.comb.addEventListener("change", () => this.commit(setComb(this.state, l.comb.checked), "change"));
+    l.drawObstacle.addEventListener("click", () => {
+      this.obstacles.armed = !this.obstacles.armed && !this.config.readonly;
+      this.syncObstacleButton();
+    });
+    l.exportPng.addEventListener("click", () => exportCanvasPng(this.layout.canvas, "quintic-hermite.png"));
+    this.syncPlayButton();
+  }
+
+  /** Loop, duration and comb controls follow the state (undo, setState, links). */
+  private syncMotionTools(): void {
+    const l = this.layout;
+    const s = this.state;
+    l.loop.checked = s.play.loop;
+    if (!l.duration.matches(":focus")) l.duration.value = String(s.play.duration);
+    l.comb.checked = s.comb;
+  }
+
+  private syncPlayButton(): void {
+    const b = this.layout.play;
+    const reduced = this.player.reducedMotion;
+    b.textContent = this.player.playing ? "Pause" : "Play";
+    b.setAttribute("aria-pressed", String(this.player.playing));
+    b.disabled = reduced;
+    if (reduced) b.title = "Off: your system asks for reduced motion. Move the t slider instead.";
+  }
+
+  private syncObstacleButton(): void {
+    this.layout.drawObstacle.setAttribute("aria-pressed", String(this.obstacles.armed));
+    this.layout.stage.classList.toggle("drawing", this.obstacles.armed);
   }
 }
 

@@ -16,6 +16,12 @@ export interface Layout {
   addSegment: HTMLButtonElement;
   removeSegment: HTMLButtonElement;
   spacing: HTMLSelectElement;
+  play: HTMLButtonElement;
+  loop: HTMLInputElement;
+  duration: HTMLInputElement;
+  comb: HTMLInputElement;
+  drawObstacle: HTMLButtonElement;
+  exportPng: HTMLButtonElement;
   main: HTMLElement;
   stage: HTMLElement;
   canvas: HTMLCanvasElement;
@@ -51,11 +57,21 @@ export function buildLayout(): Layout {
     h("option", { value: "chord", text: "By chord length" }),
   ]);
   const piecewiseTools = h("div", { class: "group piecewise-tools", hidden: true }, [addSegment, removeSegment, spacing]);
+  const play = toolButton("Play", "Move a point along the curve as t runs from start to end");
+  play.setAttribute("aria-pressed", "false");
+  const loop = checkbox("Loop");
+  const duration = h("input", { type: "number", class: "duration", min: "0.5", max: "120", step: "0.5", value: "4", "aria-label": "Duration (s)", title: "Seconds for t to run from start to end" });
+  const comb = checkbox("Curvature comb");
+  const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas; select one and press Delete to remove it");
+  drawObstacle.setAttribute("aria-pressed", "false");
+  const exportPng = toolButton("Export PNG", "Save the canvas as a PNG image");
+  const motionTools = h("div", { class: "group motion-tools" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), comb.label, drawObstacle, exportPng]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
     h("div", { class: "group" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
     h("div", { class: "spacer" }),
     h("div", { class: "group" }, [undo, redo, fit]),
+    motionTools,
   ]);
   const canvas = h("canvas", { class: "scene", role: "img", "aria-label": "Quintic Hermite curve with its handles" });
   const stage = h("div", { class: "stage", tabindex: "-1" }, [canvas]);
@@ -79,6 +95,12 @@ export function buildLayout(): Layout {
     addSegment,
     removeSegment,
     spacing,
+    play,
+    loop: loop.input,
+    duration,
+    comb: comb.input,
+    drawObstacle,
+    exportPng,
     main,
     stage,
     canvas,

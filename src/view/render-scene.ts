@@ -29,6 +29,8 @@ export interface Scene {
   backdrop?: CanvasImageSource | null;
   /** Draw c′(t), c″(t) arrows at the cursor. */
   cursorVectors?: boolean;
+  /** Extra layers drawn over the curve and under the handles (limits, obstacles, comb, …). */
+  overlays?: ((ctx: Ctx2D) => void)[];
 }
 
 /** The static layer: background fill and grid with axes and tick labels. */
@@ -57,6 +59,7 @@ export function renderScene(ctx: Ctx2D, scene: Scene): void {
   if (scene.cubic) drawCubicCurve(ctx, scene.cubic, vp, palette);
   drawCurve(ctx, scene.spline, vp, palette);
   if (scene.piecewise) drawKnotTicks(ctx, scene.spline, vp, palette);
+  for (const overlay of scene.overlays ?? []) overlay(ctx);
   drawHandles(ctx, scene.handles, palette);
   if (scene.cursorT !== null && Number.isFinite(scene.cursorT)) {
     drawCursor(ctx, scene.spline, vp, scene.cursorT, palette, { vectors: scene.cursorVectors });
