@@ -21,9 +21,9 @@ export class MotionPanel {
   private readonly note = h("p", { class: "readout" });
 
   constructor(private readonly host: PanelHost, requestDraw: () => void) {
-    const canvas = h("canvas", { class: "plot motion", role: "img", "aria-label": "Speed |c′(t)|, acceleration |c″(t)| and jerk |c‴(t)| along the curve" });
+    const canvas = h("canvas", { class: "plot motion", role: "img", "aria-label": "Speed |c′(t)|, acceleration |c″(t)|, jerk |c‴(t)| and curvature |κ(t)| along the curve" });
     this.plot = new SizedCanvas(canvas, requestDraw);
-    this.root = h("section", { class: "panel motion-panel", "aria-label": "Motion" }, [h("h3", { text: "Motion |c′|, |c″|, |c‴|" }), canvas, this.note, this.table]);
+    this.root = h("section", { class: "panel motion-panel", "aria-label": "Motion" }, [h("h3", { text: "Motion |c′|, |c″|, |c‴|, |κ|" }), canvas, this.note, this.table]);
     this.wireCursor(canvas);
   }
 

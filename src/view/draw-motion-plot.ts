@@ -43,7 +43,10 @@ export interface MotionPlotLayout {
   tToX(t: number): number;
 }
 
-/** The three stacked panels for a width × height CSS px canvas showing t ∈ [t0, t1]. */
+/** Number of stacked panels: |c′|, |c″|, |c‴| and |κ|. */
+export const MOTION_PANELS = 4;
+
+/** The stacked panels for a width × height CSS px canvas showing t ∈ [t0, t1]. */
 export function motionPlotLayout(width: number, height: number, t0: number, t1: number): MotionPlotLayout {
   const w = Math.max(1, width);
   const h = Math.max(1, height);
@@ -52,8 +55,8 @@ export function motionPlotLayout(width: number, height: number, t0: number, t1: 
   const top = 6;
   const bottom = Math.max(top + 3, h - 20);
   const gap = 8;
-  const ph = Math.max(1, (bottom - top - 2 * gap) / 3);
-  const panels: PlotRect[] = [0, 1, 2].map((k) => ({
+  const ph = Math.max(1, (bottom - top - (MOTION_PANELS - 1) * gap) / MOTION_PANELS);
+  const panels: PlotRect[] = Array.from({ length: MOTION_PANELS }, (_, k) => ({
     left,
     right,
     top: top + k * (ph + gap),
@@ -99,7 +102,31 @@ export function motionSeries(spline: MotionCurve, order: number, perSegment = 64
   return out;
 }
 
-const NAMES = ["|c′(t)|", "|c″(t)|", "|c‴(t)|"];
+/**
+ * |κ(t)| = |x′y″ − y′x″| / |c′|³ sampled like {@link motionSeries} (per segment, closed
+ * intervals); where |c′| = 0 (a cusp) the value is Infinity and the plot leaves a gap.
+ */
+export function curvatureSeries(spline: MotionCurve, perSegment = 64): MotionPiece[] {
+  const v = motionSeries(spline, 1, perSegment);
+  const knots = spline.knots;
+  const d = spline.degree;
+  return v.map((piece, i) => {
+    const t0 = knots[i].t;
+    const h = knots[i + 1].t - t0;
+    const c = spline.coefficients(i);
+    const vs = new Float64Array(piece.t.length);
+    for (let k = 0; k < piece.t.length; k++) {
+      const tau = (piece.t[k] - t0) / h;
+      const x1 = hornerDerivative(c.x, 0, d, tau, 1) / h, y1 = hornerDerivative(c.y, 0, d, tau, 1) / h;
+      const x2 = hornerDerivative(c.x, 0, d, tau, 2) / (h * h), y2 = hornerDerivative(c.y, 0, d, tau, 2) / (h * h);
+      const sp = Math.hypot(x1, y1);
+      vs[k] = sp === 0 ? Infinity : Math.abs(x1 * y2 - y1 * x2) / (sp * sp * sp);
+    }
+    return { t: piece.t, v: vs };
+  });
+}
+
+const NAMES = ["|c′(t)|", "|c″(t)|", "|c‴(t)|", "|κ(t)|"];
 
 /**
  * Draws |c′|, |c″| and |c‴| along the whole chain in three stacked panels (each scaled to its
@@ -110,17 +137,19 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
   const { palette, spline } = o;
   const L = motionPlotLayout(o.width, o.height, spline.start, spline.end);
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
-  const colors = [palette.velocity, palette.acceleration, palette.text];
+  const colors = [palette.velocity, palette.acceleration, palette.text, palette.cursor];
   const per = Math.max(16, Math.ceil((L.panels[0].right - L.panels[0].left) / Math.max(1, spline.knots.length - 1) / 2));
   const cursor = Number.isFinite(o.t) ? Math.min(spline.end, Math.max(spline.start, o.t)) : null;
   const cx = cursor === null ? 0 : clampPx(L.tToX(cursor));
   const small = uiFont(11);
 
-  for (let k = 0; k < 3; k++) {
+  for (let k = 0; k < MOTION_PANELS; k++) {
     const rect = L.panels[k];
-    const pieces = motionSeries(spline, k + 1, per);
+    const pieces = k < 3 ? motionSeries(spline, k + 1, per) : curvatureSeries(spline, per);
     let max = 0;
     for (const p of pieces) for (const v of p.v) if (Number.isFinite(v) && v > max) max = v;
+    // Near a cusp |κ| grows without bound: scale to the 95th percentile so the rest stays readable.
+    if (k === 3) max = Math.min(max, percentile(pieces, 0.95) * 1.5 || max);
     const step = niceStep(max > 0 ? max : 1, 2);
     const vmax = max > 0 ? Math.ceil((max * 1.02) / step) * step : 1;
     const y = linearMap(0, vmax, rect.bottom, rect.top);
@@ -147,21 +176,21 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
       const pts = new Float64Array(2 * p.t.length);
       for (let j = 0; j < p.t.length; j++) {
         pts[2 * j] = L.tToX(p.t[j]);
-        pts[2 * j + 1] = y.toPx(p.v[j]);
+        pts[2 * j + 1] = y.toPx(Math.min(p.v[j], vmax));
       }
       strokePolyline(ctx, pts, { color: colors[k], width: 2 });
     }
 
     let label = NAMES[k];
     if (cursor !== null) {
-      const d = spline.derivative(cursor, k + 1);
-      const mag = Math.hypot(d[0], d[1]);
+      const d = spline.derivative(cursor, Math.min(k + 1, 3));
+      const mag = k < 3 ? Math.hypot(d[0], d[1]) : Math.abs(curvatureAt(spline, cursor));
       if (Number.isFinite(mag)) label += ` = ${formatTick(mag, niceStep(vmax, 100))}`;
     }
     drawLabel(ctx, label, rect.left + 6, rect.top + 4, { color: colors[k], halo: palette.background, font: uiFont(12, "600"), baseline: "top" });
   }
 
-  const bottom = L.panels[2].bottom;
+  const bottom = L.panels[MOTION_PANELS - 1].bottom;
   const tickStep = niceStep(spline.end - spline.start, 5);
   for (let v = Math.ceil(spline.start / tickStep) * tickStep, n = 0; v <= spline.end + tickStep * 1e-9 && n < 50; v += tickStep, n++) {
     drawLabel(ctx, formatTick(v, tickStep), L.tToX(v), bottom + 4, { color: palette.textMuted, halo: palette.background, font: small, align: "center", baseline: "top" });
@@ -177,4 +206,21 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
     ctx.stroke();
     ctx.restore();
   }
+}
+
+/** The q-quantile of the finite values of all pieces (0 when there are none). */
+function percentile(pieces: readonly MotionPiece[], q: number): number {
+  const all: number[] = [];
+  for (const p of pieces) for (const v of p.v) if (Number.isFinite(v)) all.push(v);
+  if (all.length === 0) return 0;
+  all.sort((a, b) => a - b);
+  return all[Math.min(all.length - 1, Math.floor(q * all.length))];
+}
+
+/** Signed curvature at t from the curve's first two derivatives (Infinity where c′ = 0). */
+function curvatureAt(spline: MotionCurve, t: number): number {
+  const [x1, y1] = spline.derivative(t, 1);
+  const [x2, y2] = spline.derivative(t, 2);
+  const sp = Math.hypot(x1, y1);
+  return sp === 0 ? Infinity : (x1 * y2 - y1 * x2) / (sp * sp * sp);
 }

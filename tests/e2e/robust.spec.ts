@@ -137,7 +137,7 @@ test("setState with garbage throws an Error naming the field and changes nothing
     }, { value: g.value, build: g.build });
     expect(outcome.threw, `${g.name}: setState must throw`).toBe(true);
     expect(outcome.isError, `${g.name}: an Error`).toBe(true);
-    expect(outcome.message, `${g.name}: message names the field`).toMatch(/^setState: (state|version|mode|knots|chain|basis|view|t|motion)\b[^:]*: ./);
+    expect(outcome.message, `${g.name}: message names the field`).toMatch(/^setState: (state|version|mode|knots|chain|basis|view|t|motion|play|comb|figure7|sixPoints|interval|limits|obstacles)\b[^:]*: ./);
     expect(await getState(page), `${g.name}: state unchanged`).toEqual(before);
   }
   await settle(page);

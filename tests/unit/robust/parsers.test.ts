@@ -408,7 +408,7 @@ describe("locked attribute", () => {
 
 // ——— the URL hash ———
 
-const HASH_ERROR = /^(hash|state|version|mode|knots|chain|basis|view|t|motion)\b[^:]*: ./;
+const HASH_ERROR = /^(hash|state|version|mode|knots|chain|basis|view|t|motion|play|comb|figure7|sixPoints|interval|limits|obstacles)\b[^:]*: ./;
 
 describe("decodeHash (a link)", () => {
   const check = (h: string): Result<unknown> => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { QuinticSpline } from "../../../src/core/index";
-import { drawMotionPlot, motionPlotLayout, motionSeries } from "../../../src/view/draw-motion-plot";
+import { curvatureSeries, drawMotionPlot, motionPlotLayout, motionSeries } from "../../../src/view/draw-motion-plot";
 import { lightPalette } from "../../../src/view/palette";
 import { numbersIn, recordingCtx } from "./fake-ctx";
 
@@ -62,5 +62,23 @@ describe("drawMotionPlot", () => {
     expect(L.xToT(L.tToX(1.234))).toBeCloseTo(1.234, 12);
     expect(L.xToT(-50)).toBe(0);
     expect(L.xToT(5000)).toBe(1.7);
+  });
+});
+
+describe("curvatureSeries", () => {
+  it("matches the core's signed curvature in magnitude at every sample, on each segment's own polynomial", () => {
+    const spline = new QuinticSpline([
+      { t: 0, p: [0, 0], v: [2, 1], a: [0, 3] },
+      { t: 0.7, p: [2, 1], v: [1, -1], a: [-2, 1] },
+      { t: 2, p: [3, -1], v: [0.5, 2], a: [1, 1] },
+    ]);
+    const pieces = curvatureSeries(spline, 16);
+    expect(pieces).toHaveLength(2);
+    for (const piece of pieces) {
+      for (let k = 1; k < piece.t.length - 1; k++) {
+        const ref = Math.abs(spline.curvature(piece.t[k]));
+        expect(Math.abs(piece.v[k] - ref)).toBeLessThan(1e-9 * Math.max(1, ref));
+      }
+    }
   });
 });
