@@ -32,6 +32,7 @@ import type { Layout } from "./layout";
 import { SidePanels } from "./side-panels";
 import { AttributeConfig, OBSERVED_ATTRIBUTES } from "./attribute-config";
 import stylesText from "./styles.css?inline";
+import exercisesCss from "./exercises/exercises.css?inline";
 
 /** How a state change is reported: `input` while it happens, `change` when an edit ends. */
 export type CommitKind = "input" | "change" | "silent";
@@ -40,7 +41,7 @@ let sheet: CSSStyleSheet | null = null;
 function styleSheet(): CSSStyleSheet {
   if (!sheet) {
     sheet = new CSSStyleSheet();
-    sheet.replaceSync(stylesText);
+    sheet.replaceSync(`${stylesText}\n${exercisesCss}`);
   }
   return sheet;
 }

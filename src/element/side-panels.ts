@@ -2,6 +2,7 @@ import { addSegment, removeSegment, setCubic, setMode, setMotion, spaceKnots } f
 import { setBasisVisible, BasisPanel } from "./basis-panel";
 import { CursorPanel } from "./cursor-panel";
 import { DataPanel } from "./data-panel";
+import { ExercisesPanel } from "./exercises-panel";
 import { FormulaPanel } from "./formula-panel";
 import { MotionPanel } from "./motion-panel";
 import { buildLegend, LEGEND_TEXT } from "./legend";
@@ -18,6 +19,7 @@ export class SidePanels {
   private readonly cursor: CursorPanel;
   private readonly data: DataPanel;
   private readonly formula: FormulaPanel;
+  private readonly exercises: ExercisesPanel;
   private readonly motion: MotionPanel;
   private readonly legend = buildLegend();
 
@@ -26,8 +28,10 @@ export class SidePanels {
     this.cursor = new CursorPanel(host);
     this.data = new DataPanel(host);
     this.formula = new FormulaPanel(host);
+    this.exercises = new ExercisesPanel(host);
     this.motion = new MotionPanel(host, () => this.redraw());
     layout.side.append(this.legend.root, this.basis.root, this.cursor.root, this.motion.root, this.data.root, this.formula.root);
+    layout.side.append(this.exercises.root);
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
     layout.piecewiseToggle.addEventListener("change", () =>
@@ -76,6 +80,7 @@ export class SidePanels {
     this.cursor.update();
     this.data.update();
     this.formula.update();
+    this.exercises.update();
     this.motion.update();
   }
 

@@ -190,7 +190,7 @@ test("a valid typed number applies at once; a bad one is marked and not applied"
   await v0x.fill("abc");
   await expect(v0x).toHaveAttribute("aria-invalid", "true");
   expect((await getState(page)).knots[0].v[0]).toBe(2.5);
-  await expect(applet(page).locator(".field-error")).toContainText("v0 x");
+  await expect(applet(page).getByRole("region", { name: "Data" }).locator(".field-error")).toContainText("v0 x");
 });
 
 test("the URL hash keeps the state across a reload", async ({ page }) => {
@@ -222,7 +222,7 @@ test("a locked handle cannot be moved by typing either", async ({ page }) => {
   const p0x = page.getByRole("textbox", { name: "p0 x" });
   await p0x.fill("2.5");
   await expect(p0x).toHaveAttribute("aria-invalid", "true");
-  await expect(applet(page).locator(".field-error")).toContainText("q0 is locked");
+  await expect(applet(page).getByRole("region", { name: "Data" }).locator(".field-error")).toContainText("q0 is locked");
   const q0x = page.getByRole("textbox", { name: "q0 x" });
   await q0x.fill("3");
   expect((await getState(page)).knots).toEqual(before.knots);

@@ -1,0 +1,38 @@
+import { h } from "./dom";
+import { ChallengesSection } from "./exercises/challenges-section";
+import { FilesSection } from "./exercises/files-section";
+import { IntervalSection } from "./exercises/interval-section";
+import { LimitsSection } from "./exercises/limits-section";
+import { PresetsSection } from "./exercises/presets-section";
+import type { ExerciseSection } from "./exercises/section";
+import { ShortestSection } from "./exercises/shortest-section";
+import { SixPointsSection } from "./exercises/six-points-section";
+import type { PanelHost } from "./panel-host";
+
+/**
+ * The Exercises side panel: presets, the notes' exercises 1, 3 and 5, motion limits, the
+ * challenges and file export/import, each a sub-section (see ./exercises/). Holds no state of
+ * its own beyond what is shown; every change is a commit through the host.
+ */
+export class ExercisesPanel {
+  readonly root: HTMLElement;
+  private readonly sections: ExerciseSection[];
+
+  constructor(host: PanelHost) {
+    this.sections = [
+      new PresetsSection(host),
+      new SixPointsSection(host),
+      new IntervalSection(host),
+      new ShortestSection(host),
+      new LimitsSection(host),
+      new ChallengesSection(host),
+      new FilesSection(host),
+    ];
+    this.root = h("section", { class: "panel exercises", "aria-label": "Exercises" }, this.sections.map((s) => s.root));
+  }
+
+  /** Cheap when nothing changed: each section recomputes only what its inputs changed. */
+  update(): void {
+    for (const s of this.sections) s.update();
+  }
+}

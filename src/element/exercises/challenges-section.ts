@@ -1,0 +1,82 @@
+import type { Knot } from "../../core/index";
+import { CHALLENGES, type Challenge } from "../../model/challenges";
+import type { AppState } from "../../model/state";
+import { h, setText } from "../dom";
+import type { PanelHost } from "../panel-host";
+import { subsection, type ExerciseSection } from "./section";
+
+interface Item {
+  challenge: Challenge;
+  box: HTMLInputElement;
+  tick: HTMLElement;
+  detail: HTMLElement;
+  li: HTMLElement;
+}
+
+/**
+ * The notes' interactive challenges: title, hint, a tick (a disabled checkbox, checked when
+ * done, plus "✓ done" text) and the check's one-line detail; a count "2 of 6 done". The checks
+ * run only when the knots, limits or obstacles changed.
+ */
+export class ChallengesSection implements ExerciseSection {
+  readonly root: HTMLElement;
+  private readonly count = h("p", { class: "readout ex-count" });
+  private readonly items: Item[];
+  private shown: { knots: readonly Knot[]; limits: AppState["limits"]; obstacles: AppState["obstacles"] } | null = null;
+
+  constructor(private readonly host: PanelHost) {
+    this.items = CHALLENGES.map((challenge) => {
+      const box = h("input", { type: "checkbox", disabled: true, "aria-describedby": `ex-ch-${challenge.id}-hint` });
+      const tick = h("span", { class: "ex-tick", text: "not yet" });
+      const detail = h("p", { class: "readout ex-detail" });
+      const li = h("li", { class: "ex-challenge" }, [
+        h("label", { class: "check ex-challenge-title" }, [box, h("span", { text: challenge.title })]),
+        tick,
+        h("p", { class: "ex-note", id: `ex-ch-${challenge.id}-hint`, text: challenge.hint }),
+        detail,
+      ]);
+      return { challenge, box, tick, detail, li };
+    });
+    this.root = subsection("Challenges", "ex-challenges", [this.count, h("ul", { class: "ex-list" }, this.items.map((i) => i.li))]);
+  }
+
+  /** When the checks last ran and how long they took (ms): they run at most every 10 × that. */
+  private lastRun = -Infinity;
+  private lastCost = 0;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+
+  update(): void {
+    const s = this.host.state();
+    if (this.shown && this.shown.knots === s.knots && this.shown.limits === s.limits && this.shown.obstacles === s.obstacles) return;
+    // Cheap curves are checked every frame; a long chain's checks are spaced out during a drag
+    // (a trailing run catches the final state even when no more frames come).
+    const wait = this.lastRun + 10 * this.lastCost - performance.now();
+    if (wait > 0) {
+      this.timer ??= setTimeout(() => {
+        this.timer = null;
+        this.update();
+      }, wait);
+      return;
+    }
+    const started = performance.now();
+    this.shown = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
+    const spline = this.host.spline();
+    let done = 0;
+    for (const item of this.items) {
+      let result;
+      try {
+        result = item.challenge.check(s, spline);
+      } catch {
+        result = { done: false, detail: "Could not be checked for this curve." };
+      }
+      if (result.done) done++;
+      if (item.box.checked !== result.done) item.box.checked = result.done;
+      setText(item.tick, result.done ? "✓ done" : "not yet");
+      item.li.classList.toggle("ex-done", result.done);
+      setText(item.detail, result.detail);
+    }
+    setText(this.count, `${done} of ${this.items.length} done`);
+    this.lastRun = performance.now();
+    this.lastCost = this.lastRun - started;
+  }
+}

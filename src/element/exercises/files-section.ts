@@ -1,0 +1,74 @@
+import { exportJson, importJson, MAX_IMPORT_LENGTH } from "../../model/export-json";
+import { exportSvg } from "../../view/export-svg";
+import { h, setText } from "../dom";
+import { toolButton } from "../layout";
+import type { PanelHost } from "../panel-host";
+import { downloadText } from "./download";
+import { buttonRow, setDisabled, subsection, type ExerciseSection } from "./section";
+
+/**
+ * Files: "Export JSON" (quintic-hermite.json, the state), "Export SVG" (quintic-hermite.svg,
+ * 800 × 600) and "Import JSON" (a hidden file input): a good file is applied as an undoable
+ * change; a bad one shows an alert here and the current state stays.
+ */
+export class FilesSection implements ExerciseSection {
+  readonly root: HTMLElement;
+  private readonly exportJsonButton = toolButton("Export JSON", "Save the applet's state as quintic-hermite.json");
+  private readonly exportSvgButton = toolButton("Export SVG", "Save the picture as quintic-hermite.svg");
+  private readonly importButton = toolButton("Import JSON", "Load a state saved with Export JSON");
+  /** Never shown or focused itself: the Import JSON button opens its file chooser. */
+  private readonly file = h("input", { type: "file", accept: ".json,application/json", hidden: true, tabindex: "-1" });
+  private readonly alert = h("p", { class: "alert ex-alert", role: "alert", hidden: true });
+  private readonly status = h("p", { class: "readout ex-note", role: "status" });
+
+  constructor(private readonly host: PanelHost) {
+    this.exportJsonButton.addEventListener("click", () => {
+      downloadText(this.root, exportJson(this.host.state()), "application/json", "quintic-hermite.json");
+      this.say("Saved quintic-hermite.json.");
+    });
+    this.exportSvgButton.addEventListener("click", () => {
+      const s = this.host.state();
+      downloadText(this.root, exportSvg(s, this.host.spline(), 800, 600), "image/svg+xml", "quintic-hermite.svg");
+      this.say("Saved quintic-hermite.svg.");
+    });
+    this.importButton.addEventListener("click", () => {
+      if (!this.host.readonly()) this.file.click();
+    });
+    this.file.addEventListener("change", () => void this.importFile());
+    this.root = subsection("Files", "ex-files", [buttonRow([this.exportJsonButton, this.exportSvgButton, this.importButton]), this.file, this.alert, this.status]);
+  }
+
+  private async importFile(): Promise<void> {
+    const file = this.file.files?.[0];
+    this.file.value = ""; // choosing the same file again fires change again
+    if (!file || this.host.readonly()) return;
+    // A UTF-8 file of n bytes has at least n/3 UTF-16 units: far too large files are refused unread.
+    if (file.size > 3 * MAX_IMPORT_LENGTH) return this.fail(`import: file too large (${file.size} bytes)`, file.name);
+    let text: string;
+    try {
+      text = await file.text();
+    } catch (e) {
+      return this.fail(`import: could not read the file (${e instanceof Error ? e.message : String(e)})`, file.name);
+    }
+    const r = importJson(text);
+    if (!r.ok) return this.fail(r.error, file.name);
+    this.alert.hidden = true;
+    setText(this.alert, "");
+    this.host.commit(r.value, "change");
+    this.say(`Imported ${file.name}.`);
+  }
+
+  private fail(message: string, name: string): void {
+    setText(this.status, "");
+    setText(this.alert, `Could not import ${name}: ${message.replace(/^import: /, "")}. The curve is unchanged.`);
+    this.alert.hidden = false;
+  }
+
+  private say(text: string): void {
+    setText(this.status, text);
+  }
+
+  update(): void {
+    setDisabled(this.importButton, this.host.readonly());
+  }
+}

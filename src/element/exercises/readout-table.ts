@@ -1,0 +1,25 @@
+import { h, setText } from "../dom";
+
+/**
+ * A read-only table of numbers (class `data`): a header row, then one row per label; cells are
+ * text, changed only when their text differs, so per-frame updates cost no DOM work at rest.
+ */
+export class ReadoutTable {
+  readonly root: HTMLTableElement;
+  private readonly cells: HTMLTableCellElement[][] = [];
+
+  constructor(caption: string, columns: readonly string[], rows: readonly string[]) {
+    this.root = h("table", { class: "data readout-table" }, [h("caption", { class: "sr-only", text: caption })]);
+    this.root.append(h("tr", {}, [h("td"), ...columns.map((c) => h("th", { scope: "col", text: c }))]));
+    for (const label of rows) {
+      const cells = columns.map(() => h("td"));
+      this.cells.push(cells);
+      this.root.append(h("tr", {}, [h("th", { scope: "row", text: label }), ...cells]));
+    }
+  }
+
+  /** Sets the text of row `row`, column `col`. */
+  set(row: number, col: number, text: string): void {
+    setText(this.cells[row][col], text);
+  }
+}

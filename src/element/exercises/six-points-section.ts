@@ -1,0 +1,173 @@
+import { interpolateSixPoints, type Knot, type Vec2 } from "../../core/index";
+import { clearSixPoints, loadSixPoints, setSixPoints } from "../../model/commands";
+import { defaultSixTimes } from "../../model/defaults";
+import { parseNumberInput } from "../../model/number-input";
+import { EXERCISE1_POINTS } from "../../model/presets";
+import type { AppState, SixPointsState } from "../../model/state";
+import { h, setText } from "../dom";
+import { toolButton } from "../layout";
+import { NumberGrid, type NumberField, type NumberRow } from "../number-grid";
+import type { PanelHost } from "../panel-host";
+import { num, vec } from "./format";
+import { ReadoutTable } from "./readout-table";
+import { buttonRow, setDisabled, setInputsReadOnly, subsection, type ExerciseSection } from "./section";
+
+const DATA_ROWS = ["p0", "v0", "a0", "p1", "v1", "a1"] as const;
+
+/** The notes' exercise-1 data, used until the student types (state.sixPoints = null). */
+function notesPoints(): SixPointsState {
+  return { points: EXERCISE1_POINTS.map((p) => [p[0], p[1]] as Vec2), times: defaultSixTimes() };
+}
+
+/**
+ * Exercise 1: six points and their times in a grid ("point i x", "point i y", "time i"); the
+ * Hermite data of the quintic through them (w.r.t. their times); "Load into handles" makes the
+ * segment that quintic. A bad entry (not a number, times not increasing) is marked and not applied.
+ */
+export class SixPointsSection implements ExerciseSection {
+  readonly root: HTMLElement;
+  private readonly grid = new NumberGrid("Exercise 1: six points and their times");
+  private readonly rows: NumberRow[];
+  private readonly data = new ReadoutTable("Hermite data of the quintic through the six points", ["w.r.t. t"], DATA_ROWS);
+  private readonly span = h("p", { class: "readout ex-note" });
+  private readonly fit = h("p", { class: "readout" });
+  private readonly load = toolButton("Load into handles", "Make the segment the quintic through these six points");
+  private readonly clear = toolButton("Clear points", "Hide the six points (the curve stays)");
+  private shownSix: SixPointsState | null | undefined = undefined;
+  private shownKnots: readonly Knot[] | null = null;
+
+  constructor(private readonly host: PanelHost) {
+    this.rows = Array.from({ length: 6 }, (_, i) => ({
+      label: `${i}`,
+      title: `point ${i}: x, y and its time`,
+      fields: [this.pointField(i, 0), this.pointField(i, 1), this.timeField(i)],
+    }));
+    this.load.addEventListener("click", () => this.loadIntoHandles());
+    this.clear.addEventListener("click", () => !this.host.readonly() && this.host.commit(clearSixPoints(this.host.state()), "change"));
+    this.root = subsection("Through six points", "ex-six", [
+      h("p", { class: "ex-note", text: "Exercise 1: type six points (x, y) and their times t." }),
+      h("div", { class: "ex-grid-head", "aria-hidden": "true" }, [h("span"), h("span", { text: "x" }), h("span", { text: "y" }), h("span", { text: "t" })]),
+      this.grid.root,
+      this.span,
+      this.data.root,
+      this.fit,
+      buttonRow([this.load, this.clear]),
+    ]);
+  }
+
+  private six(): SixPointsState {
+    return this.host.state().sixPoints ?? notesPoints();
+  }
+
+  private pointField(i: number, axis: 0 | 1): NumberField {
+    const name = `point ${i} ${axis ? "y" : "x"}`;
+    return {
+      name,
+      get: () => this.six().points[i][axis],
+      set: (text, final) => {
+        if (this.host.readonly()) return "The applet is read-only.";
+        const parsed = parseNumberInput(text, name);
+        if (!parsed.ok) return parsed.error;
+        const six = this.six();
+        const points = six.points.map((p, j) => (j === i ? (axis ? [p[0], parsed.value] : [parsed.value, p[1]]) : p) as Vec2);
+        return this.apply(setSixPoints(this.host.state(), points, six.times), final);
+      },
+    };
+  }
+
+  private timeField(i: number): NumberField {
+    const name = `time ${i}`;
+    return {
+      name,
+      get: () => this.six().times[i],
+      set: (text, final) => {
+        if (this.host.readonly()) return "The applet is read-only.";
+        const parsed = parseNumberInput(text, name);
+        if (!parsed.ok) return parsed.error;
+        const six = this.six();
+        const times = six.times.map((t, j) => (j === i ? parsed.value : t));
+        return this.apply(setSixPoints(this.host.state(), six.points, times), final);
+      },
+    };
+  }
+
+  /** Commits a valid result; a model error (e.g. `times[3]: must be greater …`) is returned with the field named as on screen. */
+  private apply(r: { ok: true; value: AppState } | { ok: false; error: string }, final: boolean): string | null {
+    if (!r.ok) return r.error.replace(/^times\[(\d)\]/, "time $1").replace(/^points\[(\d)\]/, "point $1");
+    this.host.commit(r.value, final ? "change" : "input");
+    return null;
+  }
+
+  private loadIntoHandles(): void {
+    if (this.host.readonly()) return;
+    let s = this.host.state();
+    if (s.sixPoints === null) {
+      const six = notesPoints();
+      const r = setSixPoints(s, six.points, six.times);
+      if (!r.ok) return;
+      s = r.value;
+    }
+    this.host.commit(loadSixPoints(s), "change");
+  }
+
+  update(): void {
+    const s = this.host.state();
+    const ro = this.host.readonly();
+    this.grid.update(this.rows, "six");
+    setInputsReadOnly(this.grid.root, ro);
+    setDisabled(this.load, ro);
+    setDisabled(this.clear, ro || s.sixPoints === null);
+    if (s.sixPoints !== this.shownSix) {
+      this.shownSix = s.sixPoints;
+      this.shownKnots = null;
+      this.showData();
+    }
+    if (s.knots !== this.shownKnots) {
+      this.shownKnots = s.knots;
+      this.showFit(s);
+    }
+  }
+
+  /** The Hermite data of the interpolant, w.r.t. the typed times. */
+  private showData(): void {
+    const six = this.six();
+    let ends: [Knot, Knot];
+    try {
+      ends = interpolateSixPoints(six.points, six.times);
+    } catch {
+      DATA_ROWS.forEach((_, i) => this.data.set(i, 0, "–"));
+      return;
+    }
+    setText(this.span, `The quintic through them, on t ∈ [${num(six.times[0])}, ${num(six.times[5])}]:`);
+    const [k0, k1] = ends;
+    [k0.p, k0.v, k0.a, k1.p, k1.v, k1.a].forEach((v, i) => this.data.set(i, 0, vec(v)));
+  }
+
+  /** Whether the curve in the handles passes through the points (segment mode: at τ = (tᵢ − t₀)/(t₅ − t₀)). */
+  private showFit(s: AppState): void {
+    const six = s.sixPoints;
+    if (six === null) {
+      setText(this.fit, "These are the notes' points. Edit them, or load them into the handles.");
+      return;
+    }
+    if (s.mode !== "segment") {
+      setText(this.fit, "Load into handles switches to one segment through the points.");
+      return;
+    }
+    const spline = this.host.spline();
+    const span = six.times[5] - six.times[0];
+    let worst = 0, at = 0;
+    six.points.forEach((p, i) => {
+      const q = spline.point((six.times[i] - six.times[0]) / span);
+      const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
+      if (d > worst) [worst, at] = [d, i];
+    });
+    const scale = 1 + Math.max(...six.points.map((p) => Math.hypot(p[0], p[1])));
+    setText(
+      this.fit,
+      worst <= 1e-9 * scale
+        ? "The curve passes through all six points."
+        : `The curve misses point ${at} by ${num(worst)}: press Load into handles.`,
+    );
+  }
+}
