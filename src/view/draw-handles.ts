@@ -128,16 +128,20 @@ export function labelPlacement(s: HandleSprite): { x: number; y: number; align: 
  * handles coincide. Sprites with non-finite positions are skipped.
  */
 export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palette: Palette): void {
-  const ok = sprites.filter((s) => isFinitePoint(s.screen[0], s.screen[1]));
-  const rank = (s: HandleSprite): number => (s.active ? 2 : s.focused ? 1 : 0);
-  const ordered = ok.map((s, i) => ({ s, i })).sort((a, b) => rank(a.s) - rank(b.s) || a.i - b.i).map((e) => e.s);
+  // Draw order: plain, then focused, then active (a stable three-way partition, O(n)).
+  const buckets: HandleSprite[][] = [[], [], []];
+  for (const s of sprites) {
+    if (isFinitePoint(s.screen[0], s.screen[1])) buckets[s.active ? 2 : s.focused ? 1 : 0].push(s);
+  }
+  const ordered = buckets[0].concat(buckets[1], buckets[2]);
+  const alpha = ctx.globalAlpha;
   for (const s of ordered) {
     if (!s.from || s.kind === "p") continue;
-    ctx.save();
-    ctx.globalAlpha = s.locked ? 0.45 : 1;
+    const a = s.locked ? 0.45 : 1;
+    if (ctx.globalAlpha !== a) ctx.globalAlpha = a;
     drawArrow(ctx, s.from, s.screen, { color: roleColor(palette, s.kind), width: 2, head: 9, inset: radiusOf(s) + 1 });
-    ctx.restore();
   }
+  if (ctx.globalAlpha !== alpha) ctx.globalAlpha = alpha;
   for (const s of ordered) drawOne(ctx, s, palette);
   const font = uiFont(12.5, "600");
   const placed: { x: number; y: number }[] = [];

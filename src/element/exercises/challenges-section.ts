@@ -13,6 +13,11 @@ interface Item {
   li: HTMLElement;
 }
 
+/** Checks slower than this (ms) are deferred until the curve settles. */
+const COSTLY_MS = 4;
+/** How long the curve must be still before deferred checks run (ms). */
+const SETTLE_MS = 200;
+
 /**
  * The notes' interactive challenges: title, hint, a tick (a disabled checkbox, checked when
  * done, plus "✓ done" text) and the check's one-line detail; a count "2 of 6 done". The checks
@@ -40,22 +45,22 @@ export class ChallengesSection implements ExerciseSection {
     this.root = subsection("Challenges", "ex-challenges", [this.count, h("ul", { class: "ex-list" }, this.items.map((i) => i.li))]);
   }
 
-  /** When the checks last ran and how long they took (ms): they run at most every 10 × that. */
-  private lastRun = -Infinity;
+  /** How long the checks took last time (ms). */
   private lastCost = 0;
   private timer: ReturnType<typeof setTimeout> | null = null;
 
   update(): void {
     const s = this.host.state();
     if (this.shown && this.shown.knots === s.knots && this.shown.limits === s.limits && this.shown.obstacles === s.obstacles) return;
-    // Cheap curves are checked every frame; a long chain's checks are spaced out during a drag
-    // (a trailing run catches the final state even when no more frames come).
-    const wait = this.lastRun + 10 * this.lastCost - performance.now();
-    if (wait > 0) {
-      this.timer ??= setTimeout(() => {
+    // Cheap checks run every frame. Costly ones (a long chain's self-intersection test) wait
+    // until the curve has been still for a moment, so a drag never carries them in its frames.
+    if (this.lastCost > COSTLY_MS) {
+      if (this.timer !== null) clearTimeout(this.timer);
+      this.timer = setTimeout(() => {
         this.timer = null;
+        this.lastCost = 0;
         this.update();
-      }, wait);
+      }, SETTLE_MS);
       return;
     }
     const started = performance.now();
@@ -76,7 +81,6 @@ export class ChallengesSection implements ExerciseSection {
       setText(item.detail, result.detail);
     }
     setText(this.count, `${done} of ${this.items.length} done`);
-    this.lastRun = performance.now();
-    this.lastCost = this.lastRun - started;
+    this.lastCost = performance.now() - started;
   }
 }
