@@ -1,5 +1,7 @@
 import { h, setText } from "./dom";
 
+let gridCount = 0;
+
 /** One editable number: how to read it from the host's state and how to apply a typed value. */
 export interface NumberField {
   /** Accessible name, e.g. "v0 x". */
@@ -28,7 +30,7 @@ export interface NumberRow {
 export class NumberGrid {
   readonly root: HTMLElement;
   private readonly table = h("table", { class: "data" });
-  private readonly error = h("div", { class: "field-error", role: "status" });
+  private readonly error = h("div", { class: "field-error", role: "status", id: `qh-field-error-${++gridCount}` });
   private inputs: { input: HTMLInputElement; field: NumberField }[] = [];
   private structure = "";
 
@@ -93,6 +95,7 @@ export class NumberGrid {
     const message = entry.field.set(entry.input.value, final);
     if (message) {
       entry.input.setAttribute("aria-invalid", "true");
+      entry.input.setAttribute("aria-describedby", this.error.id);
       setText(this.error, message);
     } else {
       entry.input.removeAttribute("aria-invalid");

@@ -1,5 +1,5 @@
 import { QuinticSpline, interpolateSixPoints, shortestAcceleration, type Knot, type Vec2 } from "../core/index";
-import { fittedView } from "./fit-view";
+import { curveView } from "./fit-view";
 import { clampCoord, clampToRange, clampVec, toUnit } from "./knot-ops";
 import { MAX_COORD, MIN_INTERVAL } from "./limits";
 import { setMode } from "./mode";
@@ -33,8 +33,8 @@ export function clearSixPoints(state: AppState): AppState {
  * times)` runs over [times[0], times[5]]; the segment stores it on t = 0..1 as the unit data p,
  * v·h, a·h² with h = times[5] − times[0] (clamped to ±MAX_COORD), which is the SAME geometric curve.
  * `interval` is set to [times[0], times[5]], so `scaledData` shows the data w.r.t. the original
- * times (exactly interpolateSixPoints' v and a, up to rounding). The cursor keeps its τ, the view
- * is fitted to the new curve.
+ * times (exactly interpolateSixPoints' v and a, up to rounding). The cursor keeps its τ; the view
+ * frames the curve and the six points (the acceleration handles lie far off; Fit shows them).
  */
 export function loadSixPoints(state: AppState): AppState {
   const six = state.sixPoints;
@@ -48,7 +48,7 @@ export function loadSixPoints(state: AppState): AppState {
   const h = six.times[5] - six.times[0];
   const knots = [toUnit(ends[0], 0, h), toUnit(ends[1], 1, h)].map((k) => ({ ...k, p: clampVec(k.p) }));
   const s = setMode(state, "segment");
-  return { ...s, knots, t: clampToRange(knots, s.t), interval: [six.times[0], six.times[5]], view: fittedView(knots) };
+  return { ...s, knots, t: clampToRange(knots, s.t), interval: [six.times[0], six.times[5]], view: curveView(knots, six.points) };
 }
 
 /**

@@ -43,7 +43,36 @@ function minSpan(centre: number): number {
  * magnitude too) and always finite within ±MAX_VIEW, so extreme data give a view, not NaN.
  */
 export function fittedView(knots: readonly Knot[], aspect?: number): ViewState {
-  const b = contentBounds(knots);
+  return viewAround(contentBounds(knots), aspect);
+}
+
+/**
+ * A view framing the curve through `knots` and the given points, but not the handles: for data
+ * whose handles lie far from the curve (exercise 1's accelerations run to hundreds), where
+ * framing them would shrink the curve to a dot. Same margins and guarantees as fittedView.
+ */
+export function curveView(knots: readonly Knot[], points: readonly (readonly [number, number])[], aspect?: number): ViewState {
+  let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
+  const include = (x: number, y: number): void => {
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+    xmin = Math.min(xmin, x); xmax = Math.max(xmax, x);
+    ymin = Math.min(ymin, y); ymax = Math.max(ymax, y);
+  };
+  for (const [x, y] of points) include(x, y);
+  for (const k of knots) include(k.p[0], k.p[1]);
+  try {
+    const b = new QuinticSpline(knots).bounds();
+    include(b.xmin, b.ymin);
+    include(b.xmax, b.ymax);
+  } catch {
+    // positions and points still frame something
+  }
+  if (xmin > xmax) return fittedView(knots, aspect);
+  return viewAround({ xmin, xmax, ymin, ymax }, aspect);
+}
+
+/** The view around bounds `b` with the margin, aspect and clamping rules of fittedView. */
+function viewAround(b: ViewState, aspect?: number): ViewState {
   const cx = centreOf(b.xmin, b.xmax);
   const cy = centreOf(b.ymin, b.ymax);
   const margin = VIEW_MARGIN * Math.max(b.xmax - b.xmin, b.ymax - b.ymin);

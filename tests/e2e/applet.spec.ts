@@ -230,3 +230,17 @@ test("a locked handle cannot be moved by typing either", async ({ page }) => {
   await page.getByRole("textbox", { name: "v0 x" }).fill("2");
   expect((await getState(page)).knots[0].v[0]).toBe(2);
 });
+
+test("the page is no taller than its content (nothing hidden grows it)", async ({ page }) => {
+  const { pageHeight, contentBottom } = await page.evaluate(() => ({
+    pageHeight: document.documentElement.scrollHeight,
+    contentBottom: Math.max(...[...document.body.children].map((el) => el.getBoundingClientRect().bottom)) + window.scrollY,
+  }));
+  expect(pageHeight).toBeLessThanOrEqual(Math.ceil(contentBottom) + 40);
+});
+
+test("a bad typed number is described by its message", async ({ page }) => {
+  const p0x = page.getByRole("textbox", { name: "p0 x" });
+  await p0x.fill("1/3");
+  await expect(p0x).toHaveAccessibleDescription(/p0 x: "1\/3" is not a number/);
+});

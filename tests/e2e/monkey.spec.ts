@@ -195,7 +195,12 @@ async function syntheticBatch(page: Page, seed: number, count: number): Promise<
 /** One real Playwright action: mouse drag, wheel, touch drag, keyboard, or a toolbar control. */
 async function realAction(page: Page, cdp: CDPSession, rand: () => number): Promise<string> {
   const pick = <T,>(xs: readonly T[]): T => xs[Math.floor(rand() * xs.length)];
-  const box = (await applet(page).locator("canvas.scene").boundingBox())!;
+  const full = (await applet(page).locator("canvas.scene").boundingBox())!;
+  // Only the part of the canvas inside the viewport: a touch outside it lands on the page itself
+  // (where pinching zooms the page, as it should), not on the canvas.
+  const vh = page.viewportSize()?.height ?? 800;
+  const top = Math.max(full.y, 0);
+  const box = { x: full.x, y: top, width: full.width, height: Math.max(1, Math.min(full.y + full.height, vh) - top) };
   const inCanvas = () => ({ x: box.x + box.width * (0.05 + 0.9 * rand()), y: box.y + box.height * (0.05 + 0.9 * rand()) });
   const handleCentre = async (): Promise<{ x: number; y: number } | null> => {
     const centres = await applet(page).evaluate((el) =>

@@ -145,7 +145,7 @@ test("setState with garbage throws an Error naming the field and changes nothing
   // A refused setState is no edit: the undo button is as it was.
   const canUndoAfter = await applet(page).evaluate((el) => !(el.shadowRoot!.querySelector("button.tool[title^='Undo']") as HTMLButtonElement).disabled);
   expect(canUndoAfter).toBe(canUndoBefore);
-  await expect(applet(page).locator(".alert")).toBeHidden();
+  await expect(applet(page).locator(".applet > .alert")).toBeHidden();
   watch.expectClean();
 });
 
