@@ -87,6 +87,16 @@ export function jsonSyntaxError(text: string): JsonSyntaxError | null {
     if (literal("true") || literal("false") || literal("null")) return null;
     return fail("expected a value");
   };
+  /** A property name and its colon, at i; an error, or null when read. */
+  const propertyName = (): JsonSyntaxError | null => {
+    if (text[i] !== '"') return fail("expected a property name in double quotes");
+    const k = scalar();
+    if (k !== null) return k as JsonSyntaxError;
+    ws();
+    if (text[i] !== ":") return fail("expected ':' after the property name");
+    i++;
+    return null;
+  };
   const stack: string[] = []; // "{" or "["
   ws();
   for (;;) {
@@ -102,12 +112,8 @@ export function jsonSyntaxError(text: string): JsonSyntaxError | null {
       } else {
         stack.push(open);
         if (open === "{") {
-          if (text[i] !== '"') return fail("expected a property name in double quotes");
-          const k = scalar();
-          if (k !== null) return k as JsonSyntaxError;
-          ws();
-          if (text[i] !== ":") return fail("expected ':' after the property name");
-          i++;
+          const bad = propertyName();
+          if (bad) return bad;
         }
         ws();
         continue;
@@ -126,12 +132,8 @@ export function jsonSyntaxError(text: string): JsonSyntaxError | null {
       i++;
       ws();
       if (top === "{") {
-        if (text[i] !== '"') return fail("expected a property name in double quotes");
-        const k = scalar();
-        if (k !== null) return k as JsonSyntaxError;
-        ws();
-        if (text[i] !== ":") return fail("expected ':' after the property name");
-        i++;
+        const bad = propertyName();
+        if (bad) return bad;
         ws();
       }
       break;
