@@ -2,16 +2,22 @@ import { QuinticSpline, type Knot } from "../core/index";
 import { MAX_VIEW, MIN_VIEW_SPAN, VIEW_MARGIN } from "./limits";
 import type { AppState, ViewState } from "./state";
 
-/** The bounding box of the curve through `knots` and of all their handles (p, p + v, p + a). */
-function contentBounds(knots: readonly Knot[]): ViewState {
+/**
+ * The bounding box of the curve through `knots`, its positions, the extra `points`, and (with
+ * `handles`) every vector handle p + v, p + a. Non-finite values are skipped; nothing finite
+ * gives [−1, 1]².
+ */
+function contentBounds(knots: readonly Knot[], handles = true, points: readonly (readonly [number, number])[] = []): ViewState {
   let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
   const include = (x: number, y: number): void => {
     if (!Number.isFinite(x) || !Number.isFinite(y)) return;
     xmin = Math.min(xmin, x); xmax = Math.max(xmax, x);
     ymin = Math.min(ymin, y); ymax = Math.max(ymax, y);
   };
+  for (const [x, y] of points) include(x, y);
   for (const k of knots) {
     include(k.p[0], k.p[1]);
+    if (!handles) continue;
     include(k.p[0] + k.v[0], k.p[1] + k.v[1]);
     include(k.p[0] + k.a[0], k.p[1] + k.a[1]);
   }
@@ -20,7 +26,7 @@ function contentBounds(knots: readonly Knot[]): ViewState {
     include(b.xmin, b.ymin);
     include(b.xmax, b.ymax);
   } catch {
-    // A spline the core refuses still has handles to frame.
+    // A spline the core refuses still has positions (and handles) to frame.
   }
   if (xmin > xmax) return { xmin: -1, xmax: 1, ymin: -1, ymax: 1 };
   return { xmin, xmax, ymin, ymax };
@@ -52,23 +58,7 @@ export function fittedView(knots: readonly Knot[], aspect?: number): ViewState {
  * framing them would shrink the curve to a dot. Same margins and guarantees as fittedView.
  */
 export function curveView(knots: readonly Knot[], points: readonly (readonly [number, number])[], aspect?: number): ViewState {
-  let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
-  const include = (x: number, y: number): void => {
-    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
-    xmin = Math.min(xmin, x); xmax = Math.max(xmax, x);
-    ymin = Math.min(ymin, y); ymax = Math.max(ymax, y);
-  };
-  for (const [x, y] of points) include(x, y);
-  for (const k of knots) include(k.p[0], k.p[1]);
-  try {
-    const b = new QuinticSpline(knots).bounds();
-    include(b.xmin, b.ymin);
-    include(b.xmax, b.ymax);
-  } catch {
-    // positions and points still frame something
-  }
-  if (xmin > xmax) return fittedView(knots, aspect);
-  return viewAround({ xmin, xmax, ymin, ymax }, aspect);
+  return viewAround(contentBounds(knots, false, points), aspect);
 }
 
 /** The view around bounds `b` with the margin, aspect and clamping rules of fittedView. */

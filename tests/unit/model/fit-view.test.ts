@@ -2,7 +2,7 @@ import fc from "fast-check";
 import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline, type Knot } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
-import { fittedView, fitView } from "../../../src/model/fit-view";
+import { curveView, fittedView, fitView } from "../../../src/model/fit-view";
 import { handleIds, handlePosition } from "../../../src/model/handles";
 import { MAX_COORD, MAX_VIEW, MIN_VIEW_SPAN } from "../../../src/model/limits";
 import { PROPERTY_TIMEOUT, deepFreeze, stateArb } from "./helpers";
@@ -75,5 +75,25 @@ describe("fitView", () => {
   test("ignores an unusable aspect", () => {
     const s = defaultState();
     for (const a of [0, -1, NaN, Infinity]) expect(fitView(s, a).view).toEqual(s.view);
+  });
+});
+
+describe("curveView", () => {
+  test("frames the curve and the given points but not far handles (exercise 1's accelerations)", () => {
+    const knots = [
+      { t: 0, p: [0, 0] as const, v: [1, 0] as const, a: [0, 500] as const },
+      { t: 1, p: [2, 0] as const, v: [1, 0] as const, a: [0, -500] as const },
+    ];
+    const points: [number, number][] = [[0.5, 0.3], [1.5, -0.3]];
+    const v = curveView(knots, points);
+    for (const [x, y] of [...points, [0, 0], [2, 0]]) {
+      expect(x).toBeGreaterThan(v.xmin);
+      expect(x).toBeLessThan(v.xmax);
+      expect(y).toBeGreaterThan(v.ymin);
+      expect(y).toBeLessThan(v.ymax);
+    }
+    const all = fittedView(knots);
+    expect(v.ymax - v.ymin).toBeLessThan((all.ymax - all.ymin) / 10);
+    expect(all.ymax).toBeGreaterThan(500);
   });
 });
