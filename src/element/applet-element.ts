@@ -347,7 +347,7 @@ export class QuinticHermiteApplet extends HTMLElement {
         backdrop: this.backdrop.get(vp, palette),
         spline: this.spline(),
         cubic: this.cubic(),
-        handles: sprites,
+        handles: positionsOnTop(sprites),
         cursorT: this.state.t,
         cursorVectors: this.player.playing || this.state.motion,
         overlays: this.overlayLayers(vp, palette),
@@ -407,9 +407,12 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   private hitPoints(vp: Viewport): { id: HandleId; screen: Vec2 }[] {
     if (this.config.readonly) return [];
-    return handleIds(this.state)
+    const points = handleIds(this.state)
       .filter((id) => !this.config.isLocked(id))
       .map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
+    // Same order as drawn: where a zero vector puts its handle on its position, the position
+    // (drawn on top) is what a press picks up; the vector can still be typed or stepped out.
+    return positionsOnTop(points);
   }
 
   /** Whether the handle nearest `pos` (within the hit radius) is a locked one. */
@@ -662,6 +665,11 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.layout.drawObstacle.setAttribute("aria-pressed", String(this.obstacles.armed));
     this.layout.stage.classList.toggle("drawing", this.obstacles.armed);
   }
+}
+
+/** Vector handles first, positions last (a stable partition): positions draw and hit on top. */
+function positionsOnTop<T extends { id: HandleId }>(items: readonly T[]): T[] {
+  return [...items.filter((x) => x.id.kind !== "p"), ...items.filter((x) => x.id.kind === "p")];
 }
 
 /** Up to this many handles every handle is labelled; up to LABEL_POSITIONS_MAX only positions. */

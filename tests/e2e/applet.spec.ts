@@ -1,6 +1,6 @@
 import { expect, test } from "@playwright/test";
 import { QuinticSpline } from "../../src/core/index";
-import { applet, getState, handleCenter, mouseDrag, settle, touchDrag, watchErrors, worldToPage } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, setState, settle, touchDrag, watchErrors, worldToPage } from "./helpers";
 
 const close = (a: number, b: number, tol = 1e-6) => Math.abs(a - b) <= tol;
 
@@ -243,4 +243,19 @@ test("a bad typed number is described by its message", async ({ page }) => {
   const p0x = page.getByRole("textbox", { name: "p0 x" });
   await p0x.fill("1/3");
   await expect(p0x).toHaveAccessibleDescription(/p0 x: "1\/3" is not a number/);
+});
+
+test("where a zero acceleration puts q5 on q3, a press picks up the position q3", async ({ page }) => {
+  const s = await getState(page);
+  s.knots[1] = { ...s.knots[1], a: [0, 0] };
+  expect(await setState(page, s)).toBeNull();
+  const q3 = await handleCenter(page, "q3");
+  await mouseDrag(page, q3, { x: q3.x + 30, y: q3.y + 20 });
+  const after = await getState(page);
+  expect(after.knots[1].a).toEqual([0, 0]);
+  expect(after.knots[1].p[0]).toBeGreaterThan(s.knots[1].p[0]);
+  // q5 can still be stepped out with the keyboard.
+  await page.getByRole("button", { name: /^q5:/ }).focus();
+  await page.keyboard.press("ArrowUp");
+  expect((await getState(page)).knots[1].a[1]).toBeGreaterThan(0);
 });
