@@ -41,6 +41,8 @@ async function demoExists(page: Page): Promise<boolean> {
 
 for (const scheme of ["light", "dark"] as const) {
   test(`axe: standalone page, segment and piecewise, ${scheme}`, async ({ browser }) => {
+    // axe walks every node of a large shadow tree, twice here: slow on a loaded 2-core machine.
+    test.setTimeout(120_000);
     const { page, close } = await openPage(browser, "/", scheme);
     const watch = watchErrors(page);
     await expectNoSeriousViolations(page, `standalone page, segment mode, ${scheme}`);
@@ -59,6 +61,8 @@ for (const scheme of ["light", "dark"] as const) {
   });
 
   test(`axe: demo page (if built), ${scheme}`, async ({ browser }) => {
+    // axe walks every node of a large shadow tree, twice here: slow on a loaded 2-core machine.
+    test.setTimeout(120_000);
     const { page: probe, close: closeProbe } = await openPage(browser, "/", scheme);
     const exists = await demoExists(probe);
     await closeProbe();
