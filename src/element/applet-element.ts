@@ -18,6 +18,7 @@ import type { HandleSprite } from "../view/draw-handles";
 import { panView, toScreen, toWorld, viewportFromView, visibleView, zoomView } from "../view/viewport";
 import type { Viewport } from "../view/viewport";
 import type { Ctx2D } from "../view/ctx";
+import { drawObstacles } from "../view/draw-overlays";
 import { BackdropLayer } from "./backdrop-layer";
 import { ObstacleTool } from "./obstacle-tool";
 import { Player } from "./player";
@@ -362,10 +363,8 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.overlays.selectedObstacle = this.obstacles.selected;
     const layers = this.overlays.layers(this.state, this.spline(), vp, palette);
     const draft = this.obstacles.draft;
-    if (draft) {
-      const preview = { ...this.state, obstacles: [...this.state.obstacles, draft] };
-      layers.push(...this.overlays.layers(preview, this.spline(), vp, palette).slice(0, 1));
-    }
+    // The rectangle being drawn: just the rectangle (no re-analysis of a preview state).
+    if (draft) layers.push((ctx) => drawObstacles(ctx, [draft], vp, palette, NO_HITS, 0, this.state.obstacles.length));
     return layers;
   }
 
@@ -666,6 +665,9 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.layout.stage.classList.toggle("drawing", this.obstacles.armed);
   }
 }
+
+/** No obstacle is hit (the draft rectangle's preview). */
+const NO_HITS: ReadonlySet<number> = new Set();
 
 /** Vector handles first, positions last (a stable partition): positions draw and hit on top. */
 function positionsOnTop<T extends { id: HandleId }>(items: readonly T[]): T[] {

@@ -27,6 +27,7 @@ export class DataPanel {
   readonly root: HTMLElement;
   private readonly grid = new NumberGrid("Hermite data and handles");
   private readonly note = h("p", { class: "readout", hidden: true });
+  private readonlyKey = "";
 
   constructor(private readonly host: PanelHost) {
     this.root = h("section", { class: "panel data", "aria-label": "Data" }, [h("h3", { text: "Data" }), this.note, this.grid.root]);
@@ -37,11 +38,17 @@ export class DataPanel {
     const s = this.host.state();
     const first = s.mode === "segment" ? 0 : windowStart(s, this.host.spline().segmentIndex(s.t));
     const rows = s.mode === "segment" ? this.segmentRows(s) : this.chainRows(s, first);
-    this.grid.update(rows, `${s.mode}:${s.knots.length}:${first}:${this.host.readonly()}`);
+    const structure = `${s.mode}:${s.knots.length}:${first}`;
+    this.grid.update(rows, `${structure}:${this.host.readonly()}`);
     const shown = Math.min(s.knots.length, first + MAX_KNOT_ROWS) - first;
     this.note.hidden = s.mode === "segment" || shown === s.knots.length;
     this.note.textContent = `Knots ${first}–${first + shown - 1} of ${s.knots.length}, around the t cursor (move it to see others).`;
-    for (const input of this.root.querySelectorAll("input")) input.readOnly = this.host.readonly();
+    // Rebuilt rows start editable; the read-only flag is applied when either changed, not per frame.
+    const readonlyKey = `${structure}:${this.host.readonly()}`;
+    if (readonlyKey !== this.readonlyKey) {
+      this.readonlyKey = readonlyKey;
+      for (const input of this.root.querySelectorAll("input")) input.readOnly = this.host.readonly();
+    }
   }
 
   private segmentRows(s: AppState): NumberRow[] {

@@ -32,8 +32,11 @@ export function drawCurveIntervals(ctx: Ctx2D, curve: OverlayCurve, vp: Viewport
   }
 }
 
-/** Obstacles: translucent rectangles with an outline; hit ones (the curve passes through) in the warning colour, the selected one dashed. */
-export function drawObstacles(ctx: Ctx2D, rects: readonly WorldRect[], vp: Viewport, palette: Palette, hit: ReadonlySet<number>, selected: number | null): void {
+/**
+ * Obstacles: translucent rectangles with an outline; hit ones (the curve passes through) in the
+ * warning colour, the selected one dashed. Labels count from `numberFrom` + 1.
+ */
+export function drawObstacles(ctx: Ctx2D, rects: readonly WorldRect[], vp: Viewport, palette: Palette, hit: ReadonlySet<number>, selected: number | null, numberFrom = 0): void {
   ctx.save();
   rects.forEach((r, i) => {
     const [x0, y0] = toScreen(vp, [r.xmin, r.ymax]);
@@ -52,7 +55,7 @@ export function drawObstacles(ctx: Ctx2D, rects: readonly WorldRect[], vp: Viewp
     ctx.rect(x, y, w, h);
     ctx.stroke();
     ctx.setLineDash([]);
-    drawLabel(ctx, hit.has(i) ? `obstacle ${i + 1}: hit` : `obstacle ${i + 1}`, x + 4, y + 4, { color, halo: palette.background, font: uiFont(11, "600"), baseline: "top" });
+    drawLabel(ctx, hit.has(i) ? `obstacle ${numberFrom + i + 1}: hit` : `obstacle ${numberFrom + i + 1}`, x + 4, y + 4, { color, halo: palette.background, font: uiFont(11, "600"), baseline: "top" });
   });
   ctx.restore();
 }
