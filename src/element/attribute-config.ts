@@ -18,7 +18,7 @@ import { setBasis, setCubic, setMode, setView } from "../model/commands";
 import { handleKey } from "../model/handles";
 import type { Result } from "../model/result";
 import type { AppState, HandleId, Mode } from "../model/state";
-import { setText } from "./dom";
+import { setFlag, setText } from "./dom";
 
 /** The attributes the element reads; all optional and live. */
 export const OBSERVED_ATTRIBUTES = ["handles", "knots", "mode", "basis", "cubic", "readonly", "locked", "controls", "view", "theme"];
@@ -156,7 +156,7 @@ export class AttributeConfig {
   private showErrors(): void {
     const text = [...this.errors.values()].map((e) => `Attribute ${e}; using the default.`).join(" ");
     setText(this.alert, text);
-    this.alert.hidden = text === "";
+    setFlag(this.alert, "hidden", text === "");
   }
 }
 

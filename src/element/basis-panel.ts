@@ -1,7 +1,7 @@
 import { basisRole } from "../view/palette";
 import { basisPlotLayout, drawBasisPlot } from "../view/draw-basis-plot";
 import { setBasis, setCursor, toggleBasisFunction } from "../model/commands";
-import { h } from "./dom";
+import { h, setFlag } from "./dom";
 import { checkbox } from "./layout";
 import type { PanelHost } from "./panel-host";
 import { scrubbable } from "./plot-drag";
@@ -16,10 +16,15 @@ export class BasisPanel {
   private readonly plot: SizedCanvas;
   private readonly toggles: HTMLInputElement[] = [];
   private readonly caption = h("h3", { text: "Basis functions" });
+  /** What the canvas shows now (a key of every input of the drawing); "" = must draw. */
+  private drawn = "";
 
   constructor(private readonly host: PanelHost, private readonly requestDraw: () => void) {
     const canvas = h("canvas", { class: "plot", role: "img", "aria-label": "Quintic Hermite basis functions H0 to H5 on [0, 1]" });
-    this.plot = new SizedCanvas(canvas, requestDraw);
+    this.plot = new SizedCanvas(canvas, () => {
+      this.drawn = "";
+      requestDraw();
+    });
     const toggleRow = h("div", { class: "toggles", role: "group", "aria-label": "Show basis functions" });
     for (let i = 0; i < 6; i++) {
       const swatch = h("span", { class: `swatch role-${basisRole(i)}`, "aria-hidden": "true" });
@@ -43,26 +48,28 @@ export class BasisPanel {
   /** Syncs the checkboxes and visibility with the state. */
   update(): void {
     const s = this.host.state();
-    this.root.hidden = !s.basis.visible;
+    setFlag(this.root, "hidden", !s.basis.visible);
     s.basis.quintic.forEach((on, i) => (this.toggles[i].checked = on));
   }
 
-  /** Draws the plot (call inside the frame). */
+  /**
+   * Draws the plot (call inside the frame) — only when what it shows changed: the basis
+   * functions don't depend on the handles, so a handle drag leaves this canvas alone.
+   */
   draw(): void {
     const s = this.host.state();
-    if (!s.basis.visible) return;
+    if (!s.basis.visible) {
+      this.drawn = "";
+      return;
+    }
+    const { tau, label } = this.local();
+    const palette = this.host.palette();
+    const key = `${this.plot.width}x${this.plot.height}@${this.plot.dpr}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${tau}|${label}`;
+    if (key === this.drawn) return;
     const ctx = this.plot.context();
     if (!ctx) return;
-    const { tau, label } = this.local();
-    drawBasisPlot(ctx, {
-      width: this.plot.width,
-      height: this.plot.height,
-      palette: this.host.palette(),
-      quintic: s.basis.quintic,
-      cubic: s.basis.cubic,
-      t: tau,
-      segmentLabel: label,
-    });
+    drawBasisPlot(ctx, { width: this.plot.width, height: this.plot.height, palette, quintic: s.basis.quintic, cubic: s.basis.cubic, t: tau, segmentLabel: label });
+    this.drawn = key;
   }
 
   /** The cursor as the local τ of its segment, and a caption naming the segment in piecewise mode. */

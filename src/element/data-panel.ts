@@ -3,7 +3,7 @@ import { moveHandle, setKnotTime, setKnotValue } from "../model/commands";
 import { handleIds, handleLabel, handlePosition } from "../model/handles";
 import { parseNumberInput } from "../model/number-input";
 import type { AppState, HandleId } from "../model/state";
-import { h } from "./dom";
+import { h, setFlag } from "./dom";
 import { NumberGrid } from "./number-grid";
 import type { NumberField, NumberRow } from "./number-grid";
 import type { PanelHost } from "./panel-host";
@@ -41,7 +41,7 @@ export class DataPanel {
     const structure = `${s.mode}:${s.knots.length}:${first}`;
     this.grid.update(rows, `${structure}:${this.host.readonly()}`);
     const shown = Math.min(s.knots.length, first + MAX_KNOT_ROWS) - first;
-    this.note.hidden = s.mode === "segment" || shown === s.knots.length;
+    setFlag(this.note, "hidden", s.mode === "segment" || shown === s.knots.length);
     this.note.textContent = `Knots ${first}–${first + shown - 1} of ${s.knots.length}, around the t cursor (move it to see others).`;
     // Rebuilt rows start editable; the read-only flag is applied when either changed, not per frame.
     const readonlyKey = `${structure}:${this.host.readonly()}`;

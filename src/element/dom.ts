@@ -24,3 +24,11 @@ export function h<K extends keyof HTMLElementTagNameMap>(
 export function setText(el: Element, text: string): void {
   if (el.textContent !== text) el.textContent = text;
 }
+
+/**
+ * Sets `hidden` or `disabled` only when it differs: writing the same value still reflects to
+ * the attribute, which invalidates style and relayouts the tree on every frame.
+ */
+export function setFlag(el: HTMLElement & { disabled?: boolean }, flag: "hidden" | "disabled", on: boolean): void {
+  if (el[flag] !== on) el[flag] = on;
+}

@@ -1,7 +1,7 @@
 import { knotJumps } from "../core/jumps";
 import { setCursor } from "../model/commands";
 import { drawMotionPlot, motionPlotLayout } from "../view/draw-motion-plot";
-import { h, setText } from "./dom";
+import { h, setFlag, setText } from "./dom";
 import type { PanelHost } from "./panel-host";
 import { scrubbable } from "./plot-drag";
 import { SizedCanvas } from "./sized-canvas";
@@ -19,6 +19,8 @@ export class MotionPanel {
   private readonly plot: SizedCanvas;
   private readonly table = h("table", { class: "data jumps" });
   private readonly note = h("p", { class: "readout" });
+  /** The table's cells as last rendered, so an unchanged readout costs no DOM work. */
+  private shown = "";
 
   constructor(private readonly host: PanelHost, requestDraw: () => void) {
     const canvas = h("canvas", { class: "plot motion", role: "img", "aria-label": "Speed |c′(t)|, acceleration |c″(t)|, jerk |c‴(t)| and curvature |κ(t)| along the curve" });
@@ -38,18 +40,23 @@ export class MotionPanel {
   /** Shows the panel when motion plots are on; refreshes the jump readout. */
   update(): void {
     const s = this.host.state();
-    this.root.hidden = !s.motion;
+    setFlag(this.root, "hidden", !s.motion);
     if (!s.motion) return;
     const jumps = knotJumps(this.host.spline());
     if (jumps.length === 0) {
       setText(this.note, "One segment: no interior knots, so no jumps.");
       this.table.replaceChildren();
+      this.shown = "";
       return;
     }
     const rows = jumps.length > MAX_ROWS ? [...jumps].sort((a, b) => b.magnitude[3] - a.magnitude[3]).slice(0, MAX_ROWS).sort((a, b) => a.knot - b.knot) : jumps;
     setText(this.note, jumps.length > MAX_ROWS ? `Jumps at the ${MAX_ROWS} knots with the largest jerk jump (of ${jumps.length}):` : "Jumps at the interior knots:");
+    const cells = rows.map((j) => [String(j.knot), ...j.magnitude.map(fmtJump)]);
+    const key = cells.join(";");
+    if (key === this.shown) return;
+    this.shown = key;
     const head = h("tr", {}, ["knot", "Δc", "Δc′", "Δc″", "Δc‴"].map((t) => h("th", { scope: "col", text: t })));
-    const body = rows.map((j) => h("tr", {}, [h("th", { scope: "row", text: String(j.knot) }), ...j.magnitude.map((m) => h("td", { text: fmtJump(m) }))]));
+    const body = cells.map(([knot, ...jumps]) => h("tr", {}, [h("th", { scope: "row", text: knot }), ...jumps.map((text) => h("td", { text }))]));
     this.table.replaceChildren(head, ...body);
   }
 

@@ -6,7 +6,7 @@ import { ExercisesPanel } from "./exercises-panel";
 import { FormulaPanel } from "./formula-panel";
 import { MotionPanel } from "./motion-panel";
 import { buildLegend, LEGEND_TEXT } from "./legend";
-import { setText } from "./dom";
+import { setFlag, setText } from "./dom";
 import type { Layout } from "./layout";
 import type { PanelHost } from "./panel-host";
 
@@ -48,6 +48,11 @@ export class SidePanels {
   }
 
   private redrawRequest: (() => void) | null = null;
+  /** Readout panels whose DOM may wait while they are scrolled out of view during a gesture. */
+  private readonly deferrable = (): { root: HTMLElement; update(): void }[] => [this.cursor, this.motion, this.data, this.formula, this.exercises];
+  private readonly offScreen = new Set<Element>();
+  private readonly stale = new Set<Element>();
+  private observer: IntersectionObserver | null = null;
 
   /** Lets the panels ask the applet for a frame (their plots draw inside it). */
   onRedraw(request: () => void): void {
@@ -57,31 +62,53 @@ export class SidePanels {
   connect(): void {
     this.basis.connect();
     this.motion.connect();
+    if (typeof IntersectionObserver === "undefined" || this.observer) return;
+    this.observer = new IntersectionObserver((entries) => {
+      let due = false;
+      for (const e of entries) {
+        if (e.isIntersecting) this.offScreen.delete(e.target);
+        else this.offScreen.add(e.target);
+        due ||= e.isIntersecting && this.stale.has(e.target);
+      }
+      if (due) this.redraw();
+    });
+    for (const p of this.deferrable()) this.observer.observe(p.root);
   }
 
   disconnect(): void {
     this.basis.disconnect();
     this.motion.disconnect();
+    this.observer?.disconnect();
+    this.observer = null;
+    this.offScreen.clear();
   }
 
-  /** Syncs every control and readout with the state (cheap; call on each commit). */
-  update(): void {
+  /**
+   * Syncs every control and readout with the state (call inside the frame). With `live` (a drag
+   * or playback in progress) readout panels scrolled out of view wait: each is brought up to date
+   * when it scrolls into view or at the next update that isn't live (the gesture's end), so a
+   * drag relays out only what can be seen.
+   */
+  update(live = false): void {
     const s = this.host.state();
     const l = this.layout;
     l.basisToggle.checked = s.basis.visible;
     l.cubicToggle.checked = s.basis.cubic;
     l.piecewiseToggle.checked = s.mode === "piecewise";
     l.motionToggle.checked = s.motion;
-    l.piecewiseTools.hidden = s.mode !== "piecewise";
-    l.removeSegment.disabled = s.knots.length <= 2;
-    this.legend.cubic.hidden = !s.basis.cubic;
+    setFlag(l.piecewiseTools, "hidden", s.mode !== "piecewise");
+    setFlag(l.removeSegment, "disabled", s.knots.length <= 2);
+    setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
     LEGEND_TEXT[s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
-    this.cursor.update();
-    this.data.update();
-    this.formula.update();
-    this.exercises.update();
-    this.motion.update();
+    for (const panel of this.deferrable()) {
+      if (live && this.offScreen.has(panel.root)) {
+        this.stale.add(panel.root);
+        continue;
+      }
+      this.stale.delete(panel.root);
+      panel.update();
+    }
   }
 
   /** Asks for a redraw of the plots. */

@@ -25,8 +25,8 @@ const work = makeWorkDir();
 const failures = [];
 
 /** Runs one benchmark, recording a crash instead of stopping the others. */
-async function step(name, fn) {
-  if (!wants(name)) return;
+async function step(name, fn, always = false) {
+  if (!always && !wants(name)) return;
   try {
     await fn();
   } catch (e) {
@@ -52,7 +52,7 @@ try {
   if (wants("size") || wants("drag") || wants("startup")) {
     await step("build", async () => {
       site = await buildSite(work.dir);
-    });
+    }, true);
   }
   await step("size", async () => {
     if (!site) throw new Error("site build failed");
@@ -69,7 +69,7 @@ try {
         const launched = await launch();
         browser = launched.browser;
         console.log(`\nBrowser: Chromium ${launched.version} (headless), served at ${server.url}`);
-      });
+      }, true);
       if (browser) {
         await step("drag", () => runDragBench(browser, server.url, { smoke }));
         await step("startup", () => runStartupBench(browser, server.url, { smoke }));

@@ -1,10 +1,10 @@
 import { exportJson, importJson, MAX_IMPORT_LENGTH } from "../../model/export-json";
 import { exportSvg } from "../../view/export-svg";
-import { h, setText } from "../dom";
+import { h, setFlag, setText } from "../dom";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { downloadText } from "./download";
-import { buttonRow, setDisabled, subsection, type ExerciseSection } from "./section";
+import { buttonRow, subsection, type ExerciseSection } from "./section";
 
 /**
  * Files: "Export JSON" (quintic-hermite.json, the state), "Export SVG" (quintic-hermite.svg,
@@ -69,6 +69,6 @@ export class FilesSection implements ExerciseSection {
   }
 
   update(): void {
-    setDisabled(this.importButton, this.host.readonly());
+    setFlag(this.importButton, "disabled", this.host.readonly());
   }
 }

@@ -2,7 +2,7 @@ import type { Vec2 } from "../../core/index";
 import { scaledData, setTimeInterval, type ScaledData } from "../../model/commands";
 import { parseNumberInput } from "../../model/number-input";
 import type { AppState } from "../../model/state";
-import { h, setText } from "../dom";
+import { h, setFlag, setText } from "../dom";
 import { NumberGrid, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";
@@ -60,7 +60,7 @@ export class IntervalSection implements ExerciseSection {
   update(): void {
     const s = this.host.state();
     const piecewise = s.mode === "piecewise";
-    this.grid.root.hidden = piecewise;
+    setFlag(this.grid.root, "hidden", piecewise);
     if (!piecewise) {
       this.grid.update(this.rows, "interval");
       setInputsReadOnly(this.grid.root, this.host.readonly());

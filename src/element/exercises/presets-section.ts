@@ -1,8 +1,8 @@
 import type { Knot } from "../../core/index";
 import { PRESETS, presetById } from "../../model/presets";
-import { h, setText } from "../dom";
+import { h, setFlag, setText } from "../dom";
 import type { PanelHost } from "../panel-host";
-import { setDisabled, subsection, type ExerciseSection } from "./section";
+import { subsection, type ExerciseSection } from "./section";
 
 const GENERAL = "The notes' examples and exercise data, and shapes worth seeing. Undo returns to your curve.";
 
@@ -38,7 +38,7 @@ export class PresetsSection implements ExerciseSection {
   }
 
   update(): void {
-    setDisabled(this.select, this.host.readonly());
+    setFlag(this.select, "disabled", this.host.readonly());
     if (this.applied !== null && this.host.state().knots !== this.applied) {
       this.applied = null;
       this.select.value = "";

@@ -17,11 +17,6 @@ export function buttonRow(buttons: HTMLElement[]): HTMLElement {
   return h("div", { class: "ex-buttons" }, buttons);
 }
 
-/** Sets `disabled` only when it differs. */
-export function setDisabled(el: HTMLButtonElement | HTMLSelectElement | HTMLInputElement, disabled: boolean): void {
-  if (el.disabled !== disabled) el.disabled = disabled;
-}
-
 /** Makes every input of `root` read-only (or editable) — the number grids in read-only mode. */
 export function setInputsReadOnly(root: HTMLElement, readOnly: boolean): void {
   for (const input of root.querySelectorAll("input")) if (input.readOnly !== readOnly) input.readOnly = readOnly;

@@ -1,10 +1,10 @@
 import type { Knot } from "../../core/index";
 import { shortestAccelerationCommand } from "../../model/commands";
-import { h, setText } from "../dom";
+import { h, setFlag, setText } from "../dom";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";
-import { buttonRow, setDisabled, subsection, type ExerciseSection } from "./section";
+import { buttonRow, subsection, type ExerciseSection } from "./section";
 
 /**
  * Exercise 5: the arc length, live; "Shortest a0" / "Shortest a1" set that end acceleration to
@@ -49,8 +49,8 @@ export class ShortestSection implements ExerciseSection {
   update(): void {
     const s = this.host.state();
     const ro = this.host.readonly();
-    setDisabled(this.a0, ro || this.host.isLocked({ knot: 0, kind: "a" }));
-    setDisabled(this.a1, ro || this.host.isLocked({ knot: 1, kind: "a" }));
+    setFlag(this.a0, "disabled", ro || this.host.isLocked({ knot: 0, kind: "a" }));
+    setFlag(this.a1, "disabled", ro || this.host.isLocked({ knot: 1, kind: "a" }));
     if (s.knots === this.shownKnots) return;
     this.shownKnots = s.knots;
     const spline = this.host.spline();

@@ -4,13 +4,13 @@ import { defaultSixTimes } from "../../model/defaults";
 import { parseNumberInput } from "../../model/number-input";
 import { EXERCISE1_POINTS } from "../../model/presets";
 import type { AppState, SixPointsState } from "../../model/state";
-import { h, setText } from "../dom";
+import { h, setFlag, setText } from "../dom";
 import { toolButton } from "../layout";
 import { NumberGrid, type NumberField, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";
 import { ReadoutTable } from "./readout-table";
-import { buttonRow, setDisabled, setInputsReadOnly, subsection, type ExerciseSection } from "./section";
+import { buttonRow, setInputsReadOnly, subsection, type ExerciseSection } from "./section";
 
 const DATA_ROWS = ["p0", "v0", "a0", "p1", "v1", "a1"] as const;
 
@@ -115,8 +115,8 @@ export class SixPointsSection implements ExerciseSection {
     const ro = this.host.readonly();
     this.grid.update(this.rows, "six");
     setInputsReadOnly(this.grid.root, ro);
-    setDisabled(this.load, ro);
-    setDisabled(this.clear, ro || s.sixPoints === null);
+    setFlag(this.load, "disabled", ro);
+    setFlag(this.clear, "disabled", ro || s.sixPoints === null);
     if (s.sixPoints !== this.shownSix) {
       this.shownSix = s.sixPoints;
       this.shownKnots = null;
