@@ -5,8 +5,8 @@ import type { DragState, Effect, InputEvent, PointerKind } from "../input/index"
 import type { AppState, HandleId, ViewState } from "../model/state";
 import { defaultState } from "../model/defaults";
 import { parseState, serializeState } from "../model/parse-state";
-import { handleIds, handleKey, handleLabel, handlePosition, handleRole } from "../model/handles";
-import { appendKnotAt, moveHandle, removeKnot, setView, splitSegment } from "../model/commands";
+import { handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole } from "../model/handles";
+import { appendKnotAt, moveHandle, removeKnot, setView, splitSegment, syncFigure7 } from "../model/commands";
 import { removeObstacle, setComb, setPlay } from "../model/motion-commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
 import { fitView } from "../model/fit-view";
@@ -34,6 +34,7 @@ import { SidePanels } from "./side-panels";
 import { AttributeConfig, OBSERVED_ATTRIBUTES } from "./attribute-config";
 import stylesText from "./styles.css?inline";
 import exercisesCss from "./exercises/exercises.css?inline";
+import { setFlag } from "./dom";
 
 /** How a state change is reported: `input` while it happens, `change` when an edit ends. */
 export type CommitKind = "input" | "change" | "silent";
@@ -66,6 +67,8 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly overlays = new SceneOverlays();
   private readonly obstacles: ObstacleTool;
   private readonly player: Player;
+  /** The last commit was an "input" (a drag, scrub or playback step, with a "change" to come). */
+  private midGesture = false;
   private readonly config: AttributeConfig;
   private machine: DragState = IDLE;
   private dragStart: AppState | null = null;
@@ -199,7 +202,8 @@ export class QuinticHermiteApplet extends HTMLElement {
   replaceState(next: AppState, opts: { fit?: boolean } = {}): void {
     this.endGesture();
     if (opts.fit) this.fitPending = true;
-    this.state = next;
+    this.state = next = syncFigure7(next);
+    this.midGesture = false;
     this.history.reset(next);
     if (this.fitPending && this.stage.width > 0) this.fitNow("silent");
     this.refresh();
@@ -218,7 +222,8 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   private commit(next: AppState, kind: CommitKind, record = true): void {
     if (next === this.state && kind === "silent") return;
-    this.state = next;
+    this.state = next = syncFigure7(next);
+    if (kind !== "silent") this.midGesture = kind === "input";
     if (kind === "change" && record) this.history.push(next);
     this.refresh();
     if (kind !== "silent") this.emit(kind);
@@ -308,14 +313,14 @@ export class QuinticHermiteApplet extends HTMLElement {
     const out: HandleSprite[] = [];
     for (const id of ids) {
       const key = handleKey(id);
-      const knot = s.knots[id.knot];
       const screen = toScreen(vp, handlePosition(s, id));
-      const from = id.kind === "p" ? undefined : toScreen(vp, knot.p);
+      const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(s, id));
       if (forDrawing && offCanvas(vp, screen, from)) continue;
       const hovered = !!this.hovered && handleKey(this.hovered) === key;
       const focused = !!this.focused && handleKey(this.focused) === key;
       const active = !!dragged && handleKey(dragged) === key;
-      const labelled = labelAll || hovered || focused || active || (labelPositions && id.kind === "p");
+      // Figure 7's path handles: only their positions are labelled unless pointed at.
+      const labelled = hovered || focused || active || (id.path === undefined ? labelAll || (labelPositions && id.kind === "p") : id.kind === "p");
       out.push({
         id,
         kind: id.kind,
@@ -333,14 +338,17 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   private draw(): void {
     if (this.scheduler.frames === 1) performance.mark("qh:first-frame");
-    this.panels.update();
-    this.layout.undo.disabled = !this.history.canUndo;
-    this.layout.redo.disabled = !this.history.canRedo;
+    this.panels.update(this.midGesture || this.player.playing);
+    setFlag(this.layout.undo, "disabled", !this.history.canUndo);
+    setFlag(this.layout.redo, "disabled", !this.history.canRedo);
     this.syncMotionTools();
+    // Every DOM write comes before any canvas text: a canvas font inside a container-query
+    // container forces a layout when the tree is dirty, so writes between draws cost one each.
     const ctx = this.stage.context();
     if (ctx) {
       const vp = this.viewport();
       const sprites = this.sprites(vp);
+      this.handles.update((sprites.length === handleIds(this.state).length ? sprites : this.sprites(vp, false)).map((sp) => this.handleView(sp)));
       const palette = this.palette();
       renderScene(ctx, {
         viewport: vp,
@@ -354,7 +362,6 @@ export class QuinticHermiteApplet extends HTMLElement {
         overlays: this.overlayLayers(vp, palette),
         piecewise: this.state.mode === "piecewise",
       });
-      this.handles.update((sprites.length === handleIds(this.state).length ? sprites : this.sprites(vp, false)).map((sp) => this.handleView(sp)));
     }
     this.panels.draw();
   }
@@ -656,7 +663,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     const reduced = this.player.reducedMotion;
     b.textContent = this.player.playing ? "Pause" : "Play";
     b.setAttribute("aria-pressed", String(this.player.playing));
-    b.disabled = reduced;
+    setFlag(b, "disabled", reduced);
     if (reduced) b.title = "Off: your system asks for reduced motion. Move the t slider instead.";
   }
 

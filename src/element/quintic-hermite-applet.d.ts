@@ -33,7 +33,11 @@ export interface QuinticHermiteState {
   play: { duration: number; loop: boolean };
   /** Show the curvature comb on the curve. */
   comb: boolean;
-  /** Figure 7: three quintic paths whose points control a moving parabola, or null. */
+  /**
+   * Figure 7: three quintic paths (t = 0 → 1) whose points control a moving parabola, or null.
+   * In segment mode paths[1] is the curve itself (it follows q0..q5); paths[0] and paths[2] have
+   * handles of their own, named "p0(0)", "p0′(0)", "p0″(0)", … "p2″(1)".
+   */
   figure7: { paths: [QuinticHermiteKnot, QuinticHermiteKnot][] } | null;
   /** Exercise 1: six points and their times, or null. */
   sixPoints: { points: QuinticHermiteVec2[]; times: number[] } | null;

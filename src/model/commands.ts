@@ -23,6 +23,7 @@ export {
   setComb,
   setFigure7,
   setFigure7Value,
+  syncFigure7,
   setLimits,
   setPlay,
 } from "./motion-commands";

@@ -1,5 +1,7 @@
 import { sub, type Knot, type Vec2 } from "../core/index";
+import { handleKnot } from "./handles";
 import { clampVec } from "./knot-ops";
+import { setFigure7Value } from "./motion-commands";
 import type { AppState, HandleId } from "./state";
 
 /**
@@ -19,11 +21,13 @@ export function setKnotValue(state: AppState, index: number, field: "p" | "v" | 
 /**
  * Moves handle `id` to world point `pos`. A position handle moves p and keeps v and a, so its
  * vector handles travel with it; a velocity or acceleration handle sets v = pos − p or a = pos − p.
+ * A figure-7 path handle (`id.path`) edits that path the same way.
  */
 export function moveHandle(state: AppState, id: HandleId, pos: Vec2): AppState {
-  const knot = state.knots[id.knot];
+  const knot = handleKnot(state, id);
   if (knot === undefined) return state;
-  return setKnotValue(state, id.knot, id.kind, id.kind === "p" ? pos : sub(pos, knot.p));
+  const value = id.kind === "p" ? pos : sub(pos, knot.p);
+  return id.path === undefined ? setKnotValue(state, id.knot, id.kind, value) : setFigure7Value(state, id.path, id.knot, id.kind, value);
 }
 
 /** Places handle `id` at world point `pos` (typed coordinates, keyboard); same rules as moveHandle. */

@@ -78,7 +78,13 @@ function viewAround(b: ViewState, aspect?: number): ViewState {
   return { xmin: cx - spanX / 2, xmax: cx + spanX / 2, ymin: cy - spanY / 2, ymax: cy + spanY / 2 };
 }
 
-/** The state with its view fitted to the curve and handles (see fittedView). */
+/**
+ * The state with its view fitted to the curve and handles (see fittedView); with figure 7 in
+ * segment mode, to the other control points' paths and handles too.
+ */
 export function fitView(state: AppState, aspect?: number): AppState {
-  return { ...state, view: fittedView(state.knots, aspect) };
+  const curves = state.figure7 !== null && state.mode === "segment" ? [state.knots, ...state.figure7.paths] : [state.knots];
+  const all = curves.map((knots) => contentBounds(knots));
+  const b = all.reduce((u, v) => ({ xmin: Math.min(u.xmin, v.xmin), xmax: Math.max(u.xmax, v.xmax), ymin: Math.min(u.ymin, v.ymin), ymax: Math.max(u.ymax, v.ymax) }));
+  return { ...state, view: viewAround(b, aspect) };
 }

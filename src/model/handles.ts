@@ -4,13 +4,27 @@ import type { AppState, HandleId } from "./state";
 const KINDS = ["p", "v", "a"] as const;
 const KIND_NAMES = { p: "position", v: "velocity", a: "acceleration" } as const;
 
-/** Every handle in tab order: knot 0's p, v, a, then knot 1's, … (segment mode: q0..q5). */
+/** Figure 7's paths with handles of their own: p0(t)'s and p2(t)'s (p1(t)'s path is the curve). */
+export const FIGURE7_SIDE_PATHS = [0, 2] as const;
+
+/**
+ * Every handle in tab order: knot 0's p, v, a, then knot 1's, … (segment mode: q0..q5); with
+ * figure 7 in segment mode, then p0(t)'s path's six handles and p2(t)'s.
+ */
 export function handleIds(state: AppState): HandleId[] {
   const ids: HandleId[] = [];
   for (let knot = 0; knot < state.knots.length; knot++) {
     for (const kind of KINDS) ids.push({ knot, kind });
   }
+  if (state.figure7 !== null && state.mode === "segment") {
+    for (const path of FIGURE7_SIDE_PATHS) for (const knot of [0, 1]) for (const kind of KINDS) ids.push({ knot, kind, path });
+  }
   return ids;
+}
+
+/** The knot a handle belongs to: one of the curve's knots or of a figure-7 path (undefined if gone). */
+export function handleKnot(state: AppState, id: HandleId): Knot | undefined {
+  return id.path === undefined ? state.knots[id.knot] : state.figure7?.paths[id.path]?.[id.knot];
 }
 
 /** The world point where `knot`'s handle of `kind` is drawn: p, p + v or p + a. */
@@ -22,7 +36,12 @@ export function knotHandlePosition(knot: Knot, kind: HandleId["kind"]): Vec2 {
 
 /** The world point of handle `id` (its knot must exist in `state`). */
 export function handlePosition(state: AppState, id: HandleId): Vec2 {
-  return knotHandlePosition(state.knots[id.knot], id.kind);
+  return knotHandlePosition(handleKnot(state, id)!, id.kind);
+}
+
+/** Where handle `id`'s arrow starts: its knot's position (for a position handle, itself). */
+export function handleAnchor(state: AppState, id: HandleId): Vec2 {
+  return handleKnot(state, id)!.p;
 }
 
 /** The handle's segment-mode number: q0..q5 = knot 0's p, v, a, knot 1's p, v, a. */
@@ -30,20 +49,26 @@ export function segmentHandleNumber(id: HandleId): number {
   return id.knot * 3 + KINDS.indexOf(id.kind);
 }
 
-/** The name shown and spoken for a handle: "q0".."q5" in segment mode, "knot 2 velocity" in piecewise mode. */
+/**
+ * The name shown and spoken for a handle: "q0".."q5" in segment mode, "knot 2 velocity" in
+ * piecewise mode; a figure-7 path handle is its control point's value, derivative or second
+ * derivative at t = 0 or 1: "p0(0)", "p2′(1)", "p0″(0)".
+ */
 export function handleLabel(state: AppState, id: HandleId): string {
+  if (id.path !== undefined) return `p${id.path}${id.kind === "v" ? "′" : id.kind === "a" ? "″" : ""}(${id.knot})`;
   return state.mode === "segment" ? `q${segmentHandleNumber(id)}` : `knot ${id.knot} ${KIND_NAMES[id.kind]}`;
 }
 
-/** What a segment handle controls: "position p0", "velocity at p0", "acceleration at p1", …. */
+/** What a segment handle controls: "position p0", "velocity at p0", "acceleration at p1", … (figure 7: "velocity of control point p2 at t = 0"). */
 export function handleRole(id: HandleId): string {
+  if (id.path !== undefined) return `${KIND_NAMES[id.kind]} of control point p${id.path} at t = ${id.knot}`;
   const p = `p${id.knot}`;
   return id.kind === "p" ? `position ${p}` : `${KIND_NAMES[id.kind]} at ${p}`;
 }
 
-/** A stable string key for a handle, also its attribute label: "p0", "v3", "a1". */
+/** A stable string key for a handle, also its attribute label: "p0", "v3", "a1" (figure-7 paths: "v1.path0"). */
 export function handleKey(id: HandleId): string {
-  return `${id.kind}${id.knot}`;
+  return id.path === undefined ? `${id.kind}${id.knot}` : `${id.kind}${id.knot}.path${id.path}`;
 }
 
 /**
@@ -60,5 +85,5 @@ export function handleIdFromLabel(label: string): HandleId | null {
 
 /** Whether the two ids name the same handle. */
 export function sameHandle(a: HandleId, b: HandleId): boolean {
-  return a.knot === b.knot && a.kind === b.kind;
+  return a.knot === b.knot && a.kind === b.kind && a.path === b.path;
 }

@@ -1,4 +1,4 @@
-import { QuinticSpline, type Vec2 } from "../core/index";
+import { QuinticSpline, type Knot, type Vec2 } from "../core/index";
 import { clampVec } from "./knot-ops";
 import { MAX_COORD, MAX_DURATION, MAX_OBSTACLES, MIN_DURATION } from "./limits";
 import { checkLimit, parseFigure7, parseObstacle } from "./parse-extras";
@@ -119,4 +119,26 @@ export function resizeObstacle(state: AppState, index: number, rect: ObstacleSta
 export function removeObstacle(state: AppState, index: number): AppState {
   if (!Number.isInteger(index) || state.obstacles[index] === undefined) return state;
   return { ...state, obstacles: state.obstacles.filter((_, i) => i !== index) };
+}
+
+/**
+ * Figure 7's middle control point p1(t) follows the curve itself: in segment mode `paths[1]` is
+ * kept equal to the segment's knots (t = 0 and 1), so dragging q0..q5 moves that control point's
+ * path. Returns `state` itself when there is nothing to change (no figure 7, piecewise mode,
+ * already equal).
+ */
+export function syncFigure7(state: AppState): AppState {
+  const f = state.figure7;
+  if (f === null || state.mode !== "segment" || state.knots.length !== 2) return state;
+  const [k0, k1] = state.knots;
+  if (k0.t !== 0 || k1.t !== 1) return state;
+  const [m0, m1] = f.paths[1];
+  if (sameKnot(k0, m0) && sameKnot(k1, m1)) return state;
+  const paths = f.paths.slice();
+  paths[1] = [k0, k1];
+  return { ...state, figure7: { paths } };
+}
+
+function sameKnot(a: Knot, b: Knot): boolean {
+  return a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1];
 }

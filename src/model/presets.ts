@@ -96,7 +96,7 @@ export const PRESETS: readonly Preset[] = Object.freeze<Preset[]>([
   {
     id: "figure-7",
     name: "Figure 7: moving parabola",
-    description: "A parabola whose three control points each follow a quintic Hermite path; press Play.",
+    description: "A parabola whose three control points each follow a quintic Hermite path: q0..q5 shape the middle one's, p0(0)…p2″(1) the others'. Press Play.",
     state: () => {
       const paths = figure7Paths();
       const knots = [paths[1][0], paths[1][1]].map((q) => k(q.t, q.p, q.v, q.a));

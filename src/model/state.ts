@@ -65,7 +65,10 @@ export interface PlayState {
   loop: boolean;
 }
 
-/** Figure 7: `paths[i]` is control point p_i's quintic Hermite path, two knots at t = 0 and 1; exactly 3 paths. */
+/**
+ * Figure 7: `paths[i]` is control point p_i's quintic Hermite path, two knots at t = 0 and 1;
+ * exactly 3 paths. In segment mode the applet keeps `paths[1]` equal to `knots` (syncFigure7).
+ */
 export interface Figure7State {
   paths: [Knot, Knot][];
 }
@@ -89,4 +92,9 @@ export type ObstacleState = Rect;
 export interface HandleId {
   knot: number;
   kind: "p" | "v" | "a";
+  /**
+   * Figure 7: a handle of control point p0(t)'s or p2(t)'s own path (`figure7.paths[path]`, knot 0
+   * at t = 0, 1 at t = 1). Absent for the curve's own knots (p1(t)'s path in figure 7).
+   */
+  path?: 0 | 2;
 }

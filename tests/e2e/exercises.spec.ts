@@ -5,7 +5,7 @@ import { CHALLENGES } from "../../src/model/challenges";
 import { exportJson, importJson } from "../../src/model/export-json";
 import { EXERCISE1_POINTS, PRESETS, presetById } from "../../src/model/presets";
 import type { AppState } from "../../src/model/state";
-import { applet, getState, settle, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, settle, watchErrors } from "./helpers";
 
 // The Exercises side panel, used as a student would on the standalone page.
 
@@ -86,6 +86,50 @@ test("each preset loads its state, shows its description, and Undo returns", asy
     // Undone away from the preset, the select offers its prompt again.
     await expect(select).toHaveValue("");
   }
+  watch.expectClean();
+});
+
+test("figure 7: each control point's path has handles that drag and step like q0..q5", async ({ page }) => {
+  const watch = watchErrors(page);
+  await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("figure-7");
+  await settle(page);
+  const start = await getState(page);
+  const scale = await applet(page).evaluate((el) => {
+    const s = (el as unknown as { getState(): AppState }).getState();
+    const c = el.shadowRoot!.querySelector("canvas.scene")!;
+    return Math.min(c.clientWidth / (s.view.xmax - s.view.xmin), c.clientHeight / (s.view.ymax - s.view.ymin));
+  });
+  // Drag p2(1), the parabola's third control point at t = 1: only that path's knot moves.
+  const from = await handleCenter(page, /^p2\(1\): position of control point p2 at t = 1,/);
+  await mouseDrag(page, from, { x: from.x + 40, y: from.y - 30 });
+  await settle(page);
+  const dragged = await getState(page);
+  const was = start.figure7!.paths[2][1];
+  const now = dragged.figure7!.paths[2][1];
+  expect(now.p[0] - was.p[0]).toBeCloseTo(40 / scale, 1);
+  expect(now.p[1] - was.p[1]).toBeCloseTo(30 / scale, 1);
+  expect(now.v).toEqual(was.v);
+  expect(dragged.figure7!.paths[0]).toEqual(start.figure7!.paths[0]);
+  expect(dragged.knots).toEqual(start.knots);
+  // The keyboard steps a path's velocity handle, and the step is one edit for Undo.
+  const velocity = applet(page).getByRole("button", { name: /^p0′\(0\): velocity of control point p0 at t = 0,/ });
+  await velocity.focus();
+  await page.keyboard.press("ArrowRight");
+  await settle(page);
+  const stepped = await getState(page);
+  expect(stepped.figure7!.paths[0][0].v[0]).toBeGreaterThan(start.figure7!.paths[0][0].v[0]);
+  expect(stepped.figure7!.paths[0][0].v[1]).toBe(start.figure7!.paths[0][0].v[1]);
+  // Dragging q0 moves p1(t)'s path with the curve: paths[1] stays the segment itself.
+  const q0 = await handleCenter(page, "q0");
+  await mouseDrag(page, q0, { x: q0.x - 25, y: q0.y + 20 });
+  await settle(page);
+  const moved = await getState(page);
+  expect(moved.knots[0].p).not.toEqual(start.knots[0].p);
+  expect(moved.figure7!.paths[1]).toEqual(moved.knots);
+  await applet(page).getByRole("button", { name: "Undo", exact: true }).click();
+  await applet(page).getByRole("button", { name: "Undo", exact: true }).click();
+  await settle(page);
+  expect((await getState(page)).figure7!.paths[0]).toEqual(dragged.figure7!.paths[0]);
   watch.expectClean();
 });
 
