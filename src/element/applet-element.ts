@@ -69,6 +69,8 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly player: Player;
   /** The last commit was an "input" (a drag, scrub or playback step, with a "change" to come). */
   private midGesture = false;
+  /** A dense chain's knot whose vector handles are shown (see vectorsShown); −1 for none. */
+  private detailKnot = -1;
   private readonly config: AttributeConfig;
   private machine: DragState = IDLE;
   private dragStart: AppState | null = null;
@@ -109,6 +111,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       palette: () => this.palette(),
       readonly: () => this.config.readonly,
       isLocked: (id) => this.config.isLocked(id),
+      live: () => this.midGesture || this.player?.playing === true,
     });
     this.panels.onRedraw(() => this.scheduler.request());
     const host = {
@@ -118,6 +121,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       palette: () => this.palette(),
       readonly: () => this.config.readonly,
       isLocked: (id: HandleId) => this.config.isLocked(id),
+      live: () => this.midGesture || this.player?.playing === true,
     };
     this.player = new Player(host, () => this.syncPlayButton());
     this.obstacles = new ObstacleTool({ ...host, say: (m) => (this.layout.live.textContent = m) });
@@ -302,12 +306,14 @@ export class QuinticHermiteApplet extends HTMLElement {
   /**
    * The handles as the view draws them. With many handles (long chains) only positions are
    * labelled, and beyond that only the hovered, focused and dragged ones; handles whose arrow
-   * lies wholly off-canvas are not drawn (their focusable buttons still exist).
+   * lies wholly off-canvas are not drawn, nor a dense chain's vectors (see vectorsShown) — their
+   * focusable buttons still exist.
    */
   private sprites(vp: Viewport, forDrawing = true): HandleSprite[] {
     const s = this.state;
     const dragged = draggedHandle(this.machine);
-    const ids = handleIds(s);
+    const shown = forDrawing ? this.vectorsShown(vp) : null;
+    const ids = handleIds(s).filter((id) => shown === null || id.kind === "p" || id.knot === shown);
     const labelAll = ids.length <= LABEL_ALL_MAX;
     const labelPositions = ids.length <= LABEL_POSITIONS_MAX;
     const out: HandleSprite[] = [];
@@ -411,10 +417,31 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.addEventListener("keydown", (ev) => this.onHostKey(ev));
   }
 
+  /**
+   * Level of detail for dense chains: with more than DENSE_KNOTS knots on the canvas, vector
+   * handles (overlapping into a blur there) are drawn and picked up only for the knot last
+   * pointed at, focused or dragged — returned here, −1 for none; null when all are shown.
+   */
+  private vectorsShown(vp: Viewport): number | null {
+    const s = this.state;
+    if (s.knots.length <= DENSE_KNOTS) return null;
+    let onCanvas = 0;
+    for (const k of s.knots) {
+      const [x, y] = toScreen(vp, k.p);
+      if (x >= 0 && y >= 0 && x <= vp.width && y <= vp.height && ++onCanvas > DENSE_KNOTS) break;
+    }
+    if (onCanvas <= DENSE_KNOTS) return null;
+    // Sticky: the knot last pointed at keeps its vectors, so the pointer can travel to them.
+    const of = draggedHandle(this.machine) ?? this.hovered ?? this.focused;
+    if (of && of.path === undefined) this.detailKnot = of.knot;
+    return this.detailKnot < s.knots.length ? this.detailKnot : -1;
+  }
+
   private hitPoints(vp: Viewport): { id: HandleId; screen: Vec2 }[] {
     if (this.config.readonly) return [];
+    const shown = this.vectorsShown(vp);
     const points = handleIds(this.state)
-      .filter((id) => !this.config.isLocked(id))
+      .filter((id) => !this.config.isLocked(id) && (shown === null || id.kind === "p" || id.knot === shown))
       .map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
     // Same order as drawn: where a zero vector puts its handle on its position, the position
     // (drawn on top) is what a press picks up; the vector can still be typed or stepped out.
@@ -683,6 +710,8 @@ function positionsOnTop<T extends { id: HandleId }>(items: readonly T[]): T[] {
 
 /** Up to this many handles every handle is labelled; up to LABEL_POSITIONS_MAX only positions. */
 const LABEL_ALL_MAX = 30;
+/** Beyond this many knots on the canvas only positions (and the pointed-at knot's vectors) are drawn. */
+const DENSE_KNOTS = 50;
 const LABEL_POSITIONS_MAX = 90;
 
 /** Whether a handle and its arrow lie wholly outside the canvas (with a margin for shapes and labels). */

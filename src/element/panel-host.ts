@@ -14,4 +14,6 @@ export interface PanelHost {
   readonly(): boolean;
   /** Whether a handle is locked (the `locked` attribute): it cannot be moved, not even by typing. */
   isLocked(id: HandleId): boolean;
+  /** Whether a drag, scrub or playback is in progress (costly readouts wait for its end). */
+  live(): boolean;
 }

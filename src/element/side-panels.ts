@@ -10,6 +10,9 @@ import { setFlag, setText } from "./dom";
 import type { Layout } from "./layout";
 import type { PanelHost } from "./panel-host";
 
+/** During a gesture the text readouts are refreshed at most this often (ms): 10 per second. */
+export const LIVE_READOUT_MS = 100;
+
 /**
  * Everything beside the canvas — legend, basis plot, cursor, data, power form — and the
  * toolbar toggles that drive them. Reads state through the host; changes it only by commits.
@@ -53,6 +56,9 @@ export class SidePanels {
   private readonly offScreen = new Set<Element>();
   private readonly stale = new Set<Element>();
   private observer: IntersectionObserver | null = null;
+  /** When the readouts were last brought up to date during a gesture (performance.now() ms). */
+  private lastLive = -Infinity;
+  private catchUp: ReturnType<typeof setTimeout> | null = null;
 
   /** Lets the panels ask the applet for a frame (their plots draw inside it). */
   onRedraw(request: () => void): void {
@@ -78,6 +84,8 @@ export class SidePanels {
   disconnect(): void {
     this.basis.disconnect();
     this.motion.disconnect();
+    if (this.catchUp !== null) clearTimeout(this.catchUp);
+    this.catchUp = null;
     this.observer?.disconnect();
     this.observer = null;
     this.offScreen.clear();
@@ -85,9 +93,10 @@ export class SidePanels {
 
   /**
    * Syncs every control and readout with the state (call inside the frame). With `live` (a drag
-   * or playback in progress) readout panels scrolled out of view wait: each is brought up to date
-   * when it scrolls into view or at the next update that isn't live (the gesture's end), so a
-   * drag relays out only what can be seen.
+   * or playback in progress) the text readouts follow at most every LIVE_READOUT_MS — numbers
+   * changing 60 times a second can't be read, and their layout would double a drag frame's cost;
+   * the canvas and plots still follow every frame — and panels scrolled out of view wait until
+   * they scroll into view. The next update that isn't live (the gesture's end) brings all up to date.
    */
   update(live = false): void {
     const s = this.host.state();
@@ -101,13 +110,23 @@ export class SidePanels {
     setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
     LEGEND_TEXT[s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
+    const now = performance.now();
+    const wait = live ? LIVE_READOUT_MS - (now - this.lastLive) : 0;
+    if (live && wait <= 0) this.lastLive = now;
     for (const panel of this.deferrable()) {
-      if (live && this.offScreen.has(panel.root)) {
+      if (live && (wait > 0 || this.offScreen.has(panel.root))) {
         this.stale.add(panel.root);
         continue;
       }
       this.stale.delete(panel.root);
       panel.update();
+    }
+    // A pointer held still mid-drag asks for no more frames: catch the readouts up anyway.
+    if (wait > 0 && this.catchUp === null) {
+      this.catchUp = setTimeout(() => {
+        this.catchUp = null;
+        this.redraw();
+      }, wait);
     }
   }
 

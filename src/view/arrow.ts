@@ -13,31 +13,59 @@ export interface ArrowStyle {
   dash?: number[];
 }
 
+/** Where an arrow's parts go (CSS px): the shaft from (fx, fy) to (sx, sy), the head's tip and base corners. */
+export interface ArrowGeometry {
+  fx: number; fy: number; sx: number; sy: number;
+  tipX: number; tipY: number; lx: number; ly: number; rx: number; ry: number;
+}
+
 /**
- * Draws an arrow from `from` to `to` (CSS px) with a filled head. Skipped when either end is
- * non-finite or the arrow is shorter than its head; ends beyond ±MAX_PX are pulled in along the
- * arrow so its direction is kept.
+ * The parts of an arrow from `from` to `to` (CSS px), or null when either end is non-finite or
+ * the arrow is shorter than its head; ends beyond ±MAX_PX are pulled in along the arrow so its
+ * direction is kept.
  */
-export function drawArrow(ctx: Ctx2D, from: Vec2, to: Vec2, style: ArrowStyle): void {
-  if (!isFinitePoint(from[0], from[1]) || !isFinitePoint(to[0], to[1])) return;
+export function arrowGeometry(from: Vec2, to: Vec2, head = 10, inset = 0): ArrowGeometry | null {
+  if (!isFinitePoint(from[0], from[1]) || !isFinitePoint(to[0], to[1])) return null;
   let dx = to[0] - from[0];
   let dy = to[1] - from[1];
   const len = Math.hypot(dx, dy);
-  if (!Number.isFinite(len)) return;
-  const head = style.head ?? 10;
-  const inset = style.inset ?? 0;
-  if (len < head + inset + 2) return;
+  if (!Number.isFinite(len) || len < head + inset + 2) return null;
   dx /= len;
   dy /= len;
   // The tip is where the eye looks: place it exactly, then pull a far-away origin in along the arrow.
   const tipX = clampPx(to[0] - dx * inset, SHAPE_MARGIN);
   const tipY = clampPx(to[1] - dy * inset, SHAPE_MARGIN);
   const back = Math.min(len - inset, MAX_PX);
-  const fx = clampPx(tipX - dx * back);
-  const fy = clampPx(tipY - dy * back);
   const baseX = tipX - dx * head;
   const baseY = tipY - dy * head;
   const w = head * 0.45;
+  return {
+    fx: clampPx(tipX - dx * back), fy: clampPx(tipY - dy * back),
+    sx: baseX + dx, sy: baseY + dy,
+    tipX, tipY,
+    lx: baseX - dy * w, ly: baseY + dx * w,
+    rx: baseX + dy * w, ry: baseY - dx * w,
+  };
+}
+
+/** Adds an arrow's shaft (to stroke) to the current path. */
+export function traceArrowShaft(ctx: Ctx2D, g: ArrowGeometry): void {
+  ctx.moveTo(g.fx, g.fy);
+  ctx.lineTo(g.sx, g.sy);
+}
+
+/** Adds an arrow's head (to fill) to the current path. */
+export function traceArrowHead(ctx: Ctx2D, g: ArrowGeometry): void {
+  ctx.moveTo(g.tipX, g.tipY);
+  ctx.lineTo(g.lx, g.ly);
+  ctx.lineTo(g.rx, g.ry);
+  ctx.closePath();
+}
+
+/** Draws an arrow from `from` to `to` (CSS px) with a filled head; see {@link arrowGeometry}. */
+export function drawArrow(ctx: Ctx2D, from: Vec2, to: Vec2, style: ArrowStyle): void {
+  const g = arrowGeometry(from, to, style.head ?? 10, style.inset ?? 0);
+  if (!g) return;
   ctx.save();
   ctx.strokeStyle = style.color;
   ctx.fillStyle = style.color;
@@ -45,15 +73,11 @@ export function drawArrow(ctx: Ctx2D, from: Vec2, to: Vec2, style: ArrowStyle): 
   ctx.lineCap = "round";
   ctx.setLineDash(style.dash ?? []);
   ctx.beginPath();
-  ctx.moveTo(fx, fy);
-  ctx.lineTo(baseX + dx * 1, baseY + dy * 1);
+  traceArrowShaft(ctx, g);
   ctx.stroke();
   ctx.setLineDash([]);
   ctx.beginPath();
-  ctx.moveTo(tipX, tipY);
-  ctx.lineTo(baseX - dy * w, baseY + dx * w);
-  ctx.lineTo(baseX + dy * w, baseY - dx * w);
-  ctx.closePath();
+  traceArrowHead(ctx, g);
   ctx.fill();
   ctx.restore();
 }

@@ -1,6 +1,6 @@
 import type { Vec2 } from "../core/index";
 import type { HandleId } from "../model/state";
-import { drawArrow } from "./arrow";
+import { arrowGeometry, traceArrowHead, traceArrowShaft, type ArrowGeometry } from "./arrow";
 import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
 import { roleColor, type Palette, type Role } from "./palette";
@@ -27,7 +27,13 @@ export const HANDLE_RADIUS = 7;
 /** Outline path of a handle shape: circle (p), square (v), upward triangle (a), size r. */
 export function traceHandleShape(ctx: Ctx2D, kind: Role, x: number, y: number, r: number): void {
   ctx.beginPath();
+  addHandleShape(ctx, kind, x, y, r);
+}
+
+/** Adds a handle's shape as a closed subpath of the current path (so many can share one fill). */
+function addHandleShape(ctx: Ctx2D, kind: Role, x: number, y: number, r: number): void {
   if (kind === "p") {
+    ctx.moveTo(x + r, y);
     ctx.arc(x, y, r, 0, 2 * Math.PI);
   } else if (kind === "v") {
     const s = r * 0.9;
@@ -124,8 +130,9 @@ export function labelPlacement(s: HandleSprite): { x: number; y: number; align: 
  * Draws handles: first all vector arrows (from → screen, role colour, head stopping at the
  * handle), then the shapes (circle p, square v, triangle a; role fill, background outline;
  * hovered/active grow with a halo, locked are dimmed with a lock mark, focused get a focus ring),
- * then all labels on top. Focused and active sprites are drawn last so they stay visible when
- * handles coincide. Sprites with non-finite positions are skipped.
+ * then all labels on top. Plain shapes are batched per kind (positions above vectors); hovered,
+ * focused, active and locked sprites are drawn one by one after them (active last), so they stay
+ * visible when handles coincide. Sprites with non-finite positions are skipped.
  */
 export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palette: Palette): void {
   // Draw order: plain, then focused, then active (a stable three-way partition, O(n)).
@@ -134,15 +141,50 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
     if (isFinitePoint(s.screen[0], s.screen[1])) buckets[s.active ? 2 : s.focused ? 1 : 0].push(s);
   }
   const ordered = buckets[0].concat(buckets[1], buckets[2]);
-  const alpha = ctx.globalAlpha;
-  for (const s of ordered) {
-    if (!s.from || s.kind === "p") continue;
-    const a = s.locked ? 0.45 : 1;
-    if (ctx.globalAlpha !== a) ctx.globalAlpha = a;
-    drawArrow(ctx, s.from, s.screen, { color: roleColor(palette, s.kind), width: 2, head: 9, inset: radiusOf(s) + 1 });
+  // Long chains have hundreds of handles: arrows go in one stroke and one fill per role and
+  // dimming, plain shapes in one fill and one outline per kind (vectors, then positions on top);
+  // hovered, focused, dragged and locked handles are drawn one by one above them.
+  for (const kind of ["v", "a"] as const) {
+    for (const locked of [false, true]) {
+      const arrows: ArrowGeometry[] = [];
+      for (const s of ordered) {
+        if (s.kind !== kind || !s.from || !!s.locked !== locked) continue;
+        const g = arrowGeometry(s.from, s.screen, 9, radiusOf(s) + 1);
+        if (g) arrows.push(g);
+      }
+      if (arrows.length === 0) continue;
+      ctx.save();
+      ctx.globalAlpha = locked ? 0.45 : 1;
+      ctx.strokeStyle = ctx.fillStyle = roleColor(palette, kind);
+      ctx.lineWidth = 2;
+      ctx.lineCap = "round";
+      ctx.setLineDash([]);
+      ctx.beginPath();
+      for (const g of arrows) traceArrowShaft(ctx, g);
+      ctx.stroke();
+      ctx.beginPath();
+      for (const g of arrows) traceArrowHead(ctx, g);
+      ctx.fill();
+      ctx.restore();
+    }
   }
-  if (ctx.globalAlpha !== alpha) ctx.globalAlpha = alpha;
-  for (const s of ordered) drawOne(ctx, s, palette);
+  const special = (s: HandleSprite): boolean => !!(s.hovered || s.active || s.focused || s.locked);
+  for (const kind of ["v", "a", "p"] as const) {
+    const plain = ordered.filter((s) => s.kind === kind && !special(s));
+    if (plain.length === 0) continue;
+    ctx.save();
+    ctx.globalAlpha = 1;
+    ctx.beginPath();
+    for (const s of plain) addHandleShape(ctx, kind, clampPx(s.screen[0], SHAPE_MARGIN), clampPx(s.screen[1], SHAPE_MARGIN), HANDLE_RADIUS);
+    ctx.fillStyle = roleColor(palette, kind);
+    ctx.fill();
+    ctx.lineWidth = 2;
+    ctx.lineJoin = "round";
+    ctx.strokeStyle = palette.background;
+    ctx.stroke();
+    ctx.restore();
+  }
+  for (const s of ordered) if (special(s)) drawOne(ctx, s, palette);
   const font = uiFont(12.5, "600");
   const placed: { x: number; y: number }[] = [];
   for (const s of ordered) {

@@ -138,7 +138,10 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
   const L = motionPlotLayout(o.width, o.height, spline.start, spline.end);
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
   const colors = [palette.velocity, palette.acceleration, palette.text, palette.cursor];
-  const per = Math.max(16, Math.ceil((L.panels[0].right - L.panels[0].left) / Math.max(1, spline.knots.length - 1) / 2));
+  // Samples per segment: one per 2 px of a wide segment, at least 16 — but on a long chain whose
+  // segments are a few px wide, 4 (more than the pixels can show), so the cost stays per pixel.
+  const pxPerSegment = (L.panels[0].right - L.panels[0].left) / Math.max(1, spline.knots.length - 1);
+  const per = Math.max(4, Math.ceil(pxPerSegment / 2), Math.min(16, Math.ceil(2 * pxPerSegment)));
   const cursor = Number.isFinite(o.t) ? Math.min(spline.end, Math.max(spline.start, o.t)) : null;
   const cx = cursor === null ? 0 : clampPx(L.tToX(cursor));
   const small = uiFont(11);
@@ -161,25 +164,35 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
     ctx.beginPath();
     ctx.rect(rect.left + 0.5, rect.top + 0.5, rect.right - rect.left - 1, rect.bottom - rect.top - 1);
     ctx.stroke();
-    ctx.beginPath();
-    for (const kn of spline.knots) {
-      const x = Math.round(clampPx(L.tToX(kn.t))) + 0.5;
-      ctx.moveTo(x, rect.top);
-      ctx.lineTo(x, rect.bottom);
+    // Knot lines closer than 3 px would only grey the panel: then none (the pieces still break there).
+    if (pxPerSegment >= 3) {
+      ctx.beginPath();
+      for (const kn of spline.knots) {
+        const x = Math.round(clampPx(L.tToX(kn.t))) + 0.5;
+        ctx.moveTo(x, rect.top);
+        ctx.lineTo(x, rect.bottom);
+      }
+      ctx.stroke();
     }
-    ctx.stroke();
     ctx.restore();
     drawLabel(ctx, formatTick(vmax, step), rect.left - 4, rect.top + 1, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "top" });
     drawLabel(ctx, "0", rect.left - 4, rect.bottom, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "bottom" });
 
+    // All pieces in one array, separated by a NaN point (where the polyline breaks): one
+    // allocation and one stroke per panel however long the chain.
+    let n = 0;
+    for (const p of pieces) n += p.t.length + 1;
+    const pts = new Float64Array(2 * n);
+    let j = 0;
     for (const p of pieces) {
-      const pts = new Float64Array(2 * p.t.length);
-      for (let j = 0; j < p.t.length; j++) {
-        pts[2 * j] = L.tToX(p.t[j]);
-        pts[2 * j + 1] = y.toPx(Math.min(p.v[j], vmax));
+      for (let i = 0; i < p.t.length; i++) {
+        pts[j++] = L.tToX(p.t[i]);
+        pts[j++] = y.toPx(Math.min(p.v[i], vmax));
       }
-      strokePolyline(ctx, pts, { color: colors[k], width: 2 });
+      pts[j++] = NaN;
+      pts[j++] = NaN;
     }
+    strokePolyline(ctx, pts, { color: colors[k], width: 2 });
 
     let label = NAMES[k];
     if (cursor !== null) {

@@ -73,6 +73,7 @@ async function dragOnce(browser, url, state, key, ms) {
       return { ...win, afterDrag, afterIdle: el.flush() };
     });
     const elapsed = metric(m1, "Timestamp") - metric(m0, "Timestamp");
+    if (process.env.BENCH_DEBUG) console.log(`  [debug] ${key}: long frames at ${w.loaf.map((e) => `${e.at.toFixed(0)} ms (${e.duration.toFixed(0)})`).join(", ") || "none"} of ${(elapsed * 1000).toFixed(0)} ms`);
     const gaps = w.frames.slice(1).map((t, i) => t - w.frames[i]);
     return {
       busy: (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / elapsed,
@@ -95,6 +96,39 @@ async function dragOnce(browser, url, state, key, ms) {
   }
 }
 
+/**
+ * The floor under any canvas applet on this machine: a bare page whose pointermove redraws a
+ * stage-sized canvas (clear, a 200-point curve, six dots) in the next frame. Main-thread busy
+ * for the same scripted moves — the drag figures are read against it.
+ */
+async function floorOnce(browser, ms) {
+  const { context, page } = await newPage(browser);
+  try {
+    await page.setContent(`<canvas width="905" height="565" style="display:block"></canvas><script>
+      const ctx = document.querySelector("canvas").getContext("2d");
+      let pending = false, px = 0, py = 0;
+      addEventListener("pointermove", (e) => { px = e.clientX; py = e.clientY; if (pending) return; pending = true; requestAnimationFrame(() => {
+        pending = false; ctx.clearRect(0, 0, 905, 565); ctx.lineWidth = 2.5; ctx.beginPath();
+        for (let i = 0; i <= 200; i++) { const t = i / 200; ctx.lineTo(100 + 700 * t, 300 + (py - 300) * Math.sin(Math.PI * t)); }
+        ctx.stroke(); for (let i = 0; i < 6; i++) { ctx.beginPath(); ctx.arc(100 + 140 * i, px % 500, 7, 0, 7); ctx.fill(); }
+      }); });
+    </script>`);
+    const cdp = await context.newCDPSession(page);
+    await cdp.send("Performance.enable", { timeDomain: "timeTicks" });
+    await page.mouse.move(400, 300);
+    const m0 = await cdp.send("Performance.getMetrics");
+    const t0 = Date.now();
+    while (Date.now() - t0 < ms) {
+      const a = (2 * Math.PI * (Date.now() - t0)) / 1000;
+      await page.mouse.move(400 + 60 * Math.sin(a), 240 + 60 * Math.cos(a));
+    }
+    const m1 = await cdp.send("Performance.getMetrics");
+    return (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / (metric(m1, "Timestamp") - metric(m0, "Timestamp"));
+  } finally {
+    await context.close();
+  }
+}
+
 /** Runs both drag scenarios `trials` times each (interleaved) and prints one table. */
 export async function runDragBench(browser, url, opts = {}) {
   const smoke = !!opts.smoke;
@@ -105,12 +139,15 @@ export async function runDragBench(browser, url, opts = {}) {
     { name: "200-segment chain (p100)", state: chainState(200), key: "p100" },
   ];
   const runs = cases.map(() => []);
+  const floors = [];
   for (let r = 0; r < trials; r++) {
+    floors.push(await floorOnce(browser, ms));
     for (let k = 0; k < cases.length; k++) {
       const i = (k + r) % cases.length;
       runs[i].push(await dragOnce(browser, url, cases[i].state, cases[i].key, ms));
     }
   }
+  const floor = median(floors);
   const results = cases.map((c, i) => {
     const rs = runs[i];
     const pick = (f) => median(rs.map(f));
@@ -131,10 +168,11 @@ export async function runDragBench(browser, url, opts = {}) {
     };
   });
   printTable(`Drawing: ${ms / 1000} s drag, every plot shown, 1280×800, median of ${trials}`, [
-    "case", "main busy", "script", "frame ms", "rAF cb p95/max ms", "LoAF (max ms)", "moves", "frames", "drawn", "idle +", "status",
+    "case", "main busy", "× floor", "script", "frame ms", "rAF cb p95/max ms", "LoAF (max ms)", "moves", "frames", "drawn", "idle +", "status",
   ], results.map((x) => [
     x.name,
     `${fmt(100 * x.busy, 1)}%`,
+    `${fmt(x.busy / floor, 2)}×`,
     `${fmt(100 * x.script, 1)}%`,
     fmt(x.frameMs, 1),
     `${fmt(x.cbP95, 1)}/${fmt(x.cbMax, 1)}`,
@@ -146,5 +184,6 @@ export async function runDragBench(browser, url, opts = {}) {
     verdict(x.busy < 0.25 && x.loaf === 0 && x.idleDrawn === 0 && x.drawn <= x.browserFrames + 2),
   ]));
   console.log("  target: main busy < 25% of elapsed, no long animation frames, drawn ≤ frames, idle + = 0");
-  return results;
+  console.log(`  floor: a bare stage-sized canvas redrawn per move is ${fmt(100 * floor, 1)}% busy here (× floor = main busy / that)`);
+  return { results, floor };
 }

@@ -49,6 +49,6 @@ export function installProbe() {
   q.stop = () => {
     q.counting = false;
     const t1 = performance.now();
-    return { cb: q.cb, frames: q.frames, moves: q.moves, loaf: q.loaf.filter((e) => e.start + e.duration >= q.t0 && e.start <= t1), loafUnsupported: !!q.loafUnsupported };
+    return { cb: q.cb, frames: q.frames, moves: q.moves, loaf: q.loaf.filter((e) => e.start + e.duration >= q.t0 && e.start <= t1).map((e) => ({ ...e, at: e.start - q.t0 })), loafUnsupported: !!q.loafUnsupported };
   };
 }

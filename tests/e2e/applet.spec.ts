@@ -259,3 +259,16 @@ test("where a zero acceleration puts q5 on q3, a press picks up the position q3"
   await page.keyboard.press("ArrowUp");
   expect((await getState(page)).knots[1].a[1]).toBeGreaterThan(0);
 });
+
+test("mid-drag the readouts follow the handle, also when the pointer holds still", async ({ page }) => {
+  const q3 = await handleCenter(page, "q3");
+  const p1x = page.getByRole("textbox", { name: "p1 x" });
+  await page.mouse.move(q3.x, q3.y);
+  await page.mouse.down();
+  await page.mouse.move(q3.x + 40, q3.y - 20, { steps: 5 });
+  // Still pressed and no longer moving: within a moment the data panel shows where p1 is now.
+  const mid = (await getState(page)).knots[1].p[0];
+  expect(mid).not.toBe(4);
+  await expect.poll(async () => Number(await p1x.inputValue())).toBeCloseTo(mid, 4);
+  await page.mouse.up();
+});

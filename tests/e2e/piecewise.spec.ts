@@ -181,3 +181,34 @@ test("the t slider runs over the whole chain and the basis panel follows the seg
   expect((await getState(page)).t).toBe(2.5);
   await expect(page.locator("quintic-hermite-applet .formula-panel h3")).toContainText("segment 2");
 });
+
+test("a dense chain shows a knot's vector handles when its position is pointed at, and they drag", async ({ page }) => {
+  const watch = watchErrors(page);
+  // 80 knots along a gentle wave, all on the canvas: more than the 50 whose vectors are all drawn.
+  const knots = Array.from({ length: 80 }, (_, i) => ({ t: i, p: [i * 0.25, Math.sin(i * 0.2)], v: [0.25, 0.2 * Math.cos(i * 0.2)], a: [0, -0.04 * Math.sin(i * 0.2)] }));
+  expect(await setState(page, { version: 1, mode: "piecewise", knots, view: { xmin: -1, xmax: 21, ymin: -6, ymax: 6 } })).toBeNull();
+  await settle(page);
+  const k = 40;
+  const start = await getState(page);
+  // The velocity handle sits at p + v, scaled up so it lies clear of the neighbouring knots.
+  expect(await setState(page, { ...start, knots: start.knots.map((kn, i) => (i === k ? { ...kn, v: [0, 3] } : kn)) })).toBeNull();
+  await settle(page);
+  const tip = await worldToPage(page, [start.knots[k].p[0], start.knots[k].p[1] + 3]);
+  // Straight to the tip: nothing there is drawn or picked up, so a drag moves no handle.
+  await page.mouse.move(tip.x, tip.y);
+  await mouseDrag(page, tip, { x: tip.x + 30, y: tip.y });
+  await settle(page);
+  expect((await getState(page)).knots[k].v).toEqual([0, 3]);
+  // Point at knot 40's position first: its vectors appear, and its velocity handle drags.
+  // (The empty-canvas drag above may have panned: positions are read again.)
+  const p2 = await worldToPage(page, start.knots[k].p);
+  const tip2 = await worldToPage(page, [start.knots[k].p[0], start.knots[k].p[1] + 3]);
+  await page.mouse.move(p2.x, p2.y);
+  await page.mouse.move(tip2.x, tip2.y, { steps: 4 });
+  await mouseDrag(page, tip2, { x: tip2.x + 30, y: tip2.y });
+  await settle(page);
+  const after = (await getState(page)).knots[k];
+  expect(after.v[0]).toBeGreaterThan(0.5);
+  expect(after.p).toEqual(start.knots[k].p);
+  watch.expectClean();
+});

@@ -54,15 +54,23 @@ export class ChallengesSection implements ExerciseSection {
     if (this.shown && this.shown.knots === s.knots && this.shown.limits === s.limits && this.shown.obstacles === s.obstacles) return;
     // Cheap checks run every frame. Costly ones (a long chain's self-intersection test) wait
     // until the curve has been still for a moment, so a drag never carries them in its frames.
-    if (this.lastCost > COSTLY_MS) {
-      if (this.timer !== null) clearTimeout(this.timer);
-      this.timer = setTimeout(() => {
-        this.timer = null;
-        this.lastCost = 0;
-        this.update();
-      }, SETTLE_MS);
-      return;
-    }
+    if (this.lastCost > COSTLY_MS) this.settleThenCheck();
+    else this.check();
+  }
+
+  /** Runs the checks once the curve has been still for SETTLE_MS and no gesture is going on. */
+  private settleThenCheck(): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = setTimeout(() => {
+      this.timer = null;
+      if (this.host.live()) return this.settleThenCheck();
+      this.lastCost = 0;
+      this.update();
+    }, SETTLE_MS);
+  }
+
+  private check(): void {
+    const s = this.host.state();
     const started = performance.now();
     this.shown = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
     const spline = this.host.spline();

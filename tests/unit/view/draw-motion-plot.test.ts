@@ -35,14 +35,17 @@ describe("drawMotionPlot", () => {
     drawMotionPlot(ctx, { width: 500, height: 300, palette: lightPalette, spline: chain, t: 0.9 });
     const L = motionPlotLayout(500, 300, chain.start, chain.end);
     const xKnot = L.tToX(0.6);
-    // Third panel, the |c‴| strokes: polylines in palette.text that start with moveTo.
+    // Third panel, the |c‴| stroke in palette.text: its subpaths (each begun by moveTo) are the pieces.
     const panel = L.panels[2];
     const pieces: { x: number; y: number }[][] = [];
-    let cur: { x: number; y: number }[] | null = null;
+    let path: { x: number; y: number }[][] = [];
     for (const op of ops) {
-      if (op.name === "beginPath") cur = [];
-      if ((op.name === "moveTo" || op.name === "lineTo") && cur) cur.push({ x: op.args[0] as number, y: op.args[1] as number });
-      if (op.name === "stroke" && cur && op.strokeStyle === lightPalette.text && cur.length > 10 && cur[0].y >= panel.top - 1 && cur[0].y <= panel.bottom + 1) pieces.push(cur);
+      if (op.name === "beginPath") path = [];
+      if (op.name === "moveTo") path.push([]);
+      if ((op.name === "moveTo" || op.name === "lineTo") && path.length) path[path.length - 1].push({ x: op.args[0] as number, y: op.args[1] as number });
+      if (op.name === "stroke" && op.strokeStyle === lightPalette.text) {
+        for (const sub of path) if (sub.length > 3 && sub[0].y >= panel.top - 1 && sub[0].y <= panel.bottom + 1) pieces.push(sub);
+      }
     }
     expect(pieces.length).toBe(2);
     const end = pieces[0][pieces[0].length - 1];
