@@ -1,6 +1,9 @@
 import { defineConfig, type Plugin } from "vite";
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
+import { gzipSync } from "node:zlib";
+// @ts-expect-error -- a plain .mjs script without typings; BUDGET is a number
+import { BUDGET } from "./scripts/check-size.mjs";
 
 const root = import.meta.dirname;
 
@@ -15,11 +18,32 @@ function typings(): Plugin {
   };
 }
 
+/**
+ * Prints the element's size against its budget after every build (the figure is wanted where
+ * the build runs). `npm run size` is the check that fails over budget; the build doesn't yet,
+ * since the full applet is over it (see README, Benchmarks).
+ */
+function sizeReport(): Plugin {
+  return {
+    name: "qh-size-report",
+    apply: "build",
+    writeBundle(options, bundle) {
+      const chunk = bundle["quintic-hermite-applet.js"];
+      if (!chunk || chunk.type !== "chunk") return;
+      const raw = Buffer.byteLength(chunk.code);
+      const gz = gzipSync(chunk.code, { level: 9 }).length;
+      const kb = (n: number): string => `${(n / 1024).toFixed(1)} KB`;
+      const budget = BUDGET;
+      this.info(`quintic-hermite-applet.js: ${kb(raw)} raw, ${kb(gz)} gzipped — budget ${kb(budget)}${gz > budget ? ", OVER" : ", ok"} (npm run size checks it)`);
+    },
+  };
+}
+
 // dist/quintic-hermite-applet.js: one self-contained ES module (styles inlined, no further
 // requests) that defines <quintic-hermite-applet> when loaded. `vite build` runs this after the
 // site build (see vite.config.ts); it can also run alone. It must not empty dist/.
 export default defineConfig({
-  plugins: [typings()],
+  plugins: [typings(), sizeReport()],
   build: {
     target: "es2022",
     emptyOutDir: false,

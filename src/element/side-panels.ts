@@ -59,6 +59,8 @@ export class SidePanels {
   /** When the readouts were last brought up to date during a gesture (performance.now() ms). */
   private lastLive = -Infinity;
   private catchUp: ReturnType<typeof setTimeout> | null = null;
+  /** Whether the first update has happened (see update). */
+  private started = false;
 
   /** Lets the panels ask the applet for a frame (their plots draw inside it). */
   onRedraw(request: () => void): void {
@@ -113,8 +115,13 @@ export class SidePanels {
     const now = performance.now();
     const wait = live ? LIVE_READOUT_MS - (now - this.lastLive) : 0;
     if (live && wait <= 0) this.lastLive = now;
+    // The first frame shows the canvas and the panels at the top; the costly ones below the
+    // fold (power form and arc length, exercises, motion) follow in the next frame.
+    const first = !this.started;
+    this.started = true;
+    if (first) setTimeout(() => this.redraw(), 0);
     for (const panel of this.deferrable()) {
-      if (live && (wait > 0 || this.offScreen.has(panel.root))) {
+      if ((first && (panel === this.formula || panel === this.exercises || panel === this.motion)) || (live && (wait > 0 || this.offScreen.has(panel.root)))) {
         this.stale.add(panel.root);
         continue;
       }
