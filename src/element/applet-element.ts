@@ -5,7 +5,7 @@ import type { DragState, Effect, InputEvent, PointerKind } from "../input/index"
 import type { AppState, HandleId, ViewState } from "../model/state";
 import { defaultState } from "../model/defaults";
 import { parseState, serializeState } from "../model/parse-state";
-import { handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole } from "../model/handles";
+import { handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole, sameHandle } from "../model/handles";
 import { appendKnotAt, moveHandle, removeKnot, setView, splitSegment, syncFigure7 } from "../model/commands";
 import { removeObstacle, setComb, setPlay } from "../model/motion-commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
@@ -354,7 +354,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     if (ctx) {
       const vp = this.viewport();
       const sprites = this.sprites(vp);
-      this.handles.update((sprites.length === handleIds(this.state).length ? sprites : this.sprites(vp, false)).map((sp) => this.handleView(sp)));
+      this.syncHandleButtons(vp, sprites);
       const palette = this.palette();
       renderScene(ctx, {
         viewport: vp,
@@ -379,6 +379,24 @@ export class QuinticHermiteApplet extends HTMLElement {
     // The rectangle being drawn: just the rectangle (no re-analysis of a preview state).
     if (draft) layers.push((ctx) => drawObstacles(ctx, [draft], vp, palette, NO_HITS, 0, this.state.obstacles.length));
     return layers;
+  }
+
+  /**
+   * The focusable buttons follow the handles. During a handle drag only those of the knot being
+   * dragged (and the focused one) are renamed and moved — on a long chain rewriting hundreds of
+   * invisible buttons was a tenth of the frame; the gesture's end brings all up to date.
+   */
+  private syncHandleButtons(vp: Viewport, sprites: HandleSprite[]): void {
+    const ids = handleIds(this.state);
+    const d = draggedHandle(this.machine);
+    if (this.midGesture && d !== null && this.handles.size === ids.length) {
+      const f = this.focused;
+      const few = ids.filter((id) => (id.knot === d.knot && id.path === d.path) || (f !== null && sameHandle(id, f)));
+      const s = this.state;
+      this.handles.updateSome(few.map((id) => this.handleView({ id, kind: id.kind, screen: toScreen(vp, handlePosition(s, id)), label: "", locked: this.config.isLocked(id) })));
+      return;
+    }
+    this.handles.update((sprites.length === ids.length ? sprites : this.sprites(vp, false)).map((sp) => this.handleView(sp)));
   }
 
   private handleView(sp: HandleSprite): HandleView {

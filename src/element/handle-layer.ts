@@ -26,13 +26,24 @@ export class HandleLayer {
 
   constructor(private readonly onKey: (id: HandleId, ev: KeyboardEvent) => void, private readonly onFocus: (id: HandleId | null) => void) {}
 
+  /** How many buttons there are. */
+  get size(): number {
+    return this.order.length;
+  }
+
   /** Brings the buttons in line with `views` (created, reordered, renamed, moved). */
   update(views: readonly HandleView[]): void {
     const keys = views.map((v) => v.key);
     const sameOrder = keys.length === this.order.length && keys.every((k, i) => k === this.order[i]);
     if (!sameOrder) this.rebuild(views);
+    this.updateSome(views);
+  }
+
+  /** Renames and moves the buttons of `views` only (others stay as they are); unknown keys are skipped. */
+  updateSome(views: readonly HandleView[]): void {
     for (const view of views) {
-      const button = this.buttons.get(view.key)!;
+      const button = this.buttons.get(view.key);
+      if (!button) continue;
       if (button.getAttribute("aria-label") !== view.name) button.setAttribute("aria-label", view.name);
       const x = clampPx(view.screen[0]);
       const y = clampPx(view.screen[1]);

@@ -87,6 +87,11 @@ export function motionSeries(spline: MotionCurve, order: number, perSegment = 64
     const t0 = knots[i].t;
     const h = knots[i + 1].t - t0;
     const c = spline.coefficients(i);
+    const hit = cached(order, i, n, t0, h, c);
+    if (hit) {
+      out.push(hit);
+      continue;
+    }
     const s = Math.pow(h, order);
     const ts = new Float64Array(n + 1);
     const vs = new Float64Array(n + 1);
@@ -97,9 +102,46 @@ export function motionSeries(spline: MotionCurve, order: number, perSegment = 64
       const y = hornerDerivative(c.y, 0, d, tau, order) / s;
       vs[k] = Math.hypot(x, y);
     }
-    out.push({ t: ts, v: vs });
+    out.push(remember(order, i, n, t0, h, c, { t: ts, v: vs }));
   }
   return out;
+}
+
+/**
+ * Samples computed in earlier frames, per series (orders 1–3, curvature as 4) and segment,
+ * with the segment's data they came from: a drag changes two segments of a chain, so the other
+ * pieces are reused — compared by value (t0, h, n and the coefficients), so never stale.
+ */
+const pieceCache = new Map<number, { sig: Float64Array; piece: MotionPiece }[]>();
+
+function signature(n: number, t0: number, h: number, c: { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> }): Float64Array {
+  const m = c.x.length;
+  const sig = new Float64Array(3 + 2 * m);
+  sig[0] = n;
+  sig[1] = t0;
+  sig[2] = h;
+  for (let k = 0; k < m; k++) {
+    sig[3 + k] = c.x[k];
+    sig[3 + m + k] = c.y[k];
+  }
+  return sig;
+}
+
+function cached(series: number, i: number, n: number, t0: number, h: number, c: { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> }): MotionPiece | null {
+  const e = pieceCache.get(series)?.[i];
+  if (!e) return null;
+  const sig = e.sig;
+  const m = c.x.length;
+  if (sig.length !== 3 + 2 * m || sig[0] !== n || sig[1] !== t0 || sig[2] !== h) return null;
+  for (let k = 0; k < m; k++) if (sig[3 + k] !== c.x[k] || sig[3 + m + k] !== c.y[k]) return null;
+  return e.piece;
+}
+
+function remember(series: number, i: number, n: number, t0: number, h: number, c: { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> }, piece: MotionPiece): MotionPiece {
+  let list = pieceCache.get(series);
+  if (!list) pieceCache.set(series, (list = []));
+  list[i] = { sig: signature(n, t0, h, c), piece };
+  return piece;
 }
 
 /**
@@ -110,10 +152,13 @@ export function curvatureSeries(spline: MotionCurve, perSegment = 64): MotionPie
   const v = motionSeries(spline, 1, perSegment);
   const knots = spline.knots;
   const d = spline.degree;
+  const n = Math.max(1, Math.floor(perSegment));
   return v.map((piece, i) => {
     const t0 = knots[i].t;
     const h = knots[i + 1].t - t0;
     const c = spline.coefficients(i);
+    const hit = cached(CURVATURE, i, n, t0, h, c);
+    if (hit) return hit;
     const vs = new Float64Array(piece.t.length);
     for (let k = 0; k < piece.t.length; k++) {
       const tau = (piece.t[k] - t0) / h;
@@ -122,9 +167,12 @@ export function curvatureSeries(spline: MotionCurve, perSegment = 64): MotionPie
       const sp = Math.hypot(x1, y1);
       vs[k] = sp === 0 ? Infinity : Math.abs(x1 * y2 - y1 * x2) / (sp * sp * sp);
     }
-    return { t: piece.t, v: vs };
+    return remember(CURVATURE, i, n, t0, h, c, { t: piece.t, v: vs });
   });
 }
+
+/** The curvature series' slot in the piece cache (after orders 1–3). */
+const CURVATURE = 4;
 
 const NAMES = ["|c′(t)|", "|c″(t)|", "|c‴(t)|", "|κ(t)|"];
 

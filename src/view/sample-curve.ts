@@ -117,6 +117,7 @@ export interface PointCurve {
  * Samples a spline in screen space one segment at a time (each on its closed interval
  * [t_i, t_{i+1}], so joints are exact samples), joined into one polyline without duplicate joints.
  * The point cap is shared across segments; refinement is culled more than half a viewport off-screen.
+ * `initial` is the most uniform starts per segment: a segment spanning few px gets fewer (≥ 2).
  */
 export function sampleSpline(spline: PointCurve, vp: Viewport, opts: SampleOptions = {}): Float64Array {
   const knots = spline.knots;
@@ -131,10 +132,15 @@ export function sampleSpline(spline: PointCurve, vp: Viewport, opts: SampleOptio
     ymax: vp.height * 1.5,
   };
   const at = (t: number): Vec2 => toScreen(vp, spline.point(t));
+  const initial = opts.initial ?? 8;
   const parts: Float64Array[] = [];
   let len = 0;
   for (let i = 0; i < segs; i++) {
-    const s = sampleCurve(at, knots[i].t, knots[i + 1].t, { ...opts, maxPoints: per, clip });
+    const t0 = knots[i].t, t1 = knots[i + 1].t;
+    // A segment a few px long on screen needs fewer uniform starts (refinement still adds
+    // points where it bends): its size is read off a 5-point polyline of it.
+    const n = Math.max(2, Math.min(initial, Math.ceil(polylineLength(at, t0, t1, 4) / 12)));
+    const s = sampleCurve(at, t0, t1, { ...opts, initial: Number.isFinite(n) ? n : initial, maxPoints: per, clip });
     const part = i === 0 ? s : s.subarray(2);
     parts.push(part);
     len += part.length;
@@ -146,4 +152,16 @@ export function sampleSpline(spline: PointCurve, vp: Viewport, opts: SampleOptio
     o += p.length;
   }
   return out;
+}
+
+/** Length in px of the polyline through `n` + 1 equally spaced points of `at` on [t0, t1]. */
+function polylineLength(at: (t: number) => Vec2, t0: number, t1: number, n: number): number {
+  let len = 0;
+  let prev = at(t0);
+  for (let k = 1; k <= n; k++) {
+    const p = at(t0 + ((t1 - t0) * k) / n);
+    len += Math.hypot(p[0] - prev[0], p[1] - prev[1]);
+    prev = p;
+  }
+  return len;
 }

@@ -27,6 +27,30 @@ describe("motionSeries", () => {
     const d = chain.derivative(s[1].t[4], 3);
     expect(s[1].v[4]).toBeCloseTo(Math.hypot(d[0], d[1]), 9);
   });
+
+  it("reuses the pieces of unchanged segments from an earlier call, never stale ones", () => {
+    const knots = [0, 1, 2, 3, 4].map((i) => ({ t: i, p: [i, Math.sin(i)] as [number, number], v: [1, Math.cos(i)] as [number, number], a: [0, -Math.sin(i)] as [number, number] }));
+    const before = new QuinticSpline(knots);
+    const edited = new QuinticSpline(knots.map((k, i) => (i === 2 ? { ...k, v: [3, -2] as [number, number] } : k)));
+    for (const order of [1, 2, 3]) {
+      const a = motionSeries(before, order, 12);
+      const b = motionSeries(edited, order, 12);
+      // Segments 0 and 3 don't touch knot 2: the same pieces; 1 and 2 are recomputed.
+      expect(b[0]).toBe(a[0]);
+      expect(b[3]).toBe(a[3]);
+      expect(b[1]).not.toBe(a[1]);
+      for (const piece of b) {
+        for (let k = 0; k < piece.t.length - 1; k++) {
+          const d = edited.derivative(piece.t[k], order);
+          expect(piece.v[k]).toBeCloseTo(Math.hypot(d[0], d[1]), 9);
+        }
+      }
+    }
+    const kb = curvatureSeries(edited, 12);
+    const ka = curvatureSeries(before, 12);
+    expect(ka[1]).not.toBe(kb[1]);
+    expect(curvatureSeries(before, 12)[1]).toBe(ka[1]);
+  });
 });
 
 describe("drawMotionPlot", () => {

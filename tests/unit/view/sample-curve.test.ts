@@ -83,4 +83,20 @@ describe("sampleSpline", () => {
     expect(pts[0]).toBe(vp.originX);
     expect(pts[pts.length - 2]).toBeCloseTo(vp.originX + 2 * vp.scale, 9);
   });
+
+  it("a long chain of few-px segments is sampled with fewer points, still within a pixel of the curve", () => {
+    // 200 segments across 800 px (4 px each), each bending: every point of the curve must lie
+    // within 1 px of the polyline, and the polyline must use fewer than 8 starts per segment.
+    const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.02, 0.05 * Math.sin(i * 0.7)] as Vec2, v: [0.02, 0.035 * Math.cos(i * 0.7)] as Vec2, a: [0.01 * Math.cos(i), -0.02 * Math.sin(i * 0.7)] as Vec2 }));
+    const chain = new QuinticSpline(knots);
+    const view = viewportFromView({ xmin: -0.1, xmax: 4.1, ymin: -1.6, ymax: 1.6 }, 800, 600);
+    const pts = sampleSpline(chain, view);
+    expect(pts.length / 2).toBeLessThan(200 * 8);
+    let worst = 0;
+    for (let k = 0; k <= 4000; k++) {
+      const [x, y] = toScreen(view, chain.point((200 * k) / 4000));
+      worst = Math.max(worst, distToPolyline(x, y, pts));
+    }
+    expect(worst).toBeLessThan(1);
+  });
 });
