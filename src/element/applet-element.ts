@@ -67,7 +67,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly overlays = new SceneOverlays();
   private readonly obstacles: ObstacleTool;
   private readonly player: Player;
-  /** The last commit was an "input" (a drag, scrub or playback step, with a "change" to come). */
+  /** The last commit was an "input" of a canvas gesture (a drag, with a "change" to come). */
   private midGesture = false;
   /** A dense chain's knot whose vector handles are shown (see vectorsShown); −1 for none. */
   private detailKnot = -1;
@@ -100,20 +100,11 @@ export class QuinticHermiteApplet extends HTMLElement {
       (id, ev) => this.onHandleKey(id, ev),
       (id) => {
         this.focused = id;
+        if (id && id.path === undefined) this.detailKnot = id.knot;
         this.scheduler.request();
       },
     );
     this.layout.stage.append(this.handles.root);
-    this.panels = new SidePanels(this.layout, {
-      state: () => this.state,
-      spline: () => this.spline(),
-      commit: (next, kind) => this.commit(next, kind),
-      palette: () => this.palette(),
-      readonly: () => this.config.readonly,
-      isLocked: (id) => this.config.isLocked(id),
-      live: () => this.midGesture || this.player?.playing === true,
-    });
-    this.panels.onRedraw(() => this.scheduler.request());
     const host = {
       state: () => this.state,
       spline: () => this.spline(),
@@ -121,8 +112,10 @@ export class QuinticHermiteApplet extends HTMLElement {
       palette: () => this.palette(),
       readonly: () => this.config.readonly,
       isLocked: (id: HandleId) => this.config.isLocked(id),
-      live: () => this.midGesture || this.player?.playing === true,
+      live: () => this.midGesture,
     };
+    this.panels = new SidePanels(this.layout, host);
+    this.panels.onRedraw(() => this.scheduler.request());
     this.player = new Player(host, () => this.syncPlayButton());
     this.obstacles = new ObstacleTool({ ...host, say: (m) => (this.layout.live.textContent = m) });
     this.config = new AttributeConfig(this, this.layout.alert);
@@ -187,6 +180,10 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   /** Draws a pending frame now (for screenshots and tests); returns frames drawn so far. */
   flush(): number {
+    if (this.panels.behind) {
+      this.panels.completeNext();
+      this.scheduler.request();
+    }
     this.scheduler.flush();
     return this.scheduler.frames;
   }
@@ -200,6 +197,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     }
     this.machine = IDLE;
     this.dragStart = null;
+    this.midGesture = false;
   }
 
   /** @internal State replacement used by attribute handling: no history, events optional. */
@@ -227,7 +225,9 @@ export class QuinticHermiteApplet extends HTMLElement {
   private commit(next: AppState, kind: CommitKind, record = true): void {
     if (next === this.state && kind === "silent") return;
     this.state = next = syncFigure7(next);
-    if (kind !== "silent") this.midGesture = kind === "input";
+    // Live only while a canvas gesture is under way (it always ends in a "change" or endGesture);
+    // typing, sliders and plot scrubs keep every readout current.
+    if (kind !== "silent") this.midGesture = kind === "input" && this.machine.kind !== "idle";
     if (kind === "change" && record) this.history.push(next);
     this.refresh();
     if (kind !== "silent") this.emit(kind);
@@ -313,9 +313,10 @@ export class QuinticHermiteApplet extends HTMLElement {
     const s = this.state;
     const dragged = draggedHandle(this.machine);
     const shown = forDrawing ? this.vectorsShown(vp) : null;
-    const ids = handleIds(s).filter((id) => shown === null || id.kind === "p" || id.knot === shown);
-    const labelAll = ids.length <= LABEL_ALL_MAX;
-    const labelPositions = ids.length <= LABEL_POSITIONS_MAX;
+    const all = handleIds(s);
+    const ids = all.filter((id) => this.showsHandle(id, shown));
+    const labelAll = all.length <= LABEL_ALL_MAX;
+    const labelPositions = all.length <= LABEL_POSITIONS_MAX;
     const out: HandleSprite[] = [];
     for (const id of ids) {
       const key = handleKey(id);
@@ -325,8 +326,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       const hovered = !!this.hovered && handleKey(this.hovered) === key;
       const focused = !!this.focused && handleKey(this.focused) === key;
       const active = !!dragged && handleKey(dragged) === key;
-      // Figure 7's path handles: only their positions are labelled unless pointed at.
-      const labelled = hovered || focused || active || (id.path === undefined ? labelAll || (labelPositions && id.kind === "p") : id.kind === "p");
+      const labelled = hovered || focused || active || labelAll || (labelPositions && id.kind === "p");
       out.push({
         id,
         kind: id.kind,
@@ -449,17 +449,23 @@ export class QuinticHermiteApplet extends HTMLElement {
       if (x >= 0 && y >= 0 && x <= vp.width && y <= vp.height && ++onCanvas > DENSE_KNOTS) break;
     }
     if (onCanvas <= DENSE_KNOTS) return null;
-    // Sticky: the knot last pointed at keeps its vectors, so the pointer can travel to them.
-    const of = draggedHandle(this.machine) ?? this.hovered ?? this.focused;
+    // Sticky: the knot last pointed at (or focused) keeps its vectors, so the pointer can travel
+    // to them; a focused handle is shown anyway (see showsHandle).
+    const of = draggedHandle(this.machine) ?? this.hovered;
     if (of && of.path === undefined) this.detailKnot = of.knot;
     return this.detailKnot < s.knots.length ? this.detailKnot : -1;
+  }
+
+  /** Whether handle `id` is drawn and picked up, given vectorsShown's answer `shown`. */
+  private showsHandle(id: HandleId, shown: number | null): boolean {
+    return shown === null || id.kind === "p" || id.knot === shown || (this.focused !== null && sameHandle(id, this.focused));
   }
 
   private hitPoints(vp: Viewport): { id: HandleId; screen: Vec2 }[] {
     if (this.config.readonly) return [];
     const shown = this.vectorsShown(vp);
     const points = handleIds(this.state)
-      .filter((id) => !this.config.isLocked(id) && (shown === null || id.kind === "p" || id.knot === shown))
+      .filter((id) => !this.config.isLocked(id) && this.showsHandle(id, shown))
       .map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
     // Same order as drawn: where a zero vector puts its handle on its position, the position
     // (drawn on top) is what a press picks up; the vector can still be typed or stepped out.
@@ -469,7 +475,10 @@ export class QuinticHermiteApplet extends HTMLElement {
   /** Whether the handle nearest `pos` (within the hit radius) is a locked one. */
   private lockedHit(vp: Viewport, pos: Vec2): boolean {
     if (this.config.locked.size === 0) return false;
-    const all = handleIds(this.state).map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
+    const shown = this.vectorsShown(vp);
+    const all = handleIds(this.state)
+      .filter((id) => this.showsHandle(id, shown))
+      .map((id) => ({ id, screen: toScreen(vp, handlePosition(this.state, id)) }));
     const hit = hitTest(all, pos);
     return !!hit && this.config.isLocked(hit);
   }

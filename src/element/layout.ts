@@ -58,6 +58,7 @@ export function buildLayout(): Layout {
   ]);
   const piecewiseTools = h("div", { class: "group piecewise-tools", hidden: true }, [addSegment, removeSegment, spacing]);
   const play = toolButton("Play", "Move a point along the curve as t runs from start to end");
+  play.classList.add("play");
   play.setAttribute("aria-pressed", "false");
   const loop = checkbox("Loop");
   const duration = h("input", { type: "number", class: "duration", min: "0.5", max: "120", step: "0.5", value: "4", "aria-label": "Duration (s)", title: "Seconds for t to run from start to end" });

@@ -61,6 +61,8 @@ export class SidePanels {
   private catchUp: ReturnType<typeof setTimeout> | null = null;
   /** Whether the first update has happened (see update). */
   private started = false;
+  /** The next update leaves nothing waiting (see completeNext). */
+  private complete = false;
 
   /** Lets the panels ask the applet for a frame (their plots draw inside it). */
   onRedraw(request: () => void): void {
@@ -101,6 +103,11 @@ export class SidePanels {
    * they scroll into view. The next update that isn't live (the gesture's end) brings all up to date.
    */
   update(live = false): void {
+    if (this.complete) {
+      this.complete = false;
+      this.started = true;
+      live = false;
+    }
     const s = this.host.state();
     const l = this.layout;
     l.basisToggle.checked = s.basis.visible;
@@ -110,6 +117,8 @@ export class SidePanels {
     setFlag(l.piecewiseTools, "hidden", s.mode !== "piecewise");
     setFlag(l.removeSegment, "disabled", s.knots.length <= 2);
     setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
+    // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).
+    setFlag(this.motion.root, "hidden", !s.motion);
     LEGEND_TEXT[s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
     const now = performance.now();
@@ -135,6 +144,16 @@ export class SidePanels {
         this.redraw();
       }, wait);
     }
+  }
+
+  /** Whether some readout is waiting (scrolled out of view during a gesture, or below the fold after the first frame). */
+  get behind(): boolean {
+    return this.stale.size > 0;
+  }
+
+  /** Makes the next update bring every readout up to date (for flush()). */
+  completeNext(): void {
+    this.complete = true;
   }
 
   /** Asks for a redraw of the plots. */

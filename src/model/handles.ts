@@ -59,14 +59,17 @@ export function handleLabel(state: AppState, id: HandleId): string {
   return state.mode === "segment" ? `q${segmentHandleNumber(id)}` : `knot ${id.knot} ${KIND_NAMES[id.kind]}`;
 }
 
-/** What a segment handle controls: "position p0", "velocity at p0", "acceleration at p1", … (figure 7: "velocity of control point p2 at t = 0"). */
+/** What a segment handle controls: "position p0", "velocity at p0", "acceleration at p1", … (figure 7: "velocity of the parabola's control point p2 at t = 0"). */
 export function handleRole(id: HandleId): string {
-  if (id.path !== undefined) return `${KIND_NAMES[id.kind]} of control point p${id.path} at t = ${id.knot}`;
+  if (id.path !== undefined) return `${KIND_NAMES[id.kind]} of the parabola's control point p${id.path} at t = ${id.knot}`;
   const p = `p${id.knot}`;
   return id.kind === "p" ? `position ${p}` : `${KIND_NAMES[id.kind]} at ${p}`;
 }
 
-/** A stable string key for a handle, also its attribute label: "p0", "v3", "a1" (figure-7 paths: "v1.path0"). */
+/**
+ * A stable string key for a handle: "p0", "v3", "a1" — for the curve's own handles also the
+ * label the `locked` attribute takes; figure-7 path handles ("v1.path0") can't be locked by label.
+ */
 export function handleKey(id: HandleId): string {
   return id.path === undefined ? `${id.kind}${id.knot}` : `${id.kind}${id.knot}.path${id.path}`;
 }

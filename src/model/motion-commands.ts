@@ -123,9 +123,9 @@ export function removeObstacle(state: AppState, index: number): AppState {
 
 /**
  * Figure 7's middle control point p1(t) follows the curve itself: in segment mode `paths[1]` is
- * kept equal to the segment's knots (t = 0 and 1), so dragging q0..q5 moves that control point's
- * path. Returns `state` itself when there is nothing to change (no figure 7, piecewise mode,
- * already equal).
+ * kept equal to the segment's knots, so dragging q0..q5 moves that control point's path. Returns
+ * `state` itself when there is nothing to change: no figure 7, piecewise mode, already equal, or
+ * knots not at t = 0 and 1 (segment mode always stores them there; a path must be on [0, 1]).
  */
 export function syncFigure7(state: AppState): AppState {
   const f = state.figure7;

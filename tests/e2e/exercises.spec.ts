@@ -100,7 +100,7 @@ test("figure 7: each control point's path has handles that drag and step like q0
     return Math.min(c.clientWidth / (s.view.xmax - s.view.xmin), c.clientHeight / (s.view.ymax - s.view.ymin));
   });
   // Drag p2(1), the parabola's third control point at t = 1: only that path's knot moves.
-  const from = await handleCenter(page, /^p2\(1\): position of control point p2 at t = 1,/);
+  const from = await handleCenter(page, /^p2\(1\): position of the parabola's control point p2 at t = 1,/);
   await mouseDrag(page, from, { x: from.x + 40, y: from.y - 30 });
   await settle(page);
   const dragged = await getState(page);
@@ -112,7 +112,7 @@ test("figure 7: each control point's path has handles that drag and step like q0
   expect(dragged.figure7!.paths[0]).toEqual(start.figure7!.paths[0]);
   expect(dragged.knots).toEqual(start.knots);
   // The keyboard steps a path's velocity handle, and the step is one edit for Undo.
-  const velocity = applet(page).getByRole("button", { name: /^p0′\(0\): velocity of control point p0 at t = 0,/ });
+  const velocity = applet(page).getByRole("button", { name: /^p0′\(0\): velocity of the parabola's control point p0 at t = 0,/ });
   await velocity.focus();
   await page.keyboard.press("ArrowRight");
   await settle(page);
@@ -129,7 +129,11 @@ test("figure 7: each control point's path has handles that drag and step like q0
   await applet(page).getByRole("button", { name: "Undo", exact: true }).click();
   await applet(page).getByRole("button", { name: "Undo", exact: true }).click();
   await settle(page);
-  expect((await getState(page)).figure7!.paths[0]).toEqual(dragged.figure7!.paths[0]);
+  // Two undos: back to just after the first drag, every path and the curve.
+  const undone = await getState(page);
+  expect(undone.figure7).toEqual(dragged.figure7);
+  expect(undone.knots).toEqual(dragged.knots);
+  expect(undone.figure7!.paths[1]).toEqual(undone.knots);
   watch.expectClean();
 });
 

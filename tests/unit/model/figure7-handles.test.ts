@@ -18,7 +18,7 @@ describe("figure 7: every control point's path has handles", () => {
       "p2(0)", "p2′(0)", "p2″(0)", "p2(1)", "p2′(1)", "p2″(1)",
     ]);
     expect(new Set(ids.map(handleKey)).size).toBe(18);
-    expect(handleRole({ knot: 1, kind: "v", path: 2 })).toBe("velocity of control point p2 at t = 1");
+    expect(handleRole({ knot: 1, kind: "v", path: 2 })).toBe("velocity of the parabola's control point p2 at t = 1");
     // Piecewise mode and states without figure 7 have only the curve's own handles.
     expect(handleIds(setMode(s, "piecewise"))).toHaveLength(6);
     expect(handleIds({ ...s, figure7: null })).toHaveLength(6);
