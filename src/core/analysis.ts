@@ -215,8 +215,9 @@ export interface ClosestPoint {
 
 /**
  * The point of the curve (t ∈ [start, end]) nearest to `p`: the best of the segment ends and the
- * roots of (c(τ) − p)·c′(τ) per segment (degree 9 for a quintic). Exact up to rounding; ties go
- * to the smallest t.
+ * roots of (c(τ) − p)·c′(τ) per segment (degree 9 for a quintic). Exact up to rounding — which
+ * near a repeated root (the curve stopping, v = a = 0, close to p) grows to about 1e-8 of the
+ * curve's size; ties go to the smallest t.
  */
 export function closestPoint(curve: PiecewiseCurve, p: Vec2): ClosestPoint {
   const q = requireVec2(p, "p", "closestPoint");

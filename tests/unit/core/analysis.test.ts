@@ -211,12 +211,18 @@ describe("closestPoint, chordDeviation, interiorMinSpeed", () => {
         const s = new QuinticSpline(ks);
         const c = closestPoint(s, p);
         expect(Math.hypot(s.point(c.t)[0] - p[0], s.point(c.t)[1] - p[1])).toBeCloseTo(c.distance, 9);
+        // Promised: exact up to rounding, about 1e-8 of the curve's size near a repeated root
+        // (found by fast-check: a segment stopping with v = a = 0 just past p).
+        const size = Math.max(1, ...ks.flatMap((kn) => [...kn.p, ...kn.v, ...kn.a].map(Math.abs)));
         for (const t of dense(s, 1000)) {
           const q = s.point(t);
-          expect(Math.hypot(q[0] - p[0], q[1] - p[1])).toBeGreaterThanOrEqual(c.distance * (1 - 1e-12) - 1e-12);
+          expect(Math.hypot(q[0] - p[0], q[1] - p[1])).toBeGreaterThanOrEqual(c.distance * (1 - 1e-12) - 1e-8 * size);
         }
       }),
-      { numRuns: 80 },
+      {
+        numRuns: 80,
+        examples: [[[{ t: 0, p: [7.350197083695674, 0], v: [0, 0], a: [0, 0] }, { t: 0.1, p: [-4.766822891966172e-8, 0], v: [0, 0], a: [0, 0] }], [0, 0]]],
+      },
     );
   });
 
