@@ -15,24 +15,30 @@ import type { PanelHost } from "./panel-host";
  * its own beyond what is shown; every change is a commit through the host.
  */
 export class ExercisesPanel {
-  readonly root: HTMLElement;
-  private readonly sections: ExerciseSection[];
+  readonly root = h("section", { class: "panel exercises", "aria-label": "Exercises" });
+  private sections: ExerciseSection[] | null = null;
 
-  constructor(host: PanelHost) {
-    this.sections = [
-      new PresetsSection(host),
-      new SixPointsSection(host),
-      new IntervalSection(host),
-      new ShortestSection(host),
-      new LimitsSection(host),
-      new ChallengesSection(host),
-      new FilesSection(host),
-    ];
-    this.root = h("section", { class: "panel exercises", "aria-label": "Exercises" }, this.sections.map((s) => s.root));
-  }
+  constructor(private readonly host: PanelHost) {}
 
-  /** Cheap when nothing changed: each section recomputes only what its inputs changed. */
+  /**
+   * Cheap when nothing changed: each section recomputes only what its inputs changed. The
+   * sections are built at the first update (after the applet's first frame, see SidePanels),
+   * so the panel's few hundred elements don't delay the first drawing.
+   */
   update(): void {
+    if (this.sections === null) {
+      const host = this.host;
+      this.sections = [
+        new PresetsSection(host),
+        new SixPointsSection(host),
+        new IntervalSection(host),
+        new ShortestSection(host),
+        new LimitsSection(host),
+        new ChallengesSection(host),
+        new FilesSection(host),
+      ];
+      this.root.append(...this.sections.map((s) => s.root));
+    }
     for (const s of this.sections) s.update();
   }
 }
