@@ -63,6 +63,7 @@ export class SidePanels {
   private started = false;
   /** The next update leaves nothing waiting (see completeNext). */
   private complete = false;
+  private drainTimer: ReturnType<typeof setTimeout> | null = null;
 
   /** Lets the panels ask the applet for a frame (their plots draw inside it). */
   onRedraw(request: () => void): void {
@@ -90,6 +91,8 @@ export class SidePanels {
     this.motion.disconnect();
     if (this.catchUp !== null) clearTimeout(this.catchUp);
     this.catchUp = null;
+    if (this.drainTimer !== null) clearTimeout(this.drainTimer);
+    this.drainTimer = null;
     this.observer?.disconnect();
     this.observer = null;
     this.offScreen.clear();
@@ -100,10 +103,13 @@ export class SidePanels {
    * or playback in progress) the text readouts follow at most every LIVE_READOUT_MS — numbers
    * changing 60 times a second can't be read, and their layout would double a drag frame's cost;
    * the canvas and plots still follow every frame — and panels scrolled out of view wait until
-   * they scroll into view. The next update that isn't live (the gesture's end) brings all up to date.
+   * they scroll into view. The next update that isn't live (the gesture's end) brings the visible
+   * ones up to date at once and the rest one per task right after (see drain), so a long chain's
+   * gesture doesn't end in one long frame.
    */
   update(live = false): void {
-    if (this.complete) {
+    const full = this.complete;
+    if (full) {
       this.complete = false;
       this.started = true;
       live = false;
@@ -129,14 +135,21 @@ export class SidePanels {
     const first = !this.started;
     this.started = true;
     if (first) setTimeout(() => this.redraw(), 0);
+    let drain = false;
     for (const panel of this.deferrable()) {
-      if ((first && (panel === this.formula || panel === this.exercises || panel === this.motion)) || (live && (wait > 0 || this.offScreen.has(panel.root)))) {
+      const hidden = this.offScreen.has(panel.root);
+      if ((first && (panel === this.formula || panel === this.exercises || panel === this.motion)) || (live && (wait > 0 || hidden))) {
         this.stale.add(panel.root);
+        continue;
+      }
+      if (!full && hidden && this.stale.has(panel.root)) {
+        drain = true;
         continue;
       }
       this.stale.delete(panel.root);
       panel.update();
     }
+    if (drain && this.drainTimer === null) this.drainTimer = setTimeout(() => this.drain(), 0);
     // A pointer held still mid-drag asks for no more frames: catch the readouts up anyway.
     if (wait > 0 && this.catchUp === null) {
       this.catchUp = setTimeout(() => {
@@ -144,6 +157,17 @@ export class SidePanels {
         this.redraw();
       }, wait);
     }
+  }
+
+  /** Brings one waiting off-screen panel up to date, then schedules the next (none mid-gesture). */
+  private drain(): void {
+    this.drainTimer = null;
+    if (this.host.live()) return;
+    const waiting = this.deferrable().filter((p) => this.stale.has(p.root) && this.offScreen.has(p.root));
+    if (waiting.length === 0) return;
+    this.stale.delete(waiting[0].root);
+    waiting[0].update();
+    if (waiting.length > 1) this.drainTimer = setTimeout(() => this.drain(), 0);
   }
 
   /** Whether some readout is waiting (scrolled out of view during a gesture, or below the fold after the first frame). */

@@ -272,3 +272,15 @@ test("mid-drag the readouts follow the handle, also when the pointer holds still
   await expect.poll(async () => Number(await p1x.inputValue())).toBeCloseTo(mid, 4);
   await page.mouse.up();
 });
+
+test("after a drag, the readouts scrolled out of view catch up by themselves", async ({ page }) => {
+  const q3 = await handleCenter(page, "q3");
+  await mouseDrag(page, q3, { x: q3.x - 50, y: q3.y + 30 });
+  const s = await getState(page);
+  const length = new QuinticSpline(s.knots).arcLength();
+  const readout = applet(page).locator(".formula-panel .arc-length");
+  // The power form lies below the fold of the side column at 1280×800: it waited during the
+  // drag and is brought up to date after it, with no scrolling or further input.
+  expect(await readout.evaluate((el) => el.getBoundingClientRect().top > el.closest(".side")!.getBoundingClientRect().bottom)).toBe(true);
+  await expect(readout).toHaveText(`Arc length: ${Number(length.toPrecision(6))}`);
+});
