@@ -71,7 +71,7 @@ export function buildLayout(): Layout {
     h("div", { class: "group" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
     h("div", { class: "spacer" }),
-    h("div", { class: "group" }, [undo, redo, fit]),
+    h("div", { class: "group history" }, [undo, redo, fit]),
     motionTools,
   ]);
   const canvas = h("canvas", { class: "scene", role: "img", "aria-label": "Quintic Hermite curve with its handles" });
