@@ -119,7 +119,8 @@ export const CUBIC_BASIS_DASH: readonly number[] = [2, 3];
  * Draws the basis-function panel: frame and gridlines (τ = 0, ½, 1; value 0, ½, 1), the shown
  * quintic H_i in their role colours (H0–H2 solid, H3–H5 dashed, each labelled), the cubic H_i³
  * dotted when `cubic`, and the τ cursor as a vertical line with a dot on each shown function and
- * a compact list of values ("τ = 0.250", "H0 = 0.500", …).
+ * a compact list of values ("τ = 0.250", "H0 = 0.500", …) in a column beside the plot — over a
+ * plot too narrow for the column, only "τ = …".
  */
 export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
   const { palette } = o;
@@ -208,16 +209,19 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
     ctx.stroke();
   }
   ctx.restore();
-  const lineH = 15;
-  const font = uiFont(12);
+  // Beside the plot the list gets the column, its lines closer when many are shown (cubic on);
+  // over a narrow plot only τ, so no curve is hidden (the cursor panel lists every value).
+  const listed = L.listInside ? shown.slice(0, 1) : shown;
+  const lineH = Math.max(11, Math.min(15, (o.height - rect.top - 6) / Math.max(1, listed.length)));
+  const font = uiFont(lineH < 14 ? 11 : 12);
   if (L.listInside) {
     ctx.save();
     ctx.globalAlpha = 0.85;
     ctx.fillStyle = palette.background;
-    ctx.fillRect(L.listX - 4, rect.top, 100, shown.length * lineH + 6);
+    ctx.fillRect(L.listX - 4, rect.top, 100, listed.length * lineH + 6);
     ctx.restore();
   }
-  shown.forEach((s, k) => {
+  listed.forEach((s, k) => {
     const text = `${s.name} = ${(Math.abs(s.v) < 5e-4 ? 0 : s.v).toFixed(3)}`;
     drawLabel(ctx, text, L.listX, rect.top + 4 + k * lineH, { color: s.color, halo: palette.background, font, baseline: "top" });
   });

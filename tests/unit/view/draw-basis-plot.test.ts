@@ -56,6 +56,19 @@ describe("drawBasisPlot", () => {
     expect(texts).toContain("τ = 0.500");
   });
 
+  it("over a narrow plot lists only τ, and beside a wide one fits every line in the panel", () => {
+    const narrow = recordingCtx();
+    drawBasisPlot(narrow.ctx, { width: 300, height: 190, palette: lightPalette, quintic: [true, true, true, true, true, true], cubic: true, t: 0.5 });
+    const texts = narrow.ops.filter((o) => o.name === "fillText").map((o) => String(o.args[0]));
+    expect(texts).toContain("τ = 0.500");
+    expect(texts.some((t) => t.startsWith("H0 ="))).toBe(false);
+    const wide = recordingCtx();
+    drawBasisPlot(wide.ctx, { width: 480, height: 190, palette: lightPalette, quintic: [true, true, true, true, true, true], cubic: true, t: 0.5 });
+    const list = wide.ops.filter((o) => o.name === "fillText" && /=/.test(String(o.args[0])));
+    expect(list.length).toBe(11); // τ, six quintic and four cubic values
+    for (const op of list) expect(op.args[2] as number).toBeLessThan(190 - 10);
+  });
+
   it("places the dot of a shown function at its value", () => {
     const ops = draw([true, false, false, false, false, false], false, lightPalette, 0.25);
     const L = basisPlotLayout(480, 220, basisValueRange([true, false, false, false, false, false], false));
