@@ -27,9 +27,10 @@ export const EXERCISE1_POINTS: readonly Vec2[] = [[1, 0], [2, 0], [2, 2], [3, 1]
 /** Figure 7: the three control points' paths (t = 0 → 1). The parabola opens down, then flips to open up. */
 function figure7Paths(): [Knot, Knot][] {
   return [
-    [k(0, [0, 0], [4, 2], [0, -4]), k(1, [4, 1], [4, -1], [0, 0])],
+    // End accelerations are non-zero so that no vector handle sits on its position (unreachable by pointer).
+    [k(0, [0, 0], [4, 2], [0, -4]), k(1, [4, 1], [4, -1], [0, 2])],
     [k(0, [1.5, 3], [3, 0], [0, -6]), k(1, [5.5, -2], [3, 0], [0, 6])],
-    [k(0, [3, 0], [4, -2], [0, 4]), k(1, [7, 1], [4, 1], [0, 0])],
+    [k(0, [3, 0], [4, -2], [0, 4]), k(1, [7, 1], [4, 1], [0, -2])],
   ];
 }
 
