@@ -66,6 +66,16 @@ function drawLock(ctx: Ctx2D, x: number, y: number, palette: Palette): void {
   ctx.restore();
 }
 
+/** Fills the current path (one handle's shape, or many) in `color` and outlines it in the background colour. */
+function fillAndOutline(ctx: Ctx2D, color: string, palette: Palette): void {
+  ctx.fillStyle = color;
+  ctx.fill();
+  ctx.lineWidth = 2;
+  ctx.lineJoin = "round";
+  ctx.strokeStyle = palette.background;
+  ctx.stroke();
+}
+
 function drawOne(ctx: Ctx2D, s: HandleSprite, palette: Palette): void {
   const x = clampPx(s.screen[0], SHAPE_MARGIN);
   const y = clampPx(s.screen[1], SHAPE_MARGIN);
@@ -81,12 +91,7 @@ function drawOne(ctx: Ctx2D, s: HandleSprite, palette: Palette): void {
   }
   ctx.globalAlpha = s.locked ? 0.45 : 1;
   traceHandleShape(ctx, s.kind, x, y, r);
-  ctx.fillStyle = color;
-  ctx.fill();
-  ctx.lineWidth = 2;
-  ctx.lineJoin = "round";
-  ctx.strokeStyle = palette.background;
-  ctx.stroke();
+  fillAndOutline(ctx, color, palette);
   ctx.restore();
   if (s.focused) {
     // Two rings: background gap then the focus colour, visible over any fill (WCAG 2.4.11).
@@ -176,12 +181,7 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
     ctx.globalAlpha = 1;
     ctx.beginPath();
     for (const s of plain) addHandleShape(ctx, kind, clampPx(s.screen[0], SHAPE_MARGIN), clampPx(s.screen[1], SHAPE_MARGIN), HANDLE_RADIUS);
-    ctx.fillStyle = roleColor(palette, kind);
-    ctx.fill();
-    ctx.lineWidth = 2;
-    ctx.lineJoin = "round";
-    ctx.strokeStyle = palette.background;
-    ctx.stroke();
+    fillAndOutline(ctx, roleColor(palette, kind), palette);
     ctx.restore();
   }
   for (const s of ordered) if (special(s)) drawOne(ctx, s, palette);

@@ -31,6 +31,21 @@ function pct(xs, p) {
 
 const metric = (m, name) => m.metrics.find((x) => x.name === name)?.value ?? NaN;
 
+/**
+ * Moves the mouse for `ms` milliseconds round a 60 px circle (one turn a second) that starts at
+ * `start`, as fast as the page takes the moves; returns how many were sent.
+ */
+async function moveInCircle(page, start, ms) {
+  const t0 = Date.now();
+  let sent = 0;
+  for (let dt = 0; dt < ms; dt = Date.now() - t0) {
+    const a = (2 * Math.PI * dt) / 1000;
+    await page.mouse.move(start.x + 60 * Math.sin(a), start.y - 60 + 60 * Math.cos(a));
+    sent++;
+  }
+  return sent;
+}
+
 /** Drags handle `key` around a circle for `ms` milliseconds; returns the measured figures. */
 async function dragOnce(browser, url, state, key, ms) {
   const { context, page } = await newPage(browser);
@@ -54,15 +69,7 @@ async function dragOnce(browser, url, state, key, ms) {
     await page.mouse.down();
     const frames0 = await applet.evaluate((el) => { window.__qh.start(); return el.flush(); });
     const m0 = await cdp.send("Performance.getMetrics");
-    const t0 = Date.now();
-    let sent = 0;
-    for (;;) {
-      const dt = Date.now() - t0;
-      if (dt >= ms) break;
-      const a = (2 * Math.PI * dt) / 1000;
-      await page.mouse.move(c.x + 60 * Math.sin(a), c.y - 60 + 60 * Math.cos(a));
-      sent++;
-    }
+    const sent = await moveInCircle(page, c, ms);
     await page.mouse.up();
     const m1 = await cdp.send("Performance.getMetrics");
     const w = await applet.evaluate(async (el) => {
@@ -117,11 +124,7 @@ async function floorOnce(browser, ms) {
     await cdp.send("Performance.enable", { timeDomain: "timeTicks" });
     await page.mouse.move(400, 300);
     const m0 = await cdp.send("Performance.getMetrics");
-    const t0 = Date.now();
-    while (Date.now() - t0 < ms) {
-      const a = (2 * Math.PI * (Date.now() - t0)) / 1000;
-      await page.mouse.move(400 + 60 * Math.sin(a), 240 + 60 * Math.cos(a));
-    }
+    await moveInCircle(page, { x: 400, y: 300 }, ms);
     const m1 = await cdp.send("Performance.getMetrics");
     return (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / (metric(m1, "Timestamp") - metric(m0, "Timestamp"));
   } finally {
