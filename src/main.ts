@@ -46,6 +46,24 @@ function restoreSavedWork(): void {
 }
 
 let lastWritten = "";
+let pending: AppState | null = null;
+
+/**
+ * Writes the state after the current task: a long chain's URL takes a browser several ms to
+ * replace, which would otherwise lengthen the frame that ends a drag. Several changes in one
+ * task write once; leaving the page writes at once.
+ */
+function writeHashSoon(state: AppState): void {
+  if (pending === null) setTimeout(writePending, 0);
+  pending = state;
+}
+
+function writePending(): void {
+  const state = pending;
+  pending = null;
+  if (state) writeHash(state);
+}
+
 function writeHash(state: AppState): void {
   const hash = encodeHash(state);
   if (hash === lastWritten) return;
@@ -56,9 +74,12 @@ function writeHash(state: AppState): void {
 
 if (new URLSearchParams(location.search).has("embed")) document.body.classList.add("embed");
 loadFromHash();
-applet.addEventListener("change", (ev) => writeHash((ev as CustomEvent<AppState>).detail));
+applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppState>).detail));
+window.addEventListener("pagehide", writePending);
 window.addEventListener("hashchange", () => {
-  if (location.hash.replace(/^#/, "") !== lastWritten) loadFromHash();
+  if (location.hash.replace(/^#/, "") === lastWritten) return;
+  pending = null; // a link followed now wins over an edit not yet written
+  loadFromHash();
 });
 wireShareBar(
   { copyLink: byId("copy-link"), embed: byId("open-embed"), link: byId("share-link"), status: byId("share-status") },

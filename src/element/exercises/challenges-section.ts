@@ -64,31 +64,62 @@ export class ChallengesSection implements ExerciseSection {
     this.timer = setTimeout(() => {
       this.timer = null;
       if (this.host.live()) return this.settleThenCheck();
-      this.lastCost = 0;
-      this.update();
+      this.checkInSteps();
     }, SETTLE_MS);
   }
 
+  /** All checks now, in this task. */
   private check(): void {
     const s = this.host.state();
     const started = performance.now();
     this.shown = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
     const spline = this.host.spline();
     let done = 0;
-    for (const item of this.items) {
-      let result;
-      try {
-        result = item.challenge.check(s, spline);
-      } catch {
-        result = { done: false, detail: "Could not be checked for this curve." };
-      }
-      if (result.done) done++;
-      if (item.box.checked !== result.done) item.box.checked = result.done;
-      setText(item.tick, result.done ? "✓ done" : "not yet");
-      item.li.classList.toggle("ex-done", result.done);
-      setText(item.detail, result.detail);
-    }
+    for (const item of this.items) if (this.show(item, s, spline)) done++;
     setText(this.count, `${done} of ${this.items.length} done`);
     this.lastCost = performance.now() - started;
+  }
+
+  /**
+   * The costly checks one per task (a long chain's took 35–160 ms together, one long frame):
+   * each result shows as it comes; a change in between starts over once the curve settles.
+   */
+  private checkInSteps(): void {
+    const s = this.host.state();
+    this.shown = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
+    const spline = this.host.spline();
+    let i = 0;
+    let done = 0;
+    let cost = 0;
+    const next = (): void => {
+      this.timer = null;
+      const now = this.host.state();
+      if (now.knots !== s.knots || now.limits !== s.limits || now.obstacles !== s.obstacles) return this.update();
+      const started = performance.now();
+      if (this.show(this.items[i++], s, spline)) done++;
+      cost += performance.now() - started;
+      if (i < this.items.length) {
+        this.timer = setTimeout(next, 0);
+        return;
+      }
+      setText(this.count, `${done} of ${this.items.length} done`);
+      this.lastCost = cost;
+    };
+    next();
+  }
+
+  /** Runs one challenge's check and shows its result; true when it is done. */
+  private show(item: Item, s: AppState, spline: ReturnType<PanelHost["spline"]>): boolean {
+    let result;
+    try {
+      result = item.challenge.check(s, spline);
+    } catch {
+      result = { done: false, detail: "Could not be checked for this curve." };
+    }
+    if (item.box.checked !== result.done) item.box.checked = result.done;
+    setText(item.tick, result.done ? "✓ done" : "not yet");
+    item.li.classList.toggle("ex-done", result.done);
+    setText(item.detail, result.detail);
+    return result.done;
   }
 }
