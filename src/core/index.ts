@@ -3,7 +3,7 @@
  */
 
 export { add, cross, distance, dot, length, lerp, scale, sub, vec2, type Vec2 } from "./vec";
-export { checkKnot, checkKnots, knot, type Knot } from "./knot";
+export { checkKnot, checkKnots, knot, sameKnot, type Knot } from "./knot";
 export { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, quinticBasis } from "./basis";
 export { handlesFromKnots, knotsFromHandles } from "./handles";
 export { hornerDerivative, quinticBezier, writeQuinticCoefficients } from "./segment";

@@ -22,6 +22,11 @@ export function knot(t: number, p: Vec2, v: Vec2 = [0, 0], a: Vec2 = [0, 0]): Kn
   return { t, p, v, a };
 }
 
+/** Whether two knots hold the same numbers (t, p, v, a compared exactly, by value). */
+export function sameKnot(a: Knot, b: Knot): boolean {
+  return a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1];
+}
+
 /**
  * Checks that `value` is a knot with finite `t` and finite `[x, y]` pairs `p`, `v`, `a`, and
  * returns a frozen copy. `field` names it in messages (e.g. `knots[2]`), `where` names the caller.

@@ -13,13 +13,15 @@ import { fitView } from "../model/fit-view";
 import { History as UndoHistory } from "../model/history";
 import { lightPalette, darkPalette } from "../view/palette";
 import type { Palette } from "../view/palette";
-import { renderScene } from "../view/render-scene";
+import { renderScene, type Scene } from "../view/render-scene";
+import { SegmentSampler } from "../view/segment-pieces";
 import type { HandleSprite } from "../view/draw-handles";
 import { panView, toScreen, toWorld, viewportFromView, visibleView, zoomView } from "../view/viewport";
 import type { Viewport } from "../view/viewport";
 import type { Ctx2D } from "../view/ctx";
 import { drawObstacles } from "../view/draw-overlays";
 import { BackdropLayer } from "./backdrop-layer";
+import { StillLayer } from "./still-layer";
 import { ObstacleTool } from "./obstacle-tool";
 import { Player } from "./player";
 import { SceneOverlays } from "./scene-overlays";
@@ -64,6 +66,10 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly panels: SidePanels;
   private readonly scheduler = new FrameScheduler(() => this.draw());
   private readonly backdrop = new BackdropLayer();
+  private readonly stillLayer = new StillLayer();
+  private stageSettleTimer: ReturnType<typeof setTimeout> | undefined;
+  private readonly quinticPieces = new SegmentSampler();
+  private readonly cubicPieces = new SegmentSampler();
   private readonly overlays = new SceneOverlays();
   private readonly obstacles: ObstacleTool;
   private readonly player: Player;
@@ -137,6 +143,8 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.panels.disconnect();
     this.darkQuery?.removeEventListener("change", this.onSchemeChange);
     this.scheduler.cancel();
+    clearTimeout(this.stageSettleTimer);
+    this.stageSettleTimer = undefined;
   }
 
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
@@ -145,7 +153,7 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   /** A deep copy of the current state (plain JSON, version 1). */
   getState(): AppState {
-    return structuredClone(serializeState(this.state));
+    return serializeState(this.state);
   }
 
   /**
@@ -178,12 +186,16 @@ export class QuinticHermiteApplet extends HTMLElement {
     if (s) this.commit(s, "change", false);
   }
 
-  /** Draws a pending frame now (for screenshots and tests); returns frames drawn so far. */
+  /**
+   * Draws a pending frame now (for screenshots and tests), with every readout up to date and, at
+   * rest after a drag, the canvas redrawn in full (see settleStage); returns frames drawn so far.
+   */
   flush(): number {
     if (this.panels.behind) {
       this.panels.completeNext();
       this.scheduler.request();
     }
+    if (this.stageSettleTimer !== undefined && this.machine.kind === "idle") this.settleNow();
     this.scheduler.flush();
     return this.scheduler.frames;
   }
@@ -356,20 +368,69 @@ export class QuinticHermiteApplet extends HTMLElement {
       const sprites = this.sprites(vp);
       this.syncHandleButtons(vp, sprites);
       const palette = this.palette();
-      renderScene(ctx, {
+      const spline = this.spline();
+      const cubic = this.cubic();
+      const pieces = { quintic: this.quinticPieces.pieces(spline, vp), cubic: cubic && this.cubicPieces.pieces(cubic, vp) };
+      const scene: Scene = {
         viewport: vp,
         palette,
         backdrop: this.backdrop.get(vp, palette),
-        spline: this.spline(),
-        cubic: this.cubic(),
+        spline,
+        cubic,
         handles: positionsOnTop(sprites),
         cursorT: this.state.t,
         cursorVectors: this.player.playing || this.state.motion,
         overlays: this.overlayLayers(vp, palette),
         piecewise: this.state.mode === "piecewise",
-      });
+        pieces,
+      };
+      const pressed = this.pressedChainKnot(scene);
+      if (!this.stillLayer.draw(ctx, scene, pieces, pressed)) {
+        this.stillLayer.drop();
+        renderScene(ctx, scene);
+      } else if (pressed === null) {
+        this.settleStage();
+      }
     }
     this.panels.draw();
+  }
+
+  /**
+   * A frame after a drag reused its still layer (cheap, so the drag's last frame is quick): once
+   * things are quiet, redraw in full, so the picture at rest never depends on how it was reached
+   * (the layered one may differ from it in anti-aliasing at redrawn edges).
+   */
+  private settleStage(): void {
+    clearTimeout(this.stageSettleTimer);
+    this.stageSettleTimer = setTimeout(() => {
+      if (this.machine.kind === "idle") this.settleNow();
+      else this.stageSettleTimer = undefined;
+    }, STAGE_SETTLE_MS);
+  }
+
+  private settleNow(): void {
+    clearTimeout(this.stageSettleTimer);
+    this.stageSettleTimer = undefined;
+    this.stillLayer.drop();
+    this.scheduler.request();
+  }
+
+  /** @internal How the canvas frames were drawn so far (for tests): all, over a still layer, still layers built. */
+  drawStats(): { frames: number; layered: number; stillBuilds: number } {
+    return { frames: this.scheduler.frames, layered: this.stillLayer.frames, stillBuilds: this.stillLayer.builds };
+  }
+
+  /**
+   * The knot of the chain handle pressed or being dragged, when frames can be drawn over a still
+   * layer (a long chain, no overlays: see StillLayer); null otherwise — then the last layer is
+   * reused only while it still fits (the frame that ends a drag, a cursor moving), or not at all.
+   */
+  private pressedChainKnot(scene: Scene): number | null | undefined {
+    if (this.state.mode !== "piecewise" || this.state.knots.length < STILL_LAYER_KNOTS) return undefined;
+    if ((scene.overlays?.length ?? 0) > 0) return undefined;
+    const m = this.machine;
+    const d = m.kind === "dragging" ? m.id : m.kind === "pointing" ? m.hit : null;
+    return d && d.path === undefined ? d.knot : null;
   }
 
   private overlayLayers(vp: Viewport, palette: Palette): ((ctx: Ctx2D) => void)[] {
@@ -517,6 +578,9 @@ export class QuinticHermiteApplet extends HTMLElement {
       input = { type, pointerId: ev.pointerId, pos };
     }
     this.run(input, vp);
+    // A press on a handle: draw now, while the pointer hasn't moved — a long chain builds its
+    // still layer in this frame, so the drag's first move doesn't pay for it.
+    if (this.machine.kind === "pointing" && this.machine.hit) this.scheduler.request();
     // A gesture ended: bring canvas and handle elements up to date now, so whatever reads them
     // next (a test, a screen reader) sees the final positions, not the previous frame's.
     if (type === "up" || type === "cancel") this.scheduler.flush();
@@ -740,6 +804,13 @@ const LABEL_ALL_MAX = 30;
 /** Beyond this many knots on the canvas only positions (and the pointed-at knot's vectors) are drawn. */
 const DENSE_KNOTS = 50;
 const LABEL_POSITIONS_MAX = 90;
+/**
+ * From this many knots a chain drag draws over a still layer. Beyond LABEL_POSITIONS_MAX handles
+ * only hovered, focused and dragged handles carry labels, which the still layer never holds.
+ */
+const STILL_LAYER_KNOTS = LABEL_POSITIONS_MAX / 3 + 1;
+/** Quiet time after a drag before the stage is redrawn in full (see settleStage), ms. */
+const STAGE_SETTLE_MS = 400;
 
 /** Whether a handle and its arrow lie wholly outside the canvas (with a margin for shapes and labels). */
 function offCanvas(vp: Viewport, p: Vec2, from?: Vec2): boolean {

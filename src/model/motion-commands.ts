@@ -1,4 +1,4 @@
-import { QuinticSpline, type Knot, type Vec2 } from "../core/index";
+import { QuinticSpline, sameKnot, type Knot, type Vec2 } from "../core/index";
 import { clampVec } from "./knot-ops";
 import { MAX_COORD, MAX_DURATION, MAX_OBSTACLES, MIN_DURATION } from "./limits";
 import { checkLimit, parseFigure7, parseObstacle } from "./parse-extras";
@@ -137,8 +137,4 @@ export function syncFigure7(state: AppState): AppState {
   const paths = f.paths.slice();
   paths[1] = [k0, k1];
   return { ...state, figure7: { paths } };
-}
-
-function sameKnot(a: Knot, b: Knot): boolean {
-  return a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1];
 }

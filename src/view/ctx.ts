@@ -21,6 +21,8 @@ export type Ctx2D = Pick<
   | "strokeText"
   | "measureText"
   | "setLineDash"
+  | "lineDashOffset"
+  | "clip"
   | "strokeStyle"
   | "fillStyle"
   | "lineWidth"

@@ -1,12 +1,15 @@
 import type { Knot, Vec2 } from "../core/index";
 import type { Ctx2D } from "./ctx";
 import type { Palette } from "./palette";
-import { strokePolyline } from "./polyline";
+import { strokePolylines } from "./polyline";
 import { clampPx, isFinitePoint, SHAPE_MARGIN } from "./safe";
-import { sampleSpline, type PointCurve } from "./sample-curve";
+import type { PointCurve } from "./sample-curve";
+import type { Piece } from "./segment-pieces";
 import { toScreen, type Viewport } from "./viewport";
 
 export { strokePolyline, type StrokeStyle } from "./polyline";
+
+const ALL = (): boolean => true;
 
 /** What the curve drawing needs of a spline (QuinticSpline and CubicHermiteSpline both fit). */
 export interface DrawableCurve extends PointCurve {
@@ -14,21 +17,25 @@ export interface DrawableCurve extends PointCurve {
   derivative(t: number, order: number): Vec2;
 }
 
-/** Draws the quintic curve: adaptively sampled, 3 px, palette.curve. */
-export function drawCurve(ctx: Ctx2D, spline: PointCurve, vp: Viewport, palette: Palette): void {
-  strokePolyline(ctx, sampleSpline(spline, vp), { color: palette.curve, width: 3 });
+/** Draws the quintic curve from its pieces (see SegmentSampler), those `keep` accepts, in one stroke. */
+export function drawCurvePieces(ctx: Ctx2D, pieces: readonly Piece[], palette: Palette, keep: (i: number) => boolean = ALL): void {
+  strokePolylines(ctx, pieces.filter((_, i) => keep(i)).map((p) => p.pts), { color: palette.curve, width: 3 });
 }
 
-/** Draws the cubic comparison curve: dashed, 1.75 px, palette.cubic. */
-export function drawCubicCurve(ctx: Ctx2D, spline: PointCurve, vp: Viewport, palette: Palette): void {
-  strokePolyline(ctx, sampleSpline(spline, vp), { color: palette.cubic, width: 1.75, dash: [7, 5] });
+/**
+ * Draws the cubic comparison curve from its pieces, those `keep` accepts: dashed, 1.75 px,
+ * palette.cubic, in one stroke with each piece its own subpath — so the dashes start afresh at
+ * every knot, and a segment's dashes depend on that segment alone.
+ */
+export function drawCubicPieces(ctx: Ctx2D, pieces: readonly Piece[], palette: Palette, keep: (i: number) => boolean = ALL): void {
+  strokePolylines(ctx, pieces.filter((_, i) => keep(i)).map((p) => p.pts), { color: palette.cubic, width: 1.75, dash: [7, 5] });
 }
 
 /**
  * Marks the interior knots of a chain (piecewise mode) with short ticks across the curve
  * (perpendicular to the screen tangent; a small ring where the tangent vanishes).
  */
-export function drawKnotTicks(ctx: Ctx2D, spline: DrawableCurve, vp: Viewport, palette: Palette): void {
+export function drawKnotTicks(ctx: Ctx2D, spline: DrawableCurve, vp: Viewport, palette: Palette, keep: (i: number) => boolean = ALL): void {
   const knots = spline.knots;
   if (knots.length < 3) return;
   ctx.save();
@@ -38,6 +45,7 @@ export function drawKnotTicks(ctx: Ctx2D, spline: DrawableCurve, vp: Viewport, p
   ctx.setLineDash([]);
   ctx.beginPath();
   for (let i = 1; i < knots.length - 1; i++) {
+    if (!keep(i)) continue;
     const [sx, sy] = toScreen(vp, knots[i].p);
     if (!isFinitePoint(sx, sy)) continue;
     const d = spline.derivative(knots[i].t, 1);

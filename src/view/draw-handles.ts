@@ -188,6 +188,7 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
   const font = uiFont(12.5, "600");
   const placed: { x: number; y: number }[] = [];
   for (const s of ordered) {
+    if (!s.label) continue;
     const l = labelPlacement(s);
     // Coincident handles (e.g. a = 0 puts q5 on q3): stack their labels instead of overprinting.
     for (let k = 0; k < 8 && placed.some((q) => Math.abs(q.x - l.x) < 14 && Math.abs(q.y - l.y) < 12); k++) l.y += 14;

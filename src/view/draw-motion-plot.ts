@@ -187,9 +187,9 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
   const colors = [palette.velocity, palette.acceleration, palette.text, palette.cursor];
   // Samples per segment: one per 2 px of a wide segment, at least 16 — but on a long chain whose
-  // segments are a few px wide, 4 (more than the pixels can show), so the cost stays per pixel.
+  // segments are a few px wide, two per px (at least 2 intervals), so the cost stays per pixel.
   const pxPerSegment = (L.panels[0].right - L.panels[0].left) / Math.max(1, spline.knots.length - 1);
-  const per = Math.max(4, Math.ceil(pxPerSegment / 2), Math.min(16, Math.ceil(2 * pxPerSegment)));
+  const per = Math.max(2, Math.ceil(pxPerSegment / 2), Math.min(16, Math.ceil(2 * pxPerSegment)));
   const cursor = Number.isFinite(o.t) ? Math.min(spline.end, Math.max(spline.start, o.t)) : null;
   const cx = cursor === null ? 0 : clampPx(L.tToX(cursor));
   const small = uiFont(11);
@@ -269,8 +269,19 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions): void {
   }
 }
 
+/** The last percentile asked for, kept while the pieces are the same (a drag reuses most). */
+let lastPercentile: { pieces: readonly MotionPiece[]; q: number; value: number } | null = null;
+
 /** The q-quantile of the finite values of all pieces (0 when there are none). */
 function percentile(pieces: readonly MotionPiece[], q: number): number {
+  const last = lastPercentile;
+  if (last && last.q === q && last.pieces.length === pieces.length && last.pieces.every((p, i) => p === pieces[i])) return last.value;
+  const value = quantile(pieces, q);
+  lastPercentile = { pieces, q, value };
+  return value;
+}
+
+function quantile(pieces: readonly MotionPiece[], q: number): number {
   const all: number[] = [];
   for (const p of pieces) for (const v of p.v) if (Number.isFinite(v)) all.push(v);
   if (all.length === 0) return 0;

@@ -7,6 +7,8 @@ export interface StrokeStyle {
   width: number;
   /** Dash pattern in px; solid when absent. */
   dash?: number[];
+  /** Where in the dash pattern the line starts, px (canvas lineDashOffset). Default 0. */
+  dashOffset?: number;
   alpha?: number;
 }
 
@@ -50,6 +52,13 @@ export function tracePolyline(ctx: Ctx2D, pts: ArrayLike<number>): void {
       penDown = false;
       continue;
     }
+    if (Math.abs(ax) <= MAX_PX && Math.abs(ay) <= MAX_PX && Math.abs(bx) <= MAX_PX && Math.abs(by) <= MAX_PX) {
+      // Within the square: nothing to clip (the usual case, kept free of allocations).
+      if (!penDown) ctx.moveTo(ax, ay);
+      ctx.lineTo(bx, by);
+      penDown = true;
+      continue;
+    }
     const c = clipParams(ax, ay, bx, by);
     if (!c) {
       penDown = false;
@@ -65,16 +74,27 @@ export function tracePolyline(ctx: Ctx2D, pts: ArrayLike<number>): void {
 
 /** Strokes an x,y-interleaved polyline (CSS px) in `style`; see {@link tracePolyline}. */
 export function strokePolyline(ctx: Ctx2D, pts: ArrayLike<number>, style: StrokeStyle): void {
-  if (pts.length < 4) return;
+  strokePolylines(ctx, [pts], style);
+}
+
+/**
+ * Strokes several polylines as one path (one stroke: where they overlap, as where a polyline
+ * crosses itself, nothing is drawn twice; round caps and joins make a polyline cut into pieces
+ * look the same as a whole one when solid).
+ */
+export function strokePolylines(ctx: Ctx2D, lines: readonly ArrayLike<number>[], style: StrokeStyle): void {
+  const drawn = lines.filter((pts) => pts.length >= 4);
+  if (drawn.length === 0) return;
   ctx.save();
   ctx.strokeStyle = style.color;
   ctx.lineWidth = style.width;
   ctx.lineJoin = "round";
   ctx.lineCap = "round";
   ctx.setLineDash(style.dash ?? []);
+  if (style.dashOffset !== undefined) ctx.lineDashOffset = style.dashOffset;
   if (style.alpha !== undefined) ctx.globalAlpha = style.alpha;
   ctx.beginPath();
-  tracePolyline(ctx, pts);
+  for (const pts of drawn) tracePolyline(ctx, pts);
   ctx.stroke();
   ctx.restore();
 }

@@ -1,11 +1,12 @@
 import type { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { Ctx2D } from "./ctx";
-import { drawCubicCurve, drawCurve, drawKnotTicks } from "./draw-curve";
+import { drawCubicPieces, drawCurvePieces, drawKnotTicks } from "./draw-curve";
 import { drawCursor } from "./draw-cursor";
 import { drawGrid } from "./draw-grid";
 import { drawHandles, type HandleSprite } from "./draw-handles";
 import { drawLegend } from "./draw-legend";
 import type { Palette } from "./palette";
+import { SegmentSampler, type Piece } from "./segment-pieces";
 import type { Viewport } from "./viewport";
 
 /** Everything the main canvas shows, in one config object (excalidraw's render-from-config). */
@@ -31,6 +32,35 @@ export interface Scene {
   cursorVectors?: boolean;
   /** Extra layers drawn over the curve and under the handles (limits, obstacles, comb, …). */
   overlays?: ((ctx: Ctx2D) => void)[];
+  /** The curves' screen pieces, one per segment (a SegmentSampler's, reused between frames); sampled here when absent. */
+  pieces?: ScenePieces;
+}
+
+/** The sampled segments of the quintic curve and of the cubic comparison (null when not shown). */
+export interface ScenePieces {
+  quintic: readonly Piece[];
+  cubic: readonly Piece[] | null;
+}
+
+/**
+ * Part of a scene (see render-region.ts): the segments, knot ticks and handles to draw, and
+ * whether the cursor is. Overlays and the legend are not part of any selection (a scene drawn in
+ * parts has neither).
+ */
+export interface SceneSelection {
+  segment(i: number): boolean;
+  tick(i: number): boolean;
+  sprite(s: HandleSprite): boolean;
+  cursor: boolean;
+}
+
+/** The pieces of `scene`, from scene.pieces or freshly sampled. */
+export function scenePieces(scene: Scene): ScenePieces {
+  if (scene.pieces) return scene.pieces;
+  return {
+    quintic: new SegmentSampler().pieces(scene.spline, scene.viewport),
+    cubic: scene.cubic ? new SegmentSampler().pieces(scene.cubic, scene.viewport) : null,
+  };
 }
 
 /** The static layer: background fill and grid with axes and tick labels. */
@@ -44,9 +74,9 @@ export function drawBackdrop(ctx: Ctx2D, vp: Viewport, palette: Palette): void {
  * Draws the main canvas: background, grid, dashed cubic, quintic curve, knot ticks (piecewise),
  * arrows and handles, cursor, legend. Reads `scene` only. The caller sizes the canvas to
  * width·dpr × height·dpr device px and calls `ctx.setTransform(dpr, 0, 0, dpr, 0, 0)` first: all
- * coordinates here are CSS px.
+ * coordinates here are CSS px. With `only`, just that part (backdrop always; no overlays, no legend).
  */
-export function renderScene(ctx: Ctx2D, scene: Scene): void {
+export function renderScene(ctx: Ctx2D, scene: Scene, only?: SceneSelection): void {
   const { viewport: vp, palette } = scene;
   ctx.save();
   ctx.globalAlpha = 1;
@@ -56,14 +86,15 @@ export function renderScene(ctx: Ctx2D, scene: Scene): void {
   } else {
     drawBackdrop(ctx, vp, palette);
   }
-  if (scene.cubic) drawCubicCurve(ctx, scene.cubic, vp, palette);
-  drawCurve(ctx, scene.spline, vp, palette);
-  if (scene.piecewise) drawKnotTicks(ctx, scene.spline, vp, palette);
-  for (const overlay of scene.overlays ?? []) overlay(ctx);
-  drawHandles(ctx, scene.handles, palette);
-  if (scene.cursorT !== null && Number.isFinite(scene.cursorT)) {
+  const pieces = scenePieces(scene);
+  if (pieces.cubic) drawCubicPieces(ctx, pieces.cubic, palette, only?.segment);
+  drawCurvePieces(ctx, pieces.quintic, palette, only?.segment);
+  if (scene.piecewise) drawKnotTicks(ctx, scene.spline, vp, palette, only?.tick);
+  if (!only) for (const overlay of scene.overlays ?? []) overlay(ctx);
+  drawHandles(ctx, only ? scene.handles.filter(only.sprite) : scene.handles, palette);
+  if (scene.cursorT !== null && Number.isFinite(scene.cursorT) && (!only || only.cursor)) {
     drawCursor(ctx, scene.spline, vp, scene.cursorT, palette, { vectors: scene.cursorVectors });
   }
-  if (scene.showLegend) drawLegend(ctx, palette, { cubic: scene.cubic !== null, piecewise: scene.piecewise });
+  if (scene.showLegend && !only) drawLegend(ctx, palette, { cubic: scene.cubic !== null, piecewise: scene.piecewise });
   ctx.restore();
 }

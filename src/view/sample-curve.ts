@@ -107,24 +107,23 @@ export function sampleCurve(
   return Float64Array.from(out);
 }
 
-/** What {@link sampleSpline} needs of a spline (QuinticSpline and CubicHermiteSpline both fit). */
+/** What {@link sampleSegment} needs of a spline (QuinticSpline and CubicHermiteSpline both fit). */
 export interface PointCurve {
   readonly knots: readonly Pick<Knot, "t">[];
   point(t: number): Vec2;
 }
 
 /**
- * Samples a spline in screen space one segment at a time (each on its closed interval
- * [t_i, t_{i+1}], so joints are exact samples), joined into one polyline without duplicate joints.
- * The point cap is shared across segments; refinement is culled more than half a viewport off-screen.
- * `initial` is the most uniform starts per segment: a segment spanning few px gets fewer (≥ 2).
+ * Segment i of `spline` (screen space) on its closed interval [t_i, t_{i+1}], so joints are exact
+ * samples. The point cap is shared across segments; refinement is culled more than half a
+ * viewport off-screen; `initial` is the most uniform starts: a segment spanning few px gets
+ * fewer (≥ 2).
  */
-export function sampleSpline(spline: PointCurve, vp: Viewport, opts: SampleOptions = {}): Float64Array {
+export function sampleSegment(spline: PointCurve, vp: Viewport, i: number, opts: SampleOptions = {}): Float64Array {
   const knots = spline.knots;
   const segs = knots.length - 1;
-  if (segs < 1) return new Float64Array(0);
   const total = opts.maxPoints ?? MAX_SAMPLE_POINTS;
-  const per = Math.max(16, Math.floor(total / segs));
+  const per = Math.max(16, Math.floor(total / Math.max(1, segs)));
   const clip = opts.clip ?? {
     xmin: -vp.width / 2,
     ymin: -vp.height / 2,
@@ -133,25 +132,11 @@ export function sampleSpline(spline: PointCurve, vp: Viewport, opts: SampleOptio
   };
   const at = (t: number): Vec2 => toScreen(vp, spline.point(t));
   const initial = opts.initial ?? 8;
-  const parts: Float64Array[] = [];
-  let len = 0;
-  for (let i = 0; i < segs; i++) {
-    const t0 = knots[i].t, t1 = knots[i + 1].t;
-    // A segment a few px long on screen needs fewer uniform starts (refinement still adds
-    // points where it bends): its size is read off a 5-point polyline of it.
-    const n = Math.max(2, Math.min(initial, Math.ceil(polylineLength(at, t0, t1, 4) / 12)));
-    const s = sampleCurve(at, t0, t1, { ...opts, initial: Number.isFinite(n) ? n : initial, maxPoints: per, clip });
-    const part = i === 0 ? s : s.subarray(2);
-    parts.push(part);
-    len += part.length;
-  }
-  const out = new Float64Array(len);
-  let o = 0;
-  for (const p of parts) {
-    out.set(p, o);
-    o += p.length;
-  }
-  return out;
+  const t0 = knots[i].t, t1 = knots[i + 1].t;
+  // A segment a few px long on screen needs fewer uniform starts (refinement still adds
+  // points where it bends): its size is read off a 5-point polyline of it.
+  const n = Math.max(2, Math.min(initial, Math.ceil(polylineLength(at, t0, t1, 4) / 12)));
+  return sampleCurve(at, t0, t1, { ...opts, initial: Number.isFinite(n) ? n : initial, maxPoints: per, clip });
 }
 
 /** Length in px of the polyline through `n` + 1 equally spaced points of `at` on [t0, t1]. */

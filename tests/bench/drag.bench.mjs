@@ -29,6 +29,12 @@ function pct(xs, p) {
   return s[Math.min(s.length - 1, Math.floor(p * s.length))];
 }
 
+/** Frames the browser skipped: each gap between rAF ticks longer than 1.5 vsyncs counts its missing ticks. */
+function droppedFrames(gaps) {
+  const vsync = median(gaps);
+  return gaps.reduce((n, g) => n + (g > 1.5 * vsync ? Math.round(g / vsync) - 1 : 0), 0);
+}
+
 const metric = (m, name) => m.metrics.find((x) => x.name === name)?.value ?? NaN;
 
 /**
@@ -80,13 +86,14 @@ async function dragOnce(browser, url, state, key, ms) {
       return { ...win, afterDrag, afterIdle: el.flush() };
     });
     const elapsed = metric(m1, "Timestamp") - metric(m0, "Timestamp");
-    if (process.env.BENCH_DEBUG) console.log(`  [debug] ${key}: long frames at ${w.loaf.map((e) => `${e.at.toFixed(0)} ms (${e.duration.toFixed(0)})`).join(", ") || "none"} of ${(elapsed * 1000).toFixed(0)} ms`);
+    if (process.env.BENCH_DEBUG) console.log(`  [debug] ${key}: long frames at ${w.loaf.map((e) => `${e.at.toFixed(0)} ms (${e.duration.toFixed(0)}: render ${e.render.toFixed(0)}; ${e.scripts.join(", ")})`).join(", ") || "none"} of ${(elapsed * 1000).toFixed(0)} ms`);
     const gaps = w.frames.slice(1).map((t, i) => t - w.frames[i]);
     return {
       busy: (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / elapsed,
       script: (metric(m1, "ScriptDuration") - metric(m0, "ScriptDuration")) / elapsed,
       elapsedMs: elapsed * 1000,
       frameMs: median(gaps),
+      dropped: droppedFrames(gaps),
       cbP95: pct(w.cb, 0.95),
       cbMax: Math.max(0, ...w.cb),
       loaf: w.loaf.length,
@@ -124,9 +131,12 @@ async function floorOnce(browser, ms) {
     await cdp.send("Performance.enable", { timeDomain: "timeTicks" });
     await page.mouse.move(400, 300);
     const m0 = await cdp.send("Performance.getMetrics");
+    await page.evaluate(() => { window.__ticks = []; const tick = (ts) => { window.__ticks.push(ts); if (window.__ticks.length < 100000) requestAnimationFrame(tick); }; requestAnimationFrame(tick); });
     await moveInCircle(page, { x: 400, y: 300 }, ms);
     const m1 = await cdp.send("Performance.getMetrics");
-    return (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / (metric(m1, "Timestamp") - metric(m0, "Timestamp"));
+    const ticks = await page.evaluate(() => window.__ticks.splice(0));
+    const gaps = ticks.slice(1).map((t, i) => t - ticks[i]);
+    return { busy: (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / (metric(m1, "Timestamp") - metric(m0, "Timestamp")), dropped: droppedFrames(gaps) };
   } finally {
     await context.close();
   }
@@ -150,7 +160,8 @@ export async function runDragBench(browser, url, opts = {}) {
       runs[i].push(await dragOnce(browser, url, cases[i].state, cases[i].key, ms));
     }
   }
-  const floor = median(floors);
+  const floor = median(floors.map((f) => f.busy));
+  const floorDropped = Math.max(...floors.map((f) => f.dropped));
   const results = cases.map((c, i) => {
     const rs = runs[i];
     const pick = (f) => median(rs.map(f));
@@ -159,6 +170,7 @@ export async function runDragBench(browser, url, opts = {}) {
       busy: pick((x) => x.busy),
       script: pick((x) => x.script),
       frameMs: pick((x) => x.frameMs),
+      dropped: Math.max(...rs.map((x) => x.dropped)),
       cbP95: pick((x) => x.cbP95),
       cbMax: Math.max(...rs.map((x) => x.cbMax)),
       loaf: Math.max(...rs.map((x) => x.loaf)),
@@ -171,7 +183,7 @@ export async function runDragBench(browser, url, opts = {}) {
     };
   });
   printTable(`Drawing: ${ms / 1000} s drag, every plot shown, 1280×800, median of ${trials}`, [
-    "case", "main busy", "× floor", "script", "frame ms", "rAF cb p95/max ms", "LoAF (max ms)", "moves", "frames", "drawn", "idle +", "status",
+    "case", "main busy", "× floor", "script", "frame ms", "rAF cb p95/max ms", "LoAF (max ms)", "moves", "frames", "dropped", "drawn", "idle +", "status",
   ], results.map((x) => [
     x.name,
     `${fmt(100 * x.busy, 1)}%`,
@@ -182,11 +194,13 @@ export async function runDragBench(browser, url, opts = {}) {
     x.loafUnsupported ? "n/a" : `${x.loaf} (${fmt(x.loafMax, 0)})`,
     String(x.moves),
     String(x.browserFrames),
+    String(x.dropped),
     String(x.drawn),
     String(x.idleDrawn),
     verdict(x.busy < 0.25 && x.loaf === 0 && x.idleDrawn === 0 && x.drawn <= x.browserFrames + 2),
   ]));
   console.log("  target: main busy < 25% of elapsed, no long animation frames, drawn ≤ frames, idle + = 0");
-  console.log(`  floor: a bare stage-sized canvas redrawn per move is ${fmt(100 * floor, 1)}% busy here (× floor = main busy / that)`);
-  return { results, floor };
+  console.log(`  floor: a bare stage-sized canvas redrawn per move is ${fmt(100 * floor, 1)}% busy here (× floor = main busy / that) and drops up to ${floorDropped} frames`);
+  console.log("  dropped: browser frames skipped during the drag (rAF gaps over 1.5 vsyncs), worst of the runs");
+  return { results, floor, floorDropped };
 }

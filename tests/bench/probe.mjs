@@ -26,7 +26,16 @@ export function installProbe() {
   document.addEventListener("pointermove", () => { if (q.counting) q.moves++; }, { capture: true, passive: true });
   try {
     new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) q.loaf.push({ start: e.startTime, duration: e.duration, blocking: e.blockingDuration });
+      for (const e of list.getEntries()) {
+        q.loaf.push({
+          start: e.startTime,
+          duration: e.duration,
+          blocking: e.blockingDuration,
+          // Where the frame's time went (printed with BENCH_DEBUG): rendering, and each script.
+          render: e.renderStart ? e.startTime + e.duration - e.renderStart : 0,
+          scripts: (e.scripts ?? []).map((x) => `${x.invoker || x.invokerType} ${x.duration.toFixed(0)}`),
+        });
+      }
     }).observe({ type: "long-animation-frame", buffered: true });
   } catch {
     q.loafUnsupported = true;

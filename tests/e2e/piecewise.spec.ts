@@ -212,3 +212,62 @@ test("a dense chain shows a knot's vector handles when its position is pointed a
   expect(after.p).toEqual(start.knots[k].p);
   watch.expectClean();
 });
+
+for (const [segments, dx] of [[200, 0.5], [40, 2]] as const) {
+  test(`a ${segments}-segment chain's drag frames, drawn over a still layer, equal a full render of the same state`, async ({ page }) => {
+    const watch = watchErrors(page);
+    // The cubic overlay and the cursor's vectors are on: curve pieces, ticks, arrows, handles and
+    // cursor all crowd round the dragged knot, where the frame is redrawn in part. 200 segments:
+    // only positions are drawn (a dense chain); 40: every handle and its arrow.
+    const knots = Array.from({ length: segments + 1 }, (_, i) => ({ t: i, p: [i * dx, 3 * Math.sin(i * 0.3)], v: [dx, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
+    const basis = { visible: true, quintic: [true, true, true, true, true, true], cubic: true };
+    const k = segments / 2;
+    expect(await setState(page, { version: 1, mode: "piecewise", knots, basis, motion: true, t: k + 0.5 })).toBeNull();
+    await page.getByRole("button", { name: "Fit" }).click();
+    await settle(page);
+    const el = page.locator("quintic-hermite-applet");
+    // The canvas's pixels, kept in the page under `name` (compared there: 2 M numbers).
+    const keepPixels = (name: string) =>
+      el.evaluate((host, key) => {
+        const canvas = host.shadowRoot!.querySelector("canvas.scene") as HTMLCanvasElement;
+        (window as unknown as Record<string, ImageData>)[key] = canvas.getContext("2d")!.getImageData(0, 0, canvas.width, canvas.height);
+      }, name);
+    const stats = () => el.evaluate((host) => (host as unknown as { drawStats(): { layered: number; stillBuilds: number } }).drawStats());
+    const from = await handleCenter(page, `knot ${k} position`);
+    const before = await stats();
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    const to = { x: from.x + 40, y: from.y + 25 };
+    await page.mouse.move(to.x, to.y, { steps: 10 });
+    await settle(page);
+    const during = await stats();
+    expect(during.layered - before.layered, "drag frames drawn over the still layer").toBeGreaterThan(3);
+    expect(during.stillBuilds - before.stillBuilds, "one still layer for the whole drag").toBe(1);
+    await keepPixels("layered");
+    await page.mouse.up();
+    await el.evaluate((host) => (host as unknown as { flush(): number }).flush());
+    await settle(page);
+    await keepPixels("full");
+    expect((await getState(page)).knots[k].p).not.toEqual(knots[k].p);
+    // Same state, drawn in full: only the dragged handle itself differs (its halo is lighter once
+    // released). Elsewhere anti-aliasing may differ at the edges of redrawn shapes, by less than
+    // 100 of 255 in a few hundred pixels; a shape missing or left behind differs by more.
+    const box = (await el.locator("canvas.scene").boundingBox())!;
+    const { differing, worst } = await page.evaluate(([hx, hy]) => {
+      const { layered: a, full: b } = window as unknown as Record<string, ImageData>;
+      let differing = 0, worst = 0;
+      for (let i = 0; i < b.data.length; i += 4) {
+        const x = (i / 4) % b.width, y = Math.floor(i / 4 / b.width);
+        if (Math.hypot(x - hx, y - hy) < 24) continue;
+        let d = 0;
+        for (let c = 0; c < 4; c++) d = Math.max(d, Math.abs(a.data[i + c] - b.data[i + c]));
+        if (d > 0) differing++;
+        worst = Math.max(worst, d);
+      }
+      return { differing, worst };
+    }, [to.x - box.x, to.y - box.y]);
+    expect(worst, "largest difference of a pixel, of 255").toBeLessThan(100);
+    expect(differing, "pixels that differ at all").toBeLessThan(1000);
+    watch.expectClean();
+  });
+}

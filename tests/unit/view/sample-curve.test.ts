@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { QuinticSpline, type Vec2 } from "../../../src/core/index";
-import { sampleCurve, sampleSpline } from "../../../src/view/sample-curve";
+import { sampleCurve } from "../../../src/view/sample-curve";
+import { SegmentSampler } from "../../../src/view/segment-pieces";
 import { toScreen, viewportFromView } from "../../../src/view/viewport";
 
 function distToPolyline(x: number, y: number, pts: Float64Array): number {
@@ -47,9 +48,8 @@ describe("sampleCurve", () => {
   });
 
   it("is deterministic", () => {
-    const a = sampleSpline(spline, vp);
-    const b = sampleSpline(spline, vp);
-    expect(Array.from(a)).toEqual(Array.from(b));
+    const at = (t: number): Vec2 => toScreen(vp, spline.point(t));
+    expect(Array.from(sampleCurve(at, 0, 1))).toEqual(Array.from(sampleCurve(at, 0, 1)));
   });
 
   it("caps the number of points on wild input", () => {
@@ -68,20 +68,24 @@ describe("sampleCurve", () => {
   });
 });
 
-describe("sampleSpline", () => {
-  it("starts and ends at the end knots and passes every joint exactly", () => {
+/** A chain's pieces as one polyline (joints once), as the curve is stroked. */
+function sampleChain(chain: QuinticSpline, view: typeof vp): Float64Array {
+  const parts = new SegmentSampler().pieces(chain, view).map((p, i) => (i === 0 ? Array.from(p.pts) : Array.from(p.pts).slice(2)));
+  return Float64Array.from(parts.flat());
+}
+
+describe("SegmentSampler pieces", () => {
+  it("run from knot to knot: each starts where the last ended, at the knot exactly", () => {
     const chain = new QuinticSpline([
       { t: 0, p: [0, 0], v: [1, 0], a: [0, 0] },
       { t: 0.7, p: [1, 1], v: [0, 2], a: [3, 0] },
       { t: 2, p: [2, -1], v: [1, 1], a: [0, -4] },
     ]);
-    const pts = sampleSpline(chain, vp);
-    const xs: number[] = [];
-    for (let i = 0; i < pts.length; i += 2) xs.push(pts[i]);
-    const joint = vp.originX + 1 * vp.scale;
-    expect(xs.filter((x) => x === joint).length).toBe(1); // no duplicate joint
-    expect(pts[0]).toBe(vp.originX);
-    expect(pts[pts.length - 2]).toBeCloseTo(vp.originX + 2 * vp.scale, 9);
+    const [a, b] = new SegmentSampler().pieces(chain, vp);
+    expect(a.pts[0]).toBe(vp.originX);
+    expect([a.pts[a.pts.length - 2], a.pts[a.pts.length - 1]]).toEqual([b.pts[0], b.pts[1]]);
+    expect(b.pts[0]).toBeCloseTo(vp.originX + 1 * vp.scale, 9);
+    expect(b.pts[b.pts.length - 2]).toBeCloseTo(vp.originX + 2 * vp.scale, 9);
   });
 
   it("a long chain of few-px segments is sampled with fewer points, still within a pixel of the curve", () => {
@@ -90,7 +94,7 @@ describe("sampleSpline", () => {
     const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.02, 0.05 * Math.sin(i * 0.7)] as Vec2, v: [0.02, 0.035 * Math.cos(i * 0.7)] as Vec2, a: [0.01 * Math.cos(i), -0.02 * Math.sin(i * 0.7)] as Vec2 }));
     const chain = new QuinticSpline(knots);
     const view = viewportFromView({ xmin: -0.1, xmax: 4.1, ymin: -1.6, ymax: 1.6 }, 800, 600);
-    const pts = sampleSpline(chain, view);
+    const pts = sampleChain(chain, view);
     expect(pts.length / 2).toBeLessThan(200 * 8);
     let worst = 0;
     for (let k = 0; k <= 4000; k++) {

@@ -1,0 +1,104 @@
+import { sameKnot, type Knot } from "../core/index";
+import { handleKey } from "../model/handles";
+import { snapToPixels } from "../view/box";
+import { isLiveSprite, liveParts, liveRegion, regionSelection, stillSelection, type LiveParts } from "../view/render-region";
+import type { Palette } from "../view/palette";
+import { renderScene, type Scene, type ScenePieces } from "../view/render-scene";
+
+/**
+ * The still layer of a long chain's drag (see render-region.ts): everything but the dragged
+ * knot's parts, rendered once into an offscreen canvas when the drag starts; each frame blits it
+ * and redraws the small region the moving parts cover. Rebuilt whenever anything it shows
+ * changes: the view, size, palette, cubic overlay, the dragged knot, any other knot (by value),
+ * or any still handle's label, lock or presence. Only for scenes without overlays or legend.
+ */
+export class StillLayer {
+  private canvas: HTMLCanvasElement | null = null;
+  private key = "";
+  private knots: readonly Knot[] = [];
+  private palette: Palette | null = null;
+  private live: LiveParts | null = null;
+  /** Still layers built so far, and frames drawn over one (for tests). */
+  builds = 0;
+  frames = 0;
+
+  /**
+   * Draws `scene` on `ctx` (already transformed to CSS px) with knot `knot`'s parts live —
+   * building the still layer for it when needed — or, for `knot` null, with the live knot of the
+   * layer there is, if it still fits the scene. Returns false when it drew nothing (no `knot`
+   * and no fitting layer, `knot` undefined, or no canvas): then the caller renders in full.
+   * The picture equals renderScene(ctx, scene) up to anti-aliasing at redrawn edges.
+   */
+  draw(ctx: CanvasRenderingContext2D, scene: Scene, pieces: ScenePieces, knot: number | null | undefined): boolean {
+    if (knot === undefined) return false;
+    const vp = scene.viewport;
+    let still: HTMLCanvasElement | null;
+    if (knot === null) {
+      if (!this.live) return false;
+      still = this.fits(scene, this.live) ? this.canvas : null;
+    } else {
+      still = this.ensure(scene, liveParts(knot, pieces.quintic.length));
+    }
+    const live = this.live;
+    if (!still || !live) return false;
+    ctx.drawImage(still, 0, 0, vp.width, vp.height);
+    this.frames++;
+    const region = snapToPixels(liveRegion(scene, pieces, live), vp.width, vp.height, vp.dpr);
+    if (!region) return true;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0);
+    ctx.clip();
+    renderScene(ctx, scene, regionSelection(scene, pieces, live, region));
+    ctx.restore();
+    return true;
+  }
+
+  /** Forgets the still layer (the drag ended): the next drag builds a fresh one. */
+  drop(): void {
+    this.key = "";
+    this.knots = [];
+    this.palette = null;
+    this.live = null;
+  }
+
+  /** Whether the layer built for `live` shows exactly the still part of `scene`. */
+  private fits(scene: Scene, live: LiveParts): boolean {
+    return !!this.canvas && this.palette === scene.palette && this.key === this.keyOf(scene, live) && this.sameStillKnots(scene.spline.knots, live);
+  }
+
+  private ensure(scene: Scene, live: LiveParts): HTMLCanvasElement | null {
+    if (this.live && this.fits(scene, live)) return this.canvas;
+    this.drop();
+    const vp = scene.viewport;
+    this.canvas ??= document.createElement("canvas");
+    const w = Math.max(1, Math.round(vp.width * vp.dpr));
+    const h = Math.max(1, Math.round(vp.height * vp.dpr));
+    if (this.canvas.width !== w) this.canvas.width = w;
+    if (this.canvas.height !== h) this.canvas.height = h;
+    const ctx = this.canvas.getContext("2d");
+    if (!ctx) return null;
+    ctx.setTransform(vp.dpr, 0, 0, vp.dpr, 0, 0);
+    renderScene(ctx, scene, stillSelection(live));
+    this.key = this.keyOf(scene, live);
+    this.palette = scene.palette;
+    this.knots = scene.spline.knots;
+    this.live = live;
+    this.builds++;
+    return this.canvas;
+  }
+
+  /** Everything the still layer depends on but the knots and the palette: view, layers, live knot, still handles. */
+  private keyOf(scene: Scene, live: LiveParts): string {
+    const vp = scene.viewport;
+    let sprites = "";
+    for (const s of scene.handles) if (!isLiveSprite(s, live)) sprites += `${handleKey(s.id)}${s.label ? `=${s.label}` : ""}${s.locked ? "!" : ""},`;
+    return [vp.width, vp.height, vp.dpr, vp.scale, vp.originX, vp.originY, scene.cubic !== null, scene.piecewise, live.knot, live.segTo, sprites].join("|");
+  }
+
+  private sameStillKnots(knots: readonly Knot[], live: LiveParts): boolean {
+    if (knots.length !== this.knots.length) return false;
+    for (let i = 0; i < knots.length; i++) if (i !== live.knot && knots[i] !== this.knots[i] && !sameKnot(knots[i], this.knots[i])) return false;
+    return true;
+  }
+}
