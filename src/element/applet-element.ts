@@ -392,7 +392,7 @@ export class QuinticHermiteApplet extends HTMLElement {
         this.settleStage();
       }
     }
-    this.panels.draw();
+    this.panels.draw(this.machine.kind !== "idle" || this.player.playing);
   }
 
   /**

@@ -1,9 +1,10 @@
 import { knotJumps } from "../core/jumps";
 import { setCursor } from "../model/commands";
-import { drawMotionPlot, motionPlotLayout } from "../view/draw-motion-plot";
+import { drawMotionPlot, motionPlotLayout, motionPlotModel } from "../view/draw-motion-plot";
 import { h, setFlag, setText } from "./dom";
 import type { PanelHost } from "./panel-host";
 import { scrubbable } from "./plot-drag";
+import { MotionStill } from "./motion-still";
 import { SizedCanvas } from "./sized-canvas";
 
 /** Most knots listed in the jump readout; a longer chain lists the largest c‴ jumps. */
@@ -21,6 +22,8 @@ export class MotionPanel {
   private readonly note = h("p", { class: "readout" });
   /** The table's cells as last rendered, so an unchanged readout costs no DOM work. */
   private shown = "";
+  private readonly still = new MotionStill();
+  private liveScales: { vmax: number; step: number }[] | null = null;
 
   constructor(private readonly host: PanelHost, requestDraw: () => void) {
     const canvas = h("canvas", { class: "plot motion", role: "img", "aria-label": "Speed |c′(t)|, acceleration |c″(t)|, jerk |c‴(t)| and curvature |κ(t)| along the curve" });
@@ -60,12 +63,23 @@ export class MotionPanel {
     this.table.replaceChildren(head, ...body);
   }
 
-  /** Draws the plot (inside the frame). */
-  draw(): void {
+  /**
+   * Draws the plot (inside the frame). `live` (a drag or playback under way): over the plot's
+   * still layer, so only what changed is drawn again; at rest always in full.
+   */
+  draw(live = false): void {
     if (!this.host.state().motion) return;
     const ctx = this.plot.context();
     if (!ctx) return;
-    drawMotionPlot(ctx, { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.spline(), t: this.host.state().t });
+    // While live, the scales only grow (a drag's plots don't jitter, and the still layer lasts);
+    // at rest each panel is scaled to its own maximum again.
+    const floor = live ? this.liveScales : null;
+    const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.spline(), t: this.host.state().t, floor: floor ?? undefined };
+    const m = motionPlotModel(o);
+    this.liveScales = live ? m.panels.map(({ vmax, step }) => ({ vmax, step })) : null;
+    if (live && this.still.draw(ctx, o, m, this.plot.dpr)) return;
+    this.still.drop();
+    drawMotionPlot(ctx, o, m);
   }
 
   private wireCursor(canvas: HTMLCanvasElement): void {

@@ -185,9 +185,12 @@ export class SidePanels {
     this.redrawRequest?.();
   }
 
-  /** Draws the plots; called inside the applet's animation frame. */
-  draw(): void {
+  /**
+   * Draws the plots; called inside the applet's animation frame. `live`: a gesture is under way
+   * or about to start (a press), or playback runs — the motion plot may draw over its still layer.
+   */
+  draw(live = false): void {
     this.basis.draw();
-    this.motion.draw();
+    this.motion.draw(live);
   }
 }

@@ -60,9 +60,17 @@ export function reversesAt(spline: QuinticSpline, t: number): boolean {
 }
 
 /**
+ * Samples per segment for the loop test: the test's default 128 up to 64 segments, then fewer
+ * (at least 16), so a long chain's test stays near 8192 points — a few ms, not tens.
+ */
+export function loopSamples(segments: number): number {
+  return Math.max(16, Math.min(128, Math.floor(8192 / Math.max(1, segments))));
+}
+
+/**
  * The challenges, in order:
  * - target: pass within TARGET_TOLERANCE (0.05) of CHALLENGE_TARGET (2, 1.5) (exact closest point).
- * - loop: the curve crosses itself (`selfIntersection`, a dense polyline test).
+ * - loop: the curve crosses itself (`selfIntersection`, a dense polyline test, see loopSamples).
  * - cusp: the smallest interior speed is < 1e-2 × the mean speed (arc length / duration) and the
  *   direction of travel reverses there (`reversesAt`).
  * - straight: the chord c(start)c(end) is non-degenerate and the curve stays within 1e-3 × chord
@@ -88,7 +96,7 @@ export const CHALLENGES: readonly Challenge[] = Object.freeze([
     title: "Make a loop",
     hint: "Make the curve cross itself. Try long end velocities that point across each other.",
     check: (_state: AppState, spline: QuinticSpline): ChallengeResult => {
-      const x = selfIntersection(spline);
+      const x = selfIntersection(spline, loopSamples(spline.segmentCount));
       return x !== null
         ? { done: true, detail: `The curve crosses itself at (${fmt(x.point[0])}, ${fmt(x.point[1])}), t = ${fmt(x.t0)} and ${fmt(x.t1)}.` }
         : { done: false, detail: "The curve does not cross itself yet." };

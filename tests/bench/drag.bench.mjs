@@ -88,6 +88,7 @@ async function dragOnce(browser, url, state, key, ms) {
     const elapsed = metric(m1, "Timestamp") - metric(m0, "Timestamp");
     if (process.env.BENCH_DEBUG) console.log(`  [debug] ${key}: long frames at ${w.loaf.map((e) => `${e.at.toFixed(0)} ms (${e.duration.toFixed(0)}: render ${e.render.toFixed(0)}; ${e.scripts.join(", ")})`).join(", ") || "none"} of ${(elapsed * 1000).toFixed(0)} ms`);
     const gaps = w.frames.slice(1).map((t, i) => t - w.frames[i]);
+    if (process.env.BENCH_DEBUG) console.log(`  [debug] ${key}: rAF gaps over 25 ms at ${gaps.map((g, i) => [g, w.frames[i] - w.frames[0]]).filter(([g]) => g > 25).map(([g, at]) => `${at.toFixed(0)} (${g.toFixed(0)})`).join(", ") || "none"}`);
     return {
       busy: (metric(m1, "TaskDuration") - metric(m0, "TaskDuration")) / elapsed,
       script: (metric(m1, "ScriptDuration") - metric(m0, "ScriptDuration")) / elapsed,

@@ -33,7 +33,7 @@ export function installProbe() {
           blocking: e.blockingDuration,
           // Where the frame's time went (printed with BENCH_DEBUG): rendering, and each script.
           render: e.renderStart ? e.startTime + e.duration - e.renderStart : 0,
-          scripts: (e.scripts ?? []).map((x) => `${x.invoker || x.invokerType} ${x.duration.toFixed(0)}`),
+          scripts: (e.scripts ?? []).map((x) => `${x.invoker || x.invokerType}${x.sourceFunctionName ? ` (${x.sourceFunctionName})` : ""} ${x.duration.toFixed(0)}`),
         });
       }
     }).observe({ type: "long-animation-frame", buffered: true });

@@ -1,7 +1,7 @@
 // Presets (one-click examples) and challenges: states built here that pass and fail each.
 import { describe, expect, test } from "vitest";
 import { QuinticSpline, chordDeviation, interiorMinSpeed, obstacleHits, selfIntersects, type Knot, type Vec2 } from "../../../src/core/index";
-import { CHALLENGES, reversesAt } from "../../../src/model/challenges";
+import { CHALLENGES, loopSamples, reversesAt } from "../../../src/model/challenges";
 import { defaultState } from "../../../src/model/defaults";
 import { parseState } from "../../../src/model/parse-state";
 import { PRESETS, presetById } from "../../../src/model/presets";
@@ -120,6 +120,20 @@ describe("CHALLENGES", () => {
   test("loop: the loop preset passes, the default S fails", () => {
     expect(check("loop", preset("loop")).done).toBe(true);
     expect(check("loop", preset("s-curve")).done).toBe(false);
+  });
+
+  test("loop on a long chain: fewer samples per segment (about 8192 in all, at least 16), a one-segment loop still found", () => {
+    expect([1, 64, 65, 200, 1000].map(loopSamples)).toEqual([128, 128, 126, 40, 16]);
+    // 200 unit segments along the x axis; segment 100 is the loop preset's (steep end velocities
+    // that cross), so the curve crosses itself there and nowhere before.
+    const knots = Array.from({ length: 201 }, (_, i) => k(i, [i, 0], i === 100 ? [8, 8] : i === 101 ? [8, -8] : [1, 0], [0, 0]));
+    const chain: AppState = { ...defaultState(), mode: "piecewise", knots };
+    expect(selfIntersects(spline(chain))).toBe(true);
+    const result = check("loop", chain);
+    expect(result.done).toBe(true);
+    expect(result.detail).toMatch(/t = (99|100)\./);
+    const straight: AppState = { ...chain, knots: knots.map((kn) => ({ ...kn, v: [1, 0] as Vec2 })) };
+    expect(check("loop", straight).done).toBe(false);
   });
 
   test("cusp: the cusp preset passes; slowing without reversing and a smooth curve fail", () => {

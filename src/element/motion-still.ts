@@ -1,0 +1,93 @@
+import type { Palette } from "../view/palette";
+import { drawMotionBase, drawMotionTop, type MotionPlotModel, type MotionPlotOptions } from "../view/draw-motion-plot";
+
+/** Past this share of the segments changed, the still layer is rebuilt rather than patched. */
+const REBUILD_SHARE = 0.25;
+
+/**
+ * The motion plot's still layer, used while a drag or playback runs: the plot without titles and
+ * cursor, rendered once into an offscreen canvas. A frame blits it, redraws the x-strips of the
+ * segments whose samples changed since (everything inside them, clipped), then draws titles and
+ * cursor on top — a long chain's drag changes two segments, so two thin strips, not the whole
+ * plot with its thousands of points, are stroked again. Rebuilt when the size, palette, samples
+ * per segment or any panel's scale changes, or when many segments changed.
+ */
+export class MotionStill {
+  private canvas: HTMLCanvasElement | null = null;
+  private model: MotionPlotModel | null = null;
+  private palette: Palette | null = null;
+  private size = "";
+
+  /** Draws the plot for `m` on `ctx` (transformed to CSS px) over the still layer; false when there is no canvas. */
+  draw(ctx: CanvasRenderingContext2D, o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
+    let changed = this.fits(o, m, dpr) ? changedSegments(this.model!, m) : null;
+    if (changed === null || changed.length > REBUILD_SHARE * m.panels[0].pieces.length) {
+      if (!this.build(o, m, dpr)) return false;
+      changed = [];
+    }
+    ctx.drawImage(this.canvas!, 0, 0, o.width, o.height);
+    if (changed.length > 0) {
+      const strips = stripsOf(changed, m, o.spline.knots);
+      ctx.save();
+      ctx.beginPath();
+      for (const [a, b] of strips) ctx.rect(a, 0, b - a, o.height);
+      ctx.clip();
+      drawMotionBase(ctx, o, m, nearStrips(strips, m, o.spline.knots));
+      ctx.restore();
+    }
+    drawMotionTop(ctx, o, m);
+    return true;
+  }
+
+  /** Forgets the still layer (the plot is drawn in full from now on). */
+  drop(): void {
+    this.model = null;
+    this.palette = null;
+    this.size = "";
+  }
+
+  private fits(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
+    const s = this.model;
+    if (!s || !this.canvas || this.palette !== o.palette || this.size !== `${o.width}x${o.height}@${dpr}`) return false;
+    if (s.per !== m.per || s.pxPerSegment !== m.pxPerSegment || s.panels.length !== m.panels.length) return false;
+    return s.panels.every((p, k) => p.vmax === m.panels[k].vmax && p.step === m.panels[k].step && p.pieces.length === m.panels[k].pieces.length);
+  }
+
+  private build(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
+    this.canvas ??= document.createElement("canvas");
+    const w = Math.max(1, Math.round(o.width * dpr));
+    const h = Math.max(1, Math.round(o.height * dpr));
+    if (this.canvas.width !== w) this.canvas.width = w;
+    if (this.canvas.height !== h) this.canvas.height = h;
+    const ctx = this.canvas.getContext("2d");
+    if (!ctx) return false;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    drawMotionBase(ctx, o, m);
+    this.model = m;
+    this.palette = o.palette;
+    this.size = `${o.width}x${o.height}@${dpr}`;
+    return true;
+  }
+}
+
+/** Segments whose samples in `m` differ from those in `still`, in any panel (pieces are reused by value, so identity tells). */
+export function changedSegments(still: MotionPlotModel, m: MotionPlotModel): number[] {
+  const out: number[] = [];
+  for (let i = 0; i < m.panels[0].pieces.length; i++) {
+    if (m.panels.some((p, k) => p.pieces[i] !== still.panels[k]?.pieces[i])) out.push(i);
+  }
+  return out;
+}
+
+/** The x-strips (whole px, [left, right]) over segments `changed`, 3 px wider each side for the 2 px lines. */
+export function stripsOf(changed: readonly number[], m: MotionPlotModel, knots: readonly { t: number }[]): [number, number][] {
+  return changed.map((i) => [Math.floor(m.layout.tToX(knots[i].t) - 3), Math.ceil(m.layout.tToX(knots[i + 1].t) + 3)]);
+}
+
+/** Which segments a redraw of `strips` draws: those reaching into a strip or within 3 px of one (a dense plot's envelope joins neighbours). */
+export function nearStrips(strips: readonly [number, number][], m: MotionPlotModel, knots: readonly { t: number }[]): (i: number) => boolean {
+  return (i) => {
+    const a = m.layout.tToX(knots[i].t), b = m.layout.tToX(knots[i + 1].t);
+    return strips.some(([s0, s1]) => a <= s1 + 3 && b >= s0 - 3);
+  };
+}
