@@ -1,5 +1,6 @@
 import type { Palette } from "../view/palette";
 import { drawMotionBase, drawMotionTop, type MotionPlotModel, type MotionPlotOptions } from "../view/draw-motion-plot";
+import { offscreen } from "./offscreen";
 
 /** Past this share of the segments changed, the still layer is rebuilt rather than patched. */
 const REBUILD_SHARE = 0.25;
@@ -54,20 +55,16 @@ export class MotionStill {
   }
 
   private build(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
-    this.canvas ??= document.createElement("canvas");
-    const w = Math.max(1, Math.round(o.width * dpr));
-    const h = Math.max(1, Math.round(o.height * dpr));
-    if (this.canvas.width !== w) this.canvas.width = w;
-    if (this.canvas.height !== h) this.canvas.height = h;
-    const ctx = this.canvas.getContext("2d");
-    if (!ctx) return false;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    drawMotionBase(ctx, o, m);
+    const target = offscreen(this.canvas, o.width, o.height, dpr);
+    if (!target) return false;
+    this.canvas = target.canvas;
+    drawMotionBase(target.ctx, o, m);
     this.model = m;
     this.palette = o.palette;
     this.size = `${o.width}x${o.height}@${dpr}`;
     return true;
   }
+
 }
 
 /** Segments whose samples in `m` differ from those in `still`, in any panel (pieces are reused by value, so identity tells). */

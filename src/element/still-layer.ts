@@ -4,6 +4,7 @@ import { snapToPixels } from "../view/box";
 import { isLiveSprite, liveParts, liveRegion, regionSelection, stillSelection, type LiveParts } from "../view/render-region";
 import type { Palette } from "../view/palette";
 import { renderScene, type Scene, type ScenePieces } from "../view/render-scene";
+import { offscreen } from "./offscreen";
 
 /**
  * The still layer of a long chain's drag (see render-region.ts): everything but the dragged
@@ -71,15 +72,10 @@ export class StillLayer {
     if (this.live && this.fits(scene, live)) return this.canvas;
     this.drop();
     const vp = scene.viewport;
-    this.canvas ??= document.createElement("canvas");
-    const w = Math.max(1, Math.round(vp.width * vp.dpr));
-    const h = Math.max(1, Math.round(vp.height * vp.dpr));
-    if (this.canvas.width !== w) this.canvas.width = w;
-    if (this.canvas.height !== h) this.canvas.height = h;
-    const ctx = this.canvas.getContext("2d");
-    if (!ctx) return null;
-    ctx.setTransform(vp.dpr, 0, 0, vp.dpr, 0, 0);
-    renderScene(ctx, scene, stillSelection(live));
+    const target = offscreen(this.canvas, vp.width, vp.height, vp.dpr);
+    if (!target) return null;
+    this.canvas = target.canvas;
+    renderScene(target.ctx, scene, stillSelection(live));
     this.key = this.keyOf(scene, live);
     this.palette = scene.palette;
     this.knots = scene.spline.knots;
