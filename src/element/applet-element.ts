@@ -583,7 +583,11 @@ export class QuinticHermiteApplet extends HTMLElement {
     if (this.machine.kind === "pointing" && this.machine.hit) this.scheduler.request();
     // A gesture ended: bring canvas and handle elements up to date now, so whatever reads them
     // next (a test, a screen reader) sees the final positions, not the previous frame's.
-    if (type === "up" || type === "cancel") this.scheduler.flush();
+    if (type === "up" || type === "cancel") {
+      this.scheduler.flush();
+      // A press that never moved drew over the still layer and asks for no frame: settle too.
+      if (this.stillLayer.holding && this.stageSettleTimer === undefined) this.settleStage();
+    }
     if (type === "hover") {
       const hit = (input as { hit: HandleId | null }).hit;
       const changed = (hit ? handleKey(hit) : "") !== (this.hovered ? handleKey(this.hovered) : "");

@@ -1,6 +1,6 @@
 import type { Palette } from "../view/palette";
 import { drawMotionBase, drawMotionTop, type MotionPlotModel, type MotionPlotOptions } from "../view/draw-motion-plot";
-import { offscreen } from "./offscreen";
+import { blit, offscreen } from "./offscreen";
 
 /** Past this share of the segments changed, the still layer is rebuilt rather than patched. */
 const REBUILD_SHARE = 0.25;
@@ -26,7 +26,7 @@ export class MotionStill {
       if (!this.build(o, m, dpr)) return false;
       changed = [];
     }
-    ctx.drawImage(this.canvas!, 0, 0, o.width, o.height);
+    blit(ctx, this.canvas!);
     if (changed.length > 0) {
       const strips = stripsOf(changed, m, o.spline.knots);
       ctx.save();
@@ -48,10 +48,7 @@ export class MotionStill {
   }
 
   private fits(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
-    const s = this.model;
-    if (!s || !this.canvas || this.palette !== o.palette || this.size !== `${o.width}x${o.height}@${dpr}`) return false;
-    if (s.per !== m.per || s.pxPerSegment !== m.pxPerSegment || s.panels.length !== m.panels.length) return false;
-    return s.panels.every((p, k) => p.vmax === m.panels[k].vmax && p.step === m.panels[k].step && p.pieces.length === m.panels[k].pieces.length);
+    return !!this.model && !!this.canvas && this.palette === o.palette && this.size === `${o.width}x${o.height}@${dpr}` && sameFrame(this.model, m);
   }
 
   private build(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
@@ -65,6 +62,16 @@ export class MotionStill {
     return true;
   }
 
+}
+
+/**
+ * Whether two models share their frame — t range, samples per segment, segment count and every
+ * panel's scale — so that only segments whose samples changed look different.
+ */
+export function sameFrame(a: MotionPlotModel, b: MotionPlotModel): boolean {
+  if (a.layout.time.d0 !== b.layout.time.d0 || a.layout.time.d1 !== b.layout.time.d1) return false;
+  if (a.per !== b.per || a.pxPerSegment !== b.pxPerSegment || a.panels.length !== b.panels.length) return false;
+  return a.panels.every((p, k) => p.vmax === b.panels[k].vmax && p.step === b.panels[k].step && p.pieces.length === b.panels[k].pieces.length);
 }
 
 /** Segments whose samples in `m` differ from those in `still`, in any panel (pieces are reused by value, so identity tells). */

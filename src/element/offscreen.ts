@@ -14,3 +14,11 @@ export function offscreen(canvas: HTMLCanvasElement | null, width: number, heigh
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   return { canvas: c, ctx };
 }
+
+/** Copies `source` onto `ctx`'s canvas pixel for pixel (no resampling at a fractional dpr), top left. */
+export function blit(ctx: CanvasRenderingContext2D, source: HTMLCanvasElement): void {
+  ctx.save();
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(source, 0, 0);
+  ctx.restore();
+}

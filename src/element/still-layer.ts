@@ -4,7 +4,7 @@ import { snapToPixels } from "../view/box";
 import { isLiveSprite, liveParts, liveRegion, regionSelection, stillSelection, type LiveParts } from "../view/render-region";
 import type { Palette } from "../view/palette";
 import { renderScene, type Scene, type ScenePieces } from "../view/render-scene";
-import { offscreen } from "./offscreen";
+import { blit, offscreen } from "./offscreen";
 
 /**
  * The still layer of a long chain's drag (see render-region.ts): everything but the dragged
@@ -31,7 +31,7 @@ export class StillLayer {
    * The picture equals renderScene(ctx, scene) up to anti-aliasing at redrawn edges.
    */
   draw(ctx: CanvasRenderingContext2D, scene: Scene, pieces: ScenePieces, knot: number | null | undefined): boolean {
-    if (knot === undefined) return false;
+    if (knot === undefined || scene.showLegend || (scene.overlays?.length ?? 0) > 0) return false;
     const vp = scene.viewport;
     let still: HTMLCanvasElement | null;
     if (knot === null) {
@@ -42,7 +42,7 @@ export class StillLayer {
     }
     const live = this.live;
     if (!still || !live) return false;
-    ctx.drawImage(still, 0, 0, vp.width, vp.height);
+    blit(ctx, still);
     this.frames++;
     const region = snapToPixels(liveRegion(scene, pieces, live), vp.width, vp.height, vp.dpr);
     if (!region) return true;
@@ -53,6 +53,11 @@ export class StillLayer {
     renderScene(ctx, scene, regionSelection(scene, pieces, live, region));
     ctx.restore();
     return true;
+  }
+
+  /** Whether a still layer is held (a frame drawn over it may still be on screen). */
+  get holding(): boolean {
+    return this.live !== null;
   }
 
   /** Forgets the still layer (the drag ended): the next drag builds a fresh one. */

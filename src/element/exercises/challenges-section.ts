@@ -95,6 +95,7 @@ export class ChallengesSection implements ExerciseSection {
       this.timer = null;
       const now = this.host.state();
       if (now.knots !== s.knots || now.limits !== s.limits || now.obstacles !== s.obstacles) return this.update();
+      if (this.host.live()) return this.settleThenCheck(); // a gesture began: wait for it
       const started = performance.now();
       if (this.show(this.items[i++], s, spline)) done++;
       cost += performance.now() - started;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { QuinticSpline, type Knot } from "../../../src/core/index";
-import { changedSegments, nearStrips, stripsOf } from "../../../src/element/motion-still";
+import { changedSegments, nearStrips, sameFrame, stripsOf } from "../../../src/element/motion-still";
 import { drawMotionBase, motionPlotModel } from "../../../src/view/draw-motion-plot";
 import { lightPalette } from "../../../src/view/palette";
 import { recordingCtx } from "./fake-ctx";
@@ -23,6 +23,18 @@ describe("the motion plot drawn in parts", () => {
       if (k < 3) expect(p.vmax).toBeGreaterThanOrEqual(1.5 * max);
       expect(p.vmax).toBeGreaterThanOrEqual(free.panels[k].vmax);
     });
+  });
+
+  it("shares a frame only with the same t range, sampling and scales", () => {
+    const a = motionPlotModel(opts(knots(10)));
+    expect(sameFrame(a, motionPlotModel(opts(knots(10, 6), { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 3, step })) })))).toBe(false);
+    expect(sameFrame(a, motionPlotModel(opts(knots(10))))).toBe(true);
+    // The last knot's time typed later: one segment's samples change, but every x moves.
+    const later = knots(10).map((kn, i) => (i === 10 ? { ...kn, t: 10.5 } : kn));
+    const b = motionPlotModel(opts(later, { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 10, step })) }));
+    const held = motionPlotModel(opts(knots(10), { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 10, step })) }));
+    expect(changedSegments(held, b)).toEqual([9]);
+    expect(sameFrame(held, b)).toBe(false);
   });
 
   it("finds the segments whose samples changed: the two next to a moved knot", () => {

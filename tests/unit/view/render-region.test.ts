@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { CubicHermiteSpline, QuinticSpline, type Knot } from "../../../src/core/index";
 import { intersects } from "../../../src/view/box";
+import { drawHandles } from "../../../src/view/draw-handles";
 import { handleSprites } from "../../../src/view/handle-sprites";
 import { lightPalette } from "../../../src/view/palette";
 import { isLiveSprite, liveParts, liveRegion, regionSelection, spriteBox, stillSelection } from "../../../src/view/render-region";
@@ -59,6 +60,30 @@ describe("live parts of a chain drag", () => {
     expect(sel.segment(18) && sel.segment(21)).toBe(true);
     expect(sel.segment(2)).toBe(false);
     expect(sel.cursor).toBe(true);
+  });
+
+  it("a handle's box holds everything drawHandles paints for it, in every state", () => {
+    const s = scene(20, 20.5);
+    const variants = s.handles.filter((h) => h.id.knot === 7).flatMap((h) => [
+      { ...h, active: false, label: "" },
+      { ...h, active: true, label: "p7" },
+      { ...h, active: false, hovered: true, focused: true, label: "v7 long label" },
+      { ...h, active: false, locked: true, label: "" },
+    ]);
+    for (const sp of variants) {
+      const { ctx, ops } = recordingCtx();
+      drawHandles(ctx, [sp], lightPalette);
+      const b = spriteBox(sp)!;
+      const inside = (x: number, y: number) => x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1;
+      for (const op of ops) {
+        const a = op.args as number[];
+        if (op.name === "moveTo" || op.name === "lineTo") expect(inside(a[0], a[1]), `${op.name} of ${sp.kind}`).toBe(true);
+        // A stroked circle reaches its radius plus half the line width (at most 2.25 px here).
+        if (op.name === "arc") expect(inside(a[0] - a[2] - 2.25, a[1] - a[2] - 2.25) && inside(a[0] + a[2] + 2.25, a[1] + a[2] + 2.25), `arc r ${a[2]}`).toBe(true);
+        if (op.name === "rect") expect(inside(a[0] - 1, a[1] - 1) && inside(a[0] + a[2] + 1, a[1] + a[3] + 1), "rect").toBe(true);
+        if (op.name === "fillText") expect(inside(a[1] - 8 * String(a[0]).length, a[2] - 14) && inside(a[1] + 8 * String(a[0]).length, a[2] + 14), "label").toBe(true);
+      }
+    }
   });
 
   it("the cursor, wherever it is, and its velocity arrow widen the region", () => {
