@@ -421,9 +421,10 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   /**
-   * The knot of the chain handle pressed or being dragged, when frames can be drawn over a still
-   * layer (a long chain, no overlays: see StillLayer); null otherwise — then the last layer is
-   * reused only while it still fits (the frame that ends a drag, a cursor moving), or not at all.
+   * For StillLayer.draw: the knot of the chain handle pressed or being dragged; null when a still
+   * layer may be used but no chain handle is pressed (the last layer is then reused while it
+   * still fits: the frame that ends a drag, a cursor moving); undefined when none may be (segment
+   * mode, fewer than STILL_LAYER_KNOTS knots, overlays shown).
    */
   private pressedChainKnot(scene: Scene): number | null | undefined {
     if (this.state.mode !== "piecewise" || this.state.knots.length < STILL_LAYER_KNOTS) return undefined;
