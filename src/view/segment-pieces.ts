@@ -3,27 +3,16 @@ import { boxOfPoints, type Box } from "./box";
 import { sampleSegment, type PointCurve } from "./sample-curve";
 import type { Viewport } from "./viewport";
 
-/** One segment of a curve as drawn: its screen polyline (CSS px, x,y interleaved), box and length. */
+/** One segment of a curve as drawn: its screen polyline (CSS px, x,y interleaved) and its box. */
 export interface Piece {
   readonly pts: Float64Array;
   /** Bounding box of the finite samples (the stroke's width not included); null when none. */
   readonly box: Box | null;
-  /** Polyline length in CSS px (finite steps only): what a dash pattern runs along. */
-  readonly length: number;
 }
 
 /** A spline whose segments can be compared by value (QuinticSpline and CubicHermiteSpline fit). */
 export interface SegmentedCurve extends PointCurve {
   readonly knots: readonly Knot[];
-}
-
-function lengthOf(pts: Float64Array): number {
-  let len = 0;
-  for (let i = 2; i + 1 < pts.length; i += 2) {
-    const d = Math.hypot(pts[i] - pts[i - 2], pts[i + 1] - pts[i - 1]);
-    if (Number.isFinite(d)) len += d;
-  }
-  return len;
 }
 
 /**
@@ -53,7 +42,7 @@ export class SegmentSampler {
       let hit = this.cache[i];
       if (!hit || !sameKnot(hit.a, a) || !sameKnot(hit.b, b)) {
         const pts = sampleSegment(spline, vp, i);
-        hit = this.cache[i] = { a, b, piece: { pts, box: boxOfPoints(pts), length: lengthOf(pts) } };
+        hit = this.cache[i] = { a, b, piece: { pts, box: boxOfPoints(pts) } };
       }
       out.push(hit.piece);
     }

@@ -9,15 +9,12 @@ const chain = (n: number, bump = -1): Knot[] =>
 const vp = viewportFromView({ xmin: -1, xmax: 11, ymin: -3, ymax: 3 }, 600, 300);
 
 describe("SegmentSampler", () => {
-  it("gives each segment's samples as sampleSegment does, with their box and polyline length", () => {
+  it("gives each segment's samples as sampleSegment does, with their box", () => {
     const spline = new QuinticSpline(chain(10));
     const pieces = new SegmentSampler().pieces(spline, vp);
     expect(pieces).toHaveLength(10);
     pieces.forEach((p, i) => {
       expect(Array.from(p.pts)).toEqual(Array.from(sampleSegment(spline, vp, i)));
-      let len = 0;
-      for (let k = 2; k < p.pts.length; k += 2) len += Math.hypot(p.pts[k] - p.pts[k - 2], p.pts[k + 1] - p.pts[k - 1]);
-      expect(p.length).toBeCloseTo(len, 9);
       const xs = Array.from(p.pts).filter((_, k) => k % 2 === 0);
       const ys = Array.from(p.pts).filter((_, k) => k % 2 === 1);
       expect(p.box).toEqual({ x0: Math.min(...xs), y0: Math.min(...ys), x1: Math.max(...xs), y1: Math.max(...ys) });
