@@ -415,9 +415,13 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.scheduler.request();
   }
 
-  /** @internal How the canvas frames were drawn so far (for tests): all, over a still layer, still layers built. */
-  drawStats(): { frames: number; layered: number; stillBuilds: number } {
-    return { frames: this.scheduler.frames, layered: this.stillLayer.frames, stillBuilds: this.stillLayer.builds };
+  /**
+   * @internal How the frames were drawn so far (for tests): canvas frames, those over a still
+   * layer, still layers built; the motion plot's still layers built and panels repainted.
+   */
+  drawStats(): { frames: number; layered: number; stillBuilds: number; motionBuilds: number; motionRepaints: number } {
+    const m = this.panels.motionStill;
+    return { frames: this.scheduler.frames, layered: this.stillLayer.frames, stillBuilds: this.stillLayer.builds, motionBuilds: m.builds, motionRepaints: m.repaints };
   }
 
   /**

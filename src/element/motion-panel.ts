@@ -64,8 +64,8 @@ export class MotionPanel {
   }
 
   /**
-   * Draws the plot (inside the frame). `live` (a drag or playback under way): over the plot's
-   * still layer, so only what changed is drawn again; at rest always in full.
+   * Draws the plot (inside the frame) over its still layer, so only what changed is drawn again.
+   * `live` (a drag or playback under way): patched where it can be; at rest exactly a full render.
    */
   draw(live = false): void {
     if (!this.host.state().motion) return;
@@ -77,9 +77,14 @@ export class MotionPanel {
     const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.spline(), t: this.host.state().t, floor: floor ?? undefined };
     const m = motionPlotModel(o);
     this.liveScales = live ? m.panels.map(({ vmax, step }) => ({ vmax, step })) : null;
-    if (live && this.still.draw(ctx, o, m, this.plot.dpr)) return;
+    if (this.still.draw(ctx, o, m, this.plot.dpr, !live)) return;
     this.still.drop();
     drawMotionPlot(ctx, o, m);
+  }
+
+  /** @internal Layers built and panels repainted by the still layer so far (for tests). */
+  get stillStats(): { builds: number; repaints: number } {
+    return { builds: this.still.builds, repaints: this.still.repaints };
   }
 
   private wireCursor(canvas: HTMLCanvasElement): void {

@@ -6,29 +6,46 @@ import { blit, offscreen } from "./offscreen";
 const REBUILD_SHARE = 0.25;
 
 /**
- * The motion plot's still layer, used while a drag or playback runs: the plot without titles and
- * cursor, rendered once into an offscreen canvas. A frame blits it, redraws the x-strips of the
- * segments whose samples changed since (everything inside them, clipped), then draws titles and
- * cursor on top — a long chain's drag changes two segments, so two thin strips, not the whole
- * plot with its thousands of points, are stroked again. Rebuilt when the size, palette, samples
- * per segment or any panel's scale changes, or when many segments changed.
+ * The motion plot's still layer: the plot without titles and cursor, rendered into an offscreen
+ * canvas. A frame blits it, redraws the x-strips of the segments whose samples changed since
+ * (everything inside them, clipped), then draws titles and cursor on top — a long chain's drag
+ * changes two segments, so two thin strips, not the whole plot with its thousands of points, are
+ * stroked again. A panel whose scale changed is repainted into the layer on its own (a drag's
+ * growing scales outgrow one panel at a time); the whole layer is rebuilt when the size,
+ * palette, t range or sampling changes, or when many segments changed. Kept at rest too, so a
+ * drag's first frame finds it built.
  */
 export class MotionStill {
   private canvas: HTMLCanvasElement | null = null;
   private model: MotionPlotModel | null = null;
   private palette: Palette | null = null;
   private size = "";
+  /** Whether a panel was repainted since the build (the layer then equals a build only up to anti-aliasing). */
+  private patched = false;
+  /** Layers built and panels repainted so far (for tests). */
+  builds = 0;
+  repaints = 0;
 
-  /** Draws the plot for `m` on `ctx` (transformed to CSS px) over the still layer; false when there is no canvas. */
-  draw(ctx: CanvasRenderingContext2D, o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
-    let changed = this.fits(o, m, dpr) ? changedSegments(this.model!, m) : null;
-    if (changed === null || changed.length > REBUILD_SHARE * m.panels[0].pieces.length) {
+  /**
+   * Draws the plot for `m` on `ctx` (transformed to CSS px) over the still layer; false when there
+   * is no canvas. `exact` (at rest): the picture is a full render's, so a layer that differs
+   * from `m` in any way is rebuilt rather than patched.
+   */
+  draw(ctx: CanvasRenderingContext2D, o: MotionPlotOptions, m: MotionPlotModel, dpr: number, exact = false): boolean {
+    const rescaled = this.fits(o, dpr) ? rescaledPanels(this.model!, m) : null;
+    let changed = rescaled && changedSegments(this.model!, m);
+    const rebuild =
+      rescaled === null || changed!.length > REBUILD_SHARE * m.panels[0].pieces.length || (exact && (this.patched || rescaled.length > 0 || changed!.length > 0));
+    if (rebuild) {
       if (!this.build(o, m, dpr)) return false;
       changed = [];
+    } else if (rescaled.length > 0) {
+      this.repaint(o, m, dpr, rescaled);
+      changed = changedSegments(this.model!, m);
     }
     blit(ctx, this.canvas!);
-    if (changed.length > 0) {
-      const strips = stripsOf(changed, m, o.spline.knots);
+    if (changed!.length > 0) {
+      const strips = stripsOf(changed!, m, o.spline.knots);
       ctx.save();
       ctx.beginPath();
       for (const [a, b] of strips) ctx.rect(a, 0, b - a, o.height);
@@ -47,8 +64,8 @@ export class MotionStill {
     this.size = "";
   }
 
-  private fits(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
-    return !!this.model && !!this.canvas && this.palette === o.palette && this.size === `${o.width}x${o.height}@${dpr}` && sameFrame(this.model, m);
+  private fits(o: MotionPlotOptions, dpr: number): boolean {
+    return !!this.model && !!this.canvas && this.palette === o.palette && this.size === `${o.width}x${o.height}@${dpr}`;
   }
 
   private build(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
@@ -59,9 +76,57 @@ export class MotionStill {
     this.model = m;
     this.palette = o.palette;
     this.size = `${o.width}x${o.height}@${dpr}`;
+    this.patched = false;
+    this.builds++;
     return true;
   }
 
+  /** Paints panels `ks` of `m` into the layer, each within its band (see panelBand); the rest stays as it was. */
+  private repaint(o: MotionPlotOptions, m: MotionPlotModel, dpr: number, ks: readonly number[]): void {
+    const ctx = this.canvas!.getContext("2d")!;
+    ctx.save();
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.beginPath();
+    for (const k of ks) {
+      const [y0, y1] = panelBand(m, k, o.height);
+      ctx.rect(0, y0, o.width, y1 - y0);
+    }
+    ctx.clip();
+    drawMotionBase(ctx, o, m, undefined, (k) => ks.includes(k));
+    ctx.restore();
+    const old = this.model!;
+    this.model = { ...old, panels: old.panels.map((p, k) => (ks.includes(k) ? m.panels[k] : p)) };
+    this.patched = true;
+    this.repaints += ks.length;
+  }
+}
+
+/**
+ * The horizontal band (CSS px, [top, bottom]) that holds everything panel k draws in the base
+ * layer — frame, knot lines, scale labels with their halos, 2 px lines — and nothing another
+ * panel draws: half of the 8 px gap on each side; the last panel's reaches the canvas bottom,
+ * where the t labels (redrawn with it) sit.
+ */
+export function panelBand(m: MotionPlotModel, k: number, height: number): [number, number] {
+  const P = m.layout.panels;
+  const top = k === 0 ? 0 : (P[k - 1].bottom + P[k].top) / 2;
+  const bottom = k === P.length - 1 ? height : (P[k].bottom + P[k + 1].top) / 2;
+  return [Math.round(top), Math.round(bottom)];
+}
+
+/**
+ * The panels whose scale differs between `a` and `b`, when the two share everything else of
+ * their frame (t range, samples per segment, segment count); null when they don't.
+ */
+export function rescaledPanels(a: MotionPlotModel, b: MotionPlotModel): number[] | null {
+  if (a.layout.time.d0 !== b.layout.time.d0 || a.layout.time.d1 !== b.layout.time.d1) return null;
+  if (a.per !== b.per || a.pxPerSegment !== b.pxPerSegment || a.panels.length !== b.panels.length) return null;
+  if (a.panels.some((p, k) => p.pieces.length !== b.panels[k].pieces.length || p.rect.top !== b.panels[k].rect.top || p.rect.bottom !== b.panels[k].rect.bottom)) return null;
+  const out: number[] = [];
+  a.panels.forEach((p, k) => {
+    if (p.vmax !== b.panels[k].vmax || p.step !== b.panels[k].step) out.push(k);
+  });
+  return out;
 }
 
 /**
@@ -69,9 +134,7 @@ export class MotionStill {
  * panel's scale — so that only segments whose samples changed look different.
  */
 export function sameFrame(a: MotionPlotModel, b: MotionPlotModel): boolean {
-  if (a.layout.time.d0 !== b.layout.time.d0 || a.layout.time.d1 !== b.layout.time.d1) return false;
-  if (a.per !== b.per || a.pxPerSegment !== b.pxPerSegment || a.panels.length !== b.panels.length) return false;
-  return a.panels.every((p, k) => p.vmax === b.panels[k].vmax && p.step === b.panels[k].step && p.pieces.length === b.panels[k].pieces.length);
+  return rescaledPanels(a, b)?.length === 0;
 }
 
 /** Segments whose samples in `m` differ from those in `still`, in any panel (pieces are reused by value, so identity tells). */

@@ -193,4 +193,9 @@ export class SidePanels {
     this.basis.draw();
     this.motion.draw(live);
   }
+
+  /** @internal The motion plot's still layer: layers built and panels repainted so far (for tests). */
+  get motionStill(): { builds: number; repaints: number } {
+    return this.motion.stillStats;
+  }
 }

@@ -130,15 +130,17 @@ export function drawMotionPlot(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMo
 }
 
 /**
- * The plot without its titles and cursor: background, panel frames, knot lines, scale and t
- * labels, and the pieces of the segments `keep` accepts (all by default).
+ * The plot without its titles and cursor: background, t labels and, of the panels `panels`
+ * accepts (all by default), frames, knot lines, scale labels and the pieces of the segments
+ * `keep` accepts (all by default).
  */
-export function drawMotionBase(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotModel, keep?: (i: number) => boolean): void {
+export function drawMotionBase(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotModel, keep?: (i: number) => boolean, panels?: (k: number) => boolean): void {
   const { palette, spline } = o;
   const L = m.layout;
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
   const small = uiFont(11);
-  for (const { rect, pieces, vmax, step, y, color } of m.panels) {
+  m.panels.forEach(({ rect, pieces, vmax, step, y, color }, k) => {
+    if (panels && !panels(k)) return;
     ctx.save();
     ctx.setLineDash([]);
     ctx.lineWidth = 1;
@@ -160,9 +162,9 @@ export function drawMotionBase(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMo
     drawLabel(ctx, formatTick(vmax, step), rect.left - 4, rect.top + 1, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "top" });
     drawLabel(ctx, "0", rect.left - 4, rect.bottom, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "bottom" });
     const drawn = keep ? pieces.filter((_, i) => keep(i)) : pieces;
-    const pts = m.pxPerSegment < DENSE_PX ? envelope(drawn, L, y, vmax, rect) : brokenAtKnots(drawn, L, y, vmax);
-    strokePolyline(ctx, pts, { color, width: 2 });
-  }
+    if (m.pxPerSegment < DENSE_PX) fillPolygons(ctx, envelope(drawn, L, y, vmax, rect), color);
+    else strokePolyline(ctx, brokenAtKnots(drawn, L, y, vmax), { color, width: 2 });
+  });
   const bottom = L.panels[MOTION_PANELS - 1].bottom;
   const tickStep = niceStep(spline.end - spline.start, 5);
   for (let v = Math.ceil(spline.start / tickStep) * tickStep, n = 0; v <= spline.end + tickStep * 1e-9 && n < 50; v += tickStep, n++) {
@@ -226,10 +228,12 @@ function brokenAtKnots(pieces: readonly MotionPiece[], L: MotionPlotLayout, y: L
 
 /**
  * Segments under DENSE_PX wide are finer than the plot can show (and so are their breaks): per
- * pixel column the least and greatest value, joined into one line — what the pieces would cover,
- * at a fraction of the points. Values above vmax are drawn at vmax; NaN samples are skipped.
+ * pixel column the least and greatest value, as a filled band 2 px thicker than that range (the
+ * width of the line it stands for) — what the pieces would cover, at a fraction of the points,
+ * and filled rather than stroked (a stroked zigzag cost Skia four times as much). One polygon per
+ * run of columns with samples; values above vmax are drawn at vmax; NaN samples are skipped.
  */
-function envelope(pieces: readonly MotionPiece[], L: MotionPlotLayout, y: LinearMap, vmax: number, rect: PlotRect): Float64Array {
+function envelope(pieces: readonly MotionPiece[], L: MotionPlotLayout, y: LinearMap, vmax: number, rect: PlotRect): Float64Array[] {
   const cols = Math.max(1, Math.ceil(rect.right - rect.left) + 1);
   const lo = new Float64Array(cols).fill(Infinity);
   const hi = new Float64Array(cols).fill(-Infinity);
@@ -242,18 +246,64 @@ function envelope(pieces: readonly MotionPiece[], L: MotionPlotLayout, y: Linear
       if (v > hi[c]) hi[c] = v;
     }
   }
-  const out: number[] = [];
-  let last = NaN;
+  // Each column reaches halfway to its neighbours' values too: with the 1 px added above and
+  // below, the band is about 2 px wide across steep stretches as well, like the line.
+  const top = new Float64Array(cols);
+  const bottom = new Float64Array(cols);
   for (let c = 0; c < cols; c++) {
     if (!(lo[c] <= hi[c])) continue;
-    const x = rect.left + c + 0.5;
-    // Start each column at the end nearer the previous one's, so the line doesn't zigzag.
-    const [a, b] = Math.abs(y.toPx(lo[c]) - last) <= Math.abs(y.toPx(hi[c]) - last) ? [lo[c], hi[c]] : [hi[c], lo[c]];
-    out.push(x, y.toPx(a));
-    if (b !== a) out.push(x, y.toPx(b));
-    last = y.toPx(b);
+    let a = hi[c], b = lo[c];
+    for (const n of [c - 1, c + 1]) {
+      if (n < 0 || n >= cols || !(lo[n] <= hi[n])) continue;
+      a = Math.max(a, (hi[c] + hi[n]) / 2);
+      b = Math.min(b, (lo[c] + lo[n]) / 2);
+    }
+    top[c] = y.toPx(a) - 1;
+    bottom[c] = y.toPx(b) + 1;
   }
-  return Float64Array.from(out);
+  const bands: Float64Array[] = [];
+  const x = (k: number) => rect.left + k + 0.5;
+  for (let c = 0; c < cols; c++) {
+    if (!(lo[c] <= hi[c])) continue;
+    let e = c;
+    while (e + 1 < cols && lo[e + 1] <= hi[e + 1]) e++;
+    // Top edge left to right, bottom edge back, 1 px past the end columns (a lone column is 2 px wide too).
+    const band = new Float64Array(4 * (e - c + 3));
+    let j = 0;
+    band[j++] = x(c) - 1;
+    band[j++] = top[c];
+    for (let k = c; k <= e; k++) {
+      band[j++] = x(k);
+      band[j++] = top[k];
+    }
+    band[j++] = x(e) + 1;
+    band[j++] = top[e];
+    band[j++] = x(e) + 1;
+    band[j++] = bottom[e];
+    for (let k = e; k >= c; k--) {
+      band[j++] = x(k);
+      band[j++] = bottom[k];
+    }
+    band[j++] = x(c) - 1;
+    band[j++] = bottom[c];
+    bands.push(band);
+    c = e;
+  }
+  return bands;
+}
+
+/** Fills closed polygons (flat x, y pairs in CSS px) as one path. */
+function fillPolygons(ctx: Ctx2D, polygons: readonly Float64Array[], color: string): void {
+  ctx.save();
+  ctx.fillStyle = color;
+  ctx.beginPath();
+  for (const pts of polygons) {
+    ctx.moveTo(pts[0], pts[1]);
+    for (let i = 2; i < pts.length; i += 2) ctx.lineTo(pts[i], pts[i + 1]);
+    ctx.closePath();
+  }
+  ctx.fill();
+  ctx.restore();
 }
 
 /** The last percentile asked for, kept while the pieces are the same (a drag reuses most). */

@@ -271,3 +271,43 @@ for (const [segments, dx] of [[200, 0.5], [40, 2]] as const) {
     watch.expectClean();
   });
 }
+
+test("the motion plot, patched over its still layer while a long chain is dragged, is a full render again at rest", async ({ page }) => {
+  const watch = watchErrors(page);
+  // 200 segments: the plot's panels are drawn as dense bands; a drag grows their scales.
+  const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.5, 3 * Math.sin(i * 0.3)], v: [0.5, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
+  expect(await setState(page, { version: 1, mode: "piecewise", knots, motion: true, t: 100.5 })).toBeNull();
+  await page.getByRole("button", { name: "Fit" }).click();
+  await settle(page);
+  const el = page.locator("quintic-hermite-applet");
+  const stats = () => el.evaluate((host) => (host as unknown as { drawStats(): { motionBuilds: number; motionRepaints: number } }).drawStats());
+  const pixels = () =>
+    el.evaluate((host) => {
+      const c = host.shadowRoot!.querySelector("canvas.plot.motion") as HTMLCanvasElement;
+      return Array.from(c.getContext("2d")!.getImageData(0, 0, c.width, c.height).data);
+    });
+  const from = await handleCenter(page, "knot 100 position");
+  const before = await stats();
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(from.x + 60, from.y - 120, { steps: 12 });
+  await settle(page);
+  const during = await stats();
+  expect(during.motionBuilds - before.motionBuilds, "the drag patched the layer built at rest, never rebuilt it").toBe(0);
+  expect(during.motionRepaints - before.motionRepaints, "panels repainted as their scales grew").toBeGreaterThan(0);
+  await page.mouse.up();
+  await settle(page);
+  const atRest = await pixels();
+  // A fresh render of the same state: another palette rebuilds the layer, and back again.
+  await page.emulateMedia({ colorScheme: "dark" });
+  await settle(page);
+  await page.emulateMedia({ colorScheme: "light" });
+  await settle(page);
+  expect((await stats()).motionBuilds).toBeGreaterThan(during.motionBuilds);
+  const fresh = await pixels();
+  expect(atRest.length).toBe(fresh.length);
+  let differing = 0;
+  for (let i = 0; i < fresh.length; i++) if (atRest[i] !== fresh[i]) differing++;
+  expect(differing, "channel values that differ from a fresh render").toBe(0);
+  watch.expectClean();
+});
