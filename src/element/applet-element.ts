@@ -13,7 +13,7 @@ import { fitView } from "../model/fit-view";
 import { History as UndoHistory } from "../model/history";
 import { lightPalette, darkPalette } from "../view/palette";
 import type { Palette } from "../view/palette";
-import { renderScene, type Scene } from "../view/render-scene";
+import { renderScene, type Scene, type ScenePieces } from "../view/render-scene";
 import { SegmentSampler } from "../view/segment-pieces";
 import type { HandleSprite } from "../view/draw-handles";
 import { panView, toScreen, toWorld, viewportFromView, visibleView, zoomView } from "../view/viewport";
@@ -68,6 +68,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly backdrop = new BackdropLayer();
   private readonly stillLayer = new StillLayer();
   private stageSettleTimer: ReturnType<typeof setTimeout> | undefined;
+  private prepareTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly quinticPieces = new SegmentSampler();
   private readonly cubicPieces = new SegmentSampler();
   private readonly overlays = new SceneOverlays();
@@ -145,6 +146,8 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.scheduler.cancel();
     clearTimeout(this.stageSettleTimer);
     this.stageSettleTimer = undefined;
+    clearTimeout(this.prepareTimer);
+    this.prepareTimer = undefined;
   }
 
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
@@ -367,32 +370,60 @@ export class QuinticHermiteApplet extends HTMLElement {
       const vp = this.viewport();
       const sprites = this.sprites(vp);
       this.syncHandleButtons(vp, sprites);
-      const palette = this.palette();
-      const spline = this.spline();
-      const cubic = this.cubic();
-      const pieces = { quintic: this.quinticPieces.pieces(spline, vp), cubic: cubic && this.cubicPieces.pieces(cubic, vp) };
-      const scene: Scene = {
-        viewport: vp,
-        palette,
-        backdrop: this.backdrop.get(vp, palette),
-        spline,
-        cubic,
-        handles: positionsOnTop(sprites),
-        cursorT: this.state.t,
-        cursorVectors: this.player.playing || this.state.motion,
-        overlays: this.overlayLayers(vp, palette),
-        piecewise: this.state.mode === "piecewise",
-        pieces,
-      };
+      const { scene, pieces } = this.scene(vp, sprites);
       const pressed = this.pressedChainKnot(scene);
       if (!this.stillLayer.draw(ctx, scene, pieces, pressed)) {
-        this.stillLayer.drop();
+        // Forget a drag's layer, but keep one built ahead of a press (it is checked at the press).
+        if (this.stillLayer.prepared === null) this.stillLayer.drop();
         renderScene(ctx, scene);
       } else if (pressed === null) {
         this.settleStage();
       }
+      if (pressed === null) this.prepareStillSoon();
     }
     this.panels.draw(this.machine.kind !== "idle" || this.player.playing);
+  }
+
+  /** The canvas's scene for viewport `vp` with handles `sprites`, and the curve pieces it draws. */
+  private scene(vp: Viewport, sprites: HandleSprite[]): { scene: Scene; pieces: ScenePieces } {
+    const palette = this.palette();
+    const spline = this.spline();
+    const cubic = this.cubic();
+    const pieces = { quintic: this.quinticPieces.pieces(spline, vp), cubic: cubic && this.cubicPieces.pieces(cubic, vp) };
+    const scene: Scene = {
+      viewport: vp,
+      palette,
+      backdrop: this.backdrop.get(vp, palette),
+      spline,
+      cubic,
+      handles: positionsOnTop(sprites),
+      cursorT: this.state.t,
+      cursorVectors: this.player.playing || this.state.motion,
+      overlays: this.overlayLayers(vp, palette),
+      piecewise: this.state.mode === "piecewise",
+      pieces,
+    };
+    return { scene, pieces };
+  }
+
+  /**
+   * The pointer rests on a long chain's handle: build the still layer for its knot in idle time
+   * (PREPARE_STILL_MS later, if it is still there), so that a press finds it ready instead of
+   * spending its first frame on it. Touch has no hover: there the press builds it.
+   */
+  private prepareStillSoon(): void {
+    const h = this.hovered;
+    if (!h || h.path !== undefined || this.machine.kind !== "idle" || this.stillLayer.prepared === h.knot) return;
+    clearTimeout(this.prepareTimer);
+    this.prepareTimer = setTimeout(() => {
+      this.prepareTimer = undefined;
+      const now = this.hovered;
+      const ctx = this.stage.context();
+      if (!now || now.knot !== h.knot || now.path !== undefined || this.machine.kind !== "idle" || !ctx) return;
+      const vp = this.viewport();
+      const { scene, pieces } = this.scene(vp, this.sprites(vp));
+      if (this.pressedChainKnot(scene) === null) this.stillLayer.prepare(scene, pieces, h.knot);
+    }, PREPARE_STILL_MS);
   }
 
   /**
@@ -820,6 +851,8 @@ const LABEL_POSITIONS_MAX = 90;
 const STILL_LAYER_KNOTS = LABEL_POSITIONS_MAX / 3 + 1;
 /** Quiet time after a drag before the stage is redrawn in full (see settleStage), ms. */
 const STAGE_SETTLE_MS = 400;
+/** How long the pointer rests on a long chain's handle before its still layer is built (ms). */
+const PREPARE_STILL_MS = 60;
 
 /** Whether a handle and its arrow lie wholly outside the canvas (with a margin for shapes and labels). */
 function offCanvas(vp: Viewport, p: Vec2, from?: Vec2): boolean {

@@ -19,6 +19,8 @@ export class StillLayer {
   private knots: readonly Knot[] = [];
   private palette: Palette | null = null;
   private live: LiveParts | null = null;
+  /** The knot of a layer built ahead of a press (see prepare) and not drawn over yet; else null. */
+  prepared: number | null = null;
   /** Still layers built so far, and frames drawn over one (for tests). */
   builds = 0;
   frames = 0;
@@ -35,10 +37,11 @@ export class StillLayer {
     const vp = scene.viewport;
     let still: HTMLCanvasElement | null;
     if (knot === null) {
-      if (!this.live) return false;
+      if (!this.live || this.prepared !== null) return false;
       still = this.fits(scene, this.live) ? this.canvas : null;
     } else {
       still = this.ensure(scene, liveParts(knot, pieces.quintic.length));
+      this.prepared = null;
     }
     const live = this.live;
     if (!still || !live) return false;
@@ -55,9 +58,19 @@ export class StillLayer {
     return true;
   }
 
-  /** Whether a still layer is held (a frame drawn over it may still be on screen). */
+  /**
+   * Builds the still layer for knot `knot`'s parts ahead of a press on them, drawing nothing:
+   * draw(…, knot) then finds it ready if nothing it shows changed meanwhile. Until then frames
+   * without a pressed knot don't use it.
+   */
+  prepare(scene: Scene, pieces: ScenePieces, knot: number): void {
+    if (scene.showLegend || (scene.overlays?.length ?? 0) > 0) return;
+    if (this.ensure(scene, liveParts(knot, pieces.quintic.length))) this.prepared = knot;
+  }
+
+  /** Whether a still layer is held that a frame on screen was drawn over. */
   get holding(): boolean {
-    return this.live !== null;
+    return this.live !== null && this.prepared === null;
   }
 
   /** Forgets the still layer (the drag ended): the next drag builds a fresh one. */
@@ -66,6 +79,7 @@ export class StillLayer {
     this.knots = [];
     this.palette = null;
     this.live = null;
+    this.prepared = null;
   }
 
   /** Whether the layer built for `live` shows exactly the still part of `scene`. */

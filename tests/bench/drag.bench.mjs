@@ -71,7 +71,10 @@ async function dragOnce(browser, url, state, key, ms) {
     }, key);
     const cdp = await context.newCDPSession(page);
     await cdp.send("Performance.enable", { timeDomain: "timeTicks" });
+    // Point at the handle and rest there, as a mouse user does before pressing (a long chain
+    // builds its still layer in that pause; on touch, without hover, the press builds it).
     await page.mouse.move(c.x, c.y);
+    await page.waitForTimeout(300);
     await page.mouse.down();
     const frames0 = await applet.evaluate((el) => { window.__qh.start(); return el.flush(); });
     const m0 = await cdp.send("Performance.getMetrics");

@@ -311,3 +311,29 @@ test("the motion plot, patched over its still layer while a long chain is dragge
   expect(differing, "channel values that differ from a fresh render").toBe(0);
   watch.expectClean();
 });
+
+test("resting the pointer on a long chain's handle builds the still layer before the press, and the drag uses it", async ({ page }) => {
+  const watch = watchErrors(page);
+  const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.5, 3 * Math.sin(i * 0.3)], v: [0.5, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
+  expect(await setState(page, { version: 1, mode: "piecewise", knots, motion: true })).toBeNull();
+  await page.getByRole("button", { name: "Fit" }).click();
+  await settle(page);
+  const el = page.locator("quintic-hermite-applet");
+  const stats = () => el.evaluate((host) => (host as unknown as { drawStats(): { layered: number; stillBuilds: number } }).drawStats());
+  const from = await handleCenter(page, "knot 60 position");
+  const before = await stats();
+  await page.mouse.move(from.x, from.y);
+  await expect.poll(async () => (await stats()).stillBuilds - before.stillBuilds, { message: "built while the pointer rests" }).toBe(1);
+  // Nothing is drawn over it until the press.
+  expect((await stats()).layered).toBe(before.layered);
+  await page.mouse.down();
+  await page.mouse.move(from.x + 30, from.y + 20, { steps: 6 });
+  await settle(page);
+  const during = await stats();
+  expect(during.stillBuilds - before.stillBuilds, "the drag built no other").toBe(1);
+  expect(during.layered - before.layered, "drag frames drawn over it").toBeGreaterThan(3);
+  await page.mouse.up();
+  await settle(page);
+  expect((await getState(page)).knots[60].p).not.toEqual(knots[60].p);
+  watch.expectClean();
+});
