@@ -48,13 +48,16 @@ function restoreSavedWork(): void {
 let lastWritten = "";
 let pending: AppState | null = null;
 
+/** Runs `f` when the page is idle (within a second), or after the current task where browsers can't tell. */
+const whenIdle: (f: () => void) => void = "requestIdleCallback" in globalThis ? (f) => requestIdleCallback(f, { timeout: 1000 }) : (f) => setTimeout(f, 0);
+
 /**
- * Writes the state after the current task: a long chain's URL takes a browser several ms to
- * replace, which would otherwise lengthen the frame that ends a drag. Several changes in one
- * task write once; leaving the page writes at once.
+ * Writes the state when the page is next idle: a long chain's URL and saved copy take a browser
+ * 10–20 ms to write, which would otherwise take frames from the end of a drag. Several changes
+ * before then write once; leaving the page writes at once.
  */
 function writeHashSoon(state: AppState): void {
-  if (pending === null) setTimeout(writePending, 0);
+  if (pending === null) whenIdle(writePending);
   pending = state;
 }
 

@@ -442,7 +442,8 @@ export class QuinticHermiteApplet extends HTMLElement {
   private settleNow(): void {
     clearTimeout(this.stageSettleTimer);
     this.stageSettleTimer = undefined;
-    this.stillLayer.drop();
+    // Drawn in full from now on; the layer is kept for the next press on the same knot.
+    this.stillLayer.release();
     this.scheduler.request();
   }
 

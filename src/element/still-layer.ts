@@ -68,6 +68,14 @@ export class StillLayer {
     if (this.ensure(scene, liveParts(knot, pieces.quintic.length))) this.prepared = knot;
   }
 
+  /**
+   * Stops drawing over the layer (frames without a pressed knot render in full again) but keeps
+   * it, as if prepared for its knot: a press there finds it ready if it still fits.
+   */
+  release(): void {
+    if (this.live) this.prepared = this.live.knot;
+  }
+
   /** Whether a still layer is held that a frame on screen was drawn over. */
   get holding(): boolean {
     return this.live !== null && this.prepared === null;
