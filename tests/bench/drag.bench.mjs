@@ -52,8 +52,12 @@ async function moveInCircle(page, start, ms) {
   return sent;
 }
 
-/** Drags handle `key` around a circle for `ms` milliseconds; returns the measured figures. */
-async function dragOnce(browser, url, state, key, ms) {
+/**
+ * Drags handle `key` around a circle for `ms` milliseconds; returns the measured figures. With
+ * `warm` (ms), a first drag of that length and a pause come before, in the same page: the
+ * measured drag is then not the page's first (whose code the JIT compiles as it runs).
+ */
+async function dragOnce(browser, url, state, key, ms, warm = 0) {
   const { context, page } = await newPage(browser);
   try {
     await page.addInitScript(installProbe);
@@ -69,6 +73,15 @@ async function dragOnce(browser, url, state, key, ms) {
       const b = el.shadowRoot.querySelector(`[data-handle="${k}"]`).getBoundingClientRect();
       return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
     }, key);
+    if (warm > 0) {
+      await page.mouse.move(c.x, c.y);
+      await page.waitForTimeout(300);
+      await page.mouse.down();
+      await moveInCircle(page, c, warm);
+      await page.mouse.up();
+      await page.mouse.move(c.x + 150, c.y + 150);
+      await page.waitForTimeout(800);
+    }
     const cdp = await context.newCDPSession(page);
     await cdp.send("Performance.enable", { timeDomain: "timeTicks" });
     // Point at the handle and rest there, as a mouse user does before pressing (a long chain
@@ -154,6 +167,7 @@ export async function runDragBench(browser, url, opts = {}) {
   const cases = [
     { name: "1 segment (q3)", state: null, key: "p1" },
     { name: "200-segment chain (p100)", state: chainState(200), key: "p100" },
+    { name: "the same, not the first drag", state: chainState(200), key: "p100", warm: smoke ? 100 : 1000 },
   ];
   const runs = cases.map(() => []);
   const floors = [];
@@ -161,7 +175,7 @@ export async function runDragBench(browser, url, opts = {}) {
     floors.push(await floorOnce(browser, ms));
     for (let k = 0; k < cases.length; k++) {
       const i = (k + r) % cases.length;
-      runs[i].push(await dragOnce(browser, url, cases[i].state, cases[i].key, ms));
+      runs[i].push(await dragOnce(browser, url, cases[i].state, cases[i].key, ms, cases[i].warm));
     }
   }
   const floor = median(floors.map((f) => f.busy));
