@@ -150,7 +150,12 @@ export class SidePanels {
       panel.update();
     }
     if (drain && this.drainTimer === null) this.drainTimer = setTimeout(() => this.drain(), 0);
-    // A pointer held still mid-drag asks for no more frames: catch the readouts up anyway.
+    // A pointer held still mid-drag asks for no more frames: catch the readouts up anyway (not
+    // once the gesture is over: this update brought them up to date, and a frame is saved).
+    if (!live && this.catchUp !== null) {
+      clearTimeout(this.catchUp);
+      this.catchUp = null;
+    }
     if (wait > 0 && this.catchUp === null) {
       this.catchUp = setTimeout(() => {
         this.catchUp = null;
