@@ -54,7 +54,7 @@ const whenIdle: (f: () => void) => void = "requestIdleCallback" in globalThis ? 
 /**
  * Writes the state when the page is next idle: a long chain's URL and saved copy take a browser
  * 10–20 ms to write, which would otherwise take frames from the end of a drag. Several changes
- * before then write once; leaving the page writes at once.
+ * before then write once; leaving or hiding the page writes at once.
  */
 function writeHashSoon(state: AppState): void {
   if (pending === null) whenIdle(writePending);
@@ -79,6 +79,10 @@ if (new URLSearchParams(location.search).has("embed")) document.body.classList.a
 loadFromHash();
 applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppState>).detail));
 window.addEventListener("pagehide", writePending);
+// A phone may discard a tab in the background without a pagehide: write when it is hidden.
+document.addEventListener("visibilitychange", () => {
+  if (document.visibilityState === "hidden") writePending();
+});
 window.addEventListener("hashchange", () => {
   if (location.hash.replace(/^#/, "") === lastWritten) return;
   pending = null; // a link followed now wins over an edit not yet written

@@ -373,8 +373,10 @@ export class QuinticHermiteApplet extends HTMLElement {
       const { scene, pieces } = this.scene(vp, sprites);
       const pressed = this.pressedChainKnot(scene);
       if (!this.stillLayer.draw(ctx, scene, pieces, pressed)) {
-        // Forget a drag's layer, but keep one built ahead of a press (it is checked at the press).
-        if (this.stillLayer.prepared === null) this.stillLayer.drop();
+        // Forget a drag's layer, but keep one built ahead of a press (it is checked at the press);
+        // where no layer may be used (segment mode, a short chain, overlays), free its memory.
+        if (pressed === undefined) this.stillLayer.free();
+        else if (this.stillLayer.prepared === null) this.stillLayer.drop();
         renderScene(ctx, scene);
       } else if (pressed === null) {
         this.settleStage();
@@ -407,22 +409,30 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   /**
-   * The pointer rests on a long chain's handle: build the still layer for its knot in idle time
-   * (PREPARE_STILL_MS later, if it is still there), so that a press finds it ready instead of
-   * spending its first frame on it. Touch has no hover: there the press builds it.
+   * The pointer rests on a long chain's handle: build the still layer for its knot in a timer
+   * task PREPARE_STILL_MS later, if it is still there, so that a press finds it ready instead of
+   * spending its first frame on it (a layer that still fits costs nothing). Touch has no hover:
+   * there the press builds it.
    */
   private prepareStillSoon(): void {
     const h = this.hovered;
-    if (!h || h.path !== undefined || this.machine.kind !== "idle" || this.stillLayer.prepared === h.knot) return;
+    if (!h || h.path !== undefined || this.machine.kind !== "idle") return;
     clearTimeout(this.prepareTimer);
     this.prepareTimer = setTimeout(() => {
       this.prepareTimer = undefined;
       const now = this.hovered;
       const ctx = this.stage.context();
-      if (!now || now.knot !== h.knot || now.path !== undefined || this.machine.kind !== "idle" || !ctx) return;
-      const vp = this.viewport();
-      const { scene, pieces } = this.scene(vp, this.sprites(vp));
-      if (this.pressedChainKnot(scene) === null) this.stillLayer.prepare(scene, pieces, h.knot);
+      if (!now || now.knot !== h.knot || now.path !== undefined || h.knot >= this.state.knots.length || this.machine.kind !== "idle" || !ctx) return;
+      // The scene as the press will see it: a drag focuses the handle it moves (see drag-start).
+      const focused = this.focused;
+      this.focused = now;
+      try {
+        const vp = this.viewport();
+        const { scene, pieces } = this.scene(vp, this.sprites(vp));
+        if (this.pressedChainKnot(scene) === null) this.stillLayer.prepare(scene, pieces, h.knot);
+      } finally {
+        this.focused = focused;
+      }
     }, PREPARE_STILL_MS);
   }
 
@@ -458,8 +468,9 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   /**
    * For StillLayer.draw: the knot of the chain handle pressed or being dragged; null when a still
-   * layer may be used but no chain handle is pressed (the last layer is then reused while it
-   * still fits: the frame that ends a drag, a cursor moving); undefined when none may be (segment
+   * layer may be used but no chain handle is pressed (a drag's layer is then reused while it
+   * still fits and until the picture settles: the frame that ends a drag, a cursor moving; a
+   * layer prepared ahead of a press is not); undefined when none may be (segment
    * mode, fewer than STILL_LAYER_KNOTS knots, overlays shown).
    */
   private pressedChainKnot(scene: Scene): number | null | undefined {
@@ -615,8 +626,8 @@ export class QuinticHermiteApplet extends HTMLElement {
       input = { type, pointerId: ev.pointerId, pos };
     }
     this.run(input, vp);
-    // A press on a handle: draw now, while the pointer hasn't moved — a long chain builds its
-    // still layer in this frame, so the drag's first move doesn't pay for it.
+    // A press on a handle: draw now, while the pointer hasn't moved — a long chain whose still
+    // layer wasn't built during the hover (touch) builds it in this frame, not the first move's.
     if (this.machine.kind === "pointing" && this.machine.hit) this.scheduler.request();
     // A gesture ended: bring canvas and handle elements up to date now, so whatever reads them
     // next (a test, a screen reader) sees the final positions, not the previous frame's.
@@ -853,7 +864,7 @@ const STILL_LAYER_KNOTS = LABEL_POSITIONS_MAX / 3 + 1;
 /** Quiet time after a drag before the stage is redrawn in full (see settleStage), ms. */
 const STAGE_SETTLE_MS = 400;
 /** How long the pointer rests on a long chain's handle before its still layer is built (ms). */
-const PREPARE_STILL_MS = 60;
+const PREPARE_STILL_MS = 100;
 
 /** Whether a handle and its arrow lie wholly outside the canvas (with a margin for shapes and labels). */
 function offCanvas(vp: Viewport, p: Vec2, from?: Vec2): boolean {

@@ -129,14 +129,6 @@ export function rescaledPanels(a: MotionPlotModel, b: MotionPlotModel): number[]
   return out;
 }
 
-/**
- * Whether two models share their frame — t range, samples per segment, segment count and every
- * panel's scale — so that only segments whose samples changed look different.
- */
-export function sameFrame(a: MotionPlotModel, b: MotionPlotModel): boolean {
-  return rescaledPanels(a, b)?.length === 0;
-}
-
 /** Segments whose samples in `m` differ from those in `still`, in any panel (pieces are reused by value, so identity tells). */
 export function changedSegments(still: MotionPlotModel, m: MotionPlotModel): number[] {
   const out: number[] = [];

@@ -8,8 +8,9 @@ import { blit, offscreen } from "./offscreen";
 
 /**
  * The still layer of a long chain's drag (see render-region.ts): everything but the dragged
- * knot's parts, rendered once into an offscreen canvas when the drag starts; each frame blits it
- * and redraws the small region the moving parts cover. Rebuilt whenever anything it shows
+ * knot's parts, rendered once into an offscreen canvas — ahead of the press (prepare) or when
+ * the drag starts — and kept after it for the next press; each frame of the drag blits it and
+ * redraws the small region the moving parts cover. Rebuilt whenever anything it shows
  * changes: the view, size, palette, cubic overlay, the dragged knot, any other knot (by value),
  * or any still handle's label, lock or presence. Only for scenes without overlays or legend.
  */
@@ -19,8 +20,7 @@ export class StillLayer {
   private knots: readonly Knot[] = [];
   private palette: Palette | null = null;
   private live: LiveParts | null = null;
-  /** The knot of a layer built ahead of a press (see prepare) and not drawn over yet; else null. */
-  prepared: number | null = null;
+  private preparedKnot: number | null = null;
   /** Still layers built so far, and frames drawn over one (for tests). */
   builds = 0;
   frames = 0;
@@ -28,8 +28,9 @@ export class StillLayer {
   /**
    * Draws `scene` on `ctx` (already transformed to CSS px) with knot `knot`'s parts live —
    * building the still layer for it when needed — or, for `knot` null, with the live knot of the
-   * layer there is, if it still fits the scene. Returns false when it drew nothing (no `knot`
-   * and no fitting layer, `knot` undefined, or no canvas): then the caller renders in full.
+   * layer there is, if it was drawn over (a drag's, not one prepared or released) and still fits
+   * the scene. Returns false when it drew nothing (no `knot` and no such layer, `knot` undefined,
+   * or no canvas): then the caller renders in full.
    * The picture equals renderScene(ctx, scene) up to anti-aliasing at redrawn edges.
    */
   draw(ctx: CanvasRenderingContext2D, scene: Scene, pieces: ScenePieces, knot: number | null | undefined): boolean {
@@ -41,7 +42,7 @@ export class StillLayer {
       still = this.fits(scene, this.live) ? this.canvas : null;
     } else {
       still = this.ensure(scene, liveParts(knot, pieces.quintic.length));
-      this.prepared = null;
+      this.preparedKnot = null;
     }
     const live = this.live;
     if (!still || !live) return false;
@@ -65,7 +66,7 @@ export class StillLayer {
    */
   prepare(scene: Scene, pieces: ScenePieces, knot: number): void {
     if (scene.showLegend || (scene.overlays?.length ?? 0) > 0) return;
-    if (this.ensure(scene, liveParts(knot, pieces.quintic.length))) this.prepared = knot;
+    if (this.ensure(scene, liveParts(knot, pieces.quintic.length))) this.preparedKnot = knot;
   }
 
   /**
@@ -73,21 +74,32 @@ export class StillLayer {
    * it, as if prepared for its knot: a press there finds it ready if it still fits.
    */
   release(): void {
-    if (this.live) this.prepared = this.live.knot;
+    if (this.live) this.preparedKnot = this.live.knot;
   }
 
-  /** Whether a still layer is held that a frame on screen was drawn over. */
+  /** The knot of a layer built ahead of a press or released (see prepare, release) and not drawn over since; else null. */
+  get prepared(): number | null {
+    return this.preparedKnot;
+  }
+
+  /** Whether a still layer is held that the frames on screen are drawn over (until release or drop). */
   get holding(): boolean {
     return this.live !== null && this.prepared === null;
   }
 
-  /** Forgets the still layer (the drag ended): the next drag builds a fresh one. */
+  /** Forgets the still layer: the next press builds a fresh one (the canvas is kept for it). */
   drop(): void {
     this.key = "";
     this.knots = [];
     this.palette = null;
     this.live = null;
-    this.prepared = null;
+    this.preparedKnot = null;
+  }
+
+  /** Forgets the still layer and lets its canvas go (none will be used for a while). */
+  free(): void {
+    this.drop();
+    this.canvas = null;
   }
 
   /** Whether the layer built for `live` shows exactly the still part of `scene`. */

@@ -78,6 +78,7 @@ async function dragOnce(browser, url, state, key, ms, warm = 0) {
       await page.waitForTimeout(300);
       await page.mouse.down();
       await moveInCircle(page, c, warm);
+      await page.mouse.move(c.x, c.y); // back where the measured press will be
       await page.mouse.up();
       await page.mouse.move(c.x + 150, c.y + 150);
       await page.waitForTimeout(800);

@@ -298,12 +298,13 @@ test("the motion plot, patched over its still layer while a long chain is dragge
   await page.mouse.up();
   await settle(page);
   const atRest = await pixels();
-  // A fresh render of the same state: another palette rebuilds the layer, and back again.
+  const rest = await stats();
+  // A freshly built layer for the same state: another palette rebuilds it, and back again.
   await page.emulateMedia({ colorScheme: "dark" });
   await settle(page);
   await page.emulateMedia({ colorScheme: "light" });
   await settle(page);
-  expect((await stats()).motionBuilds).toBeGreaterThan(during.motionBuilds);
+  expect((await stats()).motionBuilds - rest.motionBuilds).toBe(2);
   const fresh = await pixels();
   expect(atRest.length).toBe(fresh.length);
   let differing = 0;
@@ -335,5 +336,40 @@ test("resting the pointer on a long chain's handle builds the still layer before
   await page.mouse.up();
   await settle(page);
   expect((await getState(page)).knots[60].p).not.toEqual(knots[60].p);
+  watch.expectClean();
+});
+
+test("a long chain's still layer is built once per knot dragged: kept for the same knot, and ready for the next one pointed at", async ({ page }) => {
+  const watch = watchErrors(page);
+  const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.5, 3 * Math.sin(i * 0.3)], v: [0.5, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
+  expect(await setState(page, { version: 1, mode: "piecewise", knots })).toBeNull();
+  await page.getByRole("button", { name: "Fit" }).click();
+  await settle(page);
+  const el = page.locator("quintic-hermite-applet");
+  const builds = async () => (await el.evaluate((host) => (host as unknown as { drawStats(): { stillBuilds: number } }).drawStats())).stillBuilds;
+  // Points at a knot's position, rests there, drags it; returns the layers built meanwhile, and
+  // those built while resting (before the press).
+  const dragKnot = async (k: number, dx: number): Promise<[number, number]> => {
+    const at = await handleCenter(page, `knot ${k} position`);
+    const b0 = await builds();
+    await page.mouse.move(at.x, at.y);
+    await page.waitForTimeout(400);
+    const b1 = await builds();
+    await page.mouse.down();
+    await page.mouse.move(at.x + dx, at.y + 15, { steps: 6 });
+    await page.mouse.up();
+    await settle(page);
+    await page.waitForTimeout(500); // the picture settles in full
+    return [(await builds()) - b0, b1 - b0];
+  };
+  const [first] = await dragKnot(60, 25);
+  expect(first, "one layer for the first drag").toBe(1);
+  // After a drag the dragged handle keeps the focus; the next knot's layer, built while the
+  // pointer rests on it, must be the one its drag uses (the focus moves to it at the press).
+  const [second, secondAtRest] = await dragKnot(120, -25);
+  expect([second, secondAtRest], "the second knot's layer was built while resting, and only then").toEqual([1, 1]);
+  const [again] = await dragKnot(120, 20);
+  expect(again, "the same knot again: its layer is kept").toBe(0);
+  expect((await getState(page)).knots[120].p).not.toEqual(knots[120].p);
   watch.expectClean();
 });

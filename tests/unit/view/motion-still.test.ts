@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { QuinticSpline, type Knot } from "../../../src/core/index";
-import { changedSegments, nearStrips, panelBand, rescaledPanels, sameFrame, stripsOf } from "../../../src/element/motion-still";
+import { changedSegments, nearStrips, panelBand, rescaledPanels, stripsOf } from "../../../src/element/motion-still";
 import { drawMotionBase, motionPlotModel } from "../../../src/view/draw-motion-plot";
 import { lightPalette } from "../../../src/view/palette";
 import { recordingCtx } from "./fake-ctx";
@@ -27,14 +27,14 @@ describe("the motion plot drawn in parts", () => {
 
   it("shares a frame only with the same t range, sampling and scales", () => {
     const a = motionPlotModel(opts(knots(10)));
-    expect(sameFrame(a, motionPlotModel(opts(knots(10, 6), { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 3, step })) })))).toBe(false);
-    expect(sameFrame(a, motionPlotModel(opts(knots(10))))).toBe(true);
+    expect(rescaledPanels(a, motionPlotModel(opts(knots(10, 6), { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 3, step })) })))).toEqual([0, 1, 2, 3]);
+    expect(rescaledPanels(a, motionPlotModel(opts(knots(10))))).toEqual([]);
     // The last knot's time typed later: one segment's samples change, but every x moves.
     const later = knots(10).map((kn, i) => (i === 10 ? { ...kn, t: 10.5 } : kn));
     const b = motionPlotModel(opts(later, { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 10, step })) }));
     const held = motionPlotModel(opts(knots(10), { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 10, step })) }));
     expect(changedSegments(held, b)).toEqual([9]);
-    expect(sameFrame(held, b)).toBe(false);
+    expect(rescaledPanels(held, b)).toBeNull();
   });
 
   it("finds the segments whose samples changed: the two next to a moved knot", () => {
@@ -69,7 +69,8 @@ describe("the motion plot drawn in parts", () => {
     const a = motionPlotModel(opts(knots(10)));
     const floor = a.panels.map(({ vmax, step }, k) => (k === 2 ? { vmax: vmax * 3, step } : { vmax, step }));
     expect(rescaledPanels(a, motionPlotModel(opts(knots(10), { floor })))).toEqual([2]);
-    expect(rescaledPanels(a, motionPlotModel(opts(knots(10, 4))))).toEqual(rescaledPanels(a, motionPlotModel(opts(knots(10, 4)))));
+    const two = a.panels.map(({ vmax, step }, k) => (k === 0 || k === 3 ? { vmax: vmax * 2, step: step * 2 } : { vmax, step }));
+    expect(rescaledPanels(a, motionPlotModel(opts(knots(10), { floor: two })))).toEqual([0, 3]);
     expect(rescaledPanels(a, a)).toEqual([]);
     const later = knots(10).map((kn, i) => (i === 10 ? { ...kn, t: 10.5 } : kn));
     expect(rescaledPanels(a, motionPlotModel(opts(later)))).toBeNull();
