@@ -272,13 +272,19 @@ for (const [segments, dx] of [[200, 0.5], [40, 2]] as const) {
   });
 }
 
+/** Shows a 200-segment chain (a sine-like wave), fitted to the view; returns its knots. */
+async function showLongChain(page: Page, extra: Record<string, unknown> = {}): Promise<Knot[]> {
+  const knots = Array.from({ length: 201 }, (_, i): Knot => ({ t: i, p: [i * 0.5, 3 * Math.sin(i * 0.3)], v: [0.5, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
+  expect(await setState(page, { version: 1, mode: "piecewise", knots, ...extra })).toBeNull();
+  await page.getByRole("button", { name: "Fit" }).click();
+  await settle(page);
+  return knots;
+}
+
 test("the motion plot, patched over its still layer while a long chain is dragged, is a full render again at rest", async ({ page }) => {
   const watch = watchErrors(page);
   // 200 segments: the plot's panels are drawn as dense bands; a drag grows their scales.
-  const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.5, 3 * Math.sin(i * 0.3)], v: [0.5, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
-  expect(await setState(page, { version: 1, mode: "piecewise", knots, motion: true, t: 100.5 })).toBeNull();
-  await page.getByRole("button", { name: "Fit" }).click();
-  await settle(page);
+  await showLongChain(page, { motion: true, t: 100.5 });
   const el = page.locator("quintic-hermite-applet");
   const stats = () => el.evaluate((host) => (host as unknown as { drawStats(): { motionBuilds: number; motionRepaints: number } }).drawStats());
   const pixels = () =>
@@ -315,10 +321,7 @@ test("the motion plot, patched over its still layer while a long chain is dragge
 
 test("resting the pointer on a long chain's handle builds the still layer before the press, and the drag uses it", async ({ page }) => {
   const watch = watchErrors(page);
-  const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.5, 3 * Math.sin(i * 0.3)], v: [0.5, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
-  expect(await setState(page, { version: 1, mode: "piecewise", knots, motion: true })).toBeNull();
-  await page.getByRole("button", { name: "Fit" }).click();
-  await settle(page);
+  const knots = await showLongChain(page, { motion: true });
   const el = page.locator("quintic-hermite-applet");
   const stats = () => el.evaluate((host) => (host as unknown as { drawStats(): { layered: number; stillBuilds: number } }).drawStats());
   const from = await handleCenter(page, "knot 60 position");
@@ -341,10 +344,7 @@ test("resting the pointer on a long chain's handle builds the still layer before
 
 test("a long chain's still layer is built once per knot dragged: kept for the same knot, and ready for the next one pointed at", async ({ page }) => {
   const watch = watchErrors(page);
-  const knots = Array.from({ length: 201 }, (_, i) => ({ t: i, p: [i * 0.5, 3 * Math.sin(i * 0.3)], v: [0.5, 0.9 * Math.cos(i * 0.3)], a: [0, -0.27 * Math.sin(i * 0.3)] }));
-  expect(await setState(page, { version: 1, mode: "piecewise", knots })).toBeNull();
-  await page.getByRole("button", { name: "Fit" }).click();
-  await settle(page);
+  const knots = await showLongChain(page);
   const el = page.locator("quintic-hermite-applet");
   const builds = async () => (await el.evaluate((host) => (host as unknown as { drawStats(): { stillBuilds: number } }).drawStats())).stillBuilds;
   // Points at a knot's position, rests there, drags it; returns the layers built meanwhile, and
