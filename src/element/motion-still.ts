@@ -5,6 +5,8 @@ import { blit, offscreen } from "./offscreen";
 /** Past this share of the segments changed, the still layer is rebuilt rather than patched. */
 const REBUILD_SHARE = 0.25;
 
+let warmed = false;
+
 /**
  * The motion plot's still layer: the plot without titles and cursor, rendered into an offscreen
  * canvas. A frame blits it, redraws the x-strips of the segments whose samples changed since
@@ -78,6 +80,16 @@ export class MotionStill {
     this.size = `${o.width}x${o.height}@${dpr}`;
     this.patched = false;
     this.builds++;
+    if (!warmed && m.panels[0].pieces.length > 1) {
+      // Once per page: the drawing a drag's frames do over the layer (strips, a panel on its
+      // own), done where no one sees it (1 × 1 px), so it is compiled before the first drag.
+      warmed = true;
+      const scratch = offscreen(null, 1, 1, 1);
+      if (scratch) {
+        drawMotionBase(scratch.ctx, o, m, nearStrips(stripsOf([0], m, o.spline.knots), m, o.spline.knots));
+        drawMotionBase(scratch.ctx, o, m, undefined, (k) => k === 0);
+      }
+    }
     return true;
   }
 

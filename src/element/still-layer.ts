@@ -6,6 +6,8 @@ import type { Palette } from "../view/palette";
 import { renderScene, type Scene, type ScenePieces } from "../view/render-scene";
 import { blit, offscreen } from "./offscreen";
 
+let warmed = false;
+
 /**
  * The still layer of a long chain's drag (see render-region.ts): everything but the dragged
  * knot's parts, rendered once into an offscreen canvas — ahead of the press (prepare) or when
@@ -66,7 +68,18 @@ export class StillLayer {
    */
   prepare(scene: Scene, pieces: ScenePieces, knot: number): void {
     if (scene.showLegend || (scene.overlays?.length ?? 0) > 0) return;
-    if (this.ensure(scene, liveParts(knot, pieces.quintic.length))) this.preparedKnot = knot;
+    if (!this.ensure(scene, liveParts(knot, pieces.quintic.length))) return;
+    if (!warmed) {
+      // Once per page: one layered frame drawn where no one sees it (1 × 1 px), so the code a
+      // drag runs is compiled now and not in the page's first drag.
+      warmed = true;
+      const scratch = offscreen(null, 1, 1, 1);
+      if (scratch) {
+        this.draw(scratch.ctx, scene, pieces, knot);
+        this.frames--;
+      }
+    }
+    this.preparedKnot = knot;
   }
 
   /**
