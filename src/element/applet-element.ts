@@ -375,8 +375,8 @@ export class QuinticHermiteApplet extends HTMLElement {
       if (!this.stillLayer.draw(ctx, scene, pieces, pressed)) {
         // Forget a drag's layer, but keep one built ahead of a press (it is checked at the press);
         // where no layer may be used (segment mode, a short chain, overlays), free its memory.
-        if (pressed === undefined) this.stillLayer.free();
-        else if (this.stillLayer.prepared === null) this.stillLayer.drop();
+        if (pressed === undefined && this.machine.kind === "idle") this.stillLayer.free();
+        else if (this.stillLayer.prepared === null || pressed === undefined) this.stillLayer.drop();
         renderScene(ctx, scene);
       } else if (pressed === null) {
         this.settleStage();
@@ -423,7 +423,9 @@ export class QuinticHermiteApplet extends HTMLElement {
       const now = this.hovered;
       const ctx = this.stage.context();
       if (!now || now.knot !== h.knot || now.path !== undefined || h.knot >= this.state.knots.length || this.machine.kind !== "idle" || !ctx) return;
-      // The scene as the press will see it: a drag focuses the handle it moves (see drag-start).
+      // The scene as the drag will see it: drag-start focuses the handle it moves. (The press
+      // frame sees no handle focused, the stage having taken the focus, which for the layer's
+      // key is the same: the focus is on this knot's own handle either way.)
       const focused = this.focused;
       this.focused = now;
       try {

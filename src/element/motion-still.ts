@@ -80,15 +80,17 @@ export class MotionStill {
     this.size = `${o.width}x${o.height}@${dpr}`;
     this.patched = false;
     this.builds++;
-    if (!warmed && m.panels[0].pieces.length > 1) {
-      // Once per page: the drawing a drag's frames do over the layer (strips, a panel on its
-      // own), done where no one sees it (1 × 1 px), so it is compiled before the first drag.
+    if (!warmed && m.panels[0].pieces.length * REBUILD_SHARE >= 2) {
+      // Once per page, for a chain long enough to be patched in strips: the drawing a drag's
+      // frames do over the layer (strips, a panel on its own), done where no one sees it
+      // (1 × 1 px) in a task of its own, so it is compiled before the first drag.
       warmed = true;
-      const scratch = offscreen(null, 1, 1, 1);
-      if (scratch) {
+      setTimeout(() => {
+        const scratch = offscreen(null, 1, 1, 1);
+        if (!scratch) return;
         drawMotionBase(scratch.ctx, o, m, nearStrips(stripsOf([0], m, o.spline.knots), m, o.spline.knots));
         drawMotionBase(scratch.ctx, o, m, undefined, (k) => k === 0);
-      }
+      }, 0);
     }
     return true;
   }

@@ -7,6 +7,8 @@ import { renderScene, type Scene, type ScenePieces } from "../view/render-scene"
 import { blit, offscreen } from "./offscreen";
 
 let warmed = false;
+/** Side of the scratch canvas the drag's drawing is first run on (CSS px). */
+const WARM_PX = 300;
 
 /**
  * The still layer of a long chain's drag (see render-region.ts): everything but the dragged
@@ -69,17 +71,20 @@ export class StillLayer {
   prepare(scene: Scene, pieces: ScenePieces, knot: number): void {
     if (scene.showLegend || (scene.overlays?.length ?? 0) > 0) return;
     if (!this.ensure(scene, liveParts(knot, pieces.quintic.length))) return;
+    this.preparedKnot = knot;
     if (!warmed) {
-      // Once per page: one layered frame drawn where no one sees it (1 × 1 px), so the code a
-      // drag runs is compiled now and not in the page's first drag.
+      // Once per page: one layered frame drawn where no one sees it, so the code a drag runs is
+      // compiled now and not in the page's first drag. The scratch canvas is as large as a
+      // GPU-backed one (a tiny canvas is kept in software, and copying the layer onto it would
+      // read the layer back from the GPU).
       warmed = true;
-      const scratch = offscreen(null, 1, 1, 1);
-      if (scratch) {
-        this.draw(scratch.ctx, scene, pieces, knot);
-        this.frames--;
+      const scratch = offscreen(null, WARM_PX, WARM_PX, 1);
+      try {
+        if (scratch && this.draw(scratch.ctx, scene, pieces, knot)) this.frames--;
+      } finally {
+        this.preparedKnot = knot;
       }
     }
-    this.preparedKnot = knot;
   }
 
   /**

@@ -349,11 +349,15 @@ test("a long chain's still layer is built once per knot dragged: kept for the sa
   const builds = async () => (await el.evaluate((host) => (host as unknown as { drawStats(): { stillBuilds: number } }).drawStats())).stillBuilds;
   // Points at a knot's position, rests there, drags it; returns the layers built meanwhile, and
   // those built while resting (before the press).
+  let lastKnot = -1;
   const dragKnot = async (k: number, dx: number): Promise<[number, number]> => {
     const at = await handleCenter(page, `knot ${k} position`);
     const b0 = await builds();
     await page.mouse.move(at.x, at.y);
-    await page.waitForTimeout(400);
+    // Resting: a layer is built unless the kept one fits; either way wait out the build.
+    await page.waitForTimeout(300);
+    if (k !== lastKnot) await expect.poll(builds).toBeGreaterThan(b0);
+    lastKnot = k;
     const b1 = await builds();
     await page.mouse.down();
     await page.mouse.move(at.x + dx, at.y + 15, { steps: 6 });

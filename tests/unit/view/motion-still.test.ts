@@ -25,7 +25,7 @@ describe("the motion plot drawn in parts", () => {
     });
   });
 
-  it("shares a frame only with the same t range, sampling and scales", () => {
+  it("a frame is shared only with the same t range and sampling; the scales say which panels differ", () => {
     const a = motionPlotModel(opts(knots(10)));
     expect(rescaledPanels(a, motionPlotModel(opts(knots(10, 6), { floor: a.panels.map(({ vmax, step }) => ({ vmax: vmax * 3, step })) })))).toEqual([0, 1, 2, 3]);
     expect(rescaledPanels(a, motionPlotModel(opts(knots(10))))).toEqual([]);
