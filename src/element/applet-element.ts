@@ -13,7 +13,7 @@ import { fitView } from "../model/fit-view";
 import { History as UndoHistory } from "../model/history";
 import { lightPalette, darkPalette } from "../view/palette";
 import type { Palette } from "../view/palette";
-import { renderScene, type Scene, type ScenePieces } from "../view/render-scene";
+import { renderScene, type Scene } from "../view/render-scene";
 import { SegmentSampler } from "../view/segment-pieces";
 import type { HandleSprite } from "../view/draw-handles";
 import { panView, toScreen, toWorld, viewportFromView, visibleView, zoomView } from "../view/viewport";
@@ -370,9 +370,9 @@ export class QuinticHermiteApplet extends HTMLElement {
       const vp = this.viewport();
       const sprites = this.sprites(vp);
       this.syncHandleButtons(vp, sprites);
-      const { scene, pieces } = this.scene(vp, sprites);
+      const scene = this.scene(vp, sprites);
       const pressed = this.pressedChainKnot(scene);
-      if (!this.stillLayer.draw(ctx, scene, pieces, pressed)) {
+      if (!this.stillLayer.draw(ctx, scene, pressed)) {
         // Forget a drag's layer, but keep one built ahead of a press (it is checked at the press);
         // where no layer may be used (segment mode, a short chain, overlays), free its memory.
         if (pressed === undefined && this.machine.kind === "idle") this.stillLayer.free();
@@ -386,13 +386,12 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.panels.draw(this.machine.kind !== "idle" || this.player.playing);
   }
 
-  /** The canvas's scene for viewport `vp` with handles `sprites`, and the curve pieces it draws. */
-  private scene(vp: Viewport, sprites: HandleSprite[]): { scene: Scene; pieces: ScenePieces } {
+  /** The canvas's scene for viewport `vp` with handles `sprites` (its curve pieces kept between frames). */
+  private scene(vp: Viewport, sprites: HandleSprite[]): Scene {
     const palette = this.palette();
     const spline = this.spline();
     const cubic = this.cubic();
-    const pieces = { quintic: this.quinticPieces.pieces(spline, vp), cubic: cubic && this.cubicPieces.pieces(cubic, vp) };
-    const scene: Scene = {
+    return {
       viewport: vp,
       palette,
       backdrop: this.backdrop.get(vp, palette),
@@ -403,9 +402,8 @@ export class QuinticHermiteApplet extends HTMLElement {
       cursorVectors: this.player.playing || this.state.motion,
       overlays: this.overlayLayers(vp, palette),
       piecewise: this.state.mode === "piecewise",
-      pieces,
+      pieces: { quintic: this.quinticPieces.pieces(spline, vp), cubic: cubic && this.cubicPieces.pieces(cubic, vp) },
     };
-    return { scene, pieces };
   }
 
   /**
@@ -430,8 +428,8 @@ export class QuinticHermiteApplet extends HTMLElement {
       this.focused = now;
       try {
         const vp = this.viewport();
-        const { scene, pieces } = this.scene(vp, this.sprites(vp));
-        if (this.pressedChainKnot(scene) === null) this.stillLayer.prepare(scene, pieces, h.knot);
+        const scene = this.scene(vp, this.sprites(vp));
+        if (this.pressedChainKnot(scene) === null) this.stillLayer.prepare(scene, h.knot);
       } finally {
         this.focused = focused;
       }

@@ -192,7 +192,8 @@ export class SidePanels {
 
   /**
    * Draws the plots; called inside the applet's animation frame. `live`: a gesture is under way
-   * or about to start (a press), or playback runs — the motion plot may draw over its still layer.
+   * or about to start (a press), or playback runs — the motion plot's still layer is patched
+   * rather than rebuilt, and its scales only grow (see MotionPanel.draw).
    */
   draw(live = false): void {
     this.basis.draw();

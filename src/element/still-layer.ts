@@ -3,7 +3,7 @@ import { handleKey } from "../model/handles";
 import { snapToPixels } from "../view/box";
 import { isLiveSprite, liveParts, liveRegion, regionSelection, stillSelection, type LiveParts } from "../view/render-region";
 import type { Palette } from "../view/palette";
-import { renderScene, type Scene, type ScenePieces } from "../view/render-scene";
+import { renderScene, scenePieces, type Scene } from "../view/render-scene";
 import { blit, offscreen } from "./offscreen";
 
 let warmed = false;
@@ -37,8 +37,9 @@ export class StillLayer {
    * or no canvas): then the caller renders in full.
    * The picture equals renderScene(ctx, scene) up to anti-aliasing at redrawn edges.
    */
-  draw(ctx: CanvasRenderingContext2D, scene: Scene, pieces: ScenePieces, knot: number | null | undefined): boolean {
+  draw(ctx: CanvasRenderingContext2D, scene: Scene, knot: number | null | undefined): boolean {
     if (knot === undefined || scene.showLegend || (scene.overlays?.length ?? 0) > 0) return false;
+    const pieces = scenePieces(scene);
     const vp = scene.viewport;
     let still: HTMLCanvasElement | null;
     if (knot === null) {
@@ -68,9 +69,9 @@ export class StillLayer {
    * draw(…, knot) then finds it ready if nothing it shows changed meanwhile. Until then frames
    * without a pressed knot don't use it.
    */
-  prepare(scene: Scene, pieces: ScenePieces, knot: number): void {
+  prepare(scene: Scene, knot: number): void {
     if (scene.showLegend || (scene.overlays?.length ?? 0) > 0) return;
-    if (!this.ensure(scene, liveParts(knot, pieces.quintic.length))) return;
+    if (!this.ensure(scene, liveParts(knot, scenePieces(scene).quintic.length))) return;
     this.preparedKnot = knot;
     if (!warmed) {
       // Once per page: one layered frame drawn where no one sees it, so the code a drag runs is
@@ -80,7 +81,7 @@ export class StillLayer {
       warmed = true;
       const scratch = offscreen(null, WARM_PX, WARM_PX, 1);
       try {
-        if (scratch && this.draw(scratch.ctx, scene, pieces, knot)) this.frames--;
+        if (scratch && this.draw(scratch.ctx, scene, knot)) this.frames--;
       } finally {
         this.preparedKnot = knot;
       }
