@@ -15,20 +15,25 @@ import {
 import type { ControlsMode, Theme } from "../model/attributes";
 import { defaultBasis, defaultKnots } from "../model/defaults";
 import { setBasis, setCubic, setMode, setView } from "../model/commands";
+import { replaceCurve } from "../model/mode";
 import { handleKey } from "../model/handles";
 import type { Result } from "../model/result";
 import type { AppState, HandleId, Mode } from "../model/state";
-import { setFlag, setText } from "./dom";
+import { setFlag, setText } from "../dom/elements";
 
 /** The attributes the element reads; all optional and live. */
 export const OBSERVED_ATTRIBUTES = ["handles", "knots", "mode", "basis", "cubic", "readonly", "locked", "controls", "view", "theme"];
 
-/** What the attribute layer needs from the element. */
+/** What the attribute layer needs from the element, as closures (like PanelHost). */
 export interface AttributeHost {
-  currentState(): AppState;
-  replaceState(next: AppState, opts?: { fit?: boolean }): void;
+  /** The current state (read only). */
+  state(): AppState;
+  /** Replaces the state: no undo step, no event; `fit` re-frames the view on it. */
+  replace(next: AppState, opts?: { fit?: boolean }): void;
+  /** Theme and options changed: restyle and redraw. */
   optionsChanged(): void;
-  getAttribute(name: string): string | null;
+  /** The element's attribute `name`, or null. */
+  attribute(name: string): string | null;
 }
 
 /** A curve read from the `handles` or `knots` attribute. */
@@ -59,29 +64,29 @@ export class AttributeConfig {
   /** Applies one attribute's new value (null: removed → default). */
   apply(name: string, value: string | null): void {
     this.errors.delete(name);
-    const s = this.host.currentState();
+    const s = this.host.state();
     switch (name) {
       case "handles":
       case "knots":
         this.applyCurve(name, value);
         break;
       case "mode":
-        this.host.replaceState(setMode(s, this.modeAttr(this.host.getAttribute("knots") !== null ? "piecewise" : "segment", true)), {
+        this.host.replace(setMode(s, this.modeAttr(this.host.attribute("knots") !== null ? "piecewise" : "segment", true)), {
           fit: this.autoFit(),
         });
         break;
       case "basis": {
         const quintic = this.read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
-        this.host.replaceState(setBasis(s, { quintic }));
+        this.host.replace(setBasis(s, { quintic }));
         break;
       }
       case "cubic":
-        this.host.replaceState(setCubic(s, this.read(name, value, parseCubicAttr) ?? false));
+        this.host.replace(setCubic(s, this.read(name, value, parseCubicAttr) ?? false));
         break;
       case "view": {
         const view = this.read(name, value, parseViewAttr);
-        if (view) this.host.replaceState(setView(s, view));
-        else this.host.replaceState(s, { fit: true });
+        if (view) this.host.replace(setView(s, view));
+        else this.host.replace(s, { fit: true });
         break;
       }
       case "readonly":
@@ -110,14 +115,12 @@ export class AttributeConfig {
    * A present `mode` attribute applies on top (knots + mode="segment" edits the first segment).
    */
   private applyCurve(name: "handles" | "knots", value: string | null): void {
-    const s = this.host.currentState();
+    const s = this.host.state();
     const other = name === "handles" ? "knots" : "handles";
-    const curve = this.curve(name, value, true) ?? this.curve(other, this.host.getAttribute(other), false);
+    const curve = this.curve(name, value, true) ?? this.curve(other, this.host.attribute(other), false);
     const mode = curve?.mode ?? "segment";
     const knots = curve?.knots ?? defaultKnots();
-    const t = clampT(s.t, knots[0].t, knots[knots.length - 1].t);
-    const next: AppState = { ...s, mode, chain: null, knots, t };
-    this.host.replaceState(setMode(next, this.modeAttr(mode, false)), { fit: this.autoFit() });
+    this.host.replace(setMode(replaceCurve(s, mode, knots), this.modeAttr(mode, false)), { fit: this.autoFit() });
   }
 
   /** The curve an attribute describes; a bad value is recorded as an error only when `report`. */
@@ -133,14 +136,14 @@ export class AttributeConfig {
 
   /** The `mode` attribute's mode, or `fallback` when it is absent (or bad). */
   private modeAttr(fallback: Mode, report: boolean): Mode {
-    const value = this.host.getAttribute("mode");
+    const value = this.host.attribute("mode");
     if (value === null) return fallback;
     return (report ? this.read("mode", value, parseModeAttr) : okValue(parseModeAttr(value))) ?? fallback;
   }
 
   /** Re-frame after a curve change unless a valid `view` attribute fixes the view. */
   private autoFit(): boolean {
-    const view = this.host.getAttribute("view");
+    const view = this.host.attribute("view");
     return view === null || !parseViewAttr(view).ok;
   }
 
@@ -162,8 +165,4 @@ export class AttributeConfig {
 
 function okValue<T>(r: Result<T>): T | null {
   return r.ok ? r.value : null;
-}
-
-function clampT(t: number, lo: number, hi: number): number {
-  return Math.min(hi, Math.max(lo, t));
 }

@@ -1,6 +1,6 @@
 import { drawBackdrop } from "../view/render-scene";
 import type { Palette } from "../view/palette";
-import type { Viewport } from "../view/viewport";
+import { viewportKey, type Viewport } from "../view/viewport";
 import { offscreen } from "./offscreen";
 
 /**
@@ -14,7 +14,7 @@ export class BackdropLayer {
 
   /** The backdrop for `vp` and `palette`, re-rendered only when one of them changed. */
   get(vp: Viewport, palette: Palette): HTMLCanvasElement | null {
-    const key = `${vp.width}x${vp.height}@${vp.dpr}:${vp.scale}:${vp.originX}:${vp.originY}:${palette.background}:${palette.grid}`;
+    const key = `${viewportKey(vp)}:${palette.background}:${palette.grid}`;
     if (key === this.key && this.canvas) return this.canvas;
     const target = offscreen(this.canvas, vp.width, vp.height, vp.dpr);
     if (!target) return null;

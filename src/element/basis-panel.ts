@@ -1,7 +1,9 @@
 import { basisRole } from "../view/palette";
 import { basisPlotLayout, drawBasisPlot } from "../view/draw-basis-plot";
+import { sizeKey } from "../view/viewport";
 import { setBasis, setCursor, toggleBasisFunction } from "../model/commands";
-import { h, setFlag } from "./dom";
+import { localTau } from "../model/knot-ops";
+import { h, setFlag } from "../dom/elements";
 import { checkbox } from "./layout";
 import type { PanelHost } from "./panel-host";
 import { scrubbable } from "./plot-drag";
@@ -64,7 +66,7 @@ export class BasisPanel {
     }
     const { tau, label } = this.local();
     const palette = this.host.palette();
-    const key = `${this.plot.width}x${this.plot.height}@${this.plot.dpr}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${tau}|${label}`;
+    const key = `${sizeKey(this.plot.width, this.plot.height, this.plot.dpr)}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${tau}|${label}`;
     if (key === this.drawn) return;
     const ctx = this.plot.context();
     if (!ctx) return;
@@ -77,9 +79,7 @@ export class BasisPanel {
     const s = this.host.state();
     const spline = this.host.spline();
     const i = spline.segmentIndex(s.t);
-    const t0 = s.knots[i].t;
-    const t1 = s.knots[i + 1].t;
-    const tau = Math.min(1, Math.max(0, (s.t - t0) / (t1 - t0)));
+    const tau = localTau(s.knots, i, s.t);
     return { tau, label: s.mode === "piecewise" ? `segment ${i} (knots ${i}–${i + 1})` : undefined };
   }
 

@@ -1,7 +1,8 @@
 import { quinticBasis } from "../core/index";
 import { setCursor } from "../model/commands";
+import { localTau } from "../model/knot-ops";
 import { niceStep } from "../view/nice-step";
-import { h, setText } from "./dom";
+import { h, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
 
 /** About this many slider steps over the curve, each a round 1, 2 or 5 × 10^k. */
@@ -45,7 +46,7 @@ export class CursorPanel {
     const [x, y] = spline.point(s.t);
     setText(this.point, `c(t) = (${x.toFixed(3)}, ${y.toFixed(3)})`);
     const i = spline.segmentIndex(s.t);
-    const tau = Math.min(1, Math.max(0, (s.t - s.knots[i].t) / (s.knots[i + 1].t - s.knots[i].t)));
+    const tau = localTau(s.knots, i, s.t);
     const hs = quinticBasis(tau);
     const names = ["p0", "v0", "a0", "a1", "v1", "p1"];
     setText(this.weights, hs.map((v, k) => `H${k} = ${v.toFixed(3)} (${names[k]})`).join(" · "));

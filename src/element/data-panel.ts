@@ -3,7 +3,7 @@ import { moveHandle, setKnotTime, setKnotValue } from "../model/commands";
 import { handleIds, handleLabel, handlePosition } from "../model/handles";
 import { parseNumberInput } from "../model/number-input";
 import type { AppState, HandleId } from "../model/state";
-import { h, setFlag } from "./dom";
+import { h, setFlag } from "../dom/elements";
 import { NumberGrid } from "./number-grid";
 import type { NumberField, NumberRow } from "./number-grid";
 import type { PanelHost } from "./panel-host";

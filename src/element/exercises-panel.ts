@@ -1,4 +1,4 @@
-import { h } from "./dom";
+import { h } from "../dom/elements";
 import { ChallengesSection } from "./exercises/challenges-section";
 import { FilesSection } from "./exercises/files-section";
 import { IntervalSection } from "./exercises/interval-section";

@@ -1,4 +1,4 @@
-import { h, setText } from "./dom";
+import { h, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
 
 const SUPERSCRIPTS = ["", "", "²", "³", "⁴", "⁵"];

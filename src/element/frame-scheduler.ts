@@ -1,9 +1,15 @@
 /**
- * Coalesces redraw requests into at most one callback per animation frame, and none when
- * nothing asked for one. `request()` is cheap to call on every pointer move.
+ * The applet's one animation-frame loop: coalesces redraw requests into at most one draw per
+ * frame, and none when nothing asked for one. `request()` is cheap to call on every pointer
+ * move. An animation (playback) registers a tick that runs at the start of each frame, before
+ * the draw, for as long as it keeps asking for frames. Paused (the element is disconnected),
+ * nothing runs, and requests wait for resume().
  */
 export class FrameScheduler {
   private pending = 0;
+  private paused = false;
+  private waiting = false;
+  private tick: ((now: number) => void) | null = null;
   /** Frames actually drawn (for tests and benchmarks). */
   frames = 0;
 
@@ -11,15 +17,32 @@ export class FrameScheduler {
 
   /** Ask for one draw at the next animation frame (idempotent until it runs). */
   request(): void {
+    if (this.paused) {
+      this.waiting = true;
+      return;
+    }
     if (this.pending) return;
-    this.pending = requestAnimationFrame(() => {
+    this.pending = requestAnimationFrame((now) => {
       this.pending = 0;
       this.frames++;
+      // The tick commits its step, which asks for the next frame: the loop goes on by itself.
+      this.tick?.(now);
       this.draw();
     });
   }
 
-  /** Draw now if a frame is pending (e.g. before taking a screenshot or on disconnect). */
+  /** Runs `tick(now)` at the start of every frame from the next on (null: stop). */
+  animate(tick: ((now: number) => void) | null): void {
+    this.tick = tick;
+    if (tick) this.request();
+  }
+
+  /** Whether an animation tick is registered. */
+  get animating(): boolean {
+    return this.tick !== null;
+  }
+
+  /** Draw now if a frame is pending (e.g. before taking a screenshot). */
   flush(): void {
     if (!this.pending) return;
     cancelAnimationFrame(this.pending);
@@ -28,9 +51,20 @@ export class FrameScheduler {
     this.draw();
   }
 
-  /** Drop a pending frame. */
-  cancel(): void {
-    if (this.pending) cancelAnimationFrame(this.pending);
+  /** Drops a pending frame and runs nothing until resume(). */
+  pause(): void {
+    if (this.pending) {
+      cancelAnimationFrame(this.pending);
+      this.waiting = true;
+    }
     this.pending = 0;
+    this.paused = true;
+  }
+
+  /** Runs again; a frame asked for while paused is drawn next. */
+  resume(): void {
+    this.paused = false;
+    if (this.waiting || this.tick) this.request();
+    this.waiting = false;
   }
 }

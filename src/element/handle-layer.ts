@@ -1,6 +1,6 @@
 import type { Vec2 } from "../core/index";
 import type { HandleId } from "../model/state";
-import { h } from "./dom";
+import { h } from "../dom/elements";
 
 /** One focusable handle as the layer shows it. */
 export interface HandleView {

@@ -1,4 +1,4 @@
-import { h } from "./dom";
+import { h } from "../dom/elements";
 
 /** The element's shadow DOM, built once, with references to the parts the code drives. */
 export interface Layout {

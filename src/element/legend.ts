@@ -1,4 +1,4 @@
-import { h } from "./dom";
+import { h } from "../dom/elements";
 
 const SVG = "http://www.w3.org/2000/svg";
 

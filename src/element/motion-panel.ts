@@ -1,7 +1,7 @@
 import { knotJumps } from "../core/jumps";
 import { setCursor } from "../model/commands";
-import { drawMotionPlot, motionPlotLayout, motionPlotModel } from "../view/draw-motion-plot";
-import { h, setFlag, setText } from "./dom";
+import { QuantileMemo, drawMotionPlot, motionPlotLayout, motionPlotModel } from "../view/draw-motion-plot";
+import { h, setFlag, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
 import { scrubbable } from "./plot-drag";
 import { MotionStill } from "./motion-still";
@@ -23,6 +23,7 @@ export class MotionPanel {
   /** The table's cells as last rendered, so an unchanged readout costs no DOM work. */
   private shown = "";
   private readonly still = new MotionStill();
+  private readonly memo = new QuantileMemo();
   private liveScales: { vmax: number; step: number }[] | null = null;
 
   constructor(private readonly host: PanelHost, requestDraw: () => void) {
@@ -75,7 +76,7 @@ export class MotionPanel {
     // at rest each panel is scaled to its own maximum again.
     const floor = live ? this.liveScales : null;
     const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.spline(), t: this.host.state().t, floor: floor ?? undefined };
-    const m = motionPlotModel(o);
+    const m = motionPlotModel(o, this.memo);
     this.liveScales = live ? m.panels.map(({ vmax, step }) => ({ vmax, step })) : null;
     if (this.still.draw(ctx, o, m, this.plot.dpr, !live)) return;
     this.still.drop();

@@ -1,11 +1,10 @@
 import type { Palette } from "../view/palette";
 import { drawMotionBase, drawMotionTop, type MotionPlotModel, type MotionPlotOptions } from "../view/draw-motion-plot";
+import { sizeKey } from "../view/viewport";
 import { blit, offscreen } from "./offscreen";
 
 /** Past this share of the segments changed, the still layer is rebuilt rather than patched. */
 const REBUILD_SHARE = 0.25;
-
-let warmed = false;
 
 /**
  * The motion plot's still layer: the plot without titles and cursor, rendered into an offscreen
@@ -24,6 +23,8 @@ export class MotionStill {
   private size = "";
   /** Whether a panel was repainted since the build (the layer then equals a build only up to anti-aliasing). */
   private patched = false;
+  /** Whether the drawing a drag does over the layer has been run once, unseen (see build). */
+  private warmed = false;
   /** Layers built and panels repainted so far (for tests). */
   builds = 0;
   repaints = 0;
@@ -67,7 +68,7 @@ export class MotionStill {
   }
 
   private fits(o: MotionPlotOptions, dpr: number): boolean {
-    return !!this.model && !!this.canvas && this.palette === o.palette && this.size === `${o.width}x${o.height}@${dpr}`;
+    return !!this.model && !!this.canvas && this.palette === o.palette && this.size === sizeKey(o.width, o.height, dpr);
   }
 
   private build(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
@@ -77,14 +78,14 @@ export class MotionStill {
     drawMotionBase(target.ctx, o, m);
     this.model = m;
     this.palette = o.palette;
-    this.size = `${o.width}x${o.height}@${dpr}`;
+    this.size = sizeKey(o.width, o.height, dpr);
     this.patched = false;
     this.builds++;
-    if (!warmed && m.panels[0].pieces.length * REBUILD_SHARE >= 2) {
-      // Once per page, for a chain long enough to be patched in strips: the drawing a drag's
+    if (!this.warmed && m.panels[0].pieces.length * REBUILD_SHARE >= 2) {
+      // Once per layer (one per applet), for a chain long enough to be patched in strips: the drawing a drag's
       // frames do over the layer (strips, a panel on its own), done where no one sees it
       // (1 × 1 px) in a task of its own, so it is compiled before the first drag.
-      warmed = true;
+      this.warmed = true;
       setTimeout(() => {
         const scratch = offscreen(null, 1, 1, 1);
         if (!scratch) return;

@@ -1,4 +1,4 @@
-import { h, setText } from "./dom";
+import { h, setText } from "../dom/elements";
 
 let gridCount = 0;
 

@@ -1,9 +1,8 @@
 import type { QuinticSpline } from "../core/index";
 import type { AppState, HandleId } from "../model/state";
+import type { CommitKind } from "../model/commit";
 import type { Palette } from "../view/palette";
 
-/** How a state change is reported: `input` while it happens, `change` when an edit ends. */
-export type CommitKind = "input" | "change" | "silent";
 
 /** What a panel may read from and ask of the applet; panels never hold state of their own. */
 export interface PanelHost {

@@ -4,19 +4,24 @@ import type { PanelHost } from "./panel-host";
 
 /**
  * "Play": runs the t cursor from start to end over state.play.duration seconds (looping if
- * state.play.loop), one step per animation frame, starting from where the cursor is. Under
- * prefers-reduced-motion nothing moves by itself: Play is unavailable and the t slider remains.
+ * state.play.loop), one step per animation frame of the applet's frame loop (`animate`),
+ * starting from where the cursor is. Under prefers-reduced-motion nothing moves by itself: Play
+ * is unavailable and the t slider remains.
  */
 export class Player {
-  private frame = 0;
+  private active = false;
   private startedAt = 0;
   private readonly reduced = globalThis.matchMedia?.("(prefers-reduced-motion: reduce)") ?? null;
 
-  constructor(private readonly host: PanelHost, private readonly onChange: () => void) {}
+  constructor(
+    private readonly host: PanelHost,
+    private readonly onChange: () => void,
+    private readonly animate: (tick: ((now: number) => void) | null) => void,
+  ) {}
 
   /** Whether the cursor is being played. */
   get playing(): boolean {
-    return this.frame !== 0;
+    return this.active;
   }
 
   /** Whether the reader asked for reduced motion (then Play does nothing). */
@@ -36,14 +41,19 @@ export class Player {
     const spline = this.host.spline();
     const t = s.t >= spline.end ? spline.start : s.t;
     this.startedAt = performance.now() - 1000 * playbackElapsed(t, spline.start, spline.end, s.play.duration);
-    this.frame = requestAnimationFrame(this.tick);
+    this.active = true;
+    this.animate(this.tick);
     this.onChange();
   }
 
   stop(): void {
     if (!this.playing) return;
-    cancelAnimationFrame(this.frame);
-    this.frame = 0;
+    this.finish();
+  }
+
+  private finish(): void {
+    this.active = false;
+    this.animate(null);
     this.host.commit(this.host.state(), "change");
     this.onChange();
   }
@@ -53,12 +63,6 @@ export class Player {
     const spline = this.host.spline();
     const { t, done } = playbackT((now - this.startedAt) / 1000, spline.start, spline.end, s.play.duration, s.play.loop);
     this.host.commit(setCursor(s, t), "input");
-    if (done) {
-      this.frame = 0;
-      this.host.commit(this.host.state(), "change");
-      this.onChange();
-      return;
-    }
-    this.frame = requestAnimationFrame(this.tick);
+    if (done) this.finish();
   };
 }

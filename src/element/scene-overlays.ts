@@ -1,11 +1,14 @@
 import { curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls } from "../core/index";
 import type { QuinticSpline } from "../core/index";
 import { figure7Splines } from "../model/motion-commands";
-import type { AppState } from "../model/state";
+import type { AppState, ObstacleState } from "../model/state";
 import type { Ctx2D } from "../view/ctx";
 import { drawComb, drawCurveIntervals, drawMovingParabola, drawObstacles, drawPointMarks } from "../view/draw-overlays";
 import type { Palette } from "../view/palette";
 import { visibleView, type Viewport } from "../view/viewport";
+
+/** No obstacle is hit (the draft rectangle's preview). */
+const NO_HITS: ReadonlySet<number> = new Set();
 
 /** What the overlays found, for the canvas and for readouts. */
 export interface Analysis {
@@ -40,8 +43,8 @@ export class SceneOverlays {
     return this.analysis;
   }
 
-  /** The overlay draw calls for renderScene, in order. */
-  layers(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette): ((ctx: Ctx2D) => void)[] {
+  /** The overlay draw calls for renderScene, in order; `draft` is the obstacle being drawn (drawn last, just the rectangle). */
+  layers(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette, draft: ObstacleState | null = null): ((ctx: Ctx2D) => void)[] {
     const out: ((ctx: Ctx2D) => void)[] = [];
     const a = this.analyse(state, spline);
     if (state.obstacles.length) {
@@ -66,6 +69,8 @@ export class SceneOverlays {
       const controls = parabolaControls(paths, t);
       out.push((ctx) => drawMovingParabola(ctx, paths, parabola, controls, vp, palette));
     }
+    // The rectangle being drawn: no re-analysis of a preview state.
+    if (draft) out.push((ctx) => drawObstacles(ctx, [draft], vp, palette, NO_HITS, 0, state.obstacles.length));
     return out;
   }
 }

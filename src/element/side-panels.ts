@@ -6,7 +6,7 @@ import { ExercisesPanel } from "./exercises-panel";
 import { FormulaPanel } from "./formula-panel";
 import { MotionPanel } from "./motion-panel";
 import { buildLegend, LEGEND_TEXT } from "./legend";
-import { setFlag, setText } from "./dom";
+import { setFlag, setText } from "../dom/elements";
 import type { Layout } from "./layout";
 import type { PanelHost } from "./panel-host";
 

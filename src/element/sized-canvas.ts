@@ -48,9 +48,16 @@ export class SizedCanvas {
     return ctx;
   }
 
-  /** Pointer position in CSS px relative to the canvas content box (borders subtracted). */
+  /**
+   * Pointer position in CSS px relative to the canvas content box (borders subtracted), mapped
+   * through the on-screen scale: a CSS transform or zoom on an ancestor (a slide deck) scales
+   * getBoundingClientRect but not the canvas's own box, so divide by their ratio.
+   */
   pointer(ev: { clientX: number; clientY: number }): [number, number] {
-    const rect = this.canvas.getBoundingClientRect();
-    return [ev.clientX - rect.left - this.canvas.clientLeft, ev.clientY - rect.top - this.canvas.clientTop];
+    const c = this.canvas;
+    const rect = c.getBoundingClientRect();
+    const sx = c.offsetWidth > 0 && rect.width > 0 ? rect.width / c.offsetWidth : 1;
+    const sy = c.offsetHeight > 0 && rect.height > 0 ? rect.height / c.offsetHeight : 1;
+    return [(ev.clientX - rect.left) / sx - c.clientLeft, (ev.clientY - rect.top) / sy - c.clientTop];
   }
 }

@@ -4,9 +4,9 @@ import { snapToPixels } from "../view/box";
 import { isLiveSprite, liveParts, liveRegion, regionSelection, stillSelection, type LiveParts } from "../view/render-region";
 import type { Palette } from "../view/palette";
 import { renderScene, scenePieces, type Scene } from "../view/render-scene";
+import { viewportKey } from "../view/viewport";
 import { blit, offscreen } from "./offscreen";
 
-let warmed = false;
 /** Side of the scratch canvas the drag's drawing is first run on (CSS px). */
 const WARM_PX = 300;
 
@@ -25,6 +25,8 @@ export class StillLayer {
   private palette: Palette | null = null;
   private live: LiveParts | null = null;
   private preparedKnot: number | null = null;
+  /** Whether one layered frame has been drawn unseen, so the drag's code is compiled (see prepare). */
+  private warmed = false;
   /** Still layers built so far, and frames drawn over one (for tests). */
   builds = 0;
   frames = 0;
@@ -73,12 +75,12 @@ export class StillLayer {
     if (scene.showLegend || (scene.overlays?.length ?? 0) > 0) return;
     if (!this.ensure(scene, liveParts(knot, scenePieces(scene).quintic.length))) return;
     this.preparedKnot = knot;
-    if (!warmed) {
-      // Once per page: one layered frame drawn where no one sees it, so the code a drag runs is
+    if (!this.warmed) {
+      // Once per layer (one per applet): one layered frame drawn where no one sees it, so the code a drag runs is
       // compiled now and not in the page's first drag. The scratch canvas is as large as a
       // GPU-backed one (a tiny canvas is kept in software, and copying the layer onto it would
       // read the layer back from the GPU).
-      warmed = true;
+      this.warmed = true;
       const scratch = offscreen(null, WARM_PX, WARM_PX, 1);
       try {
         if (scratch && this.draw(scratch.ctx, scene, knot)) this.frames--;
@@ -147,7 +149,7 @@ export class StillLayer {
     const vp = scene.viewport;
     let sprites = "";
     for (const s of scene.handles) if (!isLiveSprite(s, live)) sprites += `${handleKey(s.id)}${s.label ? `=${s.label}` : ""}${s.locked ? "!" : ""},`;
-    return [vp.width, vp.height, vp.dpr, vp.scale, vp.originX, vp.originY, scene.cubic !== null, scene.piecewise, live.knot, live.segTo, sprites].join("|");
+    return [viewportKey(vp), scene.cubic !== null, scene.piecewise, live.knot, live.segTo, sprites].join("|");
   }
 
   private sameStillKnots(knots: readonly Knot[], live: LiveParts): boolean {

@@ -1,4 +1,4 @@
-import { h } from "../element/dom";
+import { h } from "../dom/elements";
 import type { AppState } from "../model/state";
 import { copyField, copyMessage } from "./clipboard";
 import { elementSnippet, iframeSnippet, MODULE_FILE } from "./snippets";

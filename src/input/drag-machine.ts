@@ -1,6 +1,7 @@
 import type { HandleId } from "../model/state";
 import type { Effect, InputEvent, PointerKind } from "./events";
 import type { Vec2 } from "./types";
+import { startObstacleGesture, stepObstacleGesture, type ObstacleGesture } from "./obstacle-gestures";
 
 /** Movement (CSS px, exclusive) beyond which a press becomes a drag or pan instead of a click. */
 export const CLICK_DISTANCE: Readonly<Record<PointerKind, number>> = { mouse: 3, pen: 3, touch: 6 };
@@ -18,6 +19,9 @@ export interface PinchPointer {
  * - `dragging`: a handle follows the pointer: handleStart + (pointer − start).
  * - `panning`: the view follows the pointer; `last` is where the last pan left off.
  * - `pinching`: two touch pointers that went down on empty space zoom (and pan) the view.
+ * - `drawing`: Draw obstacle is armed and the press began on empty canvas: the rectangle from
+ *   `start` to `end` follows the pointer (see obstacle-gestures.ts).
+ * - `moving-obstacle`: the press began inside obstacle `index`, which follows the pointer.
  */
 export type DragState =
   | { readonly kind: "idle" }
@@ -38,7 +42,8 @@ export type DragState =
       readonly last: Vec2;
     }
   | { readonly kind: "panning"; readonly pointerId: number; readonly pointerType: PointerKind; readonly last: Vec2 }
-  | { readonly kind: "pinching"; readonly a: PinchPointer; readonly b: PinchPointer };
+  | { readonly kind: "pinching"; readonly a: PinchPointer; readonly b: PinchPointer }
+  | ObstacleGesture;
 
 /** The machine's starting state. */
 export const IDLE: DragState = { kind: "idle" };
@@ -73,16 +78,24 @@ export function step(state: DragState, ev: InputEvent): StepResult {
       return stepPanning(state, ev);
     case "pinching":
       return stepPinching(state, ev);
+    case "drawing":
+    case "moving-obstacle":
+      return stepObstacleGesture(state, ev);
   }
 }
 
-const same = (state: DragState): StepResult => ({ state, effects: [] });
+/** No change: the same state, no effects. */
+export const same = (state: DragState): StepResult => ({ state, effects: [] });
 
 function stepIdle(ev: InputEvent): StepResult {
   if (ev.type === "hover") {
     return { state: IDLE, effects: [{ type: "cursor", cursor: ev.hit ? "grab" : "default" }] };
   }
-  if (ev.type !== "down" || ev.button !== 0) return same(IDLE);
+  if (ev.type === "dblclick") return { state: IDLE, effects: ev.hit ? [] : [{ type: "double-click", pos: ev.pos }] };
+  // A locked handle holds still: pressing it does nothing, not even a pan.
+  if (ev.type !== "down" || ev.button !== 0 || ev.locked) return same(IDLE);
+  const obstacle = ev.hit ? null : startObstacleGesture(ev);
+  if (obstacle) return obstacle;
   const state: DragState = {
     kind: "pointing",
     pointerId: ev.pointerId,
@@ -93,6 +106,8 @@ function stepIdle(ev: InputEvent): StepResult {
   };
   const effects: Effect[] = [{ type: "capture", pointerId: ev.pointerId }];
   if (ev.hit) effects.push({ type: "cursor", cursor: "grabbing" });
+  // A press on empty canvas outside every obstacle deselects the selected one.
+  else if (ev.obstacle === null) effects.push({ type: "obstacle-select", index: null });
   return { state, effects };
 }
 
@@ -146,6 +161,7 @@ function stepPointing(s: Pointing, ev: InputEvent): StepResult {
     case "escape":
       return toIdle([s.pointerId]);
     case "hover":
+    case "dblclick":
       return same(s);
   }
 }
@@ -202,6 +218,7 @@ function stepPanning(s: Panning, ev: InputEvent): StepResult {
     case "escape":
       return toIdle([s.pointerId]);
     case "hover":
+    case "dblclick":
       return same(s);
   }
 }
@@ -252,11 +269,13 @@ function stepPinching(s: Pinching, ev: InputEvent): StepResult {
       return toIdle([s.a.pointerId, s.b.pointerId]);
     case "down":
     case "hover":
+    case "dblclick":
       return same(s);
   }
 }
 
-function toIdle(pointerIds: number[]): StepResult {
+/** Back to idle: releases `pointerIds` and resets the cursor. */
+export function toIdle(pointerIds: number[]): StepResult {
   const effects: Effect[] = pointerIds.map((pointerId) => ({ type: "release", pointerId }));
   effects.push({ type: "cursor", cursor: "default" });
   return { state: IDLE, effects };

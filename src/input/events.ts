@@ -10,10 +10,14 @@ export type Cursor = "grab" | "grabbing" | "default" | "move";
 /**
  * A pointer or key event as a plain object, built by the element from the DOM event.
  * Positions are CSS px relative to the canvas. `hit` is the handle under the pointer
- * (null on empty space, or when the applet is locked/readonly); `handleScreen` is that
- * handle's centre at pickup (null when `hit` is null).
- * - `down`: pointerdown. `hover`: pointermove with no button pressed.
+ * (null on empty space, or when the applet is readonly); `handleScreen` is that handle's centre
+ * at pickup (null when `hit` is null).
+ * - `down`: pointerdown. `locked`: the handle hit is locked (the press holds still: no drag, no
+ *   pan). `obstacle`: the obstacle under the pointer (index, or null; none when readonly).
+ *   `tool`: "obstacle" while Draw obstacle is armed (a press on empty canvas draws one).
+ * - `hover`: pointermove with no button pressed.
  * - `move`/`up`/`cancel`: pointermove with a button, pointerup, pointercancel.
+ * - `dblclick`: a double click at `pos`, `hit` as for `down`.
  * - `escape`: the Escape key while the applet has focus.
  */
 export type InputEvent =
@@ -25,8 +29,12 @@ export type InputEvent =
       pointerType: PointerKind;
       hit: HandleId | null;
       handleScreen: Vec2 | null;
+      locked?: boolean;
+      obstacle?: number | null;
+      tool?: "obstacle" | null;
     }
   | { type: "hover"; pos: Vec2; hit: HandleId | null }
+  | { type: "dblclick"; pos: Vec2; hit: HandleId | null }
   | { type: "move"; pointerId: number; pos: Vec2 }
   | { type: "up"; pointerId: number; pos: Vec2 }
   | { type: "cancel"; pointerId: number }
@@ -43,6 +51,12 @@ export type InputEvent =
  * - `pinch`: zoom by `factor` (> 1 in) about `center`, incremental since the last pinch.
  * - `click`: a press and release that never moved beyond the click distance.
  * - `cursor`: set the canvas cursor.
+ * - `obstacle-select`: select obstacle `index` (null: none).
+ * - `obstacle-draft`: the rectangle being drawn changed (read it with obstacleDraft).
+ * - `obstacle-drawn`: add the rectangle spanned by `from` and `to` (disarms the tool).
+ * - `obstacle-move`: move obstacle `index` by (dx, dy) CSS px since the last move (an `input`).
+ * - `obstacle-moved`: the move of obstacle `index` ends (a `change`).
+ * - `double-click`: split the segment under `pos`, or append a knot there (piecewise mode).
  */
 export type Effect =
   | { type: "capture"; pointerId: number }
@@ -54,4 +68,10 @@ export type Effect =
   | { type: "pan"; dx: number; dy: number }
   | { type: "pinch"; factor: number; center: Vec2 }
   | { type: "click"; pos: Vec2; hit: HandleId | null }
-  | { type: "cursor"; cursor: Cursor };
+  | { type: "cursor"; cursor: Cursor }
+  | { type: "obstacle-select"; index: number | null }
+  | { type: "obstacle-draft" }
+  | { type: "obstacle-drawn"; from: Vec2; to: Vec2 }
+  | { type: "obstacle-move"; index: number; dx: number; dy: number }
+  | { type: "obstacle-moved"; index: number }
+  | { type: "double-click"; pos: Vec2 };

@@ -14,3 +14,5 @@ export {
 export { keyMove, keyStep, keyStepSize, snapToStep, type StepMods } from "./keyboard";
 export { WHEEL_ZOOM_MAX, WHEEL_ZOOM_RATE, shouldZoom, wheelZoomFactor } from "./wheel";
 export { nearestT, type NearestT } from "./nearest-t";
+export { obstacleDraft, type ObstacleGesture } from "./obstacle-gestures";
+export { doubleClickAction, type DoubleClickAction, type DoubleClickCurve } from "./double-click";

@@ -23,6 +23,8 @@ export {
   setComb,
   setFigure7,
   setFigure7Value,
+  obstacleAt,
+  openState,
   syncFigure7,
   setLimits,
   setPlay,

@@ -1,13 +1,14 @@
 import { sub, type Knot, type Vec2 } from "../core/index";
 import { handleKnot } from "./handles";
 import { clampVec } from "./knot-ops";
-import { setFigure7Value } from "./motion-commands";
+import { setFigure7Value, syncFigure7 } from "./motion-commands";
 import type { AppState, HandleId } from "./state";
 
 /**
  * Sets one of knot `index`'s vectors: "p" its position, "v" its velocity, "a" its acceleration
  * (v, a w.r.t. global t). Coordinates are clamped to ±MAX_COORD; a NaN coordinate keeps the old
- * value. An index outside the knots returns `state` itself. The chain (segment mode) is untouched.
+ * value. An index outside the knots returns `state` itself. The chain (segment mode) is untouched;
+ * figure 7's middle path follows the segment (syncFigure7).
  */
 export function setKnotValue(state: AppState, index: number, field: "p" | "v" | "a", value: Vec2): AppState {
   const old = state.knots[index];
@@ -15,7 +16,7 @@ export function setKnotValue(state: AppState, index: number, field: "p" | "v" | 
   const knot: Knot = { ...old, [field]: clampVec(value, old[field]) };
   const knots = state.knots.slice();
   knots[index] = knot;
-  return { ...state, knots };
+  return syncFigure7({ ...state, knots });
 }
 
 /**

@@ -3,6 +3,7 @@ import { curveView } from "./fit-view";
 import { clampCoord, clampToRange, clampVec, toUnit } from "./knot-ops";
 import { MAX_COORD, MIN_INTERVAL } from "./limits";
 import { setMode } from "./mode";
+import { syncFigure7 } from "./motion-commands";
 import { checkSixPoints, checkSixTimes } from "./parse-extras";
 import { readNumber } from "./checks";
 import { err, ok, type Result } from "./result";
@@ -48,7 +49,7 @@ export function loadSixPoints(state: AppState): AppState {
   const h = six.times[5] - six.times[0];
   const knots = [toUnit(ends[0], 0, h), toUnit(ends[1], 1, h)].map((k) => ({ ...k, p: clampVec(k.p) }));
   const s = setMode(state, "segment");
-  return { ...s, knots, t: clampToRange(knots, s.t), interval: [six.times[0], six.times[5]], view: curveView(knots, six.points) };
+  return syncFigure7({ ...s, knots, t: clampToRange(knots, s.t), interval: [six.times[0], six.times[5]], view: curveView(knots, six.points) });
 }
 
 /**
@@ -148,7 +149,7 @@ export function shortestAccelerationCommand(state: AppState, which: "a0" | "a1")
     const next = knots.slice();
     next[knot] = { ...knots[knot], a: [clampCoord(a[0]), clampCoord(a[1])] };
     const after = new QuinticSpline([next[segment], next[segment + 1]]).arcLength();
-    return { state: { ...state, knots: next }, before, after, segment, knot };
+    return { state: syncFigure7({ ...state, knots: next }), before, after, segment, knot };
   } catch {
     return { state, before: NaN, after: NaN, segment, knot: which === "a0" ? segment : segment + 1 };
   }

@@ -121,6 +121,11 @@ export class History<S> {
     return canRedo(this.h);
   }
 
+  /** Whether a gesture is open (between beginMark and commitMark or cancelMark). */
+  get marking(): boolean {
+    return this.h.mark !== null;
+  }
+
   /** Records `state` as one undoable step (see push). */
   push(state: S): void {
     this.h = push(this.h, state);

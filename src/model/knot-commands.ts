@@ -1,6 +1,6 @@
 import { QuinticSpline, sub, type Knot, type Vec2 } from "../core/index";
 import { readNumber } from "./checks";
-import { clampVec, withKnots } from "./knot-ops";
+import { clampVec, localTau, withKnots } from "./knot-ops";
 import { MAX_COORD, MAX_KNOTS } from "./limits";
 import { toPiecewise } from "./mode";
 import { err, ok, type Result } from "./result";
@@ -146,7 +146,7 @@ export function spaceKnots(state: AppState, spacing: Spacing): AppState {
   // The cursor stays at the same fraction of the same segment.
   let seg = 0;
   while (seg < n - 2 && state.t >= old[seg + 1].t) seg++;
-  const tau = Math.min(1, Math.max(0, (state.t - old[seg].t) / (old[seg + 1].t - old[seg].t)));
+  const tau = localTau(old, seg, state.t);
   const t = times[seg] + tau * (times[seg + 1] - times[seg]);
   return { ...state, knots, t: Math.min(times[n - 1], Math.max(0, t)) };
 }

@@ -29,6 +29,15 @@ export function fromUnit(k: Knot, t: number, h: number): Knot {
   };
 }
 
+/**
+ * The local τ = (t − t_i) / (t_(i+1) − t_i) of global time `t` in segment `i` of `knots`, clamped
+ * to [0, 1] (NaN, e.g. from an empty segment, gives 0) — the one local-τ helper.
+ */
+export function localTau(knots: readonly { readonly t: number }[], i: number, t: number): number {
+  const tau = Math.min(1, Math.max(0, (t - knots[i].t) / (knots[i + 1].t - knots[i].t)));
+  return Number.isNaN(tau) ? 0 : tau;
+}
+
 /** `t` clamped into the knots' time range [t_0, t_last]. */
 export function clampToRange(knots: readonly Knot[], t: number): number {
   const lo = knots[0].t;

@@ -1,5 +1,6 @@
 import type { Knot, Vec2 } from "../core/index";
-import { clampToRange, fromUnit, toUnit } from "./knot-ops";
+import { clampToRange, fromUnit, localTau, toUnit } from "./knot-ops";
+import { syncFigure7 } from "./motion-commands";
 import type { AppState, Mode } from "./state";
 
 function same(a: Vec2, b: Vec2): boolean {
@@ -30,6 +31,7 @@ function mergeIntoChain(sk: Knot, ck: Knot, h: number): Knot {
  * segment → piecewise: the chain comes back with its first segment replaced by the (edited)
  * segment mapped to [t0, t1] (v/h, a/h²); with no chain, the segment's two knots (t = 0, 1) become
  * the chain. The cursor maps to t0 + τh. The view is unchanged: both show the same curve.
+ * Figure 7's middle path follows the segment (syncFigure7).
  */
 export function setMode(state: AppState, mode: Mode): AppState {
   if (state.mode === mode) return state;
@@ -37,8 +39,7 @@ export function setMode(state: AppState, mode: Mode): AppState {
     const [k0, k1] = state.knots;
     const h = k1.t - k0.t;
     const knots = [toUnit(k0, 0, h), toUnit(k1, 1, h)];
-    const tau = Math.min(1, Math.max(0, (state.t - k0.t) / h));
-    return { ...state, mode, knots, chain: state.knots.slice(), t: Number.isNaN(tau) ? 0 : tau };
+    return syncFigure7({ ...state, mode, knots, chain: state.knots.slice(), t: localTau(state.knots, 0, state.t) });
   }
   const chain = state.chain;
   if (chain === null) return { ...state, mode, chain: null };
@@ -51,4 +52,12 @@ export function setMode(state: AppState, mode: Mode): AppState {
 /** The state in piecewise mode (itself if it already is); see setMode. */
 export function toPiecewise(state: AppState): AppState {
   return setMode(state, "piecewise");
+}
+
+/**
+ * Replaces the curve: `knots` in `mode` (no chain kept), the cursor clamped into the new knots'
+ * range; figure 7's middle path follows a segment (syncFigure7).
+ */
+export function replaceCurve(state: AppState, mode: Mode, knots: Knot[]): AppState {
+  return syncFigure7({ ...state, mode, chain: null, knots, t: clampToRange(knots, state.t) });
 }

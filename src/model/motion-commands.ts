@@ -138,3 +138,21 @@ export function syncFigure7(state: AppState): AppState {
   paths[1] = [k0, k1];
   return { ...state, figure7: { paths } };
 }
+
+/** The topmost obstacle containing world point `p` (edges included), or null. */
+export function obstacleAt(state: AppState, p: Vec2): number | null {
+  for (let i = state.obstacles.length - 1; i >= 0; i--) {
+    const r = state.obstacles[i];
+    if (p[0] >= r.xmin && p[0] <= r.xmax && p[1] >= r.ymin && p[1] <= r.ymax) return i;
+  }
+  return null;
+}
+
+/**
+ * A state opened from outside — setState, a followed link, an imported file — as the applet
+ * shows it: figure 7's middle path follows the segment (syncFigure7). Parsing itself returns
+ * exactly what it read.
+ */
+export function openState(state: AppState): AppState {
+  return syncFigure7(state);
+}

@@ -94,7 +94,7 @@ export interface MotionPlotModel {
  * stays per pixel) and each panel's pieces and scale (its own maximum; |κ| at 1.5 × its 95th
  * percentile, since near a cusp it grows without bound).
  */
-export function motionPlotModel(o: MotionPlotOptions): MotionPlotModel {
+export function motionPlotModel(o: MotionPlotOptions, memo: QuantileMemo = new QuantileMemo()): MotionPlotModel {
   const { palette, spline } = o;
   const layout = motionPlotLayout(o.width, o.height, spline.start, spline.end);
   const colors = [palette.velocity, palette.acceleration, palette.text, palette.cursor];
@@ -105,7 +105,7 @@ export function motionPlotModel(o: MotionPlotOptions): MotionPlotModel {
     const pieces = k < 3 ? motionSeries(spline, k + 1, per) : curvatureSeries(spline, per);
     let max = 0;
     for (const p of pieces) for (const v of p.v) if (Number.isFinite(v) && v > max) max = v;
-    if (k === 3) max = Math.min(max, percentile(pieces, 0.95) * 1.5 || max);
+    if (k === 3) max = Math.min(max, memo.quantile(pieces, 0.95) * 1.5 || max);
     let step = niceStep(max > 0 ? max : 1, 2);
     let vmax = max > 0 ? Math.ceil((max * 1.02) / step) * step : 1;
     const floor = o.floor?.[k];
@@ -306,16 +306,21 @@ function fillPolygons(ctx: Ctx2D, polygons: readonly Float64Array[], color: stri
   ctx.restore();
 }
 
-/** The last percentile asked for, kept while the pieces are the same (a drag reuses most). */
-let lastPercentile: { pieces: readonly MotionPiece[]; q: number; value: number } | null = null;
+/**
+ * Remembers the last quantile asked for, kept while the pieces are the same (a drag reuses most):
+ * owned by whoever draws the plot frame after frame (the motion panel), not by this module.
+ */
+export class QuantileMemo {
+  private last: { pieces: readonly MotionPiece[]; q: number; value: number } | null = null;
 
-/** The q-quantile of the finite values of all pieces (0 when there are none). */
-function percentile(pieces: readonly MotionPiece[], q: number): number {
-  const last = lastPercentile;
-  if (last && last.q === q && last.pieces.length === pieces.length && last.pieces.every((p, i) => p === pieces[i])) return last.value;
-  const value = quantile(pieces, q);
-  lastPercentile = { pieces, q, value };
-  return value;
+  /** The q-quantile of the finite values of all pieces (0 when there are none). */
+  quantile(pieces: readonly MotionPiece[], q: number): number {
+    const last = this.last;
+    if (last && last.q === q && last.pieces.length === pieces.length && last.pieces.every((p, i) => p === pieces[i])) return last.value;
+    const value = quantile(pieces, q);
+    this.last = { pieces, q, value };
+    return value;
+  }
 }
 
 function quantile(pieces: readonly MotionPiece[], q: number): number {

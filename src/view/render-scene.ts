@@ -16,7 +16,7 @@ export interface Scene {
   spline: QuinticSpline;
   /** The cubic comparison curve (same p, v), or null when not shown. */
   cubic: CubicHermiteSpline | null;
-  /** Handles in draw order (see `handleSprites`). */
+  /** Handles in draw order (see `stageModel`). */
   handles: HandleSprite[];
   /** Global t of the cursor on the curve, or null for none. */
   cursorT: number | null;

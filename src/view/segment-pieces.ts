@@ -1,7 +1,7 @@
 import { sameKnot, type Knot } from "../core/index";
 import { boxOfPoints, type Box } from "./box";
 import { sampleSegment, type PointCurve } from "./sample-curve";
-import type { Viewport } from "./viewport";
+import { viewportKey, type Viewport } from "./viewport";
 
 /** One segment of a curve as drawn: its screen polyline (CSS px, x,y interleaved) and its box. */
 export interface Piece {
@@ -30,7 +30,7 @@ export class SegmentSampler {
   pieces(spline: SegmentedCurve, vp: Viewport): Piece[] {
     const knots = spline.knots;
     const segs = Math.max(0, knots.length - 1);
-    const key = `${vp.width}x${vp.height}:${vp.scale}:${vp.originX}:${vp.originY}:${segs}`;
+    const key = `${viewportKey(vp)}:${segs}`;
     if (key !== this.key) {
       this.key = key;
       this.cache = [];

@@ -65,3 +65,13 @@ export function zoomView(vp: Viewport, factor: number, anchor: Vec2): ViewState 
     ymax: ay + (v.ymax - ay) * f,
   };
 }
+
+/** A canvas size as a cache key: "width×height@dpr" (CSS px, device pixel ratio). */
+export function sizeKey(width: number, height: number, dpr: number): string {
+  return `${width}x${height}@${dpr}`;
+}
+
+/** Everything a viewport maps by, as one cache key (size, dpr, scale, origin): equal keys draw alike. */
+export function viewportKey(vp: Viewport): string {
+  return `${sizeKey(vp.width, vp.height, vp.dpr)}:${vp.scale}:${vp.originX}:${vp.originY}`;
+}

@@ -1,7 +1,7 @@
 import type { Knot } from "../../core/index";
 import { CHALLENGES, type Challenge } from "../../model/challenges";
 import type { AppState } from "../../model/state";
-import { h, setText } from "../dom";
+import { h, setText } from "../../dom/elements";
 import type { PanelHost } from "../panel-host";
 import { subsection, type ExerciseSection } from "./section";
 

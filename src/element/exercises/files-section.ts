@@ -1,8 +1,9 @@
 import { exportJson, importJson, MAX_IMPORT_LENGTH } from "../../model/export-json";
 import { exportSvg } from "../../view/export-svg";
-import { h, setFlag, setText } from "../dom";
+import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
+import { openState } from "../../model/motion-commands";
 import { downloadText } from "./download";
 import { buttonRow, subsection, type ExerciseSection } from "./section";
 
@@ -54,7 +55,7 @@ export class FilesSection implements ExerciseSection {
     if (!r.ok) return this.fail(r.error, file.name);
     this.alert.hidden = true;
     setText(this.alert, "");
-    this.host.commit(r.value, "change");
+    this.host.commit(openState(r.value), "change");
     this.say(`Imported ${file.name}.`);
   }
 

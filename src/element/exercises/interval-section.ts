@@ -2,7 +2,7 @@ import type { Vec2 } from "../../core/index";
 import { scaledData, setTimeInterval, type ScaledData } from "../../model/commands";
 import { parseNumberInput } from "../../model/number-input";
 import type { AppState } from "../../model/state";
-import { h, setFlag, setText } from "../dom";
+import { h, setFlag, setText } from "../../dom/elements";
 import { NumberGrid, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";

@@ -3,7 +3,7 @@ import { setLimits } from "../../model/commands";
 import { MAX_LIMIT } from "../../model/limits";
 import { parseNumberInput } from "../../model/number-input";
 import type { LimitsState } from "../../model/state";
-import { h, setText } from "../dom";
+import { h, setText } from "../../dom/elements";
 import { NumberGrid, type NumberField, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";
 import { num } from "./format";

@@ -1,6 +1,6 @@
 import type { Knot } from "../../core/index";
 import { PRESETS, presetById } from "../../model/presets";
-import { h, setFlag, setText } from "../dom";
+import { h, setFlag, setText } from "../../dom/elements";
 import type { PanelHost } from "../panel-host";
 import { subsection, type ExerciseSection } from "./section";
 

@@ -1,4 +1,4 @@
-import { h, setText } from "../dom";
+import { h, setText } from "../../dom/elements";
 
 /**
  * A read-only table of numbers (class `data`): a header row, then one row per label; cells are

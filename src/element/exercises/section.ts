@@ -1,4 +1,4 @@
-import { h } from "../dom";
+import { h } from "../../dom/elements";
 
 /** One sub-section of the Exercises panel: its DOM and a cheap per-frame sync with the state. */
 export interface ExerciseSection {

@@ -1,6 +1,6 @@
 import type { Knot } from "../../core/index";
 import { shortestAccelerationCommand } from "../../model/commands";
-import { h, setFlag, setText } from "../dom";
+import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";

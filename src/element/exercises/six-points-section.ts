@@ -4,7 +4,7 @@ import { defaultSixTimes } from "../../model/defaults";
 import { parseNumberInput } from "../../model/number-input";
 import { EXERCISE1_POINTS } from "../../model/presets";
 import type { AppState, SixPointsState } from "../../model/state";
-import { h, setFlag, setText } from "../dom";
+import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import { NumberGrid, type NumberField, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";

@@ -60,11 +60,15 @@ describe("figure 7: every control point's path has handles", () => {
   test("syncFigure7 keeps p1(t)'s path equal to the segment, and is a no-op otherwise", () => {
     const s = figure7();
     expect(syncFigure7(s)).toBe(s);
+    // The commands keep p1(t)'s path with the segment themselves (the element no longer syncs).
     const dragged = moveHandle(s, { knot: 0, kind: "p" }, [1, 1]);
-    expect(dragged.figure7!.paths[1][0].p).not.toEqual([1, 1]);
-    const synced = syncFigure7(dragged);
-    expect(synced.figure7!.paths[1]).toEqual(dragged.knots);
-    expect(synced.figure7!.paths[0]).toBe(dragged.figure7!.paths[0]);
+    expect(dragged.figure7!.paths[1][0].p).toEqual([1, 1]);
+    expect(dragged.figure7!.paths[1]).toEqual(dragged.knots);
+    const stale = { ...dragged, figure7: s.figure7 };
+    expect(stale.figure7!.paths[1][0].p).not.toEqual([1, 1]);
+    const synced = syncFigure7(stale);
+    expect(synced.figure7!.paths[1]).toEqual(stale.knots);
+    expect(synced.figure7!.paths[0]).toBe(stale.figure7!.paths[0]);
     const pw = setMode(dragged, "piecewise");
     expect(syncFigure7(pw)).toBe(pw);
     const none = { ...dragged, figure7: null };

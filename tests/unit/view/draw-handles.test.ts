@@ -1,6 +1,8 @@
 import { describe, expect, it } from "vitest";
 import { drawHandles, labelPlacement, type HandleSprite } from "../../../src/view/draw-handles";
-import { defaultHandleLabel, handleSprites } from "../../../src/view/handle-sprites";
+import { defaultState } from "../../../src/model/defaults";
+import { stageModel } from "../../../src/view/stage-model";
+import { NO_STAGE_UI, withFocused } from "../../../src/view/stage-ui";
 import { lightPalette } from "../../../src/view/palette";
 import { strokePolyline } from "../../../src/view/polyline";
 import { MAX_PX } from "../../../src/view/safe";
@@ -51,23 +53,21 @@ describe("drawHandles", () => {
   });
 });
 
-describe("handleSprites", () => {
-  it("puts v at p + v and a at p + a, with q labels in segment mode", () => {
+describe("stageModel's sprites (moved from the dead handleSprites builder)", () => {
+  it("puts v at p + v and a at p + a, with q labels in segment mode, positions drawn on top", () => {
     const vp = viewportFromView({ xmin: 0, xmax: 4, ymin: 0, ymax: 4 }, 400, 400);
-    const s = handleSprites(
-      [
-        { t: 0, p: [1, 1], v: [1, 0], a: [0, 1] },
-        { t: 1, p: [3, 3], v: [0, -1], a: [-1, 0] },
-      ],
-      vp,
-      { segmentMode: true, focused: { knot: 1, kind: "a" } },
-    );
-    expect(s.map((x) => x.label)).toEqual(["q0", "q1", "q2", "q3", "q4", "q5"]);
-    expect(s[1].screen).toEqual([200, 300]);
-    expect(s[2].screen).toEqual([100, 200]);
-    expect(s[1].from).toEqual([100, 300]);
+    const knots = [
+      { t: 0, p: [1, 1] as const, v: [1, 0] as const, a: [0, 1] as const },
+      { t: 1, p: [3, 3] as const, v: [0, -1] as const, a: [-1, 0] as const },
+    ];
+    const state = { ...defaultState(), mode: "segment" as const, knots };
+    const s = stageModel(state, withFocused(NO_STAGE_UI, { knot: 1, kind: "a" }), vp, { readonly: false, isLocked: () => false }).sprites;
+    expect(s.map((x) => x.label)).toEqual(["q1", "q2", "q4", "q5", "q0", "q3"]);
+    const byLabel = (l: string) => s.find((x) => x.label === l)!;
+    expect(byLabel("q1").screen).toEqual([200, 300]);
+    expect(byLabel("q2").screen).toEqual([100, 200]);
+    expect(byLabel("q1").from).toEqual([100, 300]);
     expect(s.filter((x) => x.focused).map((x) => x.label)).toEqual(["q5"]);
-    expect(defaultHandleLabel({ knot: 12, kind: "v" }, false)).toBe("v₁₂");
   });
 });
 

@@ -2,7 +2,9 @@ import { describe, expect, it } from "vitest";
 import { CubicHermiteSpline, QuinticSpline, type Knot } from "../../../src/core/index";
 import { intersects } from "../../../src/view/box";
 import { drawHandles } from "../../../src/view/draw-handles";
-import { handleSprites } from "../../../src/view/handle-sprites";
+import { defaultState } from "../../../src/model/defaults";
+import { stageModel } from "../../../src/view/stage-model";
+import { NO_STAGE_UI, withDragged } from "../../../src/view/stage-ui";
 import { lightPalette } from "../../../src/view/palette";
 import { isLiveSprite, liveParts, liveRegion, regionSelection, spriteBox, stillSelection } from "../../../src/view/render-region";
 import { renderScene, scenePieces, type Scene } from "../../../src/view/render-scene";
@@ -19,7 +21,8 @@ function scene(k: number, cursorT: number | null = null): Scene {
     palette: lightPalette,
     spline,
     cubic: new CubicHermiteSpline(knots),
-    handles: handleSprites(knots, vp, { segmentMode: false, active: { knot: k, kind: "p" }, label: (id) => (id.knot === k && id.kind === "p" ? "p" + k : "") }),
+    // 123 handles: only the dragged one is labelled ("p" + k).
+    handles: stageModel({ ...defaultState(), mode: "piecewise", knots }, withDragged(NO_STAGE_UI, { knot: k, kind: "p" }), vp, { readonly: false, isLocked: () => false }).sprites,
     cursorT,
     cursorVectors: true,
     piecewise: true,

@@ -2,7 +2,8 @@ import { describe, expect, it } from "vitest";
 import fc from "fast-check";
 import { CubicHermiteSpline, QuinticSpline, type Knot } from "../../../src/core/index";
 import { darkPalette, lightPalette } from "../../../src/view/palette";
-import { handleSprites } from "../../../src/view/handle-sprites";
+import { defaultState } from "../../../src/model/defaults";
+import { stageModel } from "../../../src/view/stage-model";
 import { renderScene, type Scene } from "../../../src/view/render-scene";
 import { MAX_PX } from "../../../src/view/safe";
 import { viewportFromView } from "../../../src/view/viewport";
@@ -51,13 +52,12 @@ function sceneOf(knots: Knot[], view: { xmin: number; xmax: number; ymin: number
     palette: opts.dark ? darkPalette : lightPalette,
     spline,
     cubic: opts.cubic ? new CubicHermiteSpline(knots) : null,
-    handles: handleSprites(knots, vp, {
-      segmentMode: knots.length === 2,
-      hovered: { knot: 0, kind: "v" },
-      focused: { knot: last, kind: "p" },
-      active: { knot: 0, kind: "a" },
-      isLocked: (id) => id.knot === 1 && id.kind === "p",
-    }),
+    handles: stageModel(
+      { ...defaultState(), mode: knots.length === 2 ? "segment" : "piecewise", knots },
+      { hovered: { knot: 0, kind: "v" }, focused: { knot: last, kind: "p" }, dragged: { knot: 0, kind: "a" }, detailKnot: 0 },
+      vp,
+      { readonly: false, isLocked: (id) => id.knot === 1 && id.kind === "p" },
+    ).sprites,
     cursorT: spline.start + opts.u * (spline.end - spline.start),
     piecewise: knots.length > 2,
     showLegend: true,

@@ -1,3 +1,4 @@
+// DOM helpers shared by the element (src/element) and the standalone page (src/embed): build elements without innerHTML, write text and flags only when they change.
 /** Attributes and properties for `h`: strings become attributes, `text` sets textContent. */
 export type Props = Record<string, string | number | boolean | undefined>;
 

@@ -1,0 +1,273 @@
+import type { QuinticSpline, Vec2 } from "../core/index";
+import { IDLE, doubleClickAction, draggedHandle, hitTest, obstacleDraft, shouldZoom, step, wheelZoomFactor } from "../input/index";
+import type { DragState, Effect, InputEvent, PointerKind } from "../input/index";
+import type { CommitKind } from "../model/commit";
+import { addObstacle, appendKnotAt, moveObstacle, obstacleAt, splitSegment } from "../model/commands";
+import { handleKey } from "../model/handles";
+import { constrainedMove, type MoveRules } from "../model/move-rules";
+import type { AppState, HandleId, ObstacleState, ViewState } from "../model/state";
+import type { PickablePoint } from "../view/stage-model";
+import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
+
+/** What the canvas gestures read from and ask of the element. */
+export interface GestureHost {
+  state(): AppState;
+  spline(): QuinticSpline;
+  rules(): MoveRules;
+  viewport(): Viewport;
+  /** The handles a press can pick up now (the stage model's). */
+  pickable(): readonly PickablePoint[];
+  /** Canvas position (CSS px) of a pointer or mouse event, through any CSS transform on the way. */
+  pointer(ev: { clientX: number; clientY: number }): Vec2;
+  commit(next: AppState, kind: CommitKind): void;
+  /** A view change that is no edit (no history, no event). */
+  setView(view: ViewState): void;
+  /** The undo history's gesture mark: opened at a drag's start, closed as one step at its end, or cancelled (the state before it restored). */
+  mark(op: "begin" | "commit" | "cancel"): void;
+  /** The pointer's handle changed (hover or drag; null: none). */
+  pointed(kind: "hovered" | "dragged", id: HandleId | null): void;
+  focusHandle(id: HandleId): void;
+  /** Gives the stage the focus unless something in the applet has it. */
+  focusStage(): void;
+  /** Whether something in the applet has the focus. */
+  hasFocus(): boolean;
+  requestFrame(): void;
+  /** A gesture ended: bring canvas and handle buttons up to date now. */
+  gestureEnded(): void;
+  /** Speaks a short message (the live region). */
+  say(message: string): void;
+  /** Speaks where handle `id` now is. */
+  announce(id: HandleId): void;
+}
+
+/**
+ * Every canvas gesture, through the input machine: DOM pointer events become plain InputEvents,
+ * `step` decides, and each Effect is carried out here by commands and commits — handle drags
+ * (pickup + total movement → constrainedMove), pans, pinches, the wheel, double clicks, and
+ * obstacles drawn and moved. Holds the machine's state, the Draw obstacle tool and the selected
+ * obstacle; state changes only through the host's commit.
+ */
+export class StageGestures {
+  private machine: DragState = IDLE;
+  /** Draw obstacle is on: a press on empty canvas draws a rectangle. */
+  armed = false;
+  /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
+  selectedObstacle: number | null = null;
+
+  constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
+    canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
+    canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
+    canvas.addEventListener("pointerup", (ev) => this.onPointer(ev, "up"));
+    canvas.addEventListener("pointercancel", (ev) => this.onPointer(ev, "cancel"));
+    canvas.addEventListener("pointerleave", () => {
+      if (this.machine.kind === "idle") host.pointed("hovered", null);
+    });
+    canvas.addEventListener("wheel", (ev) => this.onWheel(ev), { passive: false });
+    canvas.addEventListener("dblclick", (ev) => {
+      const pos = host.pointer(ev);
+      this.run({ type: "dblclick", pos, hit: hitTest(host.pickable(), pos) }, ev);
+    });
+    canvas.addEventListener("contextmenu", (ev) => {
+      if (this.machine.kind !== "idle") ev.preventDefault();
+    });
+  }
+
+  /** Whether no gesture is under way. */
+  get idle(): boolean {
+    return this.machine.kind === "idle";
+  }
+
+  /** The handle pressed (before it moves) or being dragged, or null. */
+  get pressed(): HandleId | null {
+    const m = this.machine;
+    return m.kind === "dragging" ? m.id : m.kind === "pointing" ? m.hit : null;
+  }
+
+  /** The handle being dragged, or null. */
+  get dragged(): HandleId | null {
+    return draggedHandle(this.machine);
+  }
+
+  /** The obstacle being drawn, in world units, or null. */
+  draft(vp: Viewport): ObstacleState | null {
+    const d = obstacleDraft(this.machine);
+    return d && rectOf(toWorld(vp, d.from), toWorld(vp, d.to));
+  }
+
+  /** Escape: cancels the gesture under way (a drag goes back to where it started); false when there is none. */
+  escape(): boolean {
+    if (this.idle) return false;
+    this.run({ type: "escape" });
+    return true;
+  }
+
+  /** Drops a gesture in progress without carrying it out (the state it started from is being replaced). */
+  drop(): void {
+    if (this.machine.kind === "idle") return;
+    const m = this.machine;
+    for (const id of m.kind === "pinching" ? [m.a.pointerId, m.b.pointerId] : [m.pointerId]) {
+      if (this.canvas.hasPointerCapture(id)) this.canvas.releasePointerCapture(id);
+    }
+    if (m.kind === "dragging") this.host.mark("cancel");
+    this.machine = IDLE;
+    this.host.pointed("dragged", null);
+  }
+
+  /** Turns Draw obstacle on or off (off when `allowed` is false). */
+  toggleTool(allowed: boolean): void {
+    this.armed = !this.armed && allowed;
+    this.onToolChange();
+  }
+
+  private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
+    const host = this.host;
+    const pos = host.pointer(ev);
+    let input: InputEvent;
+    if (type === "down") {
+      host.focusStage();
+      const points = host.pickable();
+      const hit = hitTest(points, pos);
+      const picked = hit ? points.find((p) => handleKey(p.id) === handleKey(hit))! : null;
+      const rules = host.rules();
+      const obstacle = rules.readonly ? undefined : obstacleAt(host.state(), toWorld(host.viewport(), pos));
+      input = {
+        type: "down",
+        pointerId: ev.pointerId,
+        pos,
+        button: ev.button,
+        pointerType: pointerKind(ev.pointerType),
+        hit: picked && !picked.locked ? hit : null,
+        handleScreen: picked && !picked.locked ? picked.screen : null,
+        locked: !!picked?.locked,
+        obstacle,
+        tool: this.armed && !rules.readonly ? "obstacle" : null,
+      };
+    } else if (type === "hover") {
+      input = { type: "hover", pos, hit: hitTest(host.pickable().filter((p) => !p.locked), pos) };
+      host.pointed("hovered", input.hit);
+    } else if (type === "cancel") {
+      input = { type: "cancel", pointerId: ev.pointerId };
+    } else {
+      input = { type, pointerId: ev.pointerId, pos };
+    }
+    this.run(input, ev);
+    // A press on a handle: draw now, while the pointer hasn't moved — a long chain whose still
+    // layer wasn't built during the hover (touch) builds it in this frame, not the first move's.
+    if (this.machine.kind === "pointing" && this.machine.hit) host.requestFrame();
+    if (type === "up" || type === "cancel") host.gestureEnded();
+  }
+
+  private onWheel(ev: WheelEvent): void {
+    if (!shouldZoom(this.host.hasFocus(), ev.ctrlKey)) return;
+    ev.preventDefault();
+    const factor = wheelZoomFactor(ev.deltaY, ev.deltaMode as 0 | 1 | 2, ev.ctrlKey);
+    this.host.setView(zoomView(this.host.viewport(), factor, this.host.pointer(ev)));
+  }
+
+  private run(input: InputEvent, ev?: Event): void {
+    const { state, effects } = step(this.machine, input);
+    this.machine = state;
+    let vp = this.host.viewport();
+    for (const effect of effects) vp = this.execute(effect, vp, ev);
+  }
+
+  /** Carries out one effect; returns the viewport for the next (a pan or pinch moves it). */
+  private execute(effect: Effect, vp: Viewport, ev?: Event): Viewport {
+    const host = this.host;
+    switch (effect.type) {
+      case "capture":
+        try {
+          this.canvas.setPointerCapture(effect.pointerId);
+        } catch {
+          /* the pointer may already be gone */
+        }
+        break;
+      case "release":
+        if (this.canvas.hasPointerCapture(effect.pointerId)) this.canvas.releasePointerCapture(effect.pointerId);
+        break;
+      case "drag-start":
+        host.mark("begin");
+        host.pointed("dragged", effect.id);
+        host.focusHandle(effect.id);
+        break;
+      case "drag": {
+        const next = constrainedMove(host.state(), effect.id, toWorld(vp, effect.handleScreen), host.rules());
+        if (next) host.commit(next, "input");
+        break;
+      }
+      case "drag-end":
+        host.pointed("dragged", null);
+        host.mark("commit");
+        host.commit(host.state(), "change");
+        host.announce(effect.id);
+        break;
+      case "drag-cancel":
+        host.pointed("dragged", null);
+        host.mark("cancel");
+        break;
+      case "pan":
+        host.setView(panView(vp, effect.dx, effect.dy));
+        return host.viewport();
+      case "pinch":
+        host.setView(zoomView(vp, effect.factor, effect.center));
+        return host.viewport();
+      case "cursor":
+        this.canvas.style.cursor = effect.cursor;
+        break;
+      case "click":
+        break;
+      case "obstacle-select":
+        if (this.selectedObstacle !== effect.index) host.requestFrame();
+        this.selectedObstacle = effect.index;
+        break;
+      case "obstacle-draft":
+        host.requestFrame();
+        break;
+      case "obstacle-drawn":
+        this.addDrawn(rectOf(toWorld(vp, effect.from), toWorld(vp, effect.to)));
+        break;
+      case "obstacle-move":
+        host.commit(moveObstacle(host.state(), effect.index, effect.dx / vp.scale, -effect.dy / vp.scale), "input");
+        break;
+      case "obstacle-moved":
+        host.commit(host.state(), "change");
+        break;
+      case "double-click":
+        this.doubleClick(effect.pos, vp, ev);
+        break;
+    }
+    return vp;
+  }
+
+  /** The drawn rectangle becomes an obstacle (and the selected one); the tool turns off either way. */
+  private addDrawn(r: ObstacleState): void {
+    this.armed = false;
+    this.onToolChange();
+    if (!(r.xmax > r.xmin && r.ymax > r.ymin)) return;
+    const next = addObstacle(this.host.state(), r);
+    if (!next.ok) {
+      this.host.say(next.error);
+      return;
+    }
+    this.selectedObstacle = next.value.obstacles.length - 1;
+    this.host.commit(next.value, "change");
+  }
+
+  /** Piecewise mode: double-clicking the curve splits its segment there (shape unchanged); double-clicking empty canvas appends a knot there. */
+  private doubleClick(pos: Vec2, vp: Viewport, ev?: Event): void {
+    const s = this.host.state();
+    if (s.mode !== "piecewise" || this.host.rules().readonly) return;
+    ev?.preventDefault();
+    const action = doubleClickAction(this.host.spline(), (p) => toScreen(vp, p), pos);
+    if (action?.kind === "split") this.host.commit(splitSegment(s, action.t), "change");
+    else if (action?.kind === "append") this.host.commit(appendKnotAt(s, toWorld(vp, pos)), "change");
+  }
+}
+
+function pointerKind(t: string): PointerKind {
+  return t === "touch" || t === "pen" ? t : "mouse";
+}
+
+function rectOf(a: Vec2, b: Vec2): ObstacleState {
+  return { xmin: Math.min(a[0], b[0]), xmax: Math.max(a[0], b[0]), ymin: Math.min(a[1], b[1]), ymax: Math.max(a[1], b[1]) };
+}

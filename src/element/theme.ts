@@ -1,0 +1,61 @@
+import { darkPalette, lightPalette, type Palette } from "../view/palette";
+import type { Theme } from "../model/attributes";
+
+/**
+ * The applet's colours: the `theme` attribute's choice (light, dark, or auto — the reader's
+ * system scheme, followed live while connected), as a palette for the canvas and as CSS custom
+ * properties on the shadow root's top element for the controls.
+ */
+export class ThemeColors {
+  private query: MediaQueryList | null = null;
+
+  constructor(private readonly root: HTMLElement, private readonly theme: () => Theme, private readonly onChange: () => void) {}
+
+  /** Starts following the system scheme and applies the colours. */
+  connect(): void {
+    this.query = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
+    this.query?.addEventListener("change", this.onChange);
+    this.apply();
+  }
+
+  /** Stops following the system scheme. */
+  disconnect(): void {
+    this.query?.removeEventListener("change", this.onChange);
+    this.query = null;
+  }
+
+  /** Whether the dark palette is in use. */
+  get dark(): boolean {
+    const theme = this.theme();
+    return theme === "dark" || (theme === "auto" && !!this.query?.matches);
+  }
+
+  /** The canvas palette in use. */
+  get palette(): Palette {
+    return this.dark ? darkPalette : lightPalette;
+  }
+
+  /** Writes the palette onto the root element as CSS custom properties and toggles its `dark` class. */
+  apply(): void {
+    const p = this.palette;
+    const dark = this.dark;
+    this.root.classList.toggle("dark", dark);
+    const vars: Record<string, string> = {
+      "--qh-bg": p.background,
+      "--qh-canvas": p.background,
+      "--qh-fg": p.text,
+      "--qh-muted": p.textMuted,
+      "--qh-position": p.position,
+      "--qh-velocity": p.velocity,
+      "--qh-acceleration": p.acceleration,
+      "--qh-focus": p.focus,
+      "--qh-warning": p.warning,
+      "--qh-accent": p.focus,
+      "--qh-border": dark ? "#3a4350" : "#d5dae1",
+      "--qh-border-strong": dark ? "#5b6675" : "#9aa4b1",
+      "--qh-panel": dark ? "#181c22" : "#f6f8fa",
+      "--qh-alert-bg": dark ? "#3b1d1d" : "#fff1f0",
+    };
+    for (const [k, v] of Object.entries(vars)) this.root.style.setProperty(k, v);
+  }
+}
