@@ -195,15 +195,18 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   /**
    * Replaces the state after validating it; throws an Error naming the bad field and leaves
-   * the applet unchanged when the state is invalid. Becomes one undo step; fires no event.
+   * the applet unchanged when the state is invalid. Becomes one undo step — or, with
+   * `{ history: "reset" }` (a page opening a link or saved work), the start of the history, so
+   * Undo can't go past it. Fires no event.
    */
-  setState(input: unknown): void {
+  setState(input: unknown, options: { history?: "push" | "reset" } = {}): void {
     const parsed = parseState(input);
     if (!parsed.ok) throw new Error(`setState: ${parsed.error}`);
     this.endGesture();
     this.fitPending = false;
     this.commit(openState(parsed.value), "silent");
-    this.history.push(this.state);
+    if (options.history === "reset") this.history.reset(this.state);
+    else this.history.push(this.state);
   }
 
   /** Re-frames the view on the curve and all handles. */

@@ -66,7 +66,7 @@ export declare class QuinticHermiteApplet extends HTMLElement {
   /** A deep copy of the current state. */
   getState(): QuinticHermiteState;
   /** Replaces the state; throws an Error naming the bad field and changes nothing when invalid. */
-  setState(state: QuinticHermiteState | unknown): void;
+  setState(state: QuinticHermiteState | unknown, options?: { history?: "push" | "reset" }): void;
   /** Re-frames the view on the curve and all handles. */
   fit(): void;
   /** Undoes the last edit, if any. */
