@@ -1,7 +1,8 @@
 /**
  * Builds what the benchmarks measure into a private temporary folder (other builds of dist/ may
  * run at the same time): the core as one Node-importable ES module, the site and the
- * single-file element, and a blank Vite page for the start-up comparison.
+ * single-file element, a blank Vite page for the start-up comparison, and the JSXGraph peer page
+ * for the drag comparison.
  */
 import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -38,7 +39,8 @@ export async function buildCore(dir) {
 /**
  * Builds into `<dir>/site`: the standalone page index.html (the settings of vite.config.ts,
  * without its other pages, so work in progress elsewhere cannot break the bench), the element
- * with vite.lib.config.ts, and the blank page at `blank/index.html`.
+ * with vite.lib.config.ts, the blank page at `blank/index.html` and the JSXGraph peer at
+ * `jsxgraph/index.html`.
  */
 export async function buildSite(dir) {
   const outDir = join(dir, "site");
@@ -50,12 +52,20 @@ export async function buildSite(dir) {
     build: { target: "es2022", outDir, emptyOutDir: true, rollupOptions: { input: { index: join(ROOT, "index.html") } } },
   });
   await build({ root: ROOT, configFile: join(ROOT, "vite.lib.config.ts"), logLevel: "warn", build: { outDir, emptyOutDir: false } });
-  await build({
-    root: join(ROOT, "tests/bench/blank"),
-    configFile: false,
-    base: "./",
-    logLevel: "warn",
-    build: { target: "es2022", outDir: join(outDir, "blank"), emptyOutDir: false },
-  });
+  for (const page of ["blank", "jsxgraph"]) {
+    await build({
+      root: join(ROOT, "tests/bench", page),
+      configFile: false,
+      base: "./",
+      logLevel: "warn",
+      build: {
+        target: "es2022",
+        outDir: join(outDir, page),
+        emptyOutDir: false,
+        chunkSizeWarningLimit: 2000, // JSXGraph is about 1 MB minified
+        rollupOptions: { onwarn: (w, warn) => w.code !== "EVAL" && warn(w) }, // JSXGraph's JessieCode parser uses eval
+      },
+    });
+  }
   return outDir;
 }
