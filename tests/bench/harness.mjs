@@ -60,3 +60,8 @@ export function verdict(ok) {
 export function fmt(x, digits = 2) {
   return Number.isFinite(x) ? x.toFixed(digits) : String(x);
 }
+
+/** `x`'s share above `floor` as a ratio to `peer`'s above it: (x − floor) / (peer − floor). */
+export function aboveFloorRatio(x, peer, floor) {
+  return (x - floor) / (peer - floor);
+}

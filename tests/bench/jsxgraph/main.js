@@ -35,18 +35,25 @@ for (const [from, to] of [[0, 1], [0, 2], [3, 4], [3, 5]]) {
 const at = (t) => hermite(pts.map((p) => [p.X(), p.Y()]), t);
 board.create("curve", [(t) => at(t)[0], (t) => at(t)[1], 0, 1], { strokeColor: "#222", strokeWidth: 2.5 });
 
-// Moving q3 (p1) keeps v1 = q4 − q3 and a1 = q5 − q3: q4 and q5 travel with it.
+// Moving q3 (p1) keeps v1 = q4 − q3 and a1 = q5 − q3: q4 and q5 travel with it. The bench reads
+// how many drag events q3 saw and how far (screen px) it got from where it started.
+const seen = { drags: 0, travel: 0 };
+const home = pts[3].coords.scrCoords.slice(1);
 let last = [pts[3].X(), pts[3].Y()];
 pts[3].on("drag", () => {
   const dx = pts[3].X() - last[0], dy = pts[3].Y() - last[1];
   for (const p of [pts[4], pts[5]]) p.setPositionDirectly(JXG.COORDS_BY_USER, [p.X() + dx, p.Y() + dy]);
   last = [pts[3].X(), pts[3].Y()];
+  const [sx, sy] = pts[3].coords.scrCoords.slice(1);
+  seen.drags++;
+  seen.travel = Math.max(seen.travel, Math.hypot(sx - home[0], sy - home[1]));
 });
 board.update();
 
-/** For the bench: point `i`'s page position (CSS px) and its world coordinates. */
+/** For the bench: the renderer in use, q3's drag record, point `i`'s page position (CSS px) and world coordinates. */
 window.__jxg = {
   renderer: board.renderer.type,
+  seen,
   point(i) {
     const r = box.getBoundingClientRect(), s = pts[i].coords.scrCoords;
     return { x: r.left + s[1], y: r.top + s[2], X: pts[i].X(), Y: pts[i].Y() };
