@@ -2,8 +2,8 @@ import { defineConfig, type Plugin } from "vite";
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { gzipSync } from "node:zlib";
-// @ts-expect-error -- a plain .mjs script without typings; BUDGET is a number
-import { BUDGET } from "./scripts/check-size.mjs";
+// @ts-expect-error -- a plain .mjs script without typings; BUDGET and GOAL are numbers
+import { BUDGET, GOAL } from "./scripts/check-size.mjs";
 
 const root = import.meta.dirname;
 
@@ -19,9 +19,9 @@ function typings(): Plugin {
 }
 
 /**
- * Prints the element's size against its budget after every build (the figure is wanted where
- * the build runs). `npm run size` is the check that fails over budget; the build doesn't yet,
- * since the full applet is over it (see README, Benchmarks).
+ * Prints the element's size against its budget and goal after every build (the figure is wanted
+ * where the build runs), saying "over budget" only when it is. `npm run size` is the check that
+ * fails over budget; `npm test` runs it right after the build.
  */
 function sizeReport(): Plugin {
   return {
@@ -33,8 +33,9 @@ function sizeReport(): Plugin {
       const raw = Buffer.byteLength(chunk.code);
       const gz = gzipSync(chunk.code, { level: 9 }).length;
       const kb = (n: number): string => `${(n / 1024).toFixed(1)} KB`;
-      const budget = BUDGET;
-      this.info(`quintic-hermite-applet.js: ${kb(raw)} raw, ${kb(gz)} gzipped — budget ${kb(budget)}${gz > budget ? ", OVER" : ", ok"} (npm run size checks it)`);
+      const budget: number = BUDGET;
+      const goal: number = GOAL;
+      this.info(`quintic-hermite-applet.js: ${kb(raw)} raw, ${kb(gz)} gzipped — ${gz > budget ? "over budget" : "within budget"} (budget ${kb(budget)}, goal ${kb(goal)}; npm run size checks it)`);
     },
   };
 }

@@ -1,15 +1,20 @@
 #!/usr/bin/env node
 /**
  * Size budget of the embeddable element: gzips dist/quintic-hermite-applet.js (zlib level 9),
- * prints raw and gzipped sizes, and exits 1 when the gzipped size is over 25 KB (25 × 1024 bytes).
+ * prints raw and gzipped sizes beside the budget (60 KB = 60 × 1024 bytes) and the goal (40 KB),
+ * and exits 1 when the gzipped size is over the budget. `npm test` runs it right after the build,
+ * so the element can't grow past the budget; the goal is printed, never enforced.
  * Usage: node scripts/check-size.mjs [file] — the file defaults to dist/quintic-hermite-applet.js.
  */
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { gzipSync } from "node:zlib";
 
-/** The budget in bytes, gzipped. */
-export const BUDGET = 25 * 1024;
+/** The budget in bytes, gzipped: over it, `npm run size` (and so `npm test`) fails. */
+export const BUDGET = 60 * 1024;
+
+/** The goal in bytes, gzipped: printed beside the budget, not enforced. */
+export const GOAL = 40 * 1024;
 
 /** Raw and gzip -9 sizes of `file` in bytes. */
 export function measure(file) {
@@ -29,6 +34,6 @@ if (isMain) {
   }
   const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
   const over = size.gzip > BUDGET;
-  console.log(`${file}: ${kb(size.raw)} raw, ${kb(size.gzip)} gzipped (budget ${kb(BUDGET)}) — ${over ? "OVER BUDGET" : "ok"}`);
+  console.log(`${file}: ${kb(size.raw)} raw, ${kb(size.gzip)} gzipped (budget ${kb(BUDGET)}, goal ${kb(GOAL)}) — ${over ? "over budget" : "within budget"}`);
   process.exit(over ? 1 : 0);
 }

@@ -9,7 +9,7 @@ import { execFileSync } from "node:child_process";
 import { cpus } from "node:os";
 import { join } from "node:path";
 import { pathToFileURL } from "node:url";
-import { measure, BUDGET } from "../../scripts/check-size.mjs";
+import { measure, BUDGET, GOAL } from "../../scripts/check-size.mjs";
 import { buildCore, buildSite, makeWorkDir } from "./build.mjs";
 import { launch } from "./browser.mjs";
 import { runCoreBench } from "./core.bench.mjs";
@@ -57,9 +57,10 @@ try {
   await step("size", async () => {
     if (!site) throw new Error("site build failed");
     const s = measure(join(site, "quintic-hermite-applet.js"));
-    printTable("Size: quintic-hermite-applet.js (gzip -9)", ["file", "raw KB", "gzip KB", "budget", "status"], [
-      ["quintic-hermite-applet.js", fmt(s.raw / 1024, 1), fmt(s.gzip / 1024, 1), `${fmt(BUDGET / 1024, 0)} KB`, verdict(s.gzip <= BUDGET)],
+    printTable("Size: quintic-hermite-applet.js (gzip -9)", ["file", "raw KB", "gzip KB", "budget", "budget status", "goal", "goal status"], [
+      ["quintic-hermite-applet.js", fmt(s.raw / 1024, 1), fmt(s.gzip / 1024, 1), `${fmt(BUDGET / 1024, 0)} KB`, s.gzip <= BUDGET ? "within" : "OVER", `${fmt(GOAL / 1024, 0)} KB`, verdict(s.gzip <= GOAL)],
     ]);
+    console.log("  budget: npm test fails over it (npm run size); goal: where the element should get to");
   });
   if (site && (wants("drag") || wants("startup"))) {
     const server = await serve(site);
