@@ -171,10 +171,10 @@ export async function runDragBench(browser, url, opts = {}) {
   const ratios = {};
   for (const [renderer, i] of [["svg", 4], ["canvas", 5]]) {
     const perTrial = oneRuns.map((x, t) => aboveFloorRatio(x.busy, runs[i][t].busy, floorRuns[t].busy));
-    ratios[renderer] = { ratio: aboveFloorRatio(results[1].busy, results[i].busy, floor), min: Math.min(...perTrial), max: Math.max(...perTrial) };
+    ratios[renderer] = { ratio: aboveFloorRatio(results[1].busy, results[i].busy, floor), perTrial: median(perTrial), min: Math.min(...perTrial), max: Math.max(...perTrial) };
   }
-  const say = (r) => `${fmt(r.ratio, 2)}× (per trial ${fmt(r.min, 2)}–${fmt(r.max, 2)}×), ${verdict(r.ratio <= JSXGRAPH_GOAL)}`;
-  console.log(`  ratio: our one-segment drag's main-thread share above the floor ÷ ${jxg}'s, goal ≤ ${JSXGRAPH_GOAL}×:`);
+  const say = (r) => `${fmt(r.ratio, 2)}× (per trial: median ${fmt(r.perTrial, 2)}×, ${fmt(r.min, 2)}–${fmt(r.max, 2)}×), ${verdict(r.ratio <= JSXGRAPH_GOAL)}`;
+  console.log(`  ratio: our one-segment drag's main-thread share above the floor ÷ ${jxg}'s (from the medians above), goal ≤ ${JSXGRAPH_GOAL}×:`);
   console.log(`    vs SVG (its default renderer): ${say(ratios.svg)}; vs its canvas renderer: ${say(ratios.canvas)}`);
   return { results, floor, ratios };
 }
