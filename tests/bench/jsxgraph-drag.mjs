@@ -65,7 +65,7 @@ export async function jsxgraphOnce(browser, url, geometry, renderer, ms) {
       return { ...window.__qh.stop(), seen: window.__jxg.seen, after: window.__jxg.point(3) };
     });
     const moved = Math.hypot(w.after.X - before.X, w.after.Y - before.Y);
-    if (w.seen.drags === 0 || w.seen.travel < 20 || !(moved > 0)) {
+    if (w.seen.drags === 0 || w.seen.travel < 20 || !(moved > 1e-6)) {
       throw new Error(`JSXGraph's q3 did not follow the drag (${renderer}): ${w.seen.drags} drag events, ${w.seen.travel.toFixed(1)} px from its start at most (the pointer's circle reaches 120 px), (${before.X}, ${before.Y}) → (${w.after.X}, ${w.after.Y})`);
     }
     const share = busyShare(m0, m1);
