@@ -7,7 +7,8 @@ import { handleIds, handleKey, handleLabel, handlePosition, sameHandle } from ".
 import { openState, setView } from "../model/commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
 import { fitView } from "../model/fit-view";
-import { History as UndoHistory } from "../model/history";
+import { HISTORY_LIMIT, History as UndoHistory } from "../model/history";
+import { HISTORY_KNOT_BUDGET, stateWeight } from "../model/state-weight";
 import type { Scene } from "../view/render-scene";
 import { handleButton, handleButtons, stageModel, type StageModel } from "../view/stage-model";
 import { NO_STAGE_UI, sameUi, withDragged, withFocused, withHovered, type StageUi } from "../view/stage-ui";
@@ -51,7 +52,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   static readonly observedAttributes = OBSERVED_ATTRIBUTES;
 
   private state: AppState = defaultState();
-  private readonly history = new UndoHistory<AppState>(this.state);
+  private readonly history = new UndoHistory<AppState>(this.state, HISTORY_LIMIT, { weigh: stateWeight, max: HISTORY_KNOT_BUDGET });
   private readonly layout: Layout;
   private readonly stage: SizedCanvas;
   private readonly handles: HandleLayer;
@@ -143,6 +144,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.handles = new HandleLayer(
       (id, ev) => this.keys.onHandleKey(id, ev),
       (id) => this.setUi(withFocused(this.ui, id)),
+      () => this.layout.side.focus(),
     );
     this.layout.stage.append(this.handles.root);
     this.addEventListener("keydown", (ev) => this.keys.onAppletKey(ev));
@@ -172,12 +174,14 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.applyTheme();
     this.panels.connect();
     this.stage.connect();
+    this.gestures.connect();
     this.scheduler.resume();
     this.scheduler.request();
   }
 
   disconnectedCallback(): void {
     this.stage.disconnect();
+    this.gestures.disconnect();
     this.panels.disconnect();
     this.colors.disconnect();
     this.scheduler.pause();

@@ -1,17 +1,6 @@
-import type { Vec2 } from "../core/index";
 import type { HandleId } from "../model/state";
 import { h } from "../dom/elements";
-
-/** One focusable handle as the layer shows it. */
-export interface HandleView {
-  id: HandleId;
-  key: string;
-  /** Accessible name; begins with the handle's label, e.g. "q1: velocity at p0, x 1.00, y 0.50". */
-  name: string;
-  /** Position in CSS px within the stage. */
-  screen: Vec2;
-  disabled: boolean;
-}
+import type { HandleView } from "../view/stage-model";
 
 /**
  * The focusable elements placed over the canvas handles, in tab order. They take no pointer
@@ -19,12 +8,20 @@ export interface HandleView {
  */
 export class HandleLayer {
   readonly root = h("div", { class: "handles" });
+  /** First in the tab order when there are many handles: one Tab stop past all of them. */
+  private readonly skip = h("button", { type: "button", class: "skip-handles" });
   private buttons = new Map<string, HTMLButtonElement>();
   private order: string[] = [];
   /** Last transform written per button, so unchanged handles cost no style write. */
   private readonly transforms = new Map<string, string>();
 
-  constructor(private readonly onKey: (id: HandleId, ev: KeyboardEvent) => void, private readonly onFocus: (id: HandleId | null) => void) {}
+  constructor(
+    private readonly onKey: (id: HandleId, ev: KeyboardEvent) => void,
+    private readonly onFocus: (id: HandleId | null) => void,
+    onSkip: () => void,
+  ) {
+    this.skip.addEventListener("click", onSkip);
+  }
 
   /** How many buttons there are. */
   get size(): number {
@@ -65,6 +62,10 @@ export class HandleLayer {
   private rebuild(views: readonly HandleView[]): void {
     const focusedKey = [...this.buttons].find(([, b]) => b.matches(":focus"))?.[0];
     this.root.replaceChildren();
+    if (views.length > SKIP_FROM) {
+      this.skip.textContent = `Skip the ${views.length} handles`;
+      this.root.append(this.skip);
+    }
     this.buttons.clear();
     this.transforms.clear();
     for (const view of views) {
@@ -80,6 +81,9 @@ export class HandleLayer {
     if (focusedKey) this.buttons.get(focusedKey)?.focus({ preventScroll: true });
   }
 }
+
+/** From this many handles a "Skip the handles" link comes first in their tab order. */
+const SKIP_FROM = 30;
 
 /** Keeps CSS transforms finite and within what browsers lay out. */
 function clampPx(v: number): number {

@@ -19,6 +19,8 @@ export interface Layout {
   play: HTMLButtonElement;
   loop: HTMLInputElement;
   duration: HTMLInputElement;
+  /** The message of a refused duration, next to its field. */
+  durationError: HTMLElement;
   comb: HTMLInputElement;
   drawObstacle: HTMLButtonElement;
   exportPng: HTMLButtonElement;
@@ -61,12 +63,26 @@ export function buildLayout(): Layout {
   play.classList.add("play");
   play.setAttribute("aria-pressed", "false");
   const loop = checkbox("Loop");
-  const duration = h("input", { type: "number", class: "duration", min: "0.5", max: "120", step: "0.5", value: "4", "aria-label": "Duration (s)", title: "Seconds for t to run from start to end" });
+  // A text field in the role of a spin button: a number field hides what was typed ("1,5" reads
+  // as 15, "−1.5" as nothing), so a bad value could not be refused with a message.
+  const duration = h("input", {
+    type: "text",
+    inputmode: "decimal",
+    role: "spinbutton",
+    class: "duration",
+    value: "4",
+    "aria-valuemin": "0.5",
+    "aria-valuemax": "120",
+    "aria-valuenow": "4",
+    "aria-label": "Duration (s)",
+    title: "Seconds for t to run from start to end (0.5 to 120; arrow keys step by 0.5)",
+  });
+  const durationError = h("span", { class: "field-error", id: "duration-error", role: "status" });
   const comb = checkbox("Curvature comb");
   const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas; select one and press Delete to remove it");
   drawObstacle.setAttribute("aria-pressed", "false");
   const exportPng = toolButton("Export PNG", "Save the canvas as a PNG image");
-  const motionTools = h("div", { class: "group motion-tools" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), comb.label, drawObstacle, exportPng]);
+  const motionTools = h("div", { class: "group motion-tools" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
     h("div", { class: "group" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
@@ -76,7 +92,7 @@ export function buildLayout(): Layout {
   ]);
   const canvas = h("canvas", { class: "scene", role: "img", "aria-label": "Quintic Hermite curve with its handles" });
   const stage = h("div", { class: "stage", tabindex: "-1" }, [canvas]);
-  const side = h("div", { class: "side" });
+  const side = h("div", { class: "side", tabindex: "-1" });
   const main = h("div", { class: "main" }, [stage, side]);
   const alert = h("div", { class: "alert", role: "alert", hidden: true });
   const live = h("div", { class: "sr-only", "aria-live": "polite" });
@@ -99,6 +115,7 @@ export function buildLayout(): Layout {
     play,
     loop: loop.input,
     duration,
+    durationError,
     comb: comb.input,
     drawObstacle,
     exportPng,

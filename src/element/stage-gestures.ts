@@ -53,6 +53,8 @@ export class StageGestures {
   armed = false;
   /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
   selectedObstacle: number | null = null;
+  /** Where the gesture's pointer was last seen (CSS px), for ending it when the pointer is lost. */
+  private lastPos: Vec2 = [0, 0];
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
@@ -70,6 +72,42 @@ export class StageGestures {
     canvas.addEventListener("contextmenu", (ev) => {
       if (this.machine.kind !== "idle") ev.preventDefault();
     });
+    // Capture lost without a pointerup (the element moved mid-drag, the browser took the pointer):
+    // the gesture ends where it is instead of following a mouse with no button down.
+    canvas.addEventListener("lostpointercapture", (ev) => {
+      const m = this.machine;
+      if (m.kind !== "idle" && m.kind !== "pinching" && m.pointerId === ev.pointerId) this.end();
+    });
+  }
+
+  /** Starts ending gestures when the window loses focus or the page is hidden (call on connect). */
+  connect(): void {
+    globalThis.addEventListener?.("blur", this.onLeave);
+    globalThis.document?.addEventListener("visibilitychange", this.onLeave);
+  }
+
+  /** Stops listening to the window and ends any gesture (call on disconnect). */
+  disconnect(): void {
+    globalThis.removeEventListener?.("blur", this.onLeave);
+    globalThis.document?.removeEventListener("visibilitychange", this.onLeave);
+    this.end();
+  }
+
+  private readonly onLeave = (): void => {
+    if (document.visibilityState === "hidden" || !document.hasFocus()) this.end();
+  };
+
+  /**
+   * Ends the gesture under way as it stands: a drag is released where the pointer was last seen
+   * (one undo step, a change event); anything else stops (pan, pinch, a draft rectangle dropped,
+   * a moved obstacle kept).
+   */
+  end(): void {
+    const m = this.machine;
+    if (m.kind === "idle") return;
+    if (m.kind === "dragging" || m.kind === "pointing") this.run({ type: "up", pointerId: m.pointerId, pos: this.lastPos });
+    else this.run({ type: "escape" });
+    this.host.gestureEnded();
   }
 
   /** Whether no gesture is under way. */
@@ -122,6 +160,7 @@ export class StageGestures {
   private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
     const host = this.host;
     const pos = host.pointer(ev);
+    if (type !== "hover") this.lastPos = pos;
     let input: InputEvent;
     if (type === "down") {
       host.focusStage();

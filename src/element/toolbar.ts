@@ -1,11 +1,16 @@
 import type { CommitKind } from "../model/commit";
 import { setComb, setPlay } from "../model/motion-commands";
 import type { AppState } from "../model/state";
-import { setFlag } from "../dom/elements";
+import { setFlag, setText } from "../dom/elements";
+import { MAX_DURATION, MIN_DURATION } from "../model/limits";
+import { parseNumberInput } from "../model/number-input";
 import { exportCanvasPng } from "./export-png";
 import type { Layout } from "./layout";
 import type { Player } from "./player";
 import type { StageGestures } from "./stage-gestures";
+
+/** How far an arrow key moves the duration (s). */
+const DURATION_STEP = 0.5;
 
 /** What the toolbar reads from and asks of the element. */
 export interface ToolbarHost {
@@ -32,15 +37,48 @@ export class Toolbar {
     l.redo.addEventListener("click", () => host.redo());
     l.play.addEventListener("click", () => player.toggle());
     l.loop.addEventListener("change", () => host.commit(setPlay(host.state(), { loop: l.loop.checked }), "change"));
-    l.duration.addEventListener("change", () => {
-      const d = Number(l.duration.value);
-      if (Number.isFinite(d)) host.commit(setPlay(host.state(), { duration: d }), "change");
+    l.duration.addEventListener("change", () => this.applyDuration());
+    l.duration.addEventListener("keydown", (ev) => {
+      if (ev.key !== "ArrowUp" && ev.key !== "ArrowDown") return;
+      ev.preventDefault();
+      const d = host.state().play.duration + (ev.key === "ArrowUp" ? DURATION_STEP : -DURATION_STEP);
+      l.duration.value = String(Math.min(MAX_DURATION, Math.max(MIN_DURATION, d)));
+      this.applyDuration();
+    });
+    // Leaving a refused value shows the current duration again.
+    l.duration.addEventListener("blur", () => {
+      if (l.duration.getAttribute("aria-invalid") !== "true") return;
+      l.duration.removeAttribute("aria-invalid");
+      setText(l.durationError, "");
       l.duration.value = String(host.state().play.duration);
     });
     l.comb.addEventListener("change", () => host.commit(setComb(host.state(), l.comb.checked), "change"));
     l.drawObstacle.addEventListener("click", () => gestures.toggleTool(!host.readonly()));
     l.exportPng.addEventListener("click", () => exportCanvasPng(l.canvas, "quintic-hermite.png"));
     this.syncPlay();
+  }
+
+  /**
+   * Duration, strict like every number field: a value that isn't a number ("1,5"), empty, or
+   * outside [MIN_DURATION, MAX_DURATION] s ("−1.5", "500") is refused and marked
+   * (aria-invalid and a message beside the field); the duration stays as it was.
+   */
+  private applyDuration(): void {
+    const l = this.layout;
+    const input = l.duration;
+    const r = parseNumberInput(input.value, "Duration");
+    const inRange = r.ok && r.value >= MIN_DURATION && r.value <= MAX_DURATION;
+    const message = !r.ok ? r.error : inRange ? "" : `Duration: between ${MIN_DURATION} and ${MAX_DURATION} s, got ${r.value}`;
+    if (!r.ok || message) {
+      input.setAttribute("aria-invalid", "true");
+      input.setAttribute("aria-describedby", l.durationError.id);
+      setText(l.durationError, message);
+      return;
+    }
+    input.removeAttribute("aria-invalid");
+    setText(l.durationError, "");
+    this.host.commit(setPlay(this.host.state(), { duration: r.value }), "change");
+    input.value = String(this.host.state().play.duration);
   }
 
   /** Undo and Redo, Loop, Duration and the comb follow the state. */
@@ -51,6 +89,7 @@ export class Toolbar {
     setFlag(l.redo, "disabled", !this.host.canRedo());
     l.loop.checked = s.play.loop;
     if (!l.duration.matches(":focus")) l.duration.value = String(s.play.duration);
+    if (l.duration.getAttribute("aria-valuenow") !== String(s.play.duration)) l.duration.setAttribute("aria-valuenow", String(s.play.duration));
     l.comb.checked = s.comb;
   }
 

@@ -90,14 +90,46 @@ export function cancelMark<S>(h: HistoryValue<S>): HistoryValue<S> {
   return { ...h, present: mark, mark: null };
 }
 
+/** A memory budget for a history: `weigh(newer, older)` is what `newer` costs beyond what it shares with `older` (null: nothing to share). */
+export interface HistoryBudget<S> {
+  weigh(newer: S, older: S | null): number;
+  max: number;
+}
+
+/**
+ * Drops the oldest undo entries until the whole history (past, present, future) weighs at most
+ * `budget.max`; the present and the redo entries are always kept.
+ */
+export function trimToBudget<S>(h: HistoryValue<S>, budget: HistoryBudget<S>): HistoryValue<S> {
+  const all = [...h.past, h.present, ...h.future];
+  // Sharing only lowers the weight: when nothing shared is already within budget, keep all.
+  let alone = 0;
+  for (const s of all) alone += budget.weigh(s, null);
+  if (alone <= budget.max) return h;
+  const cost = all.map((s, i) => budget.weigh(s, i > 0 ? all[i - 1] : null));
+  let total = cost.reduce((a, b) => a + b, 0);
+  let drop = 0;
+  while (total > budget.max && drop < h.past.length) {
+    total -= cost[drop];
+    drop++;
+    // The new oldest entry now shares with nothing: it carries its whole weight.
+    if (drop < all.length) {
+      total += budget.weigh(all[drop], null) - cost[drop];
+      cost[drop] = budget.weigh(all[drop], null);
+    }
+  }
+  return drop === 0 ? h : { ...h, past: h.past.slice(drop) };
+}
+
 /**
  * A mutable holder of a HistoryValue for the element: the same rules, with methods. `undo` and
- * `redo` return the new present, or null when there was nothing to do.
+ * `redo` return the new present, or null when there was nothing to do. With a `budget`, entries
+ * are also dropped, oldest first, when the history outweighs it (see trimToBudget).
  */
 export class History<S> {
   private h: HistoryValue<S>;
 
-  constructor(present: S, limit: number = HISTORY_LIMIT) {
+  constructor(present: S, limit: number = HISTORY_LIMIT, private readonly budget: HistoryBudget<S> | null = null) {
     this.h = createHistory(present, limit);
   }
 
@@ -129,6 +161,7 @@ export class History<S> {
   /** Records `state` as one undoable step (see push). */
   push(state: S): void {
     this.h = push(this.h, state);
+    if (this.budget && this.h.mark === null) this.h = trimToBudget(this.h, this.budget);
   }
 
   /** Sets the present without an undo entry (see replace). */
@@ -163,6 +196,7 @@ export class History<S> {
   /** Closes the gesture as one entry (drag end). */
   commitMark(): void {
     this.h = commitMark(this.h);
+    if (this.budget) this.h = trimToBudget(this.h, this.budget);
   }
 
   /** Abandons the gesture (Escape); returns the restored state, or null if none was open. */

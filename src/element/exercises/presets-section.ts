@@ -4,6 +4,9 @@ import { h, setFlag, setText } from "../../dom/elements";
 import type { PanelHost } from "../panel-host";
 import { subsection, type ExerciseSection } from "./section";
 
+/** Keys that move through a closed select's options. */
+const ARROWS = new Set(["ArrowUp", "ArrowDown", "ArrowLeft", "ArrowRight", "PageUp", "PageDown", "Home", "End"]);
+
 const GENERAL = "The notes' examples and exercise data, and shapes worth seeing. Undo returns to your curve.";
 
 /**
@@ -23,7 +26,22 @@ export class PresetsSection implements ExerciseSection {
       h("option", { value: "", text: "Choose an example…" }),
       ...PRESETS.map((p) => h("option", { value: p.id, text: p.name })),
     ]);
-    this.select.addEventListener("change", () => this.choose(this.select.value));
+    // Arrow keys on the closed list step through the options, firing a change each: browsing,
+    // not choosing (it would replace the curve at every step). Enter chooses; so does a pick
+    // from the open list (Alt+ArrowDown opens it).
+    let browsing = false;
+    this.select.addEventListener("pointerdown", () => (browsing = false));
+    this.select.addEventListener("keydown", (ev) => {
+      browsing = ARROWS.has(ev.key) && !ev.altKey;
+      if (ev.key === "Enter" && this.select.value !== "") {
+        ev.preventDefault();
+        this.choose(this.select.value);
+      }
+    });
+    this.select.addEventListener("change", () => {
+      if (!browsing) this.choose(this.select.value);
+      browsing = false;
+    });
     this.root = subsection("Presets", "ex-presets", [this.select, this.description]);
     this.description.textContent = GENERAL;
   }
