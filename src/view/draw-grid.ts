@@ -2,6 +2,7 @@ import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
 import { formatTick, niceStep } from "./nice-step";
 import type { Palette } from "./palette";
+import { MAX_TICKS, tickValues as ticks } from "./ticks";
 import { visibleView, type Viewport } from "./viewport";
 
 /** Grid steps (world units) for a viewport: major lines ~100 px apart, minor 4–5 per major. */
@@ -11,18 +12,8 @@ export function gridSteps(vp: Viewport): { major: number; minor: number } {
   return { major, minor: major / (mant === 2 ? 4 : 5) };
 }
 
-const MAX_LINES = 400;
-
-/** World values k·step inside [lo, hi] (at most MAX_LINES; none when the step is unusable). */
-function ticks(lo: number, hi: number, step: number): number[] {
-  if (!(step > 0) || !Number.isFinite(lo) || !Number.isFinite(hi)) return [];
-  const k0 = Math.ceil(lo / step);
-  const k1 = Math.floor(hi / step);
-  if (!Number.isFinite(k0) || !Number.isFinite(k1) || k1 - k0 > MAX_LINES) return [];
-  const out: number[] = [];
-  for (let k = k0; k <= k1; k++) out.push(k * step);
-  return out;
-}
+/** Most lines of one family (minor or major, x or y) a grid draws; denser grids draw none. */
+export const MAX_LINES = MAX_TICKS;
 
 /** Crisp 1 px line position. */
 const crisp = (v: number): number => Math.round(v) + 0.5;
@@ -54,6 +45,8 @@ function hLines(ctx: Ctx2D, ys: number[], vp: Viewport, color: string): void {
 /**
  * Draws the world grid (minor and major lines), the x and y axes through 0 when visible, and
  * tick labels along the axes — pinned to the bottom/left edge when an axis is off-screen. y up.
+ * Every loop is bounded (see tickValues): a view too small for its distance from 0 gets no grid
+ * lines or labels, only the background (and axes when on-screen), never a hang.
  */
 export function drawGrid(ctx: Ctx2D, vp: Viewport, palette: Palette): void {
   const v = visibleView(vp);

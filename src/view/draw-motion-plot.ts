@@ -6,6 +6,7 @@ import { clearPanel, linearMap, type LinearMap, type PlotRect } from "./plot-fra
 import { strokePolyline } from "./polyline";
 import { curvatureSeries, motionSeries, type MotionCurve, type MotionPiece } from "./motion-series";
 import { clampPx } from "./safe";
+import { tickValues } from "./ticks";
 
 export { curvatureSeries, motionSeries, type MotionCurve, type MotionPiece } from "./motion-series";
 
@@ -36,6 +37,9 @@ export interface MotionPlotLayout {
 
 /** Number of stacked panels: |c′|, |c″|, |c‴| and |κ|. */
 export const MOTION_PANELS = 4;
+
+/** Most t labels under the plot (niceStep gives 5–11; more means a degenerate range: then none). */
+const MAX_T_LABELS = 50;
 
 /** The stacked panels for a width × height CSS px canvas showing t ∈ [t0, t1]. */
 export function motionPlotLayout(width: number, height: number, t0: number, t1: number): MotionPlotLayout {
@@ -167,7 +171,7 @@ export function drawMotionBase(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMo
   });
   const bottom = L.panels[MOTION_PANELS - 1].bottom;
   const tickStep = niceStep(spline.end - spline.start, 5);
-  for (let v = Math.ceil(spline.start / tickStep) * tickStep, n = 0; v <= spline.end + tickStep * 1e-9 && n < 50; v += tickStep, n++) {
+  for (const v of tickValues(spline.start, spline.end + tickStep * 1e-9, tickStep, MAX_T_LABELS)) {
     drawLabel(ctx, formatTick(v, tickStep), L.tToX(v), bottom + 4, { color: palette.textMuted, halo: palette.background, font: small, align: "center", baseline: "top" });
   }
 }

@@ -109,3 +109,26 @@ describe("curvatureSeries", () => {
     }
   });
 });
+
+describe("drawMotionPlot t labels", () => {
+  const tLabels = (spline: QuinticSpline): string[] => {
+    const { ctx, ops } = recordingCtx();
+    drawMotionPlot(ctx, { width: 600, height: 400, palette: lightPalette, spline, t: NaN });
+    const bottom = motionPlotLayout(600, 400, spline.start, spline.end).panels[3].bottom;
+    return ops.filter((o) => o.name === "fillText" && o.args[2] === bottom + 4).map((o) => String(o.args[0]));
+  };
+
+  it("labels t at nice steps over the chain's range", () => {
+    expect(tLabels(chain)).toEqual(["0", "0.2", "0.4", "0.6", "0.8", "1.0", "1.2", "1.4", "1.6"]);
+  });
+
+  it("knot times far from 0 with a tiny range: no repeated labels (the step is below an ulp there)", () => {
+    const far = new QuinticSpline([
+      { t: 5e8, p: [0, 0], v: [1, 0], a: [0, 0] },
+      { t: 5e8 + 1e-7, p: [1, 0], v: [1, 0], a: [0, 0] },
+    ]);
+    const labels = tLabels(far);
+    expect(new Set(labels).size).toBe(labels.length);
+    expect(labels.length).toBeLessThanOrEqual(11);
+  });
+});
