@@ -1,6 +1,7 @@
 import { clampToRange } from "./knot-ops";
 import { MAX_VIEW } from "./limits";
 import type { AppState, BasisState, ViewState } from "./state";
+import { clampView } from "./view-span";
 
 /**
  * Changes the basis panel: any of visible, quintic (six booleans; other lengths are ignored)
@@ -34,13 +35,16 @@ export function setCubic(state: AppState, cubic: boolean): AppState {
 
 /**
  * Sets the view rectangle. A view that is not finite, exceeds ±MAX_VIEW or is degenerate
- * (xmin ≥ xmax or ymin ≥ ymax) is refused: `state` is returned unchanged.
+ * (xmin ≥ xmax or ymin ≥ ymax) is refused: `state` is returned unchanged. A view too small for
+ * its distance from the origin (zoomed in far out) is widened around its centre to the smallest
+ * drawable one (see clampView; call it first to learn whether it will be).
  */
 export function setView(state: AppState, view: ViewState): AppState {
   const { xmin, xmax, ymin, ymax } = view;
   const within = [xmin, xmax, ymin, ymax].every((x) => Number.isFinite(x) && Math.abs(x) <= MAX_VIEW);
   if (!within || !(xmin < xmax) || !(ymin < ymax)) return state;
-  return { ...state, view: { xmin: xmin + 0, xmax: xmax + 0, ymin: ymin + 0, ymax: ymax + 0 } };
+  const v = clampView(view).view;
+  return { ...state, view: { xmin: v.xmin + 0, xmax: v.xmax + 0, ymin: v.ymin + 0, ymax: v.ymax + 0 } };
 }
 
 /** Moves the t cursor, clamped into [t_0, t_last]; NaN returns `state`. */

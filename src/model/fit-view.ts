@@ -1,5 +1,5 @@
 import { QuinticSpline, type Knot } from "../core/index";
-import { MAX_VIEW, MIN_VIEW_SPAN, VIEW_MARGIN } from "./limits";
+import { MAX_VIEW, MIN_VIEW_SPAN, REL_VIEW_SPAN, VIEW_MARGIN } from "./limits";
 import type { AppState, ViewState } from "./state";
 
 /**
@@ -39,7 +39,7 @@ function centreOf(lo: number, hi: number): number {
 
 /** Smallest span around `centre` whose ends are distinct doubles with room to spare. */
 function minSpan(centre: number): number {
-  return Math.max(MIN_VIEW_SPAN, Math.abs(centre) * 1e-9);
+  return Math.max(MIN_VIEW_SPAN, Math.abs(centre) * REL_VIEW_SPAN);
 }
 
 /**

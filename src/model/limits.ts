@@ -13,6 +13,15 @@ export const MAX_KNOTS = 1000;
 /** Smallest width or height of a fitted view, in world units. */
 export const MIN_VIEW_SPAN = 1e-6;
 
+/**
+ * Smallest drawable width or height of a view relative to its distance from the origin: a span
+ * below REL_VIEW_SPAN × max(|min|, |max|) leaves too few doubles per pixel to draw (see clampView).
+ */
+export const REL_VIEW_SPAN = 1e-9;
+
+/** Smallest drawable width or height of any view, in world units (the viewport's own floor). */
+export const MIN_DRAWN_SPAN = 1e-9;
+
 /** Fraction of the content's larger span added on every side by fitView. */
 export const VIEW_MARGIN = 0.08;
 

@@ -7,6 +7,7 @@ import { parseKnots } from "./parse-knots";
 import { parseFigure7, parseInterval, parseLimits, parseObstacles, parsePlay, parseSixPoints } from "./parse-extras";
 import { err, ok, type Result } from "./result";
 import type { AppState, BasisState, Mode, ViewState } from "./state";
+import { clampView } from "./view-span";
 
 function parseMode(value: unknown): Result<Mode> {
   return value === "segment" || value === "piecewise"
@@ -46,7 +47,10 @@ function parseBasis(value: unknown): Result<BasisState> {
   return ok({ visible, quintic, cubic });
 }
 
-/** view: all four numbers, finite, |x| ≤ MAX_VIEW, xmin < xmax and ymin < ymax. */
+/**
+ * view: all four numbers, finite, |x| ≤ MAX_VIEW, xmin < xmax and ymin < ymax; a view too small
+ * for its distance from the origin is widened around its centre (see clampView), not refused.
+ */
 export function parseView(value: unknown, path = "view"): Result<ViewState> {
   const rec = asRecord(value);
   if (rec === null) return err(`${path}: expected an object {xmin, xmax, ymin, ymax}, got ${describe(value)}`);
@@ -59,7 +63,7 @@ export function parseView(value: unknown, path = "view"): Result<ViewState> {
   const v = out as unknown as ViewState;
   if (!(v.xmin < v.xmax)) return err(`${path}.xmax: must be greater than xmin (${v.xmin}), got ${v.xmax}`);
   if (!(v.ymin < v.ymax)) return err(`${path}.ymax: must be greater than ymin (${v.ymin}), got ${v.ymax}`);
-  return ok(v);
+  return ok(clampView(v).view);
 }
 
 function parseUnchecked(input: unknown): Result<AppState> {
