@@ -28,6 +28,8 @@ export interface Scene {
    * only when the view, size or theme changes); drawn with drawImage instead of drawGrid.
    */
   backdrop?: CanvasImageSource | null;
+  /** Draw the grid, axes and tick labels (default true; false leaves just the background). Ignored with a backdrop. */
+  grid?: boolean;
   /** Draw c′(t), c″(t) arrows at the cursor. */
   cursorVectors?: boolean;
   /** Extra layers drawn over the curve and under the handles (limits, obstacles, comb, …). */
@@ -63,11 +65,11 @@ export function scenePieces(scene: Scene): ScenePieces {
   };
 }
 
-/** The static layer: background fill and grid with axes and tick labels. */
-export function drawBackdrop(ctx: Ctx2D, vp: Viewport, palette: Palette): void {
+/** The static layer: background fill and (unless `grid` is false) grid with axes and tick labels. */
+export function drawBackdrop(ctx: Ctx2D, vp: Viewport, palette: Palette, grid = true): void {
   ctx.fillStyle = palette.background;
   ctx.fillRect(0, 0, vp.width, vp.height);
-  drawGrid(ctx, vp, palette);
+  if (grid) drawGrid(ctx, vp, palette);
 }
 
 /**
@@ -84,7 +86,7 @@ export function renderScene(ctx: Ctx2D, scene: Scene, only?: SceneSelection): vo
   if (scene.backdrop) {
     ctx.drawImage(scene.backdrop, 0, 0, vp.width, vp.height);
   } else {
-    drawBackdrop(ctx, vp, palette);
+    drawBackdrop(ctx, vp, palette, scene.grid ?? true);
   }
   const pieces = scenePieces(scene);
   if (pieces.cubic) drawCubicPieces(ctx, pieces.cubic, palette, only?.segment);

@@ -92,18 +92,35 @@ describe("exportSvg", () => {
     expect(escapeXml(`a & b < c > d " e ' f`)).toBe("a &amp; b &lt; c &gt; d &quot; e &#39; f");
   });
 
+  /** The subpaths ("M…") of every <path> filled in `fill`. */
+  const filled = (svg: string, fill: string): string[] =>
+    [...svg.matchAll(new RegExp(`<path d="([^"]*)" fill="${fill}"`, "g"))].flatMap((m) => m[1].split(/(?=M)/));
+  /** The points of an SVG path made of M and L commands only. */
+  const points = (d: string): number[][] => [...d.matchAll(/[ML](-?[\d.]+) (-?[\d.]+)/g)].map((m) => [Number(m[1]), Number(m[2])]);
+
+  // The old string renderer drew <circle>, <rect> and <polygon> per handle and 201 curve samples;
+  // the canvas's scene code draws each kind of handle as one path (circles as arcs, squares and
+  // triangles as closed subpaths) and the curve adaptively: the same checks, on those paths.
   test("a standalone document with curve, handles in role colours, labels and arrows", () => {
     const svg = svgOf(defaultState());
     expect(svg.startsWith('<?xml version="1.0" encoding="UTF-8"?>\n<svg xmlns="http://www.w3.org/2000/svg" width="800" height="600"')).toBe(true);
     expect(svg.endsWith("</svg>\n")).toBe(true);
-    expect(svg.match(/<circle [^>]*fill="#0b63b6"/g)).toHaveLength(2); // p0, p1
-    expect(svg.match(/<rect [^>]*fill="#b84a00"/g)).toHaveLength(2); // v handles
-    expect(svg.match(/<polygon [^>]*fill="#00775a"/g)!.length).toBeGreaterThanOrEqual(2); // a handles (+ arrow heads)
+    const circles = filled(svg, "#0b63b6");
+    expect(circles).toHaveLength(2); // p0, p1
+    for (const c of circles) expect(c.match(/A7 7 /g)).toHaveLength(2);
+    const velocity = filled(svg, "#b84a00"); // 2 arrowheads (3 corners) + 2 squares (4 corners)
+    expect(velocity.map((d) => points(d).length).sort()).toEqual([3, 3, 4, 4]);
+    const acceleration = filled(svg, "#00775a"); // 2 arrowheads + 2 triangles
+    expect(acceleration.map((d) => points(d).length)).toEqual([3, 3, 3, 3]);
     for (const q of ["q0", "q1", "q2", "q3", "q4", "q5"]) expect(svg).toContain(`>${q}</text>`);
     expect(svg).toContain(`stroke="${lightPalette.curve}"`);
-    // the curve path has max(8, min(200, 4000)) = 200 samples + the end
-    const curve = svg.match(/<path d="([^"]*)" stroke="#1f2328" stroke-width="2.5"/)![1];
-    expect(curve.match(/[ML]/g)).toHaveLength(201);
+    // The curve: one path from p0 to p1 (the circles' centres), finely sampled.
+    const curve = svg.match(/<path d="([^"]*)" fill="none" stroke="#1f2328" stroke-width="3"/)![1];
+    const pts = points(curve);
+    expect(pts.length).toBeGreaterThan(20); // adaptively sampled to 0.25 px
+    const centre = (c: string): number[] => { const [x, y] = points(c)[0]; return [x - 7, y]; };
+    expect(pts[0]).toEqual(centre(circles[0]));
+    expect(pts[pts.length - 1]).toEqual(centre(circles[1]));
     expect(svgOf(defaultState()).length).toBe(svg.length); // deterministic
   });
 
@@ -113,8 +130,8 @@ describe("exportSvg", () => {
       { t: 1, p: [4, 2], v: [1, 0], a: [0, 0] },
     ] };
     const svg = svgOf(s, 400, 400); // scale 100 px per unit, 100 px margin top and bottom
-    expect(svg).toContain('<circle cx="0" cy="300" r="7"');
-    expect(svg).toContain('<circle cx="400" cy="100" r="7"');
+    // position circles of radius 7 round (0, 300) and (400, 100), traced from their rightmost point
+    expect(filled(svg, "#0b63b6").map((d) => d.slice(0, d.indexOf("A")))).toEqual(["M7 300", "M407 100"]);
   });
 
   test("labels and text are escaped; options turn grid and labels off", () => {
@@ -138,8 +155,11 @@ describe("exportSvg", () => {
     const states = [...PRESETS.map((p) => ({ ...p.state(), comb: true })), extreme];
     for (const s of states) {
       for (const [w, h] of [[800, 600], [NaN, Infinity], [0, -5], [1e9, 3]] as const) {
-        const svg = svgOf(s, w, h).replace(/#[0-9a-f]{6}/g, "#colour");
-        expect(svg).not.toMatch(/NaN|Infinity|\de[+-]?\d/);
+        const whole = svgOf(s, w, h);
+        expect(whole).not.toMatch(/NaN|Infinity/);
+        // Text content may be a tick label in exponent form ("5e-7", as on the canvas): numbers are checked outside it.
+        const svg = whole.replace(/#[0-9a-f]{6}/g, "#colour").replace(/>[^<]*</g, "><");
+        expect(svg).not.toMatch(/\de[+-]?\d/);
         const numbers = svg.match(/-?\d+(\.\d+)?/g)!.map(Number);
         for (const x of numbers) expect(Math.abs(x)).toBeLessThanOrEqual(1e7);
       }
@@ -148,12 +168,15 @@ describe("exportSvg", () => {
 
   test("figure 7, the six points and the comb are drawn when present", () => {
     const fig = PRESETS.find((p) => p.id === "figure-7")!.state();
+    // As on the canvas: the three paths dashed 4 4, the parabola 3 px in the cursor colour,
+    // the six points as 6 px rings labelled P0..P5, the comb's teeth at 55 % opacity.
     const svg = svgOf(fig);
-    expect(svg.match(/stroke-dasharray="5 4"/g)).toHaveLength(3);
-    expect(svg).toContain(`stroke="${lightPalette.cursor}" stroke-width="2.5"`);
+    expect(svg.match(/stroke-dasharray="4 4"/g)).toHaveLength(3);
+    expect(svg).toContain(`stroke="${lightPalette.cursor}" stroke-width="3"`);
     const six = PRESETS.find((p) => p.id === "exercise-1")!.state();
-    expect(svgOf(six).match(/r="4" fill="none"/g)).toHaveLength(6);
-    expect(svgOf({ ...six, comb: true })).toContain(`stroke="${lightPalette.focus}"`);
-    expect(svgOf(six)).not.toContain(`stroke="${lightPalette.focus}"`);
+    expect(svgOf(six).match(new RegExp(`<path d="M[^"]*A6 6 [^"]*" fill="none" stroke="${lightPalette.cursor}" stroke-width="2"`, "g"))).toHaveLength(6);
+    for (const p of ["P0", "P1", "P2", "P3", "P4", "P5"]) expect(svgOf(six)).toContain(`>${p}</text>`);
+    expect(svgOf({ ...six, comb: true })).toContain(`stroke="${lightPalette.textMuted}" stroke-width="1" stroke-miterlimit="10" opacity="0.55"`);
+    expect(svgOf(six)).not.toContain('opacity="0.55"');
   });
 });

@@ -1,0 +1,66 @@
+import { curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls, type QuinticSpline } from "../core/index";
+import { figure7Splines } from "../model/motion-commands";
+import type { AppState } from "../model/state";
+import type { Ctx2D } from "./ctx";
+import { drawComb, drawCurveIntervals, drawMovingParabola, drawObstacles, drawPointMarks } from "./draw-overlays";
+import type { Palette } from "./palette";
+import { visibleView, type Viewport } from "./viewport";
+
+/** What the overlays found: t-intervals of broken motion limits, and of obstacle hits (with the obstacle's index). */
+export interface OverlayAnalysis {
+  violations: { t0: number; t1: number }[];
+  hits: { index: number; t0: number; t1: number }[];
+}
+
+/** Limit violations and obstacle hits of `spline` (= new QuinticSpline(state.knots)) for `state`; uncached. */
+export function analyseOverlays(state: AppState, spline: QuinticSpline): OverlayAnalysis {
+  const limited = state.limits.speed !== null || state.limits.acceleration !== null;
+  const report = limited ? limitViolations(spline, state.limits) : null;
+  return {
+    violations: report ? [...report.speed, ...report.acceleration] : [],
+    hits: state.obstacles.length ? obstacleHits(spline, state.obstacles) : [],
+  };
+}
+
+/** Options of {@link overlayLayers}. */
+export interface OverlayOptions {
+  /** A cached analyseOverlays(state, spline); computed when absent. */
+  analysis?: OverlayAnalysis;
+  /** Index of the obstacle drawn as selected (dashed), or null. */
+  selectedObstacle?: number | null;
+}
+
+/**
+ * The scene's overlay layers for `state` (Scene.overlays), in drawing order: obstacles (hit ones
+ * in the warning colour), the curve redrawn thick where a limit is broken or an obstacle hit,
+ * the curvature comb (if state.comb; teeth up to 0.12 × the visible span), exercise 1's six
+ * points, figure 7's paths with the parabola at state.t (clamped into [0, 1]). Pure: the canvas
+ * (through the element) and the SVG export can share it.
+ */
+export function overlayLayers(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette, o: OverlayOptions = {}): ((ctx: Ctx2D) => void)[] {
+  const out: ((ctx: Ctx2D) => void)[] = [];
+  const a = o.analysis ?? analyseOverlays(state, spline);
+  if (state.obstacles.length) {
+    const hit = new Set(a.hits.map((h) => h.index));
+    out.push((ctx) => drawObstacles(ctx, state.obstacles, vp, palette, hit, o.selectedObstacle ?? null));
+  }
+  if (a.violations.length || a.hits.length) out.push((ctx) => drawCurveIntervals(ctx, spline, vp, [...a.violations, ...a.hits], palette));
+  if (state.comb) {
+    const v = visibleView(vp);
+    const span = Math.min(v.xmax - v.xmin, v.ymax - v.ymin);
+    const teeth = curvatureComb(spline, 24, 0.01 * span * span, 0.12 * span);
+    out.push((ctx) => drawComb(ctx, teeth, vp, palette));
+  }
+  if (state.sixPoints) {
+    const points = state.sixPoints.points;
+    out.push((ctx) => drawPointMarks(ctx, points, vp, palette));
+  }
+  const paths = figure7Splines(state);
+  if (paths) {
+    const t = Math.min(1, Math.max(0, state.t));
+    const parabola = parabolaAt(paths, t, 48);
+    const controls = parabolaControls(paths, t);
+    out.push((ctx) => drawMovingParabola(ctx, paths, parabola, controls, vp, palette));
+  }
+  return out;
+}

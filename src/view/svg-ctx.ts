@@ -1,0 +1,284 @@
+import type { Ctx2D } from "./ctx";
+import { uiFont } from "./label";
+import { approximateTextWidth, fontAttributes, parseFont } from "./svg-font";
+import { escapeXml, svgNumber as n } from "./svg-text";
+
+type Paint = string | CanvasGradient | CanvasPattern;
+
+/** The drawing state save() and restore() keep, as on a canvas (the clip included). */
+interface DrawState {
+  strokeStyle: Paint;
+  fillStyle: Paint;
+  lineWidth: number;
+  lineCap: CanvasLineCap;
+  lineJoin: CanvasLineJoin;
+  font: string;
+  textAlign: CanvasTextAlign;
+  textBaseline: CanvasTextBaseline;
+  globalAlpha: number;
+  lineDashOffset: number;
+  dash: number[];
+  /** id of the clipPath in effect, or null. */
+  clip: string | null;
+}
+
+const initialState = (): DrawState => ({
+  strokeStyle: "#000000",
+  fillStyle: "#000000",
+  lineWidth: 1,
+  lineCap: "butt",
+  lineJoin: "miter",
+  font: "10px sans-serif",
+  textAlign: "start",
+  textBaseline: "alphabetic",
+  globalAlpha: 1,
+  lineDashOffset: 0,
+  dash: [],
+  clip: null,
+});
+
+const TAU = 2 * Math.PI;
+const ANCHOR: Partial<Record<CanvasTextAlign, string>> = { center: "middle", right: "end", end: "end" };
+const BASELINE: Partial<Record<CanvasTextBaseline, string>> = {
+  top: "text-before-edge",
+  middle: "central",
+  bottom: "text-after-edge",
+  hanging: "hanging",
+  ideographic: "ideographic",
+};
+
+const finite = (...xs: number[]): boolean => xs.every(Number.isFinite);
+
+/**
+ * A recording Ctx2D that turns drawing into SVG elements, in CSS px (y down): each fill or stroke
+ * of the current path becomes a <path> (arcs as SVG arcs, full circles as two), fillRect a <rect>,
+ * fillText/strokeText a <text> (canvas align and baseline as text-anchor and dominant-baseline),
+ * clip a <clipPath> that later elements reference (nested clips intersect). Styles, dashes and
+ * globalAlpha become attributes; colours must be strings. Every number goes through svgNumber
+ * (finite, ±1e7, 2 decimals), every text through escapeXml; calls with non-finite arguments are
+ * ignored as a canvas ignores them. measureText is approximate (0.6 em per character);
+ * drawImage draws nothing (draw the backdrop itself instead).
+ */
+export class SvgCtx implements Ctx2D {
+  /** The document's font-family (on the root element; text in it names no family of its own). */
+  private readonly family = parseFont(uiFont()).family;
+  private s: DrawState = initialState();
+  private readonly stack: DrawState[] = [];
+  private readonly body: string[] = [];
+  private d: string[] = [];
+  /** Whether the path has anything a fill or stroke shows (not just moveTo). */
+  private inked = false;
+  private hasPoint = false;
+  private cx = 0;
+  private cy = 0;
+  private sx = 0;
+  private sy = 0;
+  private clips = 0;
+
+  get strokeStyle(): Paint { return this.s.strokeStyle; }
+  set strokeStyle(v: Paint) { this.s.strokeStyle = v; }
+  get fillStyle(): Paint { return this.s.fillStyle; }
+  set fillStyle(v: Paint) { this.s.fillStyle = v; }
+  get lineWidth(): number { return this.s.lineWidth; }
+  set lineWidth(v: number) { if (v > 0 && Number.isFinite(v)) this.s.lineWidth = v; }
+  get lineCap(): CanvasLineCap { return this.s.lineCap; }
+  set lineCap(v: CanvasLineCap) { this.s.lineCap = v; }
+  get lineJoin(): CanvasLineJoin { return this.s.lineJoin; }
+  set lineJoin(v: CanvasLineJoin) { this.s.lineJoin = v; }
+  get font(): string { return this.s.font; }
+  set font(v: string) { this.s.font = v; }
+  get textAlign(): CanvasTextAlign { return this.s.textAlign; }
+  set textAlign(v: CanvasTextAlign) { this.s.textAlign = v; }
+  get textBaseline(): CanvasTextBaseline { return this.s.textBaseline; }
+  set textBaseline(v: CanvasTextBaseline) { this.s.textBaseline = v; }
+  get globalAlpha(): number { return this.s.globalAlpha; }
+  set globalAlpha(v: number) { if (v >= 0 && v <= 1) this.s.globalAlpha = v; }
+  get lineDashOffset(): number { return this.s.lineDashOffset; }
+  set lineDashOffset(v: number) { if (Number.isFinite(v)) this.s.lineDashOffset = v; }
+
+  save(): void {
+    this.stack.push({ ...this.s, dash: [...this.s.dash] });
+  }
+
+  restore(): void {
+    const s = this.stack.pop();
+    if (s) this.s = s;
+  }
+
+  setLineDash(segments: Iterable<number>): void {
+    const d = [...segments];
+    if (d.every((x) => x >= 0 && Number.isFinite(x))) this.s.dash = d.length % 2 ? [...d, ...d] : d;
+  }
+
+  beginPath(): void {
+    this.d = [];
+    this.inked = false;
+    this.hasPoint = false;
+  }
+
+  moveTo(x: number, y: number): void {
+    if (!finite(x, y)) return;
+    this.d.push(`M${n(x)} ${n(y)}`);
+    this.hasPoint = true;
+    this.cx = this.sx = x;
+    this.cy = this.sy = y;
+  }
+
+  lineTo(x: number, y: number): void {
+    if (!finite(x, y)) return;
+    if (!this.hasPoint) return this.moveTo(x, y);
+    this.d.push(`L${n(x)} ${n(y)}`);
+    this.inked = true;
+    this.cx = x;
+    this.cy = y;
+  }
+
+  closePath(): void {
+    if (!this.hasPoint) return;
+    this.d.push("Z");
+    this.cx = this.sx;
+    this.cy = this.sy;
+  }
+
+  rect(x: number, y: number, w: number, h: number): void {
+    if (!finite(x, y, w, h)) return;
+    this.d.push(`M${n(x)} ${n(y)}L${n(x + w)} ${n(y)}L${n(x + w)} ${n(y + h)}L${n(x)} ${n(y + h)}Z`);
+    this.inked = true;
+    this.hasPoint = true;
+    this.cx = this.sx = x;
+    this.cy = this.sy = y;
+  }
+
+  /** Canvas arc semantics: a line from the current point to the start, then clockwise (or anticlockwise) from a0 to a1; a sweep ≥ 2π is a full circle. */
+  arc(x: number, y: number, r: number, a0: number, a1: number, anticlockwise = false): void {
+    if (!finite(x, y, r, a0, a1) || r < 0) return;
+    let sweep = a1 - a0;
+    if (!anticlockwise) sweep = sweep >= TAU ? TAU : ((sweep % TAU) + TAU) % TAU;
+    else sweep = -sweep >= TAU ? -TAU : -((((-sweep) % TAU) + TAU) % TAU);
+    const at = (a: number): [number, number] => [x + r * Math.cos(a), y + r * Math.sin(a)];
+    const [bx, by] = at(a0);
+    if (!this.hasPoint) this.moveTo(bx, by);
+    else if (Math.abs(bx - this.cx) + Math.abs(by - this.cy) > 1e-9) this.lineTo(bx, by);
+    if (sweep === 0 || r === 0) return;
+    const flag = sweep > 0 ? 1 : 0;
+    const arcTo = (a: number, large: number): void => {
+      const [ex, ey] = at(a);
+      this.d.push(`A${n(r)} ${n(r)} 0 ${large} ${flag} ${n(ex)} ${n(ey)}`);
+      this.cx = ex;
+      this.cy = ey;
+    };
+    if (Math.abs(sweep) >= TAU) {
+      arcTo(a0 + sweep / 2, 0);
+      arcTo(a0, 0);
+    } else {
+      arcTo(a0 + sweep, Math.abs(sweep) > Math.PI ? 1 : 0);
+    }
+    this.inked = true;
+  }
+
+  fill(): void {
+    if (!this.inked) return;
+    this.body.push(`<path d="${this.d.join("")}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
+  }
+
+  stroke(): void {
+    if (!this.inked) return;
+    this.body.push(`<path d="${this.d.join("")}" fill="none"${this.strokeAttributes()}${this.common()}/>`);
+  }
+
+  fillRect(x: number, y: number, w: number, h: number): void {
+    if (!finite(x, y, w, h) || w === 0 || h === 0) return;
+    const [x0, w0] = w < 0 ? [x + w, -w] : [x, w];
+    const [y0, h0] = h < 0 ? [y + h, -h] : [y, h];
+    this.body.push(`<rect x="${n(x0)}" y="${n(y0)}" width="${n(w0)}" height="${n(h0)}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
+  }
+
+  fillText(text: string, x: number, y: number): void {
+    this.text(text, x, y, ` fill="${this.paint(this.s.fillStyle)}"`);
+  }
+
+  strokeText(text: string, x: number, y: number): void {
+    this.text(text, x, y, ` fill="none"${this.strokeAttributes()}`);
+  }
+
+  measureText(text: string): TextMetrics {
+    const width = approximateTextWidth(String(text), parseFont(this.s.font));
+    const size = parseFont(this.s.font).size;
+    return {
+      width,
+      actualBoundingBoxLeft: 0,
+      actualBoundingBoxRight: width,
+      actualBoundingBoxAscent: 0.8 * size,
+      actualBoundingBoxDescent: 0.2 * size,
+      fontBoundingBoxAscent: 0.9 * size,
+      fontBoundingBoxDescent: 0.25 * size,
+      emHeightAscent: 0.8 * size,
+      emHeightDescent: 0.2 * size,
+      alphabeticBaseline: 0,
+      hangingBaseline: 0.8 * size,
+      ideographicBaseline: -0.2 * size,
+    } as TextMetrics;
+  }
+
+  /** Clips later drawing to the current path (within this save level), intersected with any clip in effect. */
+  clip(): void {
+    const id = `clip${++this.clips}`;
+    const outer = this.s.clip ? ` clip-path="url(#${this.s.clip})"` : "";
+    this.body.push(`<clipPath id="${id}"${outer}><path d="${this.d.join("")}"/></clipPath>`);
+    this.s.clip = id;
+  }
+
+  /** Draws nothing: a recording has no pixels to copy (see the class doc). */
+  drawImage(): void {}
+
+  /** The elements recorded so far, one per line. */
+  elements(): string[] {
+    return [...this.body];
+  }
+
+  /**
+   * The recording as a standalone SVG document: XML declaration, `<svg>` root of width × height px
+   * (viewBox from 0, 0), `<title>`, then the elements in drawing order.
+   */
+  document(width: number, height: number, title: string): string {
+    const head =
+      '<?xml version="1.0" encoding="UTF-8"?>\n' +
+      `<svg xmlns="http://www.w3.org/2000/svg" width="${n(width)}" height="${n(height)}" viewBox="0 0 ${n(width)} ${n(height)}" font-family="${escapeXml(this.family)}">\n` +
+      `<title>${escapeXml(title)}</title>\n`;
+    return head + this.body.map((e) => e + "\n").join("") + "</svg>\n";
+  }
+
+  private paint(p: Paint): string {
+    return escapeXml(typeof p === "string" ? p : "#000000");
+  }
+
+  private strokeAttributes(): string {
+    const s = this.s;
+    let out = ` stroke="${this.paint(s.strokeStyle)}" stroke-width="${n(s.lineWidth)}"`;
+    if (s.lineCap !== "butt") out += ` stroke-linecap="${s.lineCap}"`;
+    out += s.lineJoin !== "miter" ? ` stroke-linejoin="${s.lineJoin}"` : ' stroke-miterlimit="10"';
+    if (s.dash.length > 0 && s.dash.some((x) => x > 0)) {
+      out += ` stroke-dasharray="${s.dash.map(n).join(" ")}"`;
+      if (s.lineDashOffset !== 0) out += ` stroke-dashoffset="${n(s.lineDashOffset)}"`;
+    }
+    return out;
+  }
+
+  /** Opacity and clip, common to every element. */
+  private common(): string {
+    const s = this.s;
+    return (s.globalAlpha < 1 ? ` opacity="${n(s.globalAlpha)}"` : "") + (s.clip ? ` clip-path="url(#${s.clip})"` : "");
+  }
+
+  private text(text: string, x: number, y: number, paint: string): void {
+    if (!finite(x, y) || text === "") return;
+    const s = this.s;
+    const anchor = ANCHOR[s.textAlign];
+    const baseline = BASELINE[s.textBaseline];
+    const attrs =
+      `x="${n(x)}" y="${n(y)}"${fontAttributes(parseFont(s.font), this.family)}` +
+      (anchor ? ` text-anchor="${anchor}"` : "") +
+      (baseline ? ` dominant-baseline="${baseline}"` : "");
+    this.body.push(`<text ${attrs}${paint}${this.common()}>${escapeXml(String(text))}</text>`);
+  }
+}
