@@ -3,14 +3,15 @@ import type { AppState, HandleId, ViewState } from "../model/state";
 import type { CommitKind } from "../model/commit";
 import { defaultState } from "../model/defaults";
 import { parseState, serializeState } from "../model/parse-state";
-import { handleIds, handleKey, handleLabel, handlePosition, sameHandle } from "../model/handles";
+import { handleKey, handleLabel, handlePosition } from "../model/handles";
 import { openState, setView } from "../model/commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
+import { clampView } from "../model/view-span";
 import { fitView } from "../model/fit-view";
 import { HISTORY_LIMIT, History as UndoHistory } from "../model/history";
 import { HISTORY_KNOT_BUDGET, stateWeight } from "../model/state-weight";
 import type { Scene } from "../view/render-scene";
-import { handleButton, handleButtons, stageModel, type StageModel } from "../view/stage-model";
+import { stageModel, type StageModel } from "../view/stage-model";
 import { NO_STAGE_UI, sameUi, withDragged, withFocused, withHovered, type StageUi } from "../view/stage-ui";
 import { viewportFromView, type Viewport } from "../view/viewport";
 import { Player } from "./player";
@@ -308,7 +309,9 @@ export class QuinticHermiteApplet extends HTMLElement {
   private setViewSilently(view: ViewState): void {
     const span = Math.min(view.xmax - view.xmin, view.ymax - view.ymin);
     if (!(span >= MIN_VIEW_SPAN)) return;
-    this.commit(setView(this.state, view), "silent");
+    const drawable = clampView(view);
+    if (drawable.clamped) this.layout.live.textContent = "Zoomed in as far as this distance from the origin allows.";
+    this.commit(setView(this.state, drawable.view), "silent");
   }
 
   /** Changes the UI state; a frame is drawn when it differs. */
@@ -350,7 +353,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     const ctx = this.stage.context();
     if (ctx) {
       const vp = this.viewport();
-      this.syncHandleButtons(vp);
+      this.handles.follow(this.state, vp, this.config, this.midGesture ? this.gestures.dragged : null, this.ui.focused);
       this.renderer.draw(ctx, this.scene(vp, this.ui));
     }
     this.panels.draw(!this.gestures.idle || this.player.playing);
@@ -373,24 +376,6 @@ export class QuinticHermiteApplet extends HTMLElement {
       overlays,
       piecewise: this.state.mode === "piecewise",
     });
-  }
-
-  /**
-   * The focusable buttons follow the handles. During a handle drag only those of the knot being
-   * dragged (and the focused one) are renamed and moved — on a long chain rewriting hundreds of
-   * invisible buttons was a tenth of the frame; the gesture's end brings all up to date.
-   */
-  private syncHandleButtons(vp: Viewport): void {
-    const d = this.gestures.dragged;
-    const s = this.state;
-    const ids = handleIds(s);
-    if (this.midGesture && d !== null && this.handles.size === ids.length) {
-      const f = this.ui.focused;
-      const few = ids.filter((id) => (id.knot === d.knot && id.path === d.path) || (f !== null && sameHandle(id, f)));
-      this.handles.updateSome(few.map((id) => handleButton(s, id, vp, this.config)));
-      return;
-    }
-    this.handles.update(handleButtons(s, vp, this.config));
   }
 
   private announce(id: HandleId): void {

@@ -1,6 +1,8 @@
-import type { HandleId } from "../model/state";
+import { handleIds, sameHandle } from "../model/handles";
+import type { AppState, HandleId } from "../model/state";
 import { h } from "../dom/elements";
-import type { HandleView } from "../view/stage-model";
+import { handleButton, handleButtons, type HandleView, type StageConfig } from "../view/stage-model";
+import type { Viewport } from "../view/viewport";
 
 /**
  * The focusable elements placed over the canvas handles, in tab order. They take no pointer
@@ -26,6 +28,21 @@ export class HandleLayer {
   /** How many buttons there are. */
   get size(): number {
     return this.order.length;
+  }
+
+  /**
+   * The buttons follow the handles of `state`. During a handle drag (`dragged`) only those of the
+   * knot being dragged (and the `focused` one) are renamed and moved — on a long chain rewriting
+   * hundreds of invisible buttons was a tenth of the frame; the gesture's end brings all up to date.
+   */
+  follow(state: AppState, vp: Viewport, config: StageConfig, dragged: HandleId | null, focused: HandleId | null): void {
+    const ids = handleIds(state);
+    if (dragged !== null && this.size === ids.length) {
+      const few = ids.filter((id) => (id.knot === dragged.knot && id.path === dragged.path) || (focused !== null && sameHandle(id, focused)));
+      this.updateSome(few.map((id) => handleButton(state, id, vp, config)));
+      return;
+    }
+    this.update(handleButtons(state, vp, config));
   }
 
   /** Brings the buttons in line with `views` (created, reordered, renamed, moved). */
