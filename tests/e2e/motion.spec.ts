@@ -9,9 +9,9 @@ test.beforeEach(async ({ page }) => {
 
 test("Play runs the cursor from start to end over the duration and stops there", async ({ page }) => {
   const watch = watchErrors(page);
-  await page.getByRole("spinbutton", { name: "Duration (s)" }).fill("0.5");
+  await page.getByRole("spinbutton", { name: "Duration (s)" }).fill("1.5");
   await page.getByRole("spinbutton", { name: "Duration (s)" }).press("Enter");
-  expect((await getState(page)).play.duration).toBe(0.5);
+  expect((await getState(page)).play.duration).toBe(1.5);
   const slider = page.getByRole("slider", { name: "t" });
   await slider.fill("0");
   const play = page.getByRole("button", { name: "Play" });
