@@ -1,0 +1,33 @@
+// Chromium through Playwright: Debian's /usr/bin/chromium or $CHROMIUM_PATH (no download).
+import { existsSync } from "node:fs";
+import { chromium } from "@playwright/test";
+import { callSource } from "../driver.mjs";
+
+export async function launch({ viewport }) {
+  const executablePath = process.env.CHROMIUM_PATH || (existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" : undefined);
+  const browser = await chromium.launch({
+    executablePath,
+    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+  });
+  const page = await browser.newPage({ viewport });
+  return {
+    name: `Chromium ${browser.version()}`,
+    async open(url) {
+      await page.goto(url, { waitUntil: "load" });
+    },
+    async reload() {
+      await page.reload({ waitUntil: "load" });
+    },
+    evaluate: (fn, ...args) => page.evaluate(callSource(fn, args)),
+    async mouseDrag(from, to, steps) {
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      for (let i = 1; i <= steps; i++) await page.mouse.move(Math.round(from.x + ((to.x - from.x) * i) / steps), Math.round(from.y + ((to.y - from.y) * i) / steps));
+      await page.mouse.up();
+    },
+    click: (p) => page.mouse.click(p.x, p.y),
+    press: (key) => page.keyboard.press(key),
+    screenshot: (path) => page.screenshot({ path }),
+    close: () => browser.close(),
+  };
+}

@@ -1,0 +1,40 @@
+// Gecko: Debian's Firefox ESR through puppeteer-core over WebDriver BiDi (no browser download).
+import puppeteer from "puppeteer-core";
+import { callSource, parseKey } from "../driver.mjs";
+
+export async function launch({ viewport }) {
+  const executablePath = process.env.FIREFOX_PATH || "/usr/lib/firefox-esr/firefox-esr";
+  const browser = await puppeteer.launch({ browser: "firefox", executablePath, headless: true, defaultViewport: viewport, protocolTimeout: 120_000 });
+  // A page of our own: the tab Firefox starts with never gets the focus when headless
+  // (document.hasFocus() stays false and focus events never fire); a new one has it, as a
+  // student's window does.
+  const first = await browser.pages();
+  const page = await browser.newPage();
+  for (const p of first) await p.close();
+  await page.setViewport(viewport);
+  return {
+    name: `Gecko (${await browser.version()})`,
+    async open(url) {
+      await page.goto(url, { waitUntil: "load", timeout: 60_000 });
+    },
+    async reload() {
+      await page.reload({ waitUntil: "load", timeout: 60_000 });
+    },
+    evaluate: (fn, ...args) => page.evaluate(callSource(fn, args)),
+    async mouseDrag(from, to, steps) {
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      for (let i = 1; i <= steps; i++) await page.mouse.move(Math.round(from.x + ((to.x - from.x) * i) / steps), Math.round(from.y + ((to.y - from.y) * i) / steps));
+      await page.mouse.up();
+    },
+    click: (p) => page.mouse.click(p.x, p.y),
+    async press(combo) {
+      const { modifiers, key } = parseKey(combo);
+      for (const m of modifiers) await page.keyboard.down(m);
+      await page.keyboard.press(key);
+      for (const m of modifiers.reverse()) await page.keyboard.up(m);
+    },
+    screenshot: (path) => page.screenshot({ path }),
+    close: () => browser.close(),
+  };
+}
