@@ -121,7 +121,7 @@ export const checks = [
     },
   },
   {
-    name: "arrow keys step the focused handle; its name follows",
+    name: "arrow keys step the focused handle, its name follows; Ctrl+Z, Ctrl+Shift+Z",
     async run(t) {
       await t.open("/");
       const before = await t.page((qh) => qh.state());
@@ -140,6 +140,11 @@ export const checks = [
       assert.equal(name, `q1: velocity at p0, ${fmt(add(two.knots[0].p, two.knots[0].v))}`);
       const focused = await t.page((qh) => qh.root().activeElement === qh.handle("q1"));
       assert.ok(focused, "q1 keeps the focus");
+      // Undo and redo from the keyboard.
+      await t.press("Control+z");
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, one.knots, "Ctrl+Z undoes the last step");
+      await t.press("Control+Shift+z");
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, two.knots, "Ctrl+Shift+Z redoes it");
       await t.noErrors();
     },
   },

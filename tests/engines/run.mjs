@@ -48,9 +48,10 @@ for (const engine of engines.length ? engines : ENGINES) {
   }
   for (const check of selected) {
     const c0 = Date.now();
+    let t = null;
     try {
       if (!driver) await start();
-      const t = new Session(driver, engine, server.url);
+      t = new Session(driver, engine, server.url);
       await within(CHECK_TIMEOUT, check.run(t), "the check");
       passed++;
       console.log(`  ok    ${engine} › ${check.name} (${((Date.now() - c0) / 1000).toFixed(1)} s)`);
@@ -58,6 +59,9 @@ for (const engine of engines.length ? engines : ENGINES) {
       failed++;
       failures.push(`${engine} › ${check.name}`);
       console.log(`  FAIL  ${engine} › ${check.name} (${((Date.now() - c0) / 1000).toFixed(1)} s)\n        ${String(e.stack ?? e).split("\n").slice(0, 6).join("\n        ")}`);
+      // What the page recorded before the failure often says why.
+      const errs = await within(10_000, t?.collectErrors().then(() => t.errors) ?? Promise.resolve([]), "reading errors").catch(() => []);
+      if (errs.length) console.log(`        the page recorded:\n          ${errs.slice(0, 5).join("\n          ")}`);
       // A timed-out check may have left the browser busy: start the next check on a fresh one.
       if (/took over/.test(String(e.message))) {
         await driver?.close().catch(() => {});
