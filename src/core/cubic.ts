@@ -33,7 +33,10 @@ export function writeCubicCoefficients(k0: Knot, k1: Knot, out: Float64Array, of
  * and frozen.
  */
 export class CubicHermiteSpline extends PiecewiseCurve {
-  /** Two or more knots, t strictly increasing, all fields finite; `a` is not used. */
+  /**
+   * Two or more knots, t strictly increasing, all fields finite, within the domain of
+   * `PiecewiseCurve`; `a` is not used. Throws RangeError/TypeError otherwise.
+   */
   constructor(knots: readonly Knot[]) {
     super("CubicHermiteSpline", 3, knots, writeCubicCoefficients);
     if (new.target === CubicHermiteSpline) Object.freeze(this);

@@ -10,7 +10,8 @@ export { hornerDerivative, quinticBezier, writeQuinticCoefficients } from "./seg
 export { PiecewiseCurve, type Bounds, type SegmentCoefficients } from "./piecewise";
 export { QuinticSpline } from "./spline";
 export { CubicHermiteSpline, writeCubicCoefficients } from "./cubic";
-export { ARC_LENGTH_TOLERANCE, polynomialRoots, signedCurvature } from "./measure";
+export { ARC_LENGTH_TOLERANCE, polynomialRoots } from "./measure";
+export { signedCurvature } from "./curvature";
 export { gaussLegendre, type QuadratureRule } from "./quadrature";
 export { interpolateSixPoints, shortestAcceleration } from "./exercises";
 export { uniformTimes } from "./times";

@@ -11,22 +11,23 @@ export interface KnotJump {
 
 /**
  * The jumps in c, c′, c″ and c‴ at each interior knot, from each side's own polynomial
- * (left segment at τ = 1, right segment at τ = 0, derivatives divided by h^k). For a quintic
+ * (left segment's expansion about its end at u = 0, right segment's about its start at τ = 0,
+ * derivatives divided by h^k), so each side reads its knot's own data. For a quintic
  * Hermite chain the first three are zero up to rounding and c‴ generally jumps (the chain is
- * C² and no more). Exact up to floating-point rounding of the power-basis evaluation.
+ * C² and no more). Exact up to a few ulps of the knot data.
  */
 export function knotJumps(curve: PiecewiseCurve): KnotJump[] {
   const out: KnotJump[] = [];
   const knots = curve.knots;
   for (let k = 1; k < knots.length - 1; k++) {
-    const left = curve.coefficients(k - 1);
+    const left = curve.endCoefficients(k - 1);
     const right = curve.coefficients(k);
     const hl = knots[k].t - knots[k - 1].t;
     const hr = knots[k + 1].t - knots[k].t;
     const magnitude = [0, 0, 0, 0] as [number, number, number, number];
     for (let order = 0; order < 4; order++) {
-      const lx = hornerDerivative(left.x, 0, curve.degree, 1, order) / hl ** order;
-      const ly = hornerDerivative(left.y, 0, curve.degree, 1, order) / hl ** order;
+      const lx = hornerDerivative(left.x, 0, curve.degree, 0, order) / hl ** order;
+      const ly = hornerDerivative(left.y, 0, curve.degree, 0, order) / hl ** order;
       const rx = hornerDerivative(right.x, 0, curve.degree, 0, order) / hr ** order;
       const ry = hornerDerivative(right.y, 0, curve.degree, 0, order) / hr ** order;
       magnitude[order] = Math.hypot(rx - lx, ry - ly);

@@ -132,17 +132,6 @@ export function segmentArcLength(
 }
 
 /**
- * Signed curvature (x′y″ − y′x″)/|c′|³ from first and second derivatives (any consistent
- * parametrization; units 1/length). Positive when the curve turns counter-clockwise. Where the
- * velocity vanishes exactly the curvature is undefined (generally unbounded): returns Infinity.
- */
-export function signedCurvature(dx: number, dy: number, ddx: number, ddy: number): number {
-  const speed = Math.hypot(dx, dy);
-  if (speed === 0) return Infinity;
-  return (dx * ddy - dy * ddx) / speed / speed / speed;
-}
-
-/**
  * Real roots of `Σ_{j≤degree} c[o+j] τ^j` in [lo, hi] (any degree), ascending, possibly repeated
  * at multiple roots. The critical points (roots of the derivative, recursively) cut [lo, hi] into
  * monotone pieces; each piece with a sign change is bisected to ~full precision. Never divides by

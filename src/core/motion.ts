@@ -5,7 +5,7 @@
  */
 
 import { sampleTimes } from "./analysis";
-import { signedCurvature } from "./measure";
+import { signedCurvature } from "./curvature";
 import type { PiecewiseCurve } from "./piecewise";
 import { describe, requireFinite, requireVec2 } from "./validate";
 import type { Vec2 } from "./vec";

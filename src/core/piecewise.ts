@@ -1,17 +1,17 @@
 /**
- * A piecewise polynomial plane curve c(t) over knot times t0 < t1 < … < tn, each piece stored
- * once as power-basis coefficients in its local τ = (t − ti)/hi ∈ [0, 1], hi = t(i+1) − ti.
- * The shared machinery of `QuinticSpline` and `CubicHermiteSpline`.
+ * A piecewise polynomial plane curve c(t) over knot times t0 < t1 < … < tn. Each piece is stored
+ * twice as power-basis coefficients: expanded about its start, in τ = (t − ti)/hi ∈ [0, 1], and
+ * about its end, in u = (t − t(i+1))/hi = τ − 1 ∈ [−1, 0] (hi = t(i+1) − ti). Every evaluation
+ * uses the expansion about the nearer end (|τ| or |u| ≤ ½ inside the piece), so both ends are
+ * equally accurate: at a knot the value comes straight from the knot's own data. The shared
+ * machinery of `QuinticSpline` and `CubicHermiteSpline`.
  */
 
+import { polynomialCurvature } from "./curvature";
+import { writeExpansions } from "./expansions";
+import { isNonFinite, MIN_NORMAL } from "./float";
 import { checkKnots, type Knot } from "./knot";
-import {
-  ARC_LENGTH_TOLERANCE,
-  gaussSpeed,
-  polynomialRange,
-  segmentArcLength,
-  signedCurvature,
-} from "./measure";
+import { ARC_LENGTH_TOLERANCE, gaussSpeed, polynomialRange, segmentArcLength } from "./measure";
 import { FALLING, hornerDerivative, MAX_DEGREE } from "./segment";
 import { describe, requireFinite, requireOrder } from "./validate";
 import type { Vec2 } from "./vec";
@@ -37,6 +37,13 @@ export type CoefficientWriter = (k0: Knot, k1: Knot, out: Float64Array, offset: 
  * Base class of the Hermite chains. Times outside [start, end] extrapolate the end segments.
  * At an interior knot, values and the derivatives the chain is continuous in agree from both
  * sides up to rounding; higher derivatives are taken from the segment that starts at the knot.
+ *
+ * Domain: the knots' fields finite, times strictly increasing, every h = t(i+1) − ti finite,
+ * and each segment's coefficients summing to at most 2^−7 of the double
+ * range (so that every value and derivative inside the chain is finite); otherwise the
+ * constructor throws RangeError naming the knots or segment and the bound. Evaluations at a t
+ * where the true answer is beyond the double range (far extrapolation, or a derivative divided
+ * by a tiny h^k) throw RangeError naming t; they never return NaN or ±Infinity.
  */
 export abstract class PiecewiseCurve {
   /** The validated knots, frozen copies. */
@@ -53,10 +60,11 @@ export abstract class PiecewiseCurve {
   private readonly name: string;
   private readonly times: Float64Array;
   private readonly widths: Float64Array;
-  /** Per segment i, at i·stride: x0..xd then y0..yd. */
+  /** Per segment i, at i·stride: x0..xd, y0..yd about the start, then x0..xd, y0..yd about the end. */
   private readonly coeffs: Float64Array;
   private readonly stride: number;
   private readonly views: readonly SegmentCoefficients[];
+  private readonly endViews: readonly SegmentCoefficients[];
 
   protected constructor(name: string, degree: number, knots: readonly Knot[], write: CoefficientWriter) {
     this.name = name;
@@ -68,9 +76,10 @@ export abstract class PiecewiseCurve {
     this.end = this.knots[n - 1].t;
     this.times = new Float64Array(n);
     this.widths = new Float64Array(n - 1);
-    this.stride = 2 * (degree + 1);
+    const m = degree + 1;
+    this.stride = 4 * m;
     this.coeffs = new Float64Array((n - 1) * this.stride);
-    const views: SegmentCoefficients[] = [];
+    const views: SegmentCoefficients[] = [], endViews: SegmentCoefficients[] = [];
     for (let i = 0; i < n; i++) this.times[i] = this.knots[i].t;
     for (let i = 0; i + 1 < n; i++) {
       const h = this.times[i + 1] - this.times[i];
@@ -81,20 +90,14 @@ export abstract class PiecewiseCurve {
       }
       this.widths[i] = h;
       const o = i * this.stride;
-      write(this.knots[i], this.knots[i + 1], this.coeffs, o);
-      for (let j = o; j < o + this.stride; j++) {
-        if (!Number.isFinite(this.coeffs[j])) {
-          throw new RangeError(`${name}: segment ${i} (knots[${i}]..knots[${i + 1}]) overflows: v·h or a·h² is not finite`);
-        }
-      }
-      views.push(
-        Object.freeze({
-          x: this.coeffs.subarray(o, o + degree + 1),
-          y: this.coeffs.subarray(o + degree + 1, o + this.stride),
-        }),
-      );
+      writeExpansions(write, this.knots[i], this.knots[i + 1], degree, this.coeffs, o, i, name);
+      const view = (p: number): SegmentCoefficients =>
+        Object.freeze({ x: this.coeffs.subarray(p, p + m), y: this.coeffs.subarray(p + m, p + 2 * m) });
+      views.push(view(o));
+      endViews.push(view(o + 2 * m));
     }
     this.views = Object.freeze(views);
+    this.endViews = Object.freeze(endViews);
   }
 
   private index(t: number): number {
@@ -111,6 +114,24 @@ export abstract class PiecewiseCurve {
     return lo;
   }
 
+  /** Local parameter of t in segment i about its nearer end: τ (< ½) or u = (t − t(i+1))/h (τ ≥ ½). */
+  private local(i: number, t: number): number {
+    const tau = (t - this.times[i]) / this.widths[i];
+    return tau < 0.5 ? tau : (t - this.times[i + 1]) / this.widths[i];
+  }
+
+  /** Offset of the x coefficients of the expansion of segment i that evaluates t (see `local`). */
+  private offset(i: number, t: number): number {
+    const tau = (t - this.times[i]) / this.widths[i];
+    return i * this.stride + (tau < 0.5 ? 0 : 2 * (this.degree + 1));
+  }
+
+  private overflow(where: string, t: number, what: string): never {
+    throw new RangeError(
+      `${this.name}.${where}: t = ${describe(t)} is outside the domain: ${what} exceeds the double range (±${describe(Number.MAX_VALUE)}); [start, end] = [${describe(this.start)}, ${describe(this.end)}]`,
+    );
+  }
+
   /**
    * The segment that evaluates time t: the i with t_i ≤ t < t(i+1) (binary search), clamped to
    * [0, segmentCount − 1]. At an interior knot it is the segment that starts there.
@@ -120,39 +141,63 @@ export abstract class PiecewiseCurve {
   }
 
   /**
-   * Power-basis coefficients (c0..c(degree)) of segment i in its local τ ∈ [0, 1].
-   * Read-only views into the curve's own storage, no copy: do not write to them.
+   * Power-basis coefficients (c0..c(degree)) of segment i in its local τ ∈ [0, 1], expanded
+   * about the segment's start. Read-only views into the curve's own storage: do not write.
    */
   coefficients(i: number): SegmentCoefficients {
-    if (!Number.isInteger(i) || i < 0 || i >= this.segmentCount) {
-      throw new RangeError(
-        `${this.name}.coefficients: i must be a whole number in 0..${this.segmentCount - 1} (got ${describe(i)})`,
-      );
-    }
-    return this.views[i];
+    return this.views[this.checkSegment(i, "coefficients")];
   }
 
-  /** The point c(t), for any finite t (extrapolating outside [start, end]). Horner, ~1e-15 relative to the data. */
+  /**
+   * The same segment expanded about its end: coefficients d0..d(degree) in u = τ − 1 ∈ [−1, 0],
+   * c = Σ dj u^j, so d0 = p1, d1 = v1·h, d2 = a1·h²/2 (quintic). Read-only views, no copy.
+   */
+  endCoefficients(i: number): SegmentCoefficients {
+    return this.endViews[this.checkSegment(i, "endCoefficients")];
+  }
+
+  private checkSegment(i: number, where: string): number {
+    if (!Number.isInteger(i) || i < 0 || i >= this.segmentCount) {
+      throw new RangeError(
+        `${this.name}.${where}: i must be a whole number in 0..${this.segmentCount - 1} (got ${describe(i)})`,
+      );
+    }
+    return i;
+  }
+
+  /**
+   * The point c(t), any finite t whose point is within the double range (extrapolating outside
+   * [start, end]; RangeError beyond). Horner about the nearer end of the segment: a few ulps of
+   * the segment's coefficients, c(knot.t) = knot.p exactly.
+   */
   point(t: number): Vec2 {
     if (!Number.isFinite(t)) requireFinite(t, "t", `${this.name}.point`);
     const i = this.index(t);
-    const t0 = this.times[i];
-    const tau = (t - t0) / this.widths[i];
-    const c = this.coeffs;
+    const h = this.widths[i];
     const d = this.degree;
-    const ox = i * this.stride, oy = ox + d + 1;
+    let tau = (t - this.times[i]) / h;
+    let ox = i * this.stride;
+    if (tau >= 0.5) {
+      tau = (t - this.times[i + 1]) / h;
+      ox += 2 * (d + 1);
+    }
+    const c = this.coeffs;
+    const oy = ox + d + 1;
     let x = c[ox + d], y = c[oy + d];
     for (let j = d - 1; j >= 0; j--) {
       x = x * tau + c[ox + j];
       y = y * tau + c[oy + j];
     }
+    if (x - x !== 0 || y - y !== 0) this.overflow("point", t, "c(t)");
     return [x, y];
   }
 
   /**
    * The `order`-th derivative d^k c/dt^k at t (length per unit t^k), any finite t; order 0 is
-   * the point, orders above the degree give [0, 0]. Horner on differentiated coefficients,
-   * then divided by h^k.
+   * the point, orders above the degree give [0, 0]. Horner on the differentiated coefficients of
+   * the nearer end's expansion, then divided by h^k (stepwise where h^k over/underflows): at a
+   * knot, orders 0–2 give the knot's p (exactly), v and a (quintic) to a few ulps. RangeError
+   * where the derivative exceeds the double range.
    */
   derivative(t: number, order: number): Vec2 {
     const where = `${this.name}.derivative`;
@@ -161,20 +206,35 @@ export abstract class PiecewiseCurve {
     if (order > this.degree) return [0, 0];
     const i = this.index(t);
     const h = this.widths[i];
-    const tau = (t - this.times[i]) / h;
-    const ox = i * this.stride, oy = ox + this.degree + 1;
+    const x = this.local(i, t);
+    const ox = this.offset(i, t), oy = ox + this.degree + 1;
+    let dx = hornerDerivative(this.coeffs, ox, this.degree, x, order);
+    let dy = hornerDerivative(this.coeffs, oy, this.degree, x, order);
     const s = Math.pow(h, order);
-    return [
-      hornerDerivative(this.coeffs, ox, this.degree, tau, order) / s,
-      hornerDerivative(this.coeffs, oy, this.degree, tau, order) / s,
-    ];
+    if (Number.isFinite(s) && s >= MIN_NORMAL) {
+      dx /= s;
+      dy /= s;
+    } else if (x === 0 && 2 * order < this.degree) {
+      // at a knot with h^k subnormal, v·h or a·h² lost bits: the knot's own data are the answer
+      const k = this.knots[ox === i * this.stride ? i : i + 1];
+      const w = order === 1 ? k.v : k.a;
+      return [w[0], w[1]];
+    } else {
+      for (let k = 0; k < order; k++) {
+        dx /= h;
+        dy /= h;
+      }
+    }
+    if (isNonFinite(dx) || isNonFinite(dy)) this.overflow("derivative", t, `the order-${order} derivative`);
+    return [dx, dy];
   }
 
   /**
    * Evaluates the `order`-th derivative (default 0, the point) at every t of `ts` and writes
    * x, y interleaved into `out` (out[2k], out[2k+1]); returns `out`. Allocation-free: inline
-   * Horner, the current segment is cached and walked forward, so sorted `ts` cost O(1) each.
-   * `out` must hold 2·ts.length numbers.
+   * Horner about the nearer end (as `point`), the current segment is cached and walked forward,
+   * so sorted `ts` cost O(1) each. `out` must hold 2·ts.length numbers. Same accuracy and
+   * domain as `point` / `derivative` (RangeError at the first t whose value overflows).
    */
   sample(ts: ArrayLike<number>, out: Float64Array, order = 0): Float64Array {
     const where = `${this.name}.sample`;
@@ -198,9 +258,11 @@ export abstract class PiecewiseCurve {
     const last = times.length - 2;
     const row = order * (MAX_DEGREE + 1);
     const fall = FALLING; // one binding lookup, not one per term
+    const far = 2 * (d + 1);
     let i = 0;
     let t0 = times[0], next = times[1], h = widths[0], scale = 1 / Math.pow(h, order);
-    let ox = 0, oy = d + 1;
+    let stepwise = !(Number.isFinite(scale) && scale >= MIN_NORMAL);
+    let base = 0;
     for (let k = 0; k < n; k++) {
       const t = ts[k];
       if (!Number.isFinite(t)) requireFinite(t, `ts[${k}]`, where);
@@ -214,37 +276,53 @@ export abstract class PiecewiseCurve {
         next = times[i + 1];
         h = widths[i];
         scale = 1 / Math.pow(h, order);
-        ox = i * stride;
-        oy = ox + d + 1;
+        stepwise = !(Number.isFinite(scale) && scale >= MIN_NORMAL);
+        base = i * stride;
       }
-      const tau = (t - t0) / h;
+      let tau = (t - t0) / h;
+      let ox = base;
+      if (tau >= 0.5) {
+        tau = (t - next) / h;
+        ox += far;
+      }
+      const oy = ox + d + 1;
       let x = 0, y = 0;
       if (order === 0) {
         for (let j = d; j >= 0; j--) {
           x = x * tau + c[ox + j];
           y = y * tau + c[oy + j];
         }
-        out[2 * k] = x;
-        out[2 * k + 1] = y;
-        continue;
+      } else {
+        for (let j = d; j >= order; j--) {
+          const f = fall[row + j];
+          x = x * tau + c[ox + j] * f;
+          y = y * tau + c[oy + j] * f;
+        }
+        if (stepwise) {
+          for (let r = 0; r < order; r++) {
+            x /= h;
+            y /= h;
+          }
+        } else {
+          x *= scale;
+          y *= scale;
+        }
       }
-      for (let j = d; j >= order; j--) {
-        const f = fall[row + j];
-        x = x * tau + c[ox + j] * f;
-        y = y * tau + c[oy + j] * f;
-      }
-      out[2 * k] = x * scale;
-      out[2 * k + 1] = y * scale;
+      if (x - x !== 0 || y - y !== 0) this.overflow("sample", t, `the order-${order} value`);
+      out[2 * k] = x;
+      out[2 * k + 1] = y;
     }
     return out;
   }
 
   /**
    * Arc length ∫ |c′(t)| dt from `from` to `to` (defaults start, end; any finite times,
-   * extrapolating outside; negative if to < from). Split at the knots and at the speed's local
-   * extrema, each piece integrated by adaptive 8-point Gauss–Legendre in τ (see
-   * `segmentArcLength`) to a total absolute tolerance of 1e-10 × a first estimate of the
-   * length: relative error ≲ 1e-9, usually ~1e-14.
+   * extrapolating outside; negative if to < from). Split at the knots, at each segment's middle
+   * (each half integrated in the expansion about its nearer end, so a stop at either end is
+   * resolved alike) and at the speed's local extrema, each piece integrated by adaptive 8-point
+   * Gauss–Legendre (see `segmentArcLength`) to a total absolute tolerance of 1e-10 × a first
+   * estimate of the length: relative error ≲ 1e-9, usually ~1e-14. RangeError if the length
+   * exceeds the double range.
    */
   arcLength(from?: number, to?: number): number {
     const where = `${this.name}.arcLength`;
@@ -253,63 +331,68 @@ export abstract class PiecewiseCurve {
     if (b < a) return -this.arcLength(b, a);
     if (a === b) return 0;
     const i0 = this.index(a), i1 = this.index(b);
-    const d = this.degree, c = this.coeffs;
-    const pieces: number[] = [];
-    let estimate = 0;
+    const d = this.degree, c = this.coeffs, far = 2 * (d + 1);
+    const pieces: number[] = []; // offset, lo, hi, width in t
+    let estimate = 0, span = 0;
+    const add = (o: number, lo: number, hi: number, h: number): void => {
+      if (!(hi > lo)) return;
+      pieces.push(o, lo, hi, (hi - lo) * h);
+      span += (hi - lo) * h;
+      estimate += gaussSpeed(c, o, o + d + 1, d, lo, hi);
+    };
     for (let i = i0; i <= i1; i++) {
       const ta = i === i0 ? a : this.times[i];
       const tb = i === i1 ? b : this.times[i + 1];
-      const tauA = (ta - this.times[i]) / this.widths[i];
-      const tauB = (tb - this.times[i]) / this.widths[i];
-      if (!(tauB > tauA)) continue;
-      const e = gaussSpeed(c, i * this.stride, i * this.stride + d + 1, d, tauA, tauB);
-      pieces.push(i, tauA, tauB);
-      estimate += e;
+      const h = this.widths[i], o = i * this.stride;
+      const tauA = (ta - this.times[i]) / h, tauB = (tb - this.times[i]) / h;
+      if (tauA < 0.5) add(o, tauA, Math.min(tauB, 0.5), h);
+      if (tauB > 0.5) add(o + far, tauA > 0.5 ? (ta - this.times[i + 1]) / h : -0.5, (tb - this.times[i + 1]) / h, h);
     }
     const tol = ARC_LENGTH_TOLERANCE * estimate;
     let total = 0;
-    for (let k = 0; k < pieces.length; k += 3) {
-      const i = pieces[k], tauA = pieces[k + 1], tauB = pieces[k + 2];
-      const share = tol * ((tauB - tauA) * this.widths[i]) / (b - a);
-      total += segmentArcLength(c, i * this.stride, i * this.stride + d + 1, d, tauA, tauB, share);
+    for (let k = 0; k < pieces.length; k += 4) {
+      const o = pieces[k];
+      const share = span > 0 ? (tol * pieces[k + 3]) / span : tol;
+      total += segmentArcLength(c, o, o + d + 1, d, pieces[k + 1], pieces[k + 2], share);
     }
+    if (isNonFinite(total)) this.overflow("arcLength", b, "the arc length from `from`");
     return total;
   }
 
   /**
    * Signed curvature (x′y″ − y′x″)/|c′|³ at t (units 1/length; positive turning
-   * counter-clockwise), any finite t. Infinity where c′(t) = [0, 0] exactly (undefined there).
+   * counter-clockwise), any finite t: finite and accurate to a few ulps of the cross product's
+   * rounding for any finite curve (computed scaled, in the nearer end's expansion, in reversed
+   * form far outside; see `polynomialCurvature`); underflows to 0 only where |κ| < 2^−1074.
+   * Infinity where c′(t) = [0, 0] exactly (undefined there).
    */
   curvature(t: number): number {
     requireFinite(t, "t", `${this.name}.curvature`);
     const i = this.index(t);
-    const tau = (t - this.times[i]) / this.widths[i];
-    const d = this.degree, ox = i * this.stride, oy = ox + d + 1, c = this.coeffs;
+    const ox = this.offset(i, t);
     // τ-derivatives suffice: the curvature does not depend on the parametrization's speed.
-    return signedCurvature(
-      hornerDerivative(c, ox, d, tau, 1),
-      hornerDerivative(c, oy, d, tau, 1),
-      hornerDerivative(c, ox, d, tau, 2),
-      hornerDerivative(c, oy, d, tau, 2),
-    );
+    return polynomialCurvature(this.coeffs, ox, ox + this.degree + 1, this.degree, this.local(i, t));
   }
 
   /**
-   * Exact bounding box of the curve over [start, end] (no extrapolation): per segment, the
-   * extremes of x(τ) and y(τ) at τ = 0, 1 and at the roots of x′, y′ in [0, 1] (see
-   * `polynomialRange`). Error: rounding only.
+   * Exact bounding box of the curve over [start, end] (no extrapolation): per segment half, the
+   * extremes of x and y at its ends and at the roots of x′, y′ there, in the expansion about the
+   * nearer end (see `polynomialRange`); so the knots' positions are included exactly. Error:
+   * rounding only.
    */
   bounds(): Bounds {
     let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
-    const d = this.degree;
+    const d = this.degree, m = d + 1;
     for (let i = 0; i < this.segmentCount; i++) {
-      const ox = i * this.stride;
-      const [x0, x1] = polynomialRange(this.coeffs, ox, d, 0, 1);
-      const [y0, y1] = polynomialRange(this.coeffs, ox + d + 1, d, 0, 1);
-      xmin = Math.min(xmin, x0);
-      xmax = Math.max(xmax, x1);
-      ymin = Math.min(ymin, y0);
-      ymax = Math.max(ymax, y1);
+      const o = i * this.stride;
+      for (const [p, lo, hi] of [[o, 0, 0.5], [o + 2 * m, -0.5, 0]]) {
+        const [x0, x1] = polynomialRange(this.coeffs, p, d, lo, hi);
+        const [y0, y1] = polynomialRange(this.coeffs, p + m, d, lo, hi);
+        xmin = Math.min(xmin, x0);
+        xmax = Math.max(xmax, x1);
+        ymin = Math.min(ymin, y0);
+        ymax = Math.max(ymax, y1);
+      }
     }
     return { xmin, xmax, ymin, ymax };
   }

@@ -1,8 +1,9 @@
 /**
  * Small dense-polynomial helpers (power basis, coefficient j of τ^j at index j) for the
- * analyses in `analysis.ts`. Internal to the core; not re-exported.
+ * analyses (`limits.ts`, `obstacles.ts`, `closest.ts`). Internal to the core; not re-exported.
  */
 
+import { ldexp, maxExponent, MIN_NORMAL } from "./float";
 import { polynomialRoots } from "./measure";
 import type { PiecewiseCurve } from "./piecewise";
 
@@ -45,7 +46,11 @@ export function polyRoots(c: ArrayLike<number>, lo = 0, hi = 1): number[] {
   return polynomialRoots(c, 0, c.length - 1, lo, hi);
 }
 
-/** One segment of a piecewise curve as plain data: times, width and x(τ), y(τ) coefficients. */
+/**
+ * One segment of a piecewise curve as plain data: times, width, x(τ), y(τ) coefficients, and
+ * the same scaled by 2^−e (e the exponent of the largest coefficient of τ¹ and up, c0 set to 0):
+ * products of derivatives formed from `sx`, `sy` neither overflow nor underflow.
+ */
 export interface SegmentData {
   i: number;
   t0: number;
@@ -53,17 +58,36 @@ export interface SegmentData {
   h: number;
   x: Float64Array;
   y: Float64Array;
+  e: number;
+  sx: Float64Array;
+  sy: Float64Array;
 }
 
-/** The curve's segments (copies of the coefficients). */
+/** The curve's segments (copies of the coefficients, and their scaled derivative parts). */
 export function segments(curve: PiecewiseCurve): SegmentData[] {
   const out: SegmentData[] = [];
   for (let i = 0; i < curve.segmentCount; i++) {
     const c = curve.coefficients(i);
     const t0 = curve.knots[i].t, t1 = curve.knots[i + 1].t;
-    out.push({ i, t0, t1, h: t1 - t0, x: Float64Array.from(c.x), y: Float64Array.from(c.y) });
+    const e = Math.max(maxExponent(c.x, 1, c.x.length - 1), maxExponent(c.y, 1, c.y.length - 1));
+    const scaled = (a: Float64Array): Float64Array => a.map((v, j) => (j === 0 ? 0 : ldexp(v, -e)));
+    out.push({ i, t0, t1, h: t1 - t0, x: Float64Array.from(c.x), y: Float64Array.from(c.y), e, sx: scaled(c.x), sy: scaled(c.y) });
   }
   return out;
+}
+
+/** x / h^k without intermediate overflow or underflow of h^k (h > 0). */
+export function divPow(x: number, h: number, k: number): number {
+  const s = Math.pow(h, k);
+  if (Number.isFinite(s) && s >= MIN_NORMAL) return x / s;
+  for (let j = 0; j < k; j++) x /= h;
+  return x;
+}
+
+/** x · h^k, stepwise (h > 0): overflows only if the result does. */
+export function mulPow(x: number, h: number, k: number): number {
+  for (let j = 0; j < k; j++) x *= h;
+  return x;
 }
 
 /** Global time of local τ in a segment: exactly t0 at τ = 0 and t1 at τ = 1. */

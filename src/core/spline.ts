@@ -11,14 +11,20 @@ import type { Vec2 } from "./vec";
  * A chain of quintic Hermite segments, one between each pair of consecutive knots, meeting
  * each knot's position, velocity and acceleration (derivatives in the global t), hence C² in t
  * for any knot spacing. Segment i is the notes' unit curve in τ = (t − ti)/h with the data
- * p, v·h, a·h²; it is converted once to power-basis coefficients and evaluated by Horner.
+ * p, v·h, a·h²; it is converted once to power-basis coefficients about each end and
+ * evaluated by Horner about the nearer end.
  * Immutable: the knots are validated and frozen copies.
  *
  * Times: any finite t; outside [start, end] the end segments extrapolate. Derivative orders
  * 3–5 at an interior knot come from the segment that starts there (the last one at `end`).
  */
 export class QuinticSpline extends PiecewiseCurve {
-  /** Two or more knots, t strictly increasing, all fields finite; throws RangeError/TypeError otherwise. */
+  /**
+   * Two or more knots, t strictly increasing, all fields finite, each segment's coefficients
+   * within the domain of `PiecewiseCurve`; throws RangeError/TypeError otherwise. Where h² is
+   * subnormal (h < 2^−511 ≈ 1.5e-154) a·h² loses precision inside the segment, but
+   * `derivative(knot.t, k ≤ 2)` still returns the knot's own data.
+   */
   constructor(knots: readonly Knot[]) {
     super("QuinticSpline", 5, knots, writeQuinticCoefficients);
     if (new.target === QuinticSpline) Object.freeze(this);

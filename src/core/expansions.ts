@@ -1,0 +1,43 @@
+/**
+ * A segment's two power-basis expansions: about its start (τ ∈ [0, 1]) and about its end
+ * (u = τ − 1 ∈ [−1, 0]). The second comes from the same coefficient writer applied to the
+ * mirrored segment c(1 − τ) — data p1, −v1, a1 → p0, −v0, a0 over the same h — whose
+ * coefficients in s = 1 − τ = −u are those about the end with odd powers negated. So the
+ * rounding of both is the same, mirrored, and each end's data enters its own expansion exactly
+ * as the start's does: c0 = p, c1 = v·h, c2 = a·h²/2.
+ */
+
+import type { Knot } from "./knot";
+import type { CoefficientWriter } from "./piecewise";
+import { describe } from "./validate";
+
+/** Largest coefficient sum allowed: 2^−7 of the double range, so every derivative inside a piece is finite. */
+export const MAX_COEFFICIENT_SUM = Number.MAX_VALUE / 128;
+
+/**
+ * Writes segment k0 → k1 at out[o..o + 4(degree + 1)): x then y about the start, then x then y
+ * about the end. Throws RangeError (naming the segment `i` and the bound) if a coefficient is
+ * not finite or a coefficient sum exceeds `MAX_COEFFICIENT_SUM`.
+ */
+export function writeExpansions(
+  write: CoefficientWriter, k0: Knot, k1: Knot, degree: number, out: Float64Array, o: number, i: number, name: string,
+): void {
+  const n = degree + 1;
+  write(k0, k1, out, o);
+  const mirror0: Knot = { t: k0.t, p: k1.p, v: [-k1.v[0], -k1.v[1]], a: k1.a };
+  const mirror1: Knot = { t: k1.t, p: k0.p, v: [-k0.v[0], -k0.v[1]], a: k0.a };
+  write(mirror0, mirror1, out, o + 2 * n);
+  for (let j = 1; j < n; j += 2) {
+    out[o + 2 * n + j] = -out[o + 2 * n + j];
+    out[o + 3 * n + j] = -out[o + 3 * n + j];
+  }
+  for (let part = 0; part < 4; part++) {
+    let sum = 0;
+    for (let j = 0; j < n; j++) sum += Math.abs(out[o + part * n + j]);
+    if (!(sum <= MAX_COEFFICIENT_SUM)) {
+      throw new RangeError(
+        `${name}: segment ${i} (knots[${i}]..knots[${i + 1}]) overflows: p, v·h and a·h² must keep its coefficients' sum ≤ ${describe(MAX_COEFFICIENT_SUM)} (got ${describe(sum)}); v·h or a·h² is not finite or too large`,
+      );
+    }
+  }
+}
