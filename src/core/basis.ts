@@ -4,8 +4,8 @@
  * Rows are basis functions, columns the coefficients of 1, τ, τ², …: `H(τ) = Σ_j row[j] τ^j`.
  */
 
-import { hornerDerivative } from "./segment";
-import { requireFinite, requireOrder } from "./validate";
+import { FALLING, hornerDerivative, MAX_DEGREE } from "./segment";
+import { describe, requireFinite, requireOrder } from "./validate";
 
 /**
  * Quintic Hermite basis, order H0..H5 = weights of p0, v0, a0, a1, v1, p1 (notes §9.2):
@@ -32,18 +32,41 @@ export const CUBIC_BASIS: readonly (readonly number[])[] = Object.freeze([
   Object.freeze([0, 0, 3, -2]),
 ]);
 
+/**
+ * The largest |t| at which every basis function's `order`-th derivative is surely finite:
+ * (MAX / Σ_j |c_j|·j!/(j−order)!)^(1/(degree − order)), the sum over the table's worst row.
+ */
+function domainBound(table: readonly (readonly number[])[], order: number): number {
+  const degree = table.length - 1;
+  if (order >= degree) return Number.MAX_VALUE;
+  let worst = 0;
+  for (const row of table) {
+    let sum = 0;
+    for (let j = order; j <= degree; j++) sum += Math.abs(row[j] * FALLING[order * (MAX_DEGREE + 1) + j]);
+    worst = Math.max(worst, sum);
+  }
+  return Math.pow(Number.MAX_VALUE / worst, 1 / (degree - order));
+}
+
 function evaluate(table: readonly (readonly number[])[], t: unknown, derivative: unknown, where: string): number[] {
   const tau = requireFinite(t, "t", where);
   const order = requireOrder(derivative, "derivative", where);
   const degree = table.length - 1;
+  if (order <= MAX_DEGREE) {
+    const bound = domainBound(table, order);
+    if (Math.abs(tau) > bound) {
+      throw new RangeError(`${where}: t must satisfy |t| ≤ ${describe(bound)} for derivative ${order} (got ${describe(tau)}): the values would overflow`);
+    }
+  }
   return table.map((row) => hornerDerivative(row, 0, degree, tau, order));
 }
 
 /**
  * The six quintic Hermite basis functions (or their `derivative`-th derivatives) at `t`:
  * `[H0, H1, H2, H3, H4, H5]`, the weights of p0, v0, a0, a1, v1, p1. Defined on t ∈ [0, 1];
- * any finite t extrapolates. Exact coefficients, Horner evaluation: error a few ulp of the
- * largest term. Derivative orders above 5 give zeros.
+ * any finite t extrapolates up to |t| ≈ 1e61 (the bound for order 0; RangeError beyond, where
+ * the values overflow). Exact coefficients, Horner evaluation: error a few ulp of the largest
+ * term. Derivative orders above 5 give zeros.
  */
 export function quinticBasis(t: number, derivative = 0): number[] {
   return evaluate(QUINTIC_BASIS, t, derivative, "quinticBasis");
@@ -51,8 +74,9 @@ export function quinticBasis(t: number, derivative = 0): number[] {
 
 /**
  * The four cubic Hermite basis functions (or a derivative) at `t`: `[H0, H1, H2, H3]`, the
- * weights of p0, v0, v1, p1. Defined on t ∈ [0, 1]; any finite t extrapolates. Horner
- * evaluation, error a few ulp. Derivative orders above 3 give zeros.
+ * weights of p0, v0, v1, p1. Defined on t ∈ [0, 1]; any finite t extrapolates up to
+ * |t| ≈ 3e102 (order 0; RangeError beyond). Horner evaluation, error a few ulp. Derivative
+ * orders above 3 give zeros.
  */
 export function cubicBasis(t: number, derivative = 0): number[] {
   return evaluate(CUBIC_BASIS, t, derivative, "cubicBasis");

@@ -5,12 +5,14 @@
 
 import type { Knot } from "./knot";
 import { PiecewiseCurve } from "./piecewise";
+import { requireFiniteCoefficients } from "./segment";
 import type { Vec2 } from "./vec";
 
 /**
  * Writes the cubic segment k0 → k1 (p, v·h only) in τ ∈ [0, 1] as x0..x3, y0..y3 at
  * `out[offset..offset+7]`, from the notes' §9.1 coefficients (as corrected):
- * c2 = 3p1 − 3p0 − 2v0 − v1, c3 = −2p1 + 2p0 + v0 + v1.
+ * c2 = 3p1 − 3p0 − 2v0 − v1, c3 = −2p1 + 2p0 + v0 + v1. No validation of the knots;
+ * RangeError if a coefficient overflows.
  */
 export function writeCubicCoefficients(k0: Knot, k1: Knot, out: Float64Array, offset: number): void {
   const h = k1.t - k0.t;
@@ -23,6 +25,7 @@ export function writeCubicCoefficients(k0: Knot, k1: Knot, out: Float64Array, of
     out[o + 2] = 3 * dp - 2 * v0 - v1;
     out[o + 3] = -2 * dp + v0 + v1;
   }
+  requireFiniteCoefficients("writeCubicCoefficients", out, offset, 8);
 }
 
 /**

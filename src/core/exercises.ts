@@ -5,6 +5,8 @@
 
 import { QUINTIC_BASIS } from "./basis";
 import { checkKnot, type Knot } from "./knot";
+import { MAX_COEFFICIENT_SUM } from "./expansions";
+import { EPSILON, MIN_NORMAL } from "./float";
 import { ARC_LENGTH_TOLERANCE, segmentArcLength } from "./measure";
 import { gaussLegendre } from "./quadrature";
 import { hornerDerivative, writeQuinticCoefficients } from "./segment";
@@ -14,10 +16,15 @@ import type { Vec2 } from "./vec";
 /**
  * Exercise 1. The quintic through six points at six strictly increasing times, returned as
  * its Hermite data at the first and last time: knots at t = times[0] and times[5], with
- * v = c′ and a = c″ w.r.t. the global t. (A `QuinticSpline` of the two knots is that quintic.)
- * Algorithm: Newton divided differences in s = (t − t0)/(t5 − t0) ∈ [0, 1] (well conditioned
- * for moderate spacing), the Newton form and its first two derivatives evaluated at s = 0 and
- * 1 by a Horner-like recurrence, then chain rule. Error ~1e-14 relative for the default times.
+ * p = the first and last point exactly, v = c′ and a = c″ w.r.t. the global t. (A
+ * `QuinticSpline` of the two knots is that quintic.) Algorithm: Newton divided differences
+ * anchored at each end in turn — in s = (t − t0)/(t5 − t0) for the first knot and in the
+ * mirrored s = (t5 − t)/(t5 − t0) for the last, so both ends are equally accurate — the
+ * Newton form's first two derivatives at s = 0, then the chain rule. Error ≲ κ·ε relative to
+ * the points' size/span^k, κ the Vandermonde condition number in s (`vandermondeCondition`,
+ * ~1e4 for the default times: ~1e-12). Domain: times[5] − times[0] finite and ≥ 2^−1022,
+ * κ ≤ 1/ε ≈ 4.5e15 (else the times are too close together for doubles to carry any digit of
+ * v and a: RangeError saying so), and v, a within the double range (RangeError otherwise).
  */
 export function interpolateSixPoints(
   points: readonly Vec2[],
@@ -41,33 +48,76 @@ export function interpolateSixPoints(
   if (!Number.isFinite(span)) {
     throw new RangeError(`${where}: times[5] − times[0] must be finite (got ${describe(ts[5])} − ${describe(ts[0])})`);
   }
-  const s = ts.map((t) => (t - ts[0]) / span);
-  s[5] = 1;
-  const ends: [number, number, number][][] = [[], []]; // [end][coordinate] = [value, d/ds, d²/ds²]
-  for (let d = 0; d < 2; d++) {
-    const c = ps.map((p) => p[d]);
-    for (let k = 1; k < 6; k++) {
-      for (let i = 5; i >= k; i--) c[i] = (c[i] - c[i - 1]) / (s[i] - s[i - k]);
-    }
-    for (let e = 0; e < 2; e++) {
-      const x = e; // s = 0 or 1
-      let p = c[5], dp = 0, ddp = 0;
-      for (let k = 4; k >= 0; k--) {
-        const w = x - s[k];
-        ddp = ddp * w + 2 * dp;
-        dp = dp * w + p;
-        p = p * w + c[k];
-      }
-      ends[e][d] = [p, dp, ddp];
-    }
+  if (!(span >= MIN_NORMAL)) {
+    throw new RangeError(`${where}: times[5] − times[0] must be ≥ ${describe(MIN_NORMAL)} (got ${describe(span)})`);
   }
-  const make = (e: number, t: number): Knot => ({
-    t,
-    p: [ends[e][0][0], ends[e][1][0]],
-    v: [ends[e][0][1] / span, ends[e][1][1] / span],
-    a: [ends[e][0][2] / (span * span), ends[e][1][2] / (span * span)],
-  });
-  return [make(0, ts[0]), make(1, ts[5])];
+  const near = ts.map((t) => (t - ts[0]) / span);
+  const far = ts.map((t) => (ts[5] - t) / span).reverse();
+  near[5] = 1;
+  far[5] = 1;
+  const kappa = Math.max(vandermondeCondition(near), vandermondeCondition(far));
+  if (!(kappa <= 1 / EPSILON)) {
+    throw new RangeError(
+      `${where}: the times are too close together: the Vandermonde condition number must be ≤ 1/ε = ${describe(1 / EPSILON)} (got ${describe(kappa)}), else v and a carry no correct digit`,
+    );
+  }
+  const make = (e: number, nodes: readonly number[], order: readonly Vec2[]): Knot => {
+    const sign = e === 0 ? 1 : -1; // d/dt = ∓ d/ds at the far end (s = (t5 − t)/span)
+    const [x, dx, ddx] = newtonAtFirstNode(order.map((p) => p[0]), nodes);
+    const [y, dy, ddy] = newtonAtFirstNode(order.map((p) => p[1]), nodes);
+    const k: Knot = {
+      t: ts[e === 0 ? 0 : 5],
+      p: [x, y],
+      v: [(sign * dx) / span, (sign * dy) / span],
+      a: [ddx / span / span, ddy / span / span],
+    };
+    for (const [field, w] of [["v", k.v], ["a", k.a]] as const) {
+      if (!(Number.isFinite(w[0]) && Number.isFinite(w[1]))) {
+        throw new RangeError(
+          `${where}: the result's knots[${e}].${field} must be within ±${describe(Number.MAX_VALUE)} (got [${describe(w[0])}, ${describe(w[1])}]; times[5] − times[0] = ${describe(span)} is too short for these points)`,
+        );
+      }
+    }
+    return k;
+  };
+  return [make(0, near, ps), make(1, far, ps.slice().reverse())];
+}
+
+/**
+ * The 1-norm condition number of the 6 × 6 Vandermonde matrix V[i][j] = s_i^j for nodes
+ * s ∈ [0, 1]: ‖V‖₁ = 6 (the column of ones) times ‖V⁻¹‖₁ = max_i Π_{j≠i} (1 + s_j)/|s_i − s_j|
+ * (exact for non-negative nodes: Gautschi 1962, the Lagrange polynomials' coefficients then
+ * alternate in sign). Infinity for coincident nodes.
+ */
+export function vandermondeCondition(s: readonly number[]): number {
+  let worst = 0;
+  for (let i = 0; i < s.length; i++) {
+    let p = 1;
+    for (let j = 0; j < s.length; j++) if (j !== i) p *= (1 + s[j]) / Math.abs(s[i] - s[j]);
+    worst = Math.max(worst, p);
+  }
+  return s.length * worst;
+}
+
+/**
+ * Value and first two derivatives at x = nodes[0] = 0 of the polynomial through (nodes[i],
+ * values[i]): Newton divided differences, then a Horner-like recurrence on the Newton form.
+ * The value is values[0] exactly.
+ */
+function newtonAtFirstNode(values: readonly number[], nodes: readonly number[]): [number, number, number] {
+  const c = values.slice();
+  const n = c.length - 1;
+  for (let k = 1; k <= n; k++) {
+    for (let i = n; i >= k; i--) c[i] = (c[i] - c[i - 1]) / (nodes[i] - nodes[i - k]);
+  }
+  let p = c[n], dp = 0, ddp = 0;
+  for (let k = n - 1; k >= 0; k--) {
+    const w = nodes[0] - nodes[k];
+    ddp = ddp * w + 2 * dp;
+    dp = dp * w + p;
+    p = p * w + c[k];
+  }
+  return [values[0], dp, ddp];
 }
 
 /** Composite rule for the length functional: 32 equal panels × 8-point Gauss–Legendre on [0, 1]. */
@@ -87,6 +137,8 @@ const RULE = gaussLegendre(8);
  * `segmentArcLength`), which also handles minima on a cusp (collinear data), where the length
  * is not smooth. Length at the result within ~1e-10 relative of the minimum (required: 1e-6).
  * The minimizer need not be unique (e.g. a straight segment); then some minimizer is returned.
+ * Domain: h² = (k1.t − k0.t)² finite and ≥ 2^−1022, the segment's coefficients summing to ≤ 2^−7
+ * of the double range, and the result within it; RangeError otherwise.
  */
 export function shortestAcceleration(k0: Knot, k1: Knot, which: "a0" | "a1"): Vec2 {
   const where = "shortestAcceleration";
@@ -101,13 +153,20 @@ export function shortestAcceleration(k0: Knot, k1: Knot, which: "a0" | "a1"): Ve
   }
   const h = b.t - a.t;
   const h2 = h * h;
-  if (!Number.isFinite(h2) || h2 === 0) {
-    throw new RangeError(`${where}: (k1.t − k0.t)² must be finite and non-zero (got h = ${describe(h)})`);
+  if (!Number.isFinite(h2) || !(h2 >= MIN_NORMAL)) {
+    throw new RangeError(`${where}: (k1.t − k0.t)² must be finite and ≥ ${describe(MIN_NORMAL)} (got h = ${describe(h)})`);
   }
   const zero: Vec2 = [0, 0];
   const coeffs = new Float64Array(12);
   if (which === "a0") writeQuinticCoefficients({ ...a, a: zero }, b, coeffs, 0);
   else writeQuinticCoefficients(a, { ...b, a: zero }, coeffs, 0);
+  for (let d = 0; d < 2; d++) {
+    let sum = 0;
+    for (let j = 0; j < 6; j++) sum += Math.abs(coeffs[6 * d + j]);
+    if (!(sum <= MAX_COEFFICIENT_SUM)) {
+      throw new RangeError(`${where}: the segment's coefficients must sum to ≤ ${describe(MAX_COEFFICIENT_SUM)} (got ${describe(sum)}): p, v·h or a·h² too large`);
+    }
+  }
   const gRow = QUINTIC_BASIS[which === "a0" ? 2 : 3];
 
   const m = PANELS * RULE.nodes.length;
@@ -216,5 +275,9 @@ export function shortestAcceleration(k0: Knot, k1: Knot, which: "a0" | "a1"): Ve
       turn += 2.399963229728653;
     }
   }
-  return [ax / h2, ay / h2];
+  const result: Vec2 = [ax / h2, ay / h2];
+  if (!(Number.isFinite(result[0]) && Number.isFinite(result[1]))) {
+    throw new RangeError(`${where}: the shortest ${which} = A/h² must be within ±${describe(Number.MAX_VALUE)} (got [${describe(result[0])}, ${describe(result[1])}] for h = ${describe(h)})`);
+  }
+  return result;
 }

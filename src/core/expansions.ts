@@ -23,10 +23,14 @@ export function writeExpansions(
   write: CoefficientWriter, k0: Knot, k1: Knot, degree: number, out: Float64Array, o: number, i: number, name: string,
 ): void {
   const n = degree + 1;
-  write(k0, k1, out, o);
+  try {
+    write(k0, k1, out, o);
+  } catch (e) {
+    throw new RangeError(`${name}: segment ${i} (knots[${i}]..knots[${i + 1}]) overflows: ${(e as Error).message}`);
+  }
   const mirror0: Knot = { t: k0.t, p: k1.p, v: [-k1.v[0], -k1.v[1]], a: k1.a };
   const mirror1: Knot = { t: k1.t, p: k0.p, v: [-k0.v[0], -k0.v[1]], a: k0.a };
-  write(mirror0, mirror1, out, o + 2 * n);
+  write(mirror0, mirror1, out, o + 2 * n); // the same sums mirrored: finite if the first were
   for (let j = 1; j < n; j += 2) {
     out[o + 2 * n + j] = -out[o + 2 * n + j];
     out[o + 3 * n + j] = -out[o + 3 * n + j];

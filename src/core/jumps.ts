@@ -1,3 +1,4 @@
+import { divPow } from "./poly";
 import { hornerDerivative } from "./segment";
 import type { PiecewiseCurve } from "./piecewise";
 
@@ -26,10 +27,10 @@ export function knotJumps(curve: PiecewiseCurve): KnotJump[] {
     const hr = knots[k + 1].t - knots[k].t;
     const magnitude = [0, 0, 0, 0] as [number, number, number, number];
     for (let order = 0; order < 4; order++) {
-      const lx = hornerDerivative(left.x, 0, curve.degree, 0, order) / hl ** order;
-      const ly = hornerDerivative(left.y, 0, curve.degree, 0, order) / hl ** order;
-      const rx = hornerDerivative(right.x, 0, curve.degree, 0, order) / hr ** order;
-      const ry = hornerDerivative(right.y, 0, curve.degree, 0, order) / hr ** order;
+      const lx = divPow(hornerDerivative(left.x, 0, curve.degree, 0, order), hl, order);
+      const ly = divPow(hornerDerivative(left.y, 0, curve.degree, 0, order), hl, order);
+      const rx = divPow(hornerDerivative(right.x, 0, curve.degree, 0, order), hr, order);
+      const ry = divPow(hornerDerivative(right.y, 0, curve.degree, 0, order), hr, order);
       magnitude[order] = Math.hypot(rx - lx, ry - ly);
     }
     out.push({ knot: k, magnitude });

@@ -4,8 +4,10 @@
  * x coefficients at `c[ox..ox+degree]`, y coefficients at `c[oy..oy+degree]`.
  */
 
+import { ldexp, maxExponent } from "./float";
 import { gaussLegendre } from "./quadrature";
 import { horner, hornerDerivative } from "./segment";
+import { describe, requireFinite } from "./validate";
 
 /**
  * Target relative error of arc lengths. The adaptive rule stops when two successive estimates
@@ -136,9 +138,34 @@ export function segmentArcLength(
  * at multiple roots. The critical points (roots of the derivative, recursively) cut [lo, hi] into
  * monotone pieces; each piece with a sign change is bisected to ~full precision. Never divides by
  * the leading coefficient, so vanishing high coefficients are harmless. An identically zero
- * polynomial has no isolated roots and gives [].
+ * polynomial has no isolated roots and gives []. Domain: finite coefficients (scaled by a power
+ * of two first, so any magnitude), finite lo ≤ hi (else []) with the polynomial's values on
+ * [lo, hi] surely finite: max(1, |lo|, |hi|)^degree·Σ|c|/2^e ≤ the double range (RangeError
+ * naming lo, hi and that bound otherwise).
  */
 export function polynomialRoots(c: ArrayLike<number>, o: number, degree: number, lo: number, hi: number): number[] {
+  const where = "polynomialRoots";
+  requireFinite(lo, "lo", where);
+  requireFinite(hi, "hi", where);
+  if (!(lo <= hi)) return [];
+  const scaled = new Float64Array(degree + 1);
+  for (let j = 0; j <= degree; j++) scaled[j] = requireFinite(c[o + j], `c[${o + j}]`, where);
+  const e = maxExponent(scaled, 0, degree + 1);
+  let sum = 0;
+  for (let j = 0; j <= degree; j++) {
+    scaled[j] = ldexp(scaled[j], -e);
+    sum += Math.abs(scaled[j]);
+  }
+  const reach = Math.max(1, Math.abs(lo), Math.abs(hi));
+  if (degree > 0 && !Number.isFinite(sum * 4 * Math.pow(reach, degree))) {
+    const bound = Math.pow(Number.MAX_VALUE / (4 * sum), 1 / degree);
+    throw new RangeError(`${where}: lo and hi must satisfy max(|lo|, |hi|) ≤ ${describe(bound)} for this polynomial (got ${describe(lo)}, ${describe(hi)}): its values would overflow`);
+  }
+  return rootsOf(scaled, 0, degree, lo, hi);
+}
+
+/** `polynomialRoots` without the checks and scaling (the recursion). */
+function rootsOf(c: ArrayLike<number>, o: number, degree: number, lo: number, hi: number): number[] {
   let n = degree;
   while (n > 0 && c[o + n] === 0) n--;
   if (n === 0) return [];
@@ -148,7 +175,7 @@ export function polynomialRoots(c: ArrayLike<number>, o: number, degree: number,
   }
   const d = new Float64Array(n);
   for (let j = 1; j <= n; j++) d[j - 1] = j * c[o + j];
-  const cuts = [lo, ...polynomialRoots(d, 0, n - 1, lo, hi), hi];
+  const cuts = [lo, ...rootsOf(d, 0, n - 1, lo, hi), hi];
   const f = (x: number): number => horner(c, o, n, x);
   const roots: number[] = [];
   for (let i = 0; i + 1 < cuts.length; i++) {

@@ -28,7 +28,8 @@ function checkDuration(duration: number, where: string): number {
  * held at `end` with done = true once elapsed ≥ duration. With `loop`: the run repeats (elapsed
  * taken modulo duration), done is always false, and +Infinity maps to `start`. Elapsed times that
  * are negative or NaN count as 0. t always lies between start and end (end < start runs backwards).
- * Throws RangeError for a non-finite start or end or a bad duration.
+ * Domain: any finite start, end (the whole double range) and duration > 0; throws RangeError
+ * for a non-finite start or end or a bad duration.
  */
 export function playbackT(elapsedSeconds: number, start: number, end: number, duration: number, loop: boolean): PlaybackPosition {
   const where = "playbackT";
@@ -43,7 +44,8 @@ export function playbackT(elapsedSeconds: number, start: number, end: number, du
     if (e >= d) return { t: end, done: true };
     f = e / d;
   }
-  const t = start + (end - start) * f;
+  const span = end - start;
+  const t = Number.isFinite(span) ? start + span * f : start * (1 - f) + end * f; // no overflow for any finite ends
   const lo = Math.min(start, end), hi = Math.max(start, end);
   return { t: Math.min(hi, Math.max(lo, t)), done: false };
 }
@@ -51,6 +53,9 @@ export function playbackT(elapsedSeconds: number, start: number, end: number, du
 /**
  * The elapsed seconds at which `playbackT` reaches `t` (clamped into [start, end]), so playback
  * can resume from the cursor: (t − start)/(end − start)·duration, 0 when start = end or t is NaN.
+ * Domain: any finite start, end (the whole double range: the differences are formed halved
+ * where they would overflow), duration > 0 finite; ±Infinity t clamps to an end. Result in
+ * [0, duration]. RangeError for a non-finite start or end or a bad duration.
  */
 export function playbackElapsed(t: number, start: number, end: number, duration: number): number {
   const where = "playbackElapsed";
@@ -58,7 +63,9 @@ export function playbackElapsed(t: number, start: number, end: number, duration:
   requireFinite(end, "end", where);
   const d = checkDuration(duration, where);
   if (start === end || Number.isNaN(t)) return 0;
-  const f = (t - start) / (end - start);
+  const tc = Math.min(Math.max(t, Math.min(start, end)), Math.max(start, end)); // clamp first: ±Infinity too
+  let f = (tc - start) / (end - start);
+  if (!Number.isFinite(f)) f = (0.5 * tc - 0.5 * start) / (0.5 * end - 0.5 * start);
   return Math.min(1, Math.max(0, f)) * d;
 }
 
@@ -79,7 +86,9 @@ export interface MotionProfile {
 /**
  * The motion plots' data at `samplesPerSegment` (default 64) equal τ steps per segment plus the
  * end: speed, acceleration, jerk magnitudes and signed curvature. Horner evaluation (`sample`),
- * ~1e-15 relative; allocation of 6 arrays of length segmentCount·samplesPerSegment + 1.
+ * ~1e-15 relative; curvature scaled (`signedCurvature`), finite for any finite chain except
+ * Infinity at an exact stop; allocation of 6 arrays of length segmentCount·samplesPerSegment + 1.
+ * RangeError where a magnitude exceeds the double range (e.g. c‴ of a very short segment).
  */
 export function motionProfile(curve: PiecewiseCurve, samplesPerSegment = 64): MotionProfile {
   const t = sampleTimes(curve, samplesPerSegment);
@@ -93,6 +102,9 @@ export function motionProfile(curve: PiecewiseCurve, samplesPerSegment = 64): Mo
     acceleration[k] = Math.hypot(d2[2 * k], d2[2 * k + 1]);
     jerk[k] = Math.hypot(d3[2 * k], d3[2 * k + 1]);
     curvature[k] = signedCurvature(d1[2 * k], d1[2 * k + 1], d2[2 * k], d2[2 * k + 1]);
+    if (!Number.isFinite(speed[k] + acceleration[k] + jerk[k])) {
+      throw new RangeError(`motionProfile: |c′|, |c″|, |c‴| at t = ${describe(t[k])} must be within ±${describe(Number.MAX_VALUE)}`);
+    }
   }
   return { t, speed, acceleration, jerk, curvature };
 }
@@ -105,7 +117,8 @@ export function motionProfile(curve: PiecewiseCurve, samplesPerSegment = 64): Mo
  * point away from the centre of curvature (the outside of every bend; a negative `scale` draws
  * them inside), with length |κ|·|scale|. A tooth is cut to `maxLength` (world units, default
  * Infinity) and has length 0 where c′ = 0 exactly (κ undefined). Deterministic; all numbers
- * finite for a finite curve.
+ * finite for a finite curve, or RangeError naming the tooth if |κ·scale| (capped at maxLength)
+ * puts its tip beyond the double range.
  */
 export function curvatureComb(curve: PiecewiseCurve, samplesPerSegment: number, scale: number, maxLength = Infinity): Float64Array {
   const where = "curvatureComb";
@@ -122,23 +135,34 @@ export function curvatureComb(curve: PiecewiseCurve, samplesPerSegment: number, 
     const dx = d1[2 * k], dy = d1[2 * k + 1];
     const s = Math.hypot(dx, dy);
     const kappa = signedCurvature(dx, dy, d2[2 * k], d2[2 * k + 1]);
-    let len = kappa * scale;
-    if (!Number.isFinite(len) || s === 0) len = 0;
-    if (Math.abs(len) > maxLength) len = Math.sign(len) * maxLength;
+    let len = s === 0 || kappa === Infinity || scale === 0 || kappa === 0 ? 0 : kappa * scale;
+    if (Math.abs(len) > maxLength) len = Math.sign(kappa) * Math.sign(scale) * maxLength;
     const nx = s === 0 ? 0 : dy / s, ny = s === 0 ? 0 : -dx / s;
     out[4 * k] = x;
     out[4 * k + 1] = y;
     out[4 * k + 2] = x + nx * len;
     out[4 * k + 3] = y + ny * len;
+    if (!(Number.isFinite(out[4 * k + 2]) && Number.isFinite(out[4 * k + 3]))) {
+      throw new RangeError(
+        `${where}: tooth ${k} (t = ${describe(t[k])}) must end within ±${describe(Number.MAX_VALUE)}: |κ·scale| = ${describe(Math.abs(len))}; lower scale or set a finite maxLength`,
+      );
+    }
   }
   return out;
 }
 
-/** The quadratic Bézier point (1 − s)² p0 + 2s(1 − s) p1 + s² p2 (any finite s; s ∈ [0, 1] is the arc). */
+/**
+ * The quadratic Bézier point (1 − s)² p0 + 2s(1 − s) p1 + s² p2 (any finite s; s ∈ [0, 1] is
+ * the arc). RangeError if the point is beyond the double range (large |s| or points).
+ */
 export function quadraticBezier(p0: Vec2, p1: Vec2, p2: Vec2, s: number): Vec2 {
   const u = 1 - s;
   const a = u * u, b = 2 * s * u, c = s * s;
-  return [a * p0[0] + b * p1[0] + c * p2[0], a * p0[1] + b * p1[1] + c * p2[1]];
+  const x = a * p0[0] + b * p1[0] + c * p2[0], y = a * p0[1] + b * p1[1] + c * p2[1];
+  if (x - x !== 0 || y - y !== 0) {
+    throw new RangeError(`quadraticBezier: the point at s = ${describe(s)} must be within ±${describe(Number.MAX_VALUE)} (got [${describe(x)}, ${describe(y)}])`);
+  }
+  return [x, y];
 }
 
 /** The three control points p0(t), p1(t), p2(t) of figure 7's parabola at time t (each path's point; extrapolates outside its range). */

@@ -12,7 +12,7 @@ import { writeExpansions } from "./expansions";
 import { isNonFinite, MIN_NORMAL } from "./float";
 import { checkKnots, type Knot } from "./knot";
 import { ARC_LENGTH_TOLERANCE, gaussSpeed, polynomialRange, segmentArcLength } from "./measure";
-import { FALLING, hornerDerivative, MAX_DEGREE } from "./segment";
+import { FALLING, MAX_DEGREE, uncheckedHornerDerivative } from "./segment";
 import { describe, requireFinite, requireOrder } from "./validate";
 import type { Vec2 } from "./vec";
 
@@ -208,8 +208,8 @@ export abstract class PiecewiseCurve {
     const h = this.widths[i];
     const x = this.local(i, t);
     const ox = this.offset(i, t), oy = ox + this.degree + 1;
-    let dx = hornerDerivative(this.coeffs, ox, this.degree, x, order);
-    let dy = hornerDerivative(this.coeffs, oy, this.degree, x, order);
+    let dx = uncheckedHornerDerivative(this.coeffs, ox, this.degree, x, order);
+    let dy = uncheckedHornerDerivative(this.coeffs, oy, this.degree, x, order);
     const s = Math.pow(h, order);
     if (Number.isFinite(s) && s >= MIN_NORMAL) {
       dx /= s;

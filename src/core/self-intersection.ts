@@ -2,6 +2,7 @@
  * Whether and where a curve crosses itself, on a dense polyline.
  */
 
+import { ldexp, maxExponent } from "./float";
 import type { PiecewiseCurve } from "./piecewise";
 import { describe } from "./validate";
 import { vertexCrossing } from "./vertex-crossing";
@@ -41,11 +42,16 @@ export function sampleTimes(curve: PiecewiseCurve, samplesPerSegment: number): F
  * start is not a crossing. A loop smaller than about one sampling step can be
  * missed; times are those of the polyline crossing (error ~ the square of the step). Pairs are
  * found with a uniform grid over the bounding box (about one piece per cell), so typically O(n).
+ * Any finite chain (the polyline is scaled by a power of two before the orientation tests).
  */
 export function selfIntersection(curve: PiecewiseCurve, samplesPerSegment = 128): SelfCrossing | null {
   const ts = sampleTimes(curve, samplesPerSegment);
   const n = ts.length;
   const pts = curve.sample(ts, new Float64Array(2 * n));
+  // scale the polyline to coordinates below 2 (exact: a power of two), so that the orientation
+  // products neither overflow nor underflow; the crossing point is scaled back
+  const e = maxExponent(pts, 0, 2 * n);
+  for (let k = 0; k < 2 * n; k++) pts[k] = ldexp(pts[k], -e);
   let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
   for (let k = 0; k < n; k++) {
     xmin = Math.min(xmin, pts[2 * k]); xmax = Math.max(xmax, pts[2 * k]);
@@ -99,10 +105,10 @@ export function selfIntersection(curve: PiecewiseCurve, samplesPerSegment = 128)
   const lookup = (x: number, y: number): readonly number[] => grid.get(cell(x, xmin, cw) * g + cell(y, ymin, ch)) ?? [];
   const atVertex = vertexCrossing(pts, n, ts, lookup);
   if (atVertex !== null && (best === null || atVertex.t0 < best.t0 || (atVertex.t0 === best.t0 && atVertex.t1 < best.t1))) {
-    return { t0: atVertex.t0, t1: atVertex.t1, point: [atVertex.x, atVertex.y] };
+    return { t0: atVertex.t0, t1: atVertex.t1, point: [ldexp(atVertex.x, e), ldexp(atVertex.y, e)] };
   }
   if (best === null) return null;
-  return { t0: best.t0, t1: best.t1, point: best.point };
+  return { t0: best.t0, t1: best.t1, point: [ldexp(best.point[0], e), ldexp(best.point[1], e)] };
 }
 
 /** Whether the curve crosses itself (see `selfIntersection`; same sampling and rules). */

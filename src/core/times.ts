@@ -7,6 +7,8 @@ import { requireFinite } from "./validate";
 /**
  * `count` equally spaced times from `from` to `to` inclusive (count ≥ 2; exactly `from` and
  * `to` at the ends), written into `out` if given (length ≥ count) — e.g. for `sample()`.
+ * Domain: any finite from, to (the whole double range: where to − from overflows, the times
+ * are from·(1 − i/n) + to·i/n); RangeError for a non-finite end, a bad count or a short `out`.
  */
 export function uniformTimes(from: number, to: number, count: number, out = new Float64Array(count)): Float64Array {
   const where = "uniformTimes";
@@ -19,6 +21,11 @@ export function uniformTimes(from: number, to: number, count: number, out = new 
     throw new RangeError(`${where}: out must hold count = ${count} numbers (got length ${out.length})`);
   }
   const n = count - 1;
-  for (let i = 0; i <= n; i++) out[i] = i === n ? to : from + ((to - from) * i) / n;
+  const span = to - from;
+  if (Number.isFinite(span * n)) {
+    for (let i = 0; i <= n; i++) out[i] = i === n ? to : from + (span * i) / n;
+  } else {
+    for (let i = 0; i <= n; i++) out[i] = i === n ? to : Number.isFinite(span) ? from + span * (i / n) : from * (1 - i / n) + to * (i / n);
+  }
   return out;
 }

@@ -289,7 +289,12 @@ describe("selfIntersection", () => {
         const s = new QuinticSpline(ks);
         const n = 12;
         const ts = sampleTimes(s, n);
-        const pts = Array.from(ts, (t) => s.point(t));
+        // crossing is scale invariant: brute force on the polyline scaled by a power of two to
+        // coordinates ~1, so that tiny or huge curves are judged by their shape, not by underflow
+        const raw = Array.from(ts, (t) => s.point(t));
+        const m = Math.max(...raw.map((p) => Math.max(Math.abs(p[0]), Math.abs(p[1]))));
+        const e = m > 0 ? Math.floor(Math.log2(m)) : 0, e1 = Math.trunc(e / 2);
+        const pts = raw.map((p): Vec2 => [p[0] * 2 ** -e1 * 2 ** -(e - e1), p[1] * 2 ** -e1 * 2 ** -(e - e1)]);
         const o = (a: Vec2, b: Vec2, c: Vec2): number => (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
         let brute = false;
         for (let i = 0; i + 1 < pts.length && !brute; i++) {
