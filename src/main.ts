@@ -1,29 +1,90 @@
 import "./element/register";
 import type { QuinticHermiteApplet } from "./element/applet-element";
+import { h } from "./dom/elements";
+import { CurrentWork } from "./embed/current-work";
 import { reportFrameHeight } from "./embed/frame-height";
+import { openDocument, type Opening } from "./embed/open-document";
+import { RecentWorkDialog, workLabel } from "./embed/recent-work";
+import { migrateLegacyWork } from "./embed/saved-work";
 import { wireShareBar } from "./embed/share-bar";
-import { readSavedWork, saveWork } from "./embed/saved-work";
+import { frameDocumentId, localStore, readTabDoc, sessionStore, writeTabDoc } from "./embed/storage-access";
+import { newDocumentId, WorkStore } from "./embed/work-store";
 import { decodeHash, encodeHash } from "./model/hash";
 import type { AppState } from "./model/state";
 
 // The standalone page: the element plus URL-hash sync, so a reload or a shared link gives
-// the same applet. A link that can't be read shows a visible error and the default curve.
-// Local storage keeps the last work as a fallback when the hash is gone; a bad link never
-// overwrites it (only the user's own edits are saved).
-// `?embed` hides the page chrome (for iframes); framed, the page reports its height.
+// the same applet, and saved work kept the way a document app keeps it: each piece of work
+// (a tab's document; see open-document.ts) has its own saved copy in local storage, written
+// only by edits made in it, and "Recent work" lists the last 20 to restore. A link that can't
+// be read shows a visible error, the default curve and an offer of the last work.
+// `?embed` hides the page chrome (for iframes) and keeps the frame's work apart (one copy per
+// embed, never the standalone page's); framed, the page reports its height.
 const applet = document.getElementById("applet") as QuinticHermiteApplet;
 const errorBox = document.getElementById("page-error") as HTMLElement;
 const byId = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
+const embedded = new URLSearchParams(location.search).has("embed");
+const local = localStore();
+const session = sessionStore();
+const works = new WorkStore(local, embedded ? "quintic-hermite-applet:embed:" : "quintic-hermite-applet:");
+const frameDoc = embedded ? frameDocumentId(location.href, document.referrer) : "";
+const current = new CurrentWork(works, frameDoc, byId("page-notice"), (id) => {
+  if (!embedded) writeTabDoc(session, id);
+});
 
+const urlHash = (): string => location.hash.replace(/^#/, "");
+
+/** The error box: the message and, on the standalone page, an offer of the newest other saved work. */
 function showError(message: string): void {
-  errorBox.textContent = message;
+  const latest = embedded ? null : works.latest(current.docId);
+  const offer = latest ? h("button", { type: "button", class: "page-button", text: `Restore last work (${workLabel(latest)})` }) : null;
+  offer?.addEventListener("click", () => restore(latest!.id));
+  errorBox.replaceChildren(h("span", { text: message }), ...(offer ? [" ", offer] : []));
   errorBox.hidden = false;
 }
 
-function loadFromHash(): void {
-  const hash = location.hash.replace(/^#/, "");
-  if (!hash) {
-    restoreSavedWork();
+/** Shows `state` as the start of the history (Undo can't go past it) in document `id`. */
+function show(state: AppState, id: string): void {
+  errorBox.hidden = true;
+  applet.setState(state, { history: "reset" });
+  current.switchTo(id, encodeHash(applet.getState()));
+}
+
+function apply(o: Opening): void {
+  if (o.kind === "bad-link") {
+    current.switchTo(o.docId, encodeHash(applet.getState()));
+    showError(`This link could not be read (${o.error}). Showing the default curve instead.`);
+    return;
+  }
+  if (o.kind === "empty") {
+    current.switchTo(o.docId, encodeHash(applet.getState()));
+    return;
+  }
+  show(o.state, o.docId);
+  if (o.kind === "saved") writeUrl(encodeHash(applet.getState()));
+  else lastWritten = urlHash();
+}
+
+/** The page opens: the link in the URL, else this tab's (or the newest) saved work. */
+function openPage(): void {
+  if (!embedded) {
+    migrateLegacyWork(local, works, newDocumentId(), Date.now());
+    apply(openDocument(urlHash(), readTabDoc(session), works, () => newDocumentId()));
+    return;
+  }
+  // A frame: its own saved copy if it has one, else its link.
+  const saved = works.read(frameDoc);
+  const parsed = saved === null ? null : decodeHash(saved);
+  if (parsed?.ok) {
+    show(parsed.value, frameDoc);
+    writeUrl(encodeHash(applet.getState()));
+  } else if (urlHash() !== "") loadLink();
+}
+
+/** A link followed on the open page (or a frame's link): a new document; a bad one changes nothing. */
+function loadLink(): void {
+  const hash = urlHash();
+  if (!embedded && hash === "") {
+    apply(openDocument("", readTabDoc(session), works, () => newDocumentId()));
     return;
   }
   const parsed = decodeHash(hash);
@@ -31,22 +92,27 @@ function loadFromHash(): void {
     showError(`This link could not be read (${parsed.error}). Showing the default curve instead.`);
     return;
   }
-  errorBox.hidden = true;
-  applet.setState(parsed.value);
+  show(parsed.value, embedded ? frameDoc : newDocumentId());
+  lastWritten = hash;
 }
 
-/** No hash: bring back the last work from local storage, if it is still valid. */
-function restoreSavedWork(): void {
-  const saved = readSavedWork();
-  if (!saved) return;
-  const parsed = decodeHash(saved);
-  if (!parsed.ok) return;
-  applet.setState(parsed.value);
-  writeHash(parsed.value);
+/** Restore (Recent work, or the bad link's offer): that work becomes this tab's document. */
+function restore(id: string): void {
+  writePending();
+  const saved = works.read(id);
+  const parsed = saved === null ? null : decodeHash(saved);
+  if (!parsed?.ok) {
+    showError("That saved work could not be read.");
+    return;
+  }
+  show(parsed.value, id);
+  writeUrl(encodeHash(applet.getState()));
 }
 
 let lastWritten = "";
 let pending: AppState | null = null;
+let idleQueued = false;
+let quietTimer: ReturnType<typeof setTimeout> | undefined;
 
 /** Runs `f` when the page is idle (within a second), or after the current task where browsers can't tell. */
 const whenIdle: (f: () => void) => void = "requestIdleCallback" in globalThis ? (f) => requestIdleCallback(f, { timeout: 1000 }) : (f) => setTimeout(f, 0);
@@ -57,8 +123,25 @@ const whenIdle: (f: () => void) => void = "requestIdleCallback" in globalThis ? 
  * before then write once; leaving or hiding the page writes at once.
  */
 function writeHashSoon(state: AppState): void {
-  if (pending === null) whenIdle(writePending);
   pending = state;
+  if (idleQueued) return;
+  idleQueued = true;
+  whenIdle(() => {
+    idleQueued = false;
+    writePending();
+  });
+}
+
+/**
+ * An `input` (a typed value, a slider, a drag under way): written once the inputs pause for
+ * 300 ms, so a drag or Play never writes mid-motion; leaving the page writes it at once.
+ */
+function writeHashQuiet(state: AppState): void {
+  pending = state;
+  clearTimeout(quietTimer);
+  quietTimer = setTimeout(() => {
+    if (pending) writeHashSoon(pending);
+  }, 300);
 }
 
 function writePending(): void {
@@ -67,30 +150,45 @@ function writePending(): void {
   if (state) writeHash(state);
 }
 
-function writeHash(state: AppState): void {
-  const hash = encodeHash(state);
+function writeUrl(hash: string): void {
   if (hash === lastWritten) return;
   lastWritten = hash;
   history.replaceState(null, "", `#${hash}`);
-  saveWork(hash);
 }
 
-if (new URLSearchParams(location.search).has("embed")) document.body.classList.add("embed");
-loadFromHash();
+/** The URL and the current document's saved copy (written only when the state changed). */
+function writeHash(state: AppState): void {
+  const hash = encodeHash(state);
+  writeUrl(hash);
+  current.save(state, hash);
+}
+
+if (embedded) document.body.classList.add("embed");
+openPage();
 applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppState>).detail));
+applet.addEventListener("input", (ev) => {
+  if (ev instanceof CustomEvent) writeHashQuiet(ev.detail as AppState);
+});
 window.addEventListener("pagehide", writePending);
 // A phone may discard a tab in the background without a pagehide: write when it is hidden.
 document.addEventListener("visibilitychange", () => {
   if (document.visibilityState === "hidden") writePending();
 });
 window.addEventListener("hashchange", () => {
-  if (location.hash.replace(/^#/, "") === lastWritten) return;
+  if (urlHash() === lastWritten) return;
   pending = null; // a link followed now wins over an edit not yet written
-  loadFromHash();
+  loadLink();
 });
 wireShareBar(
   { copyLink: byId("copy-link"), embed: byId("open-embed"), link: byId("share-link"), status: byId("share-status") },
   () => applet.getState(),
   writeHash,
 );
+if (!embedded) {
+  const recent = new RecentWorkDialog(() => works.list(), () => current.docId, restore);
+  byId("recent-work").addEventListener("click", () => {
+    writePending();
+    recent.open();
+  });
+}
 reportFrameHeight();
