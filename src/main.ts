@@ -89,7 +89,7 @@ function loadLink(): void {
   }
   const parsed = decodeHash(hash);
   if (!parsed.ok) {
-    showError(`This link could not be read (${parsed.error}). Showing the default curve instead.`);
+    showError(`This link could not be read (${parsed.error}). ${embedded && !opened ? "Showing the default curve instead." : "The curve shown is unchanged."}`);
     return;
   }
   show(parsed.value, embedded ? frameDoc : newDocumentId());
@@ -110,6 +110,8 @@ function restore(id: string): void {
 }
 
 let lastWritten = "";
+/** The page has opened (a later bad link leaves the curve as it is). */
+let opened = false;
 let pending: AppState | null = null;
 let idleQueued = false;
 let quietTimer: ReturnType<typeof setTimeout> | undefined;
@@ -165,6 +167,7 @@ function writeHash(state: AppState): void {
 
 if (embedded) document.body.classList.add("embed");
 openPage();
+opened = true;
 applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppState>).detail));
 applet.addEventListener("input", (ev) => {
   if (ev instanceof CustomEvent) writeHashQuiet(ev.detail as AppState);
