@@ -179,7 +179,10 @@ document.addEventListener("visibilitychange", () => {
 });
 window.addEventListener("hashchange", () => {
   if (urlHash() === lastWritten) return;
-  pending = null; // a link followed now wins over an edit not yet written
+  // A link followed now wins over an edit not yet written: that edit goes to its own document's
+  // saved copy, not to the URL.
+  if (pending) current.save(pending, encodeHash(pending));
+  pending = null;
   loadLink();
 });
 wireShareBar(
