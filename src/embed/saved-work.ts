@@ -1,20 +1,30 @@
-/** localStorage key under which the standalone page keeps the last work (the URL-hash form). */
+import { decodeHash } from "../model/hash";
+import { workMeta } from "./work-summary";
+import type { KeyValueStore, WorkStore } from "./work-store";
+
+/** localStorage key under which earlier versions of the page kept the one last work (URL-hash form). */
 export const SAVED_WORK_KEY = "quintic-hermite-applet:last";
 
-/** Reads the saved work's hash string, or null (nothing saved, or storage unavailable). */
-export function readSavedWork(): string | null {
+/**
+ * Moves the old single saved copy (SAVED_WORK_KEY) into `works` as document `id`, once: the old
+ * key is removed only after the copy is saved. Unreadable old copies are left where they are.
+ * Returns whether a copy was moved.
+ */
+export function migrateLegacyWork(store: KeyValueStore | null, works: WorkStore, id: string, now: number): boolean {
+  let hash: string | null = null;
   try {
-    return globalThis.localStorage?.getItem(SAVED_WORK_KEY) ?? null;
+    hash = store?.getItem(SAVED_WORK_KEY) ?? null;
   } catch {
-    return null;
+    return false;
   }
-}
-
-/** Saves the work's hash string; silently does nothing where storage is unavailable or full. */
-export function saveWork(hash: string): void {
+  if (hash === null) return false;
+  const parsed = decodeHash(hash);
+  if (!parsed.ok) return false;
+  if (!works.save(id, hash, workMeta(parsed.value), now).ok) return false;
   try {
-    globalThis.localStorage?.setItem(SAVED_WORK_KEY, hash);
+    store!.removeItem(SAVED_WORK_KEY);
   } catch {
-    /* private mode or quota: the URL hash still holds the work */
+    /* moved; a second move next time would only add a duplicate entry */
   }
+  return true;
 }
