@@ -116,7 +116,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       this.layout.canvas,
       {
         ...common,
-        pickable: () => this.model(this.viewport()).pickable,
+        pickable: () => stageModel(this.state, this.ui, this.viewport(), this.config, false).pickable,
         pointer: (ev) => this.stage.pointer(ev),
         setView: (view) => this.setViewSilently(view),
         mark: (op) => this.mark(op),
@@ -145,7 +145,6 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.handles = new HandleLayer(
       (id, ev) => this.keys.onHandleKey(id, ev),
       (id) => this.setUi(withFocused(this.ui, id)),
-      () => this.layout.side.focus(),
     );
     this.layout.stage.append(this.handles.root);
     this.addEventListener("keydown", (ev) => this.keys.onAppletKey(ev));
@@ -219,14 +218,16 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.fitNow("change");
   }
 
-  /** Undo the last edit, if any. */
+  /** Undo the last edit, if any (a drag under way ends first, so it is the edit undone). */
   undo(): void {
+    this.gestures.end();
     const s = this.history.undo();
     if (s) this.commit(s, "change", false);
   }
 
   /** Redo the last undone edit, if any. */
   redo(): void {
+    this.gestures.end();
     const s = this.history.redo();
     if (s) this.commit(s, "change", false);
   }
@@ -286,13 +287,19 @@ export class QuinticHermiteApplet extends HTMLElement {
     if (kind !== "silent") this.dispatchEvent(new CustomEvent(kind, { detail: this.getState(), bubbles: true, composed: true }));
   }
 
-  /** The drag's history mark: begin at drag start; commit records it as one step; cancel restores the state it began with. */
-  private mark(op: "begin" | "commit" | "cancel"): void {
-    if (op === "begin") this.history.beginMark();
-    else if (op === "commit") this.history.commitMark();
+  /**
+   * The drag's history mark: begin at drag start (from the state on screen: pans and zooms don't
+   * move the history's present); commit records it as one step; cancel restores the state it
+   * began with (a change); drop forgets it silently (the state is being replaced).
+   */
+  private mark(op: "begin" | "commit" | "cancel" | "drop"): void {
+    if (op === "begin") {
+      this.history.replace(this.state);
+      this.history.beginMark();
+    } else if (op === "commit") this.history.commitMark();
     else {
       const restored = this.history.cancelMark();
-      if (restored) this.commit(restored, "change", false);
+      if (restored && op === "cancel") this.commit(restored, "change", false);
     }
   }
 

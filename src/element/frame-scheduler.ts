@@ -37,18 +37,14 @@ export class FrameScheduler {
     if (tick) this.request();
   }
 
-  /** Whether an animation tick is registered. */
-  get animating(): boolean {
-    return this.tick !== null;
-  }
-
-  /** Draw now if a frame is pending (e.g. before taking a screenshot). */
+  /** Draw now if a frame is pending (e.g. before taking a screenshot); an animation goes on at the next frame. */
   flush(): void {
     if (!this.pending) return;
     cancelAnimationFrame(this.pending);
     this.pending = 0;
     this.frames++;
     this.draw();
+    if (this.tick) this.request();
   }
 
   /** Drops a pending frame and runs nothing until resume(). */

@@ -6,12 +6,15 @@ import type { Viewport } from "../view/viewport";
 
 /**
  * The focusable elements placed over the canvas handles, in tab order. They take no pointer
- * events (the canvas hit-tests); they exist for keyboard users, screen readers and tests.
+ * events (the canvas hit-tests); they exist for keyboard users, screen readers and tests. A long
+ * chain's buttons are preceded by a "Skip the N handles" link (the one that takes the pointer).
  */
 export class HandleLayer {
   readonly root = h("div", { class: "handles" });
   /** First in the tab order when there are many handles: one Tab stop past all of them. */
   private readonly skip = h("button", { type: "button", class: "skip-handles" });
+  /** Where the skip link puts the focus: after the last handle (the next Tab leaves the stage). */
+  private readonly after = h("span", { class: "after-handles", tabindex: "-1" });
   private buttons = new Map<string, HTMLButtonElement>();
   private order: string[] = [];
   /** Last transform written per button, so unchanged handles cost no style write. */
@@ -20,9 +23,8 @@ export class HandleLayer {
   constructor(
     private readonly onKey: (id: HandleId, ev: KeyboardEvent) => void,
     private readonly onFocus: (id: HandleId | null) => void,
-    onSkip: () => void,
   ) {
-    this.skip.addEventListener("click", onSkip);
+    this.skip.addEventListener("click", () => this.after.focus({ preventScroll: true }));
   }
 
   /** How many buttons there are. */
@@ -94,12 +96,13 @@ export class HandleLayer {
       this.buttons.set(view.key, button);
       this.root.append(button);
     }
+    if (views.length > SKIP_FROM) this.root.append(this.after);
     this.order = views.map((v) => v.key);
     if (focusedKey) this.buttons.get(focusedKey)?.focus({ preventScroll: true });
   }
 }
 
-/** From this many handles a "Skip the handles" link comes first in their tab order. */
+/** Beyond this many handles a "Skip the handles" link comes first in their tab order. */
 const SKIP_FROM = 30;
 
 /** Keeps CSS transforms finite and within what browsers lay out. */

@@ -22,8 +22,12 @@ export interface GestureHost {
   commit(next: AppState, kind: CommitKind): void;
   /** A view change that is no edit (no history, no event). */
   setView(view: ViewState): void;
-  /** The undo history's gesture mark: opened at a drag's start, closed as one step at its end, or cancelled (the state before it restored). */
-  mark(op: "begin" | "commit" | "cancel"): void;
+  /**
+   * The undo history's gesture mark: opened at a drag's start, closed as one step at its end,
+   * cancelled (the state before it restored, a `change`), or dropped (restored silently: the
+   * state is being replaced).
+   */
+  mark(op: "begin" | "commit" | "cancel" | "drop"): void;
   /** The pointer's handle changed (hover or drag; null: none). */
   pointed(kind: "hovered" | "dragged", id: HandleId | null): void;
   focusHandle(id: HandleId): void;
@@ -53,8 +57,6 @@ export class StageGestures {
   armed = false;
   /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
   selectedObstacle: number | null = null;
-  /** Where the gesture's pointer was last seen (CSS px), for ending it when the pointer is lost. */
-  private lastPos: Vec2 = [0, 0];
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
@@ -105,7 +107,8 @@ export class StageGestures {
   end(): void {
     const m = this.machine;
     if (m.kind === "idle") return;
-    if (m.kind === "dragging" || m.kind === "pointing") this.run({ type: "up", pointerId: m.pointerId, pos: this.lastPos });
+    if (m.kind === "dragging") this.run({ type: "up", pointerId: m.pointerId, pos: m.last });
+    else if (m.kind === "pointing") this.run({ type: "up", pointerId: m.pointerId, pos: m.start });
     else this.run({ type: "escape" });
     this.host.gestureEnded();
   }
@@ -146,7 +149,7 @@ export class StageGestures {
     for (const id of m.kind === "pinching" ? [m.a.pointerId, m.b.pointerId] : [m.pointerId]) {
       if (this.canvas.hasPointerCapture(id)) this.canvas.releasePointerCapture(id);
     }
-    if (m.kind === "dragging") this.host.mark("cancel");
+    if (m.kind === "dragging") this.host.mark("drop");
     this.machine = IDLE;
     this.host.pointed("dragged", null);
   }
@@ -160,7 +163,6 @@ export class StageGestures {
   private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
     const host = this.host;
     const pos = host.pointer(ev);
-    if (type !== "hover") this.lastPos = pos;
     let input: InputEvent;
     if (type === "down") {
       host.focusStage();
@@ -282,6 +284,7 @@ export class StageGestures {
   private addDrawn(r: ObstacleState): void {
     this.armed = false;
     this.onToolChange();
+    this.host.requestFrame(); // the draft rectangle goes, whether or not an obstacle is added
     if (!(r.xmax > r.xmin && r.ymax > r.ymin)) return;
     const next = addObstacle(this.host.state(), r);
     if (!next.ok) {

@@ -39,7 +39,7 @@ export class Toolbar {
     l.loop.addEventListener("change", () => host.commit(setPlay(host.state(), { loop: l.loop.checked }), "change"));
     l.duration.addEventListener("change", () => this.applyDuration());
     l.duration.addEventListener("keydown", (ev) => {
-      if (ev.key !== "ArrowUp" && ev.key !== "ArrowDown") return;
+      if ((ev.key !== "ArrowUp" && ev.key !== "ArrowDown") || ev.shiftKey) return;
       ev.preventDefault();
       const d = host.state().play.duration + (ev.key === "ArrowUp" ? DURATION_STEP : -DURATION_STEP);
       l.duration.value = String(Math.min(MAX_DURATION, Math.max(MIN_DURATION, d)));
@@ -77,7 +77,7 @@ export class Toolbar {
     }
     input.removeAttribute("aria-invalid");
     setText(l.durationError, "");
-    this.host.commit(setPlay(this.host.state(), { duration: r.value }), "change");
+    if (r.value !== this.host.state().play.duration) this.host.commit(setPlay(this.host.state(), { duration: r.value }), "change");
     input.value = String(this.host.state().play.duration);
   }
 

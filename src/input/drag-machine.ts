@@ -85,7 +85,7 @@ export function step(state: DragState, ev: InputEvent): StepResult {
 }
 
 /** No change: the same state, no effects. */
-export const same = (state: DragState): StepResult => ({ state, effects: [] });
+const same = (state: DragState): StepResult => ({ state, effects: [] });
 
 function stepIdle(ev: InputEvent): StepResult {
   if (ev.type === "hover") {
@@ -275,7 +275,7 @@ function stepPinching(s: Pinching, ev: InputEvent): StepResult {
 }
 
 /** Back to idle: releases `pointerIds` and resets the cursor. */
-export function toIdle(pointerIds: number[]): StepResult {
+function toIdle(pointerIds: number[]): StepResult {
   const effects: Effect[] = pointerIds.map((pointerId) => ({ type: "release", pointerId }));
   effects.push({ type: "cursor", cursor: "default" });
   return { state: IDLE, effects };

@@ -17,7 +17,7 @@ export type Cursor = "grab" | "grabbing" | "default" | "move";
  *   `tool`: "obstacle" while Draw obstacle is armed (a press on empty canvas draws one).
  * - `hover`: pointermove with no button pressed.
  * - `move`/`up`/`cancel`: pointermove with a button, pointerup, pointercancel.
- * - `dblclick`: a double click at `pos`, `hit` as for `down`.
+ * - `dblclick`: a double click at `pos`; `hit` is the handle under it, locked or not (a double click on any handle does nothing).
  * - `escape`: the Escape key while the applet has focus.
  */
 export type InputEvent =

@@ -51,8 +51,9 @@ export interface StageModel {
  * ones; a dense chain (more than DENSE_KNOTS knots on the canvas) shows and picks up only its
  * positions plus the detail knot's and the focused handle's vectors; handles whose arrow lies
  * wholly off-canvas are not drawn (but stay pickable — the pointer can't reach them anyway).
+ * With `drawn` false only `pickable` is built (a hover's hit test needs no sprites).
  */
-export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: StageConfig): StageModel {
+export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: StageConfig, drawn = true): StageModel {
   const shown = vectorsShown(state, ui, vp);
   const all = handleIds(state);
   const ids = positionsOnTop(all.filter((id) => shown === null || id.kind === "p" || id.knot === shown || (ui.focused !== null && sameHandle(id, ui.focused))));
@@ -64,6 +65,7 @@ export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: S
     const screen = toScreen(vp, handlePosition(state, id));
     const locked = config.isLocked(id);
     if (!config.readonly) pickable.push({ id, screen, locked });
+    if (!drawn) continue;
     const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id));
     if (offCanvas(vp, screen, from)) continue;
     const hovered = is(ui.hovered, id);

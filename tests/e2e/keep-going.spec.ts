@@ -116,3 +116,59 @@ test("the heap after 1000 setStates of a 1000-knot chain stays under 60 MB", asy
   await applet(page).evaluate((el) => (el as unknown as { undo(): void }).undo());
   expect((await getState(page)).knots[0].p[0]).toBe(998);
 });
+
+test("playback goes on through flush() and a click on the canvas", async ({ page }) => {
+  await page.getByRole("checkbox", { name: "Loop", exact: true }).check();
+  await page.getByRole("button", { name: "Play" }).click();
+  await page.waitForTimeout(200);
+  const box = await applet(page).locator("canvas.scene").boundingBox();
+  await page.mouse.click(box!.x + 20, box!.y + box!.height - 20);
+  const moved = await applet(page).evaluate(async (el) => {
+    const a = el as unknown as { flush(): number; getState(): { t: number } };
+    a.flush();
+    const t0 = a.getState().t;
+    await new Promise((r) => setTimeout(r, 400));
+    return a.getState().t !== t0;
+  });
+  expect(moved).toBe(true);
+  await expect(page.getByRole("button", { name: "Pause" })).toBeVisible();
+});
+
+test("Escape during a drag goes back to the drag's start, keeping a pan made before it", async ({ page }) => {
+  const box = await applet(page).locator("canvas.scene").boundingBox();
+  const empty = { x: box!.x + 30, y: box!.y + box!.height - 30 };
+  await page.mouse.move(empty.x, empty.y);
+  await page.mouse.down();
+  await page.mouse.move(empty.x + 40, empty.y - 20, { steps: 4 });
+  await page.mouse.up();
+  const panned = await getState(page);
+  const q1 = await handleCenter(page, "q1");
+  await page.mouse.move(q1.x, q1.y);
+  await page.mouse.down();
+  await page.mouse.move(q1.x + 40, q1.y + 30, { steps: 4 });
+  await page.keyboard.press("Escape");
+  await page.mouse.up();
+  const after = await getState(page);
+  expect(after.knots).toEqual(panned.knots);
+  expect(after.view).toEqual(panned.view);
+});
+
+test("setState during a drag fires no change event and wins", async ({ page }) => {
+  const q1 = await handleCenter(page, "q1");
+  await page.mouse.move(q1.x, q1.y);
+  await page.mouse.down();
+  await page.mouse.move(q1.x + 30, q1.y + 30, { steps: 4 });
+  const r = await applet(page).evaluate((el) => {
+    let changes = 0;
+    el.addEventListener("change", () => changes++);
+    const a = el as unknown as { getState(): { knots: { p: number[] }[] }; setState(s: unknown): void };
+    const s = a.getState();
+    s.knots[0].p = [-3, -3];
+    a.setState(s);
+    return { changes, p: a.getState().knots[0].p };
+  });
+  await page.mouse.up();
+  expect(r.changes).toBe(0);
+  expect(r.p).toEqual([-3, -3]);
+  expect((await getState(page)).knots[0].p).toEqual([-3, -3]);
+});

@@ -33,6 +33,8 @@ export class PresetsSection implements ExerciseSection {
     this.select.addEventListener("pointerdown", () => (browsing = false));
     this.select.addEventListener("keydown", (ev) => {
       browsing = ARROWS.has(ev.key) && !ev.altKey;
+      // The change a key makes fires in this task; later ones (a pick from an open menu) choose.
+      if (browsing) setTimeout(() => (browsing = false), 0);
       if (ev.key === "Enter" && this.select.value !== "") {
         ev.preventDefault();
         this.choose(this.select.value);
