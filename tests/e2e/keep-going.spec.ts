@@ -1,4 +1,5 @@
 import { expect, test } from "@playwright/test";
+import { serveHtml } from "./fixtures/pages";
 import { applet, getState, handleCenter, setState, settle } from "./helpers";
 
 // The applet never freezes, never keeps going after it is gone, and never loses an edit to a
@@ -171,4 +172,15 @@ test("setState during a drag fires no change event and wins", async ({ page }) =
   expect(r.changes).toBe(0);
   expect(r.p).toEqual([-3, -3]);
   expect((await getState(page)).knots[0].p).toEqual([-3, -3]);
+});
+
+test("Export JSON claims only what happened: in a frame it says what to do if the download is blocked", async ({ page, baseURL }) => {
+  const host = await serveHtml(page, baseURL!, "/lms-host.html", `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>LMS</title></head><body>
+<iframe title="applet" src="/index.html?embed" sandbox="allow-scripts allow-same-origin" width="1200" height="760"></iframe></body></html>`);
+  await page.goto(host);
+  const frame = page.frameLocator("iframe");
+  const files = frame.getByRole("region", { name: "Files", exact: true });
+  await files.getByRole("button", { name: "Export JSON" }).click();
+  await expect(files.getByRole("status")).toContainText("If nothing arrives, this course page blocks downloads");
+  await expect(files.getByRole("status")).not.toContainText("Saved");
 });

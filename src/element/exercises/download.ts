@@ -13,3 +13,15 @@ export function downloadText(parent: HTMLElement, text: string, type: string, fi
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 30_000);
 }
+
+/**
+ * What to say after offering `filename` for download — only what is known to have happened: the
+ * file was handed to the browser. Inside a frame (an LMS page) the frame may forbid downloads
+ * without any error reaching the page, so it says what to do if nothing arrives.
+ */
+export function downloadMessage(filename: string): string {
+  const framed = globalThis.top !== globalThis.self;
+  return framed
+    ? `Offered ${filename} as a download. If nothing arrives, this course page blocks downloads here: open the applet in its own tab.`
+    : `Offered ${filename} as a download (see your browser's downloads).`;
+}

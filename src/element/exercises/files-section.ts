@@ -4,7 +4,7 @@ import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { openState } from "../../model/motion-commands";
-import { downloadText } from "./download";
+import { downloadMessage, downloadText } from "./download";
 import { buttonRow, subsection, type ExerciseSection } from "./section";
 
 /**
@@ -25,12 +25,12 @@ export class FilesSection implements ExerciseSection {
   constructor(private readonly host: PanelHost) {
     this.exportJsonButton.addEventListener("click", () => {
       downloadText(this.root, exportJson(this.host.state()), "application/json", "quintic-hermite.json");
-      this.say("Saved quintic-hermite.json.");
+      this.say(downloadMessage("quintic-hermite.json"));
     });
     this.exportSvgButton.addEventListener("click", () => {
       const s = this.host.state();
       downloadText(this.root, exportSvg(s, this.host.spline(), 800, 600), "image/svg+xml", "quintic-hermite.svg");
-      this.say("Saved quintic-hermite.svg.");
+      this.say(downloadMessage("quintic-hermite.svg"));
     });
     this.importButton.addEventListener("click", () => {
       if (!this.host.readonly()) this.file.click();
