@@ -29,7 +29,7 @@ export interface NumberRow {
  */
 export class NumberGrid {
   readonly root: HTMLElement;
-  private readonly table = h("table", { class: "data" });
+  private readonly table = h("table", { class: "data", tabindex: "-1" });
   private readonly error = h("div", { class: "field-error", role: "status", id: `qh-field-error-${++gridCount}` });
   private inputs: { input: HTMLInputElement; field: NumberField }[] = [];
   private structure = "";
@@ -62,6 +62,25 @@ export class NumberGrid {
   }
 
   private rebuild(rows: readonly NumberRow[], key: string): void {
+    // The field being typed in keeps the focus, its text and its caret across the rebuild (a
+    // typed knot time can shift a long chain's window); if it is gone, the table takes the focus,
+    // so it never falls out of the applet and the applet's keys keep working.
+    const active = this.inputs.find((e) => e.input.matches(":focus"));
+    const kept = active && { name: active.field.name, text: active.input.value, caret: active.input.selectionStart, invalid: active.input.getAttribute("aria-invalid") };
+    this.rebuildRows(rows, key);
+    if (!kept) return;
+    const again = this.inputs.find((e) => e.field.name === kept.name);
+    if (!again) {
+      this.table.focus({ preventScroll: true });
+      return;
+    }
+    again.input.value = kept.text;
+    if (kept.invalid !== null) again.input.setAttribute("aria-invalid", kept.invalid);
+    again.input.focus({ preventScroll: true });
+    if (kept.caret !== null) again.input.setSelectionRange(kept.caret, kept.caret);
+  }
+
+  private rebuildRows(rows: readonly NumberRow[], key: string): void {
     this.structure = key;
     const caption = this.table.querySelector("caption");
     this.table.replaceChildren(...(caption ? [caption] : []));

@@ -184,3 +184,18 @@ test("Export JSON claims only what happened: in a frame it says what to do if th
   await expect(files.getByRole("status")).toContainText("If nothing arrives, this course page blocks downloads");
   await expect(files.getByRole("status")).not.toContainText("Saved");
 });
+
+test("typing a knot time that shifts the Data panel's window keeps the focus and every typed character", async ({ page }) => {
+  const knots = Array.from({ length: 40 }, (_, i) => ({ t: i, p: [i, Math.sin(i)], v: [1, 0], a: [0, 0] }));
+  expect(await setState(page, { version: 1, mode: "piecewise", knots, t: 9.92 })).toBeNull();
+  await settle(page);
+  const field = applet(page).getByRole("textbox", { name: "knot 9 t", exact: true });
+  await field.click();
+  await field.press("Control+a");
+  await field.pressSequentially("9.935", { delay: 60 });
+  await field.press("Enter");
+  await settle(page);
+  expect((await getState(page)).knots[9].t).toBe(9.935);
+  const focusInApplet = await applet(page).evaluate((el) => el.shadowRoot!.activeElement !== null);
+  expect(focusInApplet).toBe(true);
+});
