@@ -19,6 +19,8 @@ export interface HandleSprite {
   /** Being dragged. */
   active?: boolean;
   locked?: boolean;
+  /** A zero vector drawn off its anchor (see zero-vector.ts): a dashed stub instead of an arrow. */
+  zero?: boolean;
 }
 
 /** Base handle size (radius of the position circle) in px; hovered/active handles grow 25 %. */
@@ -153,7 +155,7 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
     for (const locked of [false, true]) {
       const arrows: ArrowGeometry[] = [];
       for (const s of ordered) {
-        if (s.kind !== kind || !s.from || !!s.locked !== locked) continue;
+        if (s.kind !== kind || !s.from || !!s.locked !== locked || s.zero) continue;
         const g = arrowGeometry(s.from, s.screen, 9, radiusOf(s) + 1);
         if (g) arrows.push(g);
       }
@@ -173,6 +175,7 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
       ctx.restore();
     }
   }
+  drawZeroStubs(ctx, ordered, palette);
   const special = (s: HandleSprite): boolean => !!(s.hovered || s.active || s.focused || s.locked);
   for (const kind of ["v", "a", "p"] as const) {
     const plain = ordered.filter((s) => s.kind === kind && !special(s));
@@ -200,5 +203,22 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
       align: l.align,
       baseline: l.baseline,
     });
+  }
+}
+
+/** Zero vectors' handles sit off their anchors: a short dashed line ties each to its anchor. */
+function drawZeroStubs(ctx: Ctx2D, sprites: readonly HandleSprite[], palette: Palette): void {
+  for (const s of sprites) {
+    if (!s.zero || !s.from) continue;
+    ctx.save();
+    ctx.globalAlpha = s.locked ? 0.45 : 1;
+    ctx.strokeStyle = roleColor(palette, s.kind);
+    ctx.lineWidth = 1.5;
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath();
+    ctx.moveTo(s.from[0], s.from[1]);
+    ctx.lineTo(s.screen[0], s.screen[1]);
+    ctx.stroke();
+    ctx.restore();
   }
 }

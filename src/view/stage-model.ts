@@ -4,6 +4,7 @@ import type { AppState, HandleId } from "../model/state";
 import type { HandleSprite } from "./draw-handles";
 import type { StageUi } from "./stage-ui";
 import { toScreen, type Viewport } from "./viewport";
+import { drawnHandle } from "./zero-vector";
 
 /** Up to this many handles every handle is labelled; up to LABEL_POSITIONS_MAX only positions. */
 const LABEL_ALL_MAX = 30;
@@ -61,17 +62,17 @@ export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: S
   const sprites: HandleSprite[] = [];
   const pickable: PickablePoint[] = [];
   for (const id of ids) {
-    const screen = toScreen(vp, handlePosition(state, id));
+    const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id));
+    const { screen, zero } = drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), from);
     const locked = config.isLocked(id);
     if (!config.readonly) pickable.push({ id, screen, locked });
-    const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id));
     if (offCanvas(vp, screen, from)) continue;
     const hovered = is(ui.hovered, id);
     const focused = is(ui.focused, id);
     const active = is(ui.dragged, id);
     const labelled = hovered || focused || active || labelAll || (labelPositions && id.kind === "p");
     const label = labelled ? (state.mode === "segment" ? handleLabel(state, id) : `${id.kind}${id.knot}`) : "";
-    sprites.push({ id, kind: id.kind, screen, from, label, hovered, focused, active, locked });
+    sprites.push({ id, kind: id.kind, screen, from, label, hovered, focused, active, locked, ...(zero ? { zero } : {}) });
   }
   return { sprites, pickable };
 }
@@ -87,7 +88,7 @@ export function handleButton(state: AppState, id: HandleId, vp: Viewport, config
     id,
     key: handleKey(id),
     name: `${handleLabel(state, id)}${role}, x ${x.toFixed(2)}, y ${y.toFixed(2)}`,
-    screen: toScreen(vp, handlePosition(state, id)),
+    screen: drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id))).screen,
     disabled: config.readonly || config.isLocked(id),
   };
 }
