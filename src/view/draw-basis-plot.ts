@@ -5,6 +5,8 @@ import { basisRole, cubicBasisRole, roleColor, type Palette } from "./palette";
 import { clearPanel, drawPlotGrid, linearMap, type LinearMap, type PlotRect } from "./plot-frame";
 import { strokePolyline } from "./polyline";
 import { clampPx } from "./safe";
+import { formatTick, niceStep } from "./nice-step";
+import { tickValues } from "./ticks";
 
 /** Input of {@link drawBasisPlot}. Sizes in CSS px (caller applies the dpr transform). */
 export interface BasisPlotOptions {
@@ -47,15 +49,16 @@ function basisAt(kind: "q" | "c", i: number, tau: number): number {
 }
 
 /**
- * The vertical range that shows the chosen functions: always [0, 1] (gridlines 0, ½, 1) widened to
- * their extrema on τ ∈ [0, 1] (e.g. H4's minimum ≈ −0.2), plus 6 % padding.
+ * The vertical range that shows the chosen functions: from min(0, their minimum) to their
+ * maximum on τ ∈ [0, 1] (H4's minimum ≈ −0.2; H2 and H3 alone peak near 0.017, so they get an
+ * axis of their own), plus 6 % padding; [0, 1] when none is shown.
  */
 export function basisValueRange(quintic: readonly boolean[], cubic: boolean): ValueRange {
   const key = quintic.slice(0, 6).map((b) => (b ? 1 : 0)).join("") + (cubic ? 1 : 0);
   const hit = rangeCache.get(key);
   if (hit) return hit;
   let lo = 0;
-  let hi = 1;
+  let hi = quintic.slice(0, 6).some(Boolean) || cubic ? 0 : 1;
   for (let k = 0; k <= 200; k++) {
     const tau = k / 200;
     const q = quinticBasis(tau);
@@ -128,35 +131,30 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
   const L = basisPlotLayout(o.width, o.height, range);
   const { rect, tau, value } = L;
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
-  drawPlotGrid(
-    ctx,
-    rect,
-    tau,
-    value,
-    [{ v: 0, label: "0" }, { v: 0.5, label: "0.5" }, { v: 1, label: "1" }],
-    [{ v: 0, label: "0", strong: true }, { v: 0.5, label: "0.5" }, { v: 1, label: "1" }],
-    palette,
-  );
+  // Value gridlines at nice steps of the shown range, labelled with their true values.
+  const step = niceStep(range.max - range.min, 3);
+  const ys = tickValues(range.min, range.max, step).map((v) => ({ v, label: formatTick(v, step), strong: Math.abs(v) < step * 1e-6 }));
+  drawPlotGrid(ctx, rect, tau, value, [{ v: 0, label: "0" }, { v: 0.5, label: "0.5" }, { v: 1, label: "1" }], ys, palette);
   if (o.segmentLabel) {
     drawLabel(ctx, o.segmentLabel, rect.left, 6, { color: palette.textMuted, halo: palette.background, font: uiFont(11), baseline: "top" });
   }
 
   const n = Math.max(32, Math.min(400, Math.ceil((rect.right - rect.left) / 2)));
   // One basis evaluation per τ, shared by all curves: xs[k], then per function its y px.
-  const ys: Float64Array[] = Array.from({ length: 10 }, () => new Float64Array(n + 1));
+  const py: Float64Array[] = Array.from({ length: 10 }, () => new Float64Array(n + 1));
   const xs = new Float64Array(n + 1);
   for (let k = 0; k <= n; k++) {
     const s = k / n;
     xs[k] = tau.toPx(s);
     const q = quinticBasis(s);
-    for (let i = 0; i < 6; i++) ys[i][k] = value.toPx(q[i]);
+    for (let i = 0; i < 6; i++) py[i][k] = value.toPx(q[i]);
     if (o.cubic) {
       const c = cubicBasis(s);
-      for (let i = 0; i < 4; i++) ys[6 + i][k] = value.toPx(c[i]);
+      for (let i = 0; i < 4; i++) py[6 + i][k] = value.toPx(c[i]);
     }
   }
   const curve = (kind: "q" | "c", i: number): Float64Array => {
-    const y = ys[kind === "q" ? i : 6 + i];
+    const y = py[kind === "q" ? i : 6 + i];
     const pts = new Float64Array(2 * (n + 1));
     for (let k = 0; k <= n; k++) (pts[2 * k] = xs[k]), (pts[2 * k + 1] = y[k]);
     return pts;
@@ -214,6 +212,7 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
   const listed = L.listInside ? shown.slice(0, 1) : shown;
   const lineH = Math.max(11, Math.min(15, (o.height - rect.top - 6) / Math.max(1, listed.length)));
   const font = uiFont(lineH < 14 ? 11 : 12);
+  const digits = step < 0.05 ? 4 : 3;
   if (L.listInside) {
     ctx.save();
     ctx.globalAlpha = 0.85;
@@ -222,7 +221,7 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
     ctx.restore();
   }
   listed.forEach((s, k) => {
-    const text = `${s.name} = ${(Math.abs(s.v) < 5e-4 ? 0 : s.v).toFixed(3)}`;
+    const text = `${s.name} = ${(Math.abs(s.v) < 0.5 * 10 ** -digits ? 0 : s.v).toFixed(digits)}`;
     drawLabel(ctx, text, L.listX, rect.top + 4 + k * lineH, { color: s.color, halo: palette.background, font, baseline: "top" });
   });
 }

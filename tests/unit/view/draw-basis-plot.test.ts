@@ -117,3 +117,19 @@ describe("basisPlotLayout", () => {
     expect(p.min).toBeGreaterThan(all.min);
   });
 });
+
+describe("the basis plot scales to what is shown (H2 and H3 peak near 0.017)", () => {
+  it("gives H2 and H3 alone an axis of their own, labelled with true values", () => {
+    const r = basisValueRange([false, false, true, true, false, false], false);
+    expect(r.max).toBeGreaterThan(0.017);
+    expect(r.max).toBeLessThan(0.02);
+    expect(r.min).toBeLessThan(0);
+    expect(r.min).toBeGreaterThan(-0.002);
+    const { ctx, ops } = recordingCtx();
+    drawBasisPlot(ctx, { width: 480, height: 220, palette: lightPalette, quintic: [false, false, true, true, false, false], cubic: false, t: 0.4 });
+    const texts = ops.filter((o) => o.name === "fillText").map((o) => String(o.args[0]));
+    expect(texts).toContain("0.010");
+    expect(texts).toContain("0.015");
+    expect(texts).toContain("H2 = 0.0173");
+  });
+});
