@@ -38,7 +38,7 @@ export class DataPanel {
     const s = this.host.state();
     const first = s.mode === "segment" ? 0 : windowStart(s, this.host.spline().segmentIndex(s.t));
     const rows = s.mode === "segment" ? this.segmentRows(s) : this.chainRows(s, first);
-    const structure = `${s.mode}:${s.knots.length}:${first}`;
+    const structure = `${s.mode}:${s.knots.length}:${first}:${s.figure7 ? 7 : 0}`;
     this.grid.update(rows, `${structure}:${this.host.readonly()}`);
     const shown = Math.min(s.knots.length, first + MAX_KNOT_ROWS) - first;
     setFlag(this.note, "hidden", s.mode === "segment" || shown === s.knots.length);

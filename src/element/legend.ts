@@ -32,20 +32,24 @@ function shape(kind: "p" | "v" | "a" | "curve" | "cubic"): SVGSVGElement {
 /** Legend texts per mode: segment handles are q0..q5, a chain's are each knot k's p, v, a. */
 export const LEGEND_TEXT = {
   segment: ["position p0, p1 (q0, q3)", "velocity v0, v1 (q1, q4)", "acceleration a0, a1 (q2, q5)", "cubic Hermite (same p, v)"],
+  /** Figure 7 (segment mode): the segment is the middle control point p1(t)'s path. */
+  figure7: ["p1(t) at t = 0, 1: position (q0, q3)", "p1′(t) at t = 0, 1: velocity (q1, q4)", "p1″(t) at t = 0, 1: acceleration (q2, q5)", "cubic Hermite (same p, v)"],
   piecewise: ["position pₖ of knot k", "velocity vₖ (handle at pₖ + vₖ)", "acceleration aₖ (handle at pₖ + aₖ)", "C¹ cubic Hermite chain (same p, v)"],
 } as const;
 
 /** The legend: which shape and colour is a position, a velocity and an acceleration handle. */
-export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; segmentNames: HTMLElement[] } {
+export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; parabola: HTMLElement; segmentNames: HTMLElement[] } {
   const names = LEGEND_TEXT.segment.map((text) => h("span", { text }));
   const cubic = h("span", { class: "key cubic-key", hidden: true }, [shape("cubic"), names[3]]);
+  const parabola = h("span", { class: "key", role: "listitem", hidden: true }, [shape("curve"), "figure 7's parabola; rings: its control points p0(t), p1(t), p2(t)"]);
   const root = h("div", { class: "legend", role: "list", "aria-label": "Legend" }, [
     h("span", { class: "key", role: "listitem" }, [shape("p"), names[0]]),
     h("span", { class: "key", role: "listitem" }, [shape("v"), names[1]]),
     h("span", { class: "key", role: "listitem" }, [shape("a"), names[2]]),
     h("span", { class: "key curve-key", role: "listitem" }, [shape("curve"), "quintic curve"]),
     cubic,
+    parabola,
   ]);
   cubic.setAttribute("role", "listitem");
-  return { root, cubic, segmentNames: names };
+  return { root, cubic, parabola, segmentNames: names };
 }

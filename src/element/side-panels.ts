@@ -123,9 +123,10 @@ export class SidePanels {
     setFlag(l.piecewiseTools, "hidden", s.mode !== "piecewise");
     setFlag(l.removeSegment, "disabled", s.knots.length <= 2);
     setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
+    setFlag(this.legend.parabola, "hidden", !s.figure7);
     // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).
     setFlag(this.motion.root, "hidden", !s.motion);
-    LEGEND_TEXT[s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
+    LEGEND_TEXT[s.figure7 && s.mode === "segment" ? "figure7" : s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
     const now = performance.now();
     const wait = live ? LIVE_READOUT_MS - (now - this.lastLive) : 0;

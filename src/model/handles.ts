@@ -61,9 +61,14 @@ export function handleLabel(state: AppState, id: HandleId): string {
 
 /** What a segment handle controls: "position p0", "velocity at p0", "acceleration at p1", … (figure 7: "velocity of the parabola's control point p2 at t = 0"). */
 export function handleRole(id: HandleId): string {
-  if (id.path !== undefined) return `${KIND_NAMES[id.kind]} of the parabola's control point p${id.path} at t = ${id.knot}`;
+  if (id.path !== undefined) return controlPointRole(id, id.path);
   const p = `p${id.knot}`;
   return id.kind === "p" ? `position ${p}` : `${KIND_NAMES[id.kind]} at ${p}`;
+}
+
+/** A figure-7 handle's role on control point p`path`(t)'s path; the segment's own handles are p1(t)'s (path 1). */
+export function controlPointRole(id: HandleId, path: number): string {
+  return `${KIND_NAMES[id.kind]} of the parabola's control point p${path} at t = ${id.knot}`;
 }
 
 /**

@@ -84,8 +84,8 @@ export function drawComb(ctx: Ctx2D, teeth: Float64Array, vp: Viewport, palette:
   strokePolyline(ctx, tips, { color: palette.textMuted, width: 1.25, alpha: 0.8 });
 }
 
-/** Marks world points (e.g. exercise 1's six points) as rings with labels "P0".."P5". */
-export function drawPointMarks(ctx: Ctx2D, points: readonly Vec2[], vp: Viewport, palette: Palette, prefix = "P"): void {
+/** Marks world points (e.g. exercise 1's six points) as rings with labels "P0".."P5" (prefix, index, suffix). */
+export function drawPointMarks(ctx: Ctx2D, points: readonly Vec2[], vp: Viewport, palette: Palette, prefix = "P", suffix = ""): void {
   ctx.save();
   points.forEach((p, i) => {
     const [x, y] = toScreen(vp, p);
@@ -95,7 +95,7 @@ export function drawPointMarks(ctx: Ctx2D, points: readonly Vec2[], vp: Viewport
     ctx.beginPath();
     ctx.arc(clampPx(x), clampPx(y), 6, 0, 2 * Math.PI);
     ctx.stroke();
-    drawLabel(ctx, `${prefix}${i}`, clampPx(x) + 8, clampPx(y) + 8, { color: palette.cursor, halo: palette.background, font: uiFont(11, "600"), baseline: "top" });
+    drawLabel(ctx, `${prefix}${i}${suffix}`, clampPx(x) + 8, clampPx(y) + 8, { color: palette.cursor, halo: palette.background, font: uiFont(11, "600"), baseline: "top" });
   });
   ctx.restore();
 }
@@ -114,5 +114,6 @@ export function drawMovingParabola(ctx: Ctx2D, paths: readonly OverlayCurve[], p
   const poly = new Float64Array(controls.flatMap((c) => [...toScreen(vp, c)]));
   strokePolyline(ctx, poly, { color: palette.cubic, width: 1.25, dash: [2, 3] });
   strokePolyline(ctx, screen, { color: palette.cursor, width: 3 });
-  drawPointMarks(ctx, controls, vp, palette, "p");
+  // The notes' p0(t), p1(t), p2(t): "(t)" tells them from the Hermite data p0, p1.
+  drawPointMarks(ctx, controls, vp, palette, "p", "(t)");
 }

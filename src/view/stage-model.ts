@@ -1,5 +1,5 @@
 import type { Vec2 } from "../core/index";
-import { handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole, sameHandle } from "../model/handles";
+import { controlPointRole, handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole, sameHandle } from "../model/handles";
 import type { AppState, HandleId } from "../model/state";
 import type { HandleSprite } from "./draw-handles";
 import type { StageUi } from "./stage-ui";
@@ -83,7 +83,7 @@ export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: S
  */
 export function handleButton(state: AppState, id: HandleId, vp: Viewport, config: StageConfig): HandleView {
   const [x, y] = handlePosition(state, id);
-  const role = state.mode === "segment" ? `: ${handleRole(id)}` : "";
+  const role = state.mode !== "segment" ? "" : `: ${state.figure7 && id.path === undefined ? controlPointRole(id, 1) : handleRole(id)}`;
   return {
     id,
     key: handleKey(id),
