@@ -364,6 +364,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     const palette = this.colors.palette;
     const spline = this.spline();
     this.overlays.selectedObstacle = this.gestures.selectedObstacle;
+    this.overlays.targets = this.panels.targets();
     const overlays = this.overlays.layers(this.state, spline, vp, palette, this.gestures.draft(vp));
     return this.renderer.compose({
       viewport: vp,

@@ -1,3 +1,4 @@
+import type { Vec2 } from "../core/index";
 import { h } from "../dom/elements";
 import { ChallengesSection } from "./exercises/challenges-section";
 import { FilesSection } from "./exercises/files-section";
@@ -25,6 +26,13 @@ export class ExercisesPanel {
    * sections are built at the first update (after the applet's first frame, see SidePanels),
    * so the panel's few hundred elements don't delay the first drawing.
    */
+  /** The points the started challenges ask for, drawn on the canvas. */
+  targets(): Vec2[] {
+    return this.challenges?.targets() ?? [];
+  }
+
+  private challenges: ChallengesSection | null = null;
+
   update(): void {
     if (this.sections === null) {
       const host = this.host;
@@ -34,7 +42,7 @@ export class ExercisesPanel {
         new IntervalSection(host),
         new ShortestSection(host),
         new LimitsSection(host),
-        new ChallengesSection(host),
+        (this.challenges = new ChallengesSection(host)),
         new FilesSection(host),
       ];
       this.root.append(...this.sections.map((s) => s.root));

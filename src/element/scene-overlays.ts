@@ -1,4 +1,4 @@
-import type { QuinticSpline } from "../core/index";
+import type { QuinticSpline, Vec2 } from "../core/index";
 import type { AppState, ObstacleState } from "../model/state";
 import type { Ctx2D } from "../view/ctx";
 import { drawObstacles } from "../view/draw-overlays";
@@ -19,6 +19,8 @@ export class SceneOverlays {
   private analysis: OverlayAnalysis = { violations: [], hits: [] };
   /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
   selectedObstacle: number | null = null;
+  /** Points the started challenges ask for (drawn as targets). */
+  targets: readonly Vec2[] = [];
 
   /** Limit violations and obstacle hits for `state` (cached). */
   analyse(state: AppState, spline: QuinticSpline): OverlayAnalysis {
@@ -31,7 +33,7 @@ export class SceneOverlays {
 
   /** The overlay draw calls for renderScene, in order; `draft` is the obstacle being drawn (drawn last, just the rectangle). */
   layers(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette, draft: ObstacleState | null = null): ((ctx: Ctx2D) => void)[] {
-    const out = overlayLayers(state, spline, vp, palette, { analysis: this.analyse(state, spline), selectedObstacle: this.selectedObstacle });
+    const out = overlayLayers(state, spline, vp, palette, { analysis: this.analyse(state, spline), selectedObstacle: this.selectedObstacle, targets: this.targets });
     // The rectangle being drawn: no re-analysis of a preview state.
     if (draft) out.push((ctx) => drawObstacles(ctx, [draft], vp, palette, NO_HITS, 0, state.obstacles.length));
     return out;

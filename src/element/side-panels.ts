@@ -1,3 +1,4 @@
+import type { Vec2 } from "../core/index";
 import { addSegment, removeSegment, setCubic, setMode, setMotion, spaceKnots } from "../model/commands";
 import { setBasisVisible, BasisPanel } from "./basis-panel";
 import { CursorPanel } from "./cursor-panel";
@@ -52,6 +53,11 @@ export class SidePanels {
 
   private redrawRequest: (() => void) | null = null;
   /** Readout panels whose DOM may wait while they are scrolled out of view during a gesture. */
+  /** The points the started challenges ask the curve to pass through (drawn on the canvas). */
+  targets(): Vec2[] {
+    return this.exercises.targets();
+  }
+
   private readonly deferrable = (): { root: HTMLElement; update(): void }[] => [this.cursor, this.motion, this.data, this.formula, this.exercises];
   private readonly offScreen = new Set<Element>();
   private readonly stale = new Set<Element>();

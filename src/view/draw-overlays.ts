@@ -84,8 +84,8 @@ export function drawComb(ctx: Ctx2D, teeth: Float64Array, vp: Viewport, palette:
   strokePolyline(ctx, tips, { color: palette.textMuted, width: 1.25, alpha: 0.8 });
 }
 
-/** Marks world points (e.g. exercise 1's six points) as rings with labels "P0".."P5" (prefix, index, suffix). */
-export function drawPointMarks(ctx: Ctx2D, points: readonly Vec2[], vp: Viewport, palette: Palette, prefix = "P", suffix = ""): void {
+/** Marks world points (e.g. exercise 1's six points) as rings with labels "P0".."P5" (prefix, index, suffix; `numbered` false: prefix alone). */
+export function drawPointMarks(ctx: Ctx2D, points: readonly Vec2[], vp: Viewport, palette: Palette, prefix = "P", suffix = "", numbered = true): void {
   ctx.save();
   points.forEach((p, i) => {
     const [x, y] = toScreen(vp, p);
@@ -95,7 +95,7 @@ export function drawPointMarks(ctx: Ctx2D, points: readonly Vec2[], vp: Viewport
     ctx.beginPath();
     ctx.arc(clampPx(x), clampPx(y), 6, 0, 2 * Math.PI);
     ctx.stroke();
-    drawLabel(ctx, `${prefix}${i}${suffix}`, clampPx(x) + 8, clampPx(y) + 8, { color: palette.cursor, halo: palette.background, font: uiFont(11, "600"), baseline: "top" });
+    drawLabel(ctx, numbered ? `${prefix}${i}${suffix}` : prefix.trim(), clampPx(x) + 8, clampPx(y) + 8, { color: palette.cursor, halo: palette.background, font: uiFont(11, "600"), baseline: "top" });
   });
   ctx.restore();
 }

@@ -1,4 +1,4 @@
-import { curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls, type QuinticSpline } from "../core/index";
+import { curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls, type QuinticSpline, type Vec2 } from "../core/index";
 import { figure7Splines } from "../model/motion-commands";
 import type { AppState } from "../model/state";
 import type { Ctx2D } from "./ctx";
@@ -28,6 +28,8 @@ export interface OverlayOptions {
   analysis?: OverlayAnalysis;
   /** Index of the obstacle drawn as selected (dashed), or null. */
   selectedObstacle?: number | null;
+  /** Points a started challenge asks the curve to pass through (drawn as labelled targets). */
+  targets?: readonly Vec2[];
 }
 
 /**
@@ -54,6 +56,10 @@ export function overlayLayers(state: AppState, spline: QuinticSpline, vp: Viewpo
   if (state.sixPoints) {
     const points = state.sixPoints.points;
     out.push((ctx) => drawPointMarks(ctx, points, vp, palette));
+  }
+  if (o.targets?.length) {
+    const targets = o.targets;
+    out.push((ctx) => drawPointMarks(ctx, targets, vp, palette, "target ", "", false));
   }
   const paths = figure7Splines(state);
   if (paths) {

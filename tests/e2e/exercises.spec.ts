@@ -290,24 +290,34 @@ test("motion limits: a speed limit below the top speed is over, above it within;
   watch.expectClean();
 });
 
-test("challenges: the straight preset ticks the straight-line challenge and the count follows", async ({ page }) => {
+test("challenges: a preset that happens to be straight doesn't tick the straight-line challenge; straightening it after Start does, and the count follows", async ({ page }) => {
   const watch = watchErrors(page);
   const sec = sub(page, "Challenges");
   const straight = sec.getByRole("checkbox", { name: "Make a straight line" });
+  const item = sec.getByRole("listitem").filter({ hasText: "Make a straight line" });
   await expect(straight).not.toBeChecked();
-  const countDone = (s: AppState): number => CHALLENGES.filter((c) => c.check(s, new QuinticSpline(s.knots)).done).length;
-  await expect(sec).toContainText(`${countDone(await getState(page))} of ${CHALLENGES.length} done`);
+  await expect(sec).toContainText(`0 of ${CHALLENGES.length} done`);
 
   await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("straight");
-  await expect(straight).toBeChecked();
-  await expect(sec.getByRole("listitem").filter({ hasText: "Make a straight line" })).toContainText("✓ done");
   const s = await getState(page);
-  const n = countDone(s);
-  expect(n).toBeGreaterThanOrEqual(1);
-  await expect(sec).toContainText(`${n} of ${CHALLENGES.length} done`);
+  expect(CHALLENGES.find((c) => c.id === "straight")!.check(s, new QuinticSpline(s.knots)).done).toBe(true);
+  await expect(item).toContainText("not started");
+  await expect(straight).not.toBeChecked();
+  await sec.getByRole("button", { name: "Start: Make a straight line" }).click();
+  await expect(item).toContainText("already met: change the curve");
+  await expect(straight).not.toBeChecked();
+
+  // Bend it, then straighten it again by hand: now it counts.
+  const v0y = applet(page).getByRole("textbox", { name: "v0 y", exact: true });
+  await typeValue(v0y, "3");
+  await expect(item).toContainText("not yet");
+  await typeValue(v0y, String(s.knots[0].v[1]));
+  await expect(straight).toBeChecked();
+  await expect(item).toContainText("✓ done");
+  await expect(sec).toContainText(`1 of ${CHALLENGES.length} done`);
 
   // Bend it: no longer straight.
-  await typeValue(applet(page).getByRole("textbox", { name: "v0 y", exact: true }), "3");
+  await typeValue(v0y, "3");
   await expect(straight).not.toBeChecked();
   watch.expectClean();
 });

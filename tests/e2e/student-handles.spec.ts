@@ -61,3 +61,33 @@ test("exercise 5: q2 at a = 0 can be moved with the keyboard from its own button
   expect(s.knots[0].p).toEqual([1, 0]);
   expect(s.knots[0].a[0]).toBeGreaterThan(0);
 });
+
+test("challenge: Start 'Pass through the target' draws the target; typing p0 onto it ticks it", async ({ page }) => {
+  const watch = watchErrors(page);
+  await page.goto("/");
+  await settle(page);
+  const sec = applet(page).getByRole("region", { name: "Challenges", exact: true });
+  const item = sec.getByRole("listitem").filter({ hasText: "Pass through the target" });
+  await expect(item).toContainText("not started");
+  const canvas = applet(page).locator("canvas.scene");
+  const box = (await canvas.boundingBox())!;
+  const { view } = await getState(page);
+  const scale = Math.min(box.width / (view.xmax - view.xmin), box.height / (view.ymax - view.ymin));
+  const at = { x: box.width / 2 + (2 - (view.xmin + view.xmax) / 2) * scale, y: box.height / 2 - (1.5 - (view.ymin + view.ymax) / 2) * scale };
+  const clip = { x: box.x + at.x - 10, y: box.y + at.y - 10, width: 20, height: 20 };
+  const before = await page.screenshot({ clip });
+  await sec.getByRole("button", { name: "Start: Pass through the target" }).click();
+  await settle(page);
+  const after = await page.screenshot({ clip });
+  expect(after.equals(before), "the target ring is drawn at (2, 1.5)").toBe(false);
+  await expect(item).toContainText("not yet");
+  const data = applet(page).getByRole("region", { name: "Data" });
+  for (const [name, value] of [["p0 x", "2"], ["p0 y", "1.5"]]) {
+    const field = data.getByRole("textbox", { name, exact: true });
+    await field.fill(value);
+    await field.press("Enter");
+  }
+  await expect(item).toContainText("✓ done");
+  await expect(item.getByRole("checkbox")).toBeChecked();
+  watch.expectClean();
+});

@@ -1,5 +1,5 @@
-import type { Knot } from "../../core/index";
-import { CHALLENGES, type Challenge } from "../../model/challenges";
+import type { Knot, Vec2 } from "../../core/index";
+import { CHALLENGE_TARGET, CHALLENGES, type Challenge } from "../../model/challenges";
 import type { AppState } from "../../model/state";
 import { h, setText } from "../../dom/elements";
 import type { PanelHost } from "../panel-host";
@@ -11,7 +11,12 @@ interface Item {
   tick: HTMLElement;
   detail: HTMLElement;
   li: HTMLElement;
+  start: HTMLButtonElement;
+  /** The curve, limits and obstacles when the student pressed Start (null: not started). */
+  from: Snapshot | null;
 }
+
+type Snapshot = { knots: readonly Knot[]; limits: AppState["limits"]; obstacles: AppState["obstacles"] };
 
 /** Checks slower than this (ms) are deferred until the curve settles. */
 const COSTLY_MS = 4;
@@ -19,30 +24,50 @@ const COSTLY_MS = 4;
 const SETTLE_MS = 200;
 
 /**
- * The notes' interactive challenges: title, hint, a tick (a disabled checkbox, checked when
- * done, plus "✓ done" text) and the check's one-line detail; a count "2 of 6 done". The checks
- * run only when the knots, limits or obstacles changed.
+ * The notes' interactive challenges: title, hint, a Start button, a tick (a disabled checkbox,
+ * checked when done, plus "✓ done" text) and the check's one-line detail; a count "2 of 6 done".
+ * A challenge counts only once started and only for a curve changed since (a preset that happens
+ * to satisfy it doesn't tick it). The checks run only when the knots, limits or obstacles changed.
  */
 export class ChallengesSection implements ExerciseSection {
   readonly root: HTMLElement;
   private readonly count = h("p", { class: "readout ex-count" });
   private readonly items: Item[];
-  private shown: { knots: readonly Knot[]; limits: AppState["limits"]; obstacles: AppState["obstacles"] } | null = null;
+  private shown: Snapshot | null = null;
 
   constructor(private readonly host: PanelHost) {
     this.items = CHALLENGES.map((challenge) => {
       const box = h("input", { type: "checkbox", disabled: true, "aria-describedby": `ex-ch-${challenge.id}-hint` });
       const tick = h("span", { class: "ex-tick", text: "not yet" });
       const detail = h("p", { class: "readout ex-detail" });
+      const start = h("button", { type: "button", text: "Start", "aria-label": `Start: ${challenge.title}` });
       const li = h("li", { class: "ex-challenge" }, [
         h("label", { class: "check ex-challenge-title" }, [box, h("span", { text: challenge.title })]),
+        start,
         tick,
         h("p", { class: "ex-note", id: `ex-ch-${challenge.id}-hint`, text: challenge.hint }),
         detail,
       ]);
-      return { challenge, box, tick, detail, li };
+      const item: Item = { challenge, box, tick, detail, li, start, from: null };
+      start.addEventListener("click", () => this.begin(item));
+      return item;
     });
     this.root = subsection("Challenges", "ex-challenges", [this.count, h("ul", { class: "ex-list" }, this.items.map((i) => i.li))]);
+  }
+
+  /** Starts (or restarts) a challenge from the curve as it is now; its target appears on the canvas. */
+  private begin(item: Item): void {
+    const s = this.host.state();
+    item.from = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
+    setText(item.start, "Restart");
+    this.shown = null;
+    // A new state object (same data, no history, no event) asks for a frame: the target is drawn.
+    this.host.commit({ ...s }, "silent");
+  }
+
+  /** The points the started challenges ask the curve to reach (drawn on the canvas). */
+  targets(): Vec2[] {
+    return this.items.some((i) => i.from && i.challenge.id === "target") ? [CHALLENGE_TARGET] : [];
   }
 
   /** How long the checks took last time (ms). */
@@ -117,10 +142,13 @@ export class ChallengesSection implements ExerciseSection {
     } catch {
       result = { done: false, detail: "Could not be checked for this curve." };
     }
-    if (item.box.checked !== result.done) item.box.checked = result.done;
-    setText(item.tick, result.done ? "✓ done" : "not yet");
-    item.li.classList.toggle("ex-done", result.done);
+    const f = item.from;
+    const changed = !!f && (f.knots !== s.knots || f.limits !== s.limits || f.obstacles !== s.obstacles);
+    const done = result.done && changed;
+    if (item.box.checked !== done) item.box.checked = done;
+    setText(item.tick, done ? "✓ done" : !f ? "not started" : result.done && !changed ? "already met: change the curve" : "not yet");
+    item.li.classList.toggle("ex-done", done);
     setText(item.detail, result.detail);
-    return result.done;
+    return done;
   }
 }
