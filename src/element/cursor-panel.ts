@@ -1,5 +1,6 @@
 import { quinticBasis } from "../core/index";
 import { setCursor } from "../model/commands";
+import { segmentTime } from "../model/interval-time";
 import { localTau } from "../model/knot-ops";
 import { niceStep } from "../view/nice-step";
 import { h, setText } from "../dom/elements";
@@ -10,7 +11,8 @@ const STEPS = 1000;
 
 /**
  * The t slider (accessible name "t") over the whole curve, with c(t) and, for the segment
- * under the cursor, each weight H_i(τ) as numbers.
+ * under the cursor, each weight H_i(τ) as numbers. With exercise 3's interval [t0, t1] the
+ * slider and readouts run over t ∈ [t0, t1] (the knots stay at τ = 0, 1; τ = (t − t0)/h).
  */
 export class CursorPanel {
   readonly root: HTMLElement;
@@ -26,23 +28,31 @@ export class CursorPanel {
       this.point,
       this.weights,
     ]);
-    this.slider.addEventListener("input", () => host.commit(setCursor(host.state(), Number(this.slider.value)), "input"));
-    this.slider.addEventListener("change", () => host.commit(setCursor(host.state(), Number(this.slider.value)), "change"));
+    const at = (): number => {
+      const m = segmentTime(host.state());
+      const v = Number(this.slider.value);
+      return m ? (v - m.t0) / m.h : v;
+    };
+    this.slider.addEventListener("input", () => host.commit(setCursor(host.state(), at()), "input"));
+    this.slider.addEventListener("change", () => host.commit(setCursor(host.state(), at()), "change"));
   }
 
   /** Syncs the slider range and the readouts with the state. */
   update(): void {
     const s = this.host.state();
     const spline = this.host.spline();
-    const start = spline.start;
-    const end = spline.end;
+    const m = segmentTime(s);
+    const start = m ? m.t0 : spline.start;
+    const end = m ? m.t0 + m.h : spline.end;
+    const t = m ? m.t0 + m.h * s.t : s.t;
     const step = niceStep(end - start, STEPS);
     setAttr(this.slider, "min", String(start));
     setAttr(this.slider, "max", String(end));
     setAttr(this.slider, "step", String(step));
-    if (!this.slider.matches(":active")) this.slider.value = String(s.t);
-    setAttr(this.slider, "aria-valuetext", `t = ${s.t.toFixed(3)}`);
-    setText(this.value, `t = ${s.t.toFixed(3)}`);
+    if (!this.slider.matches(":active")) this.slider.value = String(t);
+    const text = m ? `t = ${t.toFixed(3)} (τ = ${s.t.toFixed(3)})` : `t = ${s.t.toFixed(3)}`;
+    setAttr(this.slider, "aria-valuetext", text);
+    setText(this.value, text);
     const [x, y] = spline.point(s.t);
     setText(this.point, `c(t) = (${x.toFixed(3)}, ${y.toFixed(3)})`);
     const i = spline.segmentIndex(s.t);

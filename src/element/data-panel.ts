@@ -2,6 +2,7 @@ import type { Vec2 } from "../core/index";
 import { moveHandle, setKnotTime, setKnotValue } from "../model/commands";
 import { handleIds, handleLabel, handlePosition } from "../model/handles";
 import { parseNumberInput } from "../model/number-input";
+import { segmentTime, tFactor } from "../model/interval-time";
 import type { AppState, HandleId } from "../model/state";
 import { h, setFlag } from "../dom/elements";
 import { NumberGrid } from "./number-grid";
@@ -38,11 +39,14 @@ export class DataPanel {
     const s = this.host.state();
     const first = s.mode === "segment" ? 0 : windowStart(s, this.host.spline().segmentIndex(s.t));
     const rows = s.mode === "segment" ? this.segmentRows(s) : this.chainRows(s, first);
-    const structure = `${s.mode}:${s.knots.length}:${first}:${s.figure7 ? 7 : 0}`;
+    const m = segmentTime(s);
+    const structure = `${s.mode}:${s.knots.length}:${first}:${s.figure7 ? 7 : 0}:${m ? `${m.t0}:${m.h}` : ""}`;
     this.grid.update(rows, `${structure}:${this.host.readonly()}`);
     const shown = Math.min(s.knots.length, first + MAX_KNOT_ROWS) - first;
-    setFlag(this.note, "hidden", s.mode === "segment" || shown === s.knots.length);
-    this.note.textContent = `Knots ${first}–${first + shown - 1} of ${s.knots.length}, around the t cursor (move it to see others).`;
+    setFlag(this.note, "hidden", m === null && (s.mode === "segment" || shown === s.knots.length));
+    this.note.textContent = m
+      ? `Exercise 3: v and a with respect to t ∈ [${s.interval[0]}, ${s.interval[1]}] (h = ${m.h}): v/h, a/h².`
+      : `Knots ${first}–${first + shown - 1} of ${s.knots.length}, around the t cursor (move it to see others).`;
     // Rebuilt rows start editable; the read-only flag is applied when either changed, not per frame.
     const readonlyKey = `${structure}:${this.host.readonly()}`;
     if (readonlyKey !== this.readonlyKey) {
@@ -87,7 +91,8 @@ export class DataPanel {
   private vectorFields(name: string, knot: number, field: "p" | "v" | "a"): NumberField[] {
     return [0, 1].map((axis) => ({
       name: `${name} ${axis ? "y" : "x"}`,
-      get: () => this.host.state().knots[knot][field][axis],
+      // Segment mode with exercise 3's interval: values with respect to t (v/h, a/h²).
+      get: () => this.host.state().knots[knot][field][axis] * tFactor(this.host.state(), field),
       set: (text: string, final: boolean) => {
         const blocked = this.blocked({ knot, kind: field });
         if (blocked) return blocked;
@@ -95,7 +100,8 @@ export class DataPanel {
         if (!parsed.ok) return parsed.error;
         const s = this.host.state();
         const old = s.knots[knot][field];
-        const value: Vec2 = axis ? [old[0], parsed.value] : [parsed.value, old[1]];
+        const typed = parsed.value / tFactor(s, field);
+        const value: Vec2 = axis ? [old[0], typed] : [typed, old[1]];
         this.host.commit(setKnotValue(s, knot, field, value), final ? "change" : "input");
         return null;
       },
