@@ -127,7 +127,10 @@ export class SidePanels {
     l.piecewiseToggle.checked = s.mode === "piecewise";
     l.motionToggle.checked = s.motion;
     setFlag(l.piecewiseTools, "hidden", s.mode !== "piecewise");
-    setFlag(l.removeSegment, "disabled", s.knots.length <= 2);
+    const ro = this.host.readonly();
+    setFlag(l.addSegment, "disabled", ro);
+    setFlag(l.removeSegment, "disabled", ro || s.knots.length <= 2);
+    setFlag(l.spacing, "disabled", ro);
     setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
     setFlag(this.legend.parabola, "hidden", !s.figure7);
     // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).

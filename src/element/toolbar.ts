@@ -85,8 +85,16 @@ export class Toolbar {
   sync(): void {
     const l = this.layout;
     const s = this.host.state();
+    const focused = l.undo.matches(":focus") ? l.undo : l.redo.matches(":focus") ? l.redo : null;
     setFlag(l.undo, "disabled", !this.host.canUndo());
     setFlag(l.redo, "disabled", !this.host.canRedo());
+    // A focused button that becomes disabled would drop the focus out of the applet, and Ctrl+Z
+    // with it: the focus moves to the other button, or to the stage.
+    if (focused?.disabled) {
+      const other = focused === l.undo ? l.redo : l.undo;
+      (other.disabled ? l.stage : other).focus({ preventScroll: true });
+    }
+    setFlag(l.drawObstacle, "disabled", this.host.readonly());
     l.loop.checked = s.play.loop;
     if (!l.duration.matches(":focus")) l.duration.value = String(s.play.duration);
     if (l.duration.getAttribute("aria-valuenow") !== String(s.play.duration)) l.duration.setAttribute("aria-valuenow", String(s.play.duration));
