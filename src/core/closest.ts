@@ -2,7 +2,16 @@
  * Distances: the point of a curve nearest to a point, and how far a curve strays from its chord.
  */
 
-import { ldexp, maxExponent } from "./float";
+import { hypot, ldexp, maxExponent } from "./float";
+
+/** |(x1 − x0, y1 − y0)| without overflow of the differences (formed halved where needed). */
+function hypotHalved(x1: number, x0: number, y1: number, y0: number): number {
+  const d = hypot(x1 - x0, y1 - y0);
+  if (Number.isFinite(d)) return d;
+  const r = 2 * hypot(0.5 * x1 - 0.5 * x0, 0.5 * y1 - 0.5 * y0);
+  if (!Number.isFinite(r)) throw new RangeError(`closestPoint: the distance must be within ±${Number.MAX_VALUE} (got ${r})`);
+  return r;
+}
 import type { PiecewiseCurve } from "./piecewise";
 import { breakpoints, polyAdd, polyDerivative, polyEval, polyMul, polyRoots, segments, timeAt } from "./poly";
 import { requireVec2 } from "./validate";
@@ -36,7 +45,7 @@ export function closestPoint(curve: PiecewiseCurve, p: Vec2): ClosestPoint {
     const f = polyAdd(polyMul(dx, polyDerivative(seg.sx, 1)), polyMul(dy, polyDerivative(seg.sy, 1)));
     for (const tau of breakpoints(polyRoots(f))) {
       const point: Vec2 = [polyEval(seg.x, tau), polyEval(seg.y, tau)];
-      const distance = Math.hypot(point[0] - q[0], point[1] - q[1]);
+      const distance = hypotHalved(point[0], q[0], point[1], q[1]);
       if (best === null || distance < best.distance) best = { t: timeAt(seg, tau), point, distance };
     }
   }
@@ -61,7 +70,7 @@ export interface ChordDeviation {
  */
 export function chordDeviation(curve: PiecewiseCurve): ChordDeviation {
   const c0 = curve.point(curve.start), c1 = curve.point(curve.end);
-  const chord = Math.hypot(c1[0] - c0[0], c1[1] - c0[1]);
+  const chord = hypot(c1[0] - c0[0], c1[1] - c0[1]);
   const segs = segments(curve);
   if (chord === 0) {
     let far = 0;

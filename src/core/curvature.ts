@@ -9,23 +9,31 @@ import { exponentOf, ldexp } from "./float";
 /**
  * (dx·ddy − dy·ddx)/|d|³ · 2^e for finite inputs, with one final rounding (exact scaling by
  * powers of two in between, so no intermediate overflow or underflow). Infinity when
- * dx = dy = 0 exactly.
+ * dx = dy = 0 exactly; a finite curvature beyond the double range saturates at ±Number.MAX_VALUE.
  */
 export function scaledCurvature(dx: number, dy: number, ddx: number, ddy: number, e: number): number {
   if (dx === 0 && dy === 0) return Infinity;
+  const m1 = Math.max(Math.abs(dx), Math.abs(dy)), m2 = Math.max(Math.abs(ddx), Math.abs(ddy));
+  if (e === 0 && m1 > 1e-90 && m1 < 1e90 && m2 < 1e90) {
+    // fast path: no square, cube or product can overflow or underflow (|κ| < 1e270·… stays in range)
+    const s = Math.sqrt(dx * dx + dy * dy);
+    return (dx * ddy - dy * ddx) / (s * s * s);
+  }
   const e1 = exponentOf(Math.max(Math.abs(dx), Math.abs(dy)));
   const e2 = exponentOf(Math.max(Math.abs(ddx), Math.abs(ddy)));
   const qx = ldexp(dx, -e1), qy = ldexp(dy, -e1);
   const rx = ldexp(ddx, -e2), ry = ldexp(ddy, -e2);
   const s = Math.sqrt(qx * qx + qy * qy); // in [1, 2√2)
-  return ldexp((qx * ry - qy * rx) / (s * s * s), e2 - 2 * e1 + e);
+  const k = ldexp((qx * ry - qy * rx) / (s * s * s), e2 - 2 * e1 + e);
+  // beyond the double range (a radius below 1/MAX, next to a stop): saturate, keep Infinity for c′ = 0
+  return k === Infinity ? Number.MAX_VALUE : k === -Infinity ? -Number.MAX_VALUE : k;
 }
 
 /**
  * Signed curvature (x′y″ − y′x″)/|c′|³ from first and second derivatives (any consistent
  * parametrization; units 1/length). Positive when the curve turns counter-clockwise. Domain:
- * any finite numbers; the result is finite (rounded to the nearest double if its magnitude is
- * outside the double range: 0 below, never NaN), to a few ulps of the cross product's own
+ * any finite numbers; the result is finite (0 below the double range, ±Number.MAX_VALUE above
+ * it, never NaN), to a few ulps of the cross product's own
  * rounding — computed scaled by powers of two, so magnitudes from 1e−300 to 1e300 are
  * harmless. Where the velocity vanishes exactly the curvature is undefined (generally
  * unbounded): returns Infinity. Throws RangeError for a non-finite argument.
@@ -41,52 +49,47 @@ const Q = new Float64Array(4);
 
 /**
  * The signed curvature at parameter x of the polynomial curve (Σ c[ox+j] x^j, Σ c[oy+j] x^j),
- * j ≤ degree, from its x-derivatives (curvature does not depend on the parametrization).
- * Coefficients are scaled by the largest one's power of two first; for |x| > 1 the
- * derivatives are evaluated in reversed form, c′(x) = x^n·Q1(1/x), c″(x) = x^(n−1)·Q2(1/x),
- * and κ = sign(x)|x|^(−n−1)·κ(Q1, Q2), so no power of x is ever formed. Finite for finite data.
+ * j ≤ degree, from its x-derivatives (curvature does not depend on the parametrization). For
+ * |x| ≤ 1 the derivatives are Horner sums exactly as `derivative` forms them (so κ = Infinity
+ * exactly where that velocity is [0, 0]); for |x| > 1 they are evaluated in reversed form,
+ * c′(x) = x^n·Q1(1/x), c″(x) = x^(n−1)·Q2(1/x), and κ = sign(x)|x|^(−n−1)·κ(Q1, Q2), so no power
+ * of x is ever formed. Needs Σ|cj|·20 finite (guaranteed by `PiecewiseCurve`'s domain); then
+ * finite for any finite x.
  */
 export function polynomialCurvature(c: ArrayLike<number>, ox: number, oy: number, degree: number, x: number): number {
-  let top = 0, n = 0; // n: the effective degree of c′
-  for (let j = 1; j <= degree; j++) {
-    const m = Math.max(Math.abs(c[ox + j]), Math.abs(c[oy + j]));
-    if (m > 0) n = j - 1;
-    top = Math.max(top, m);
-  }
-  if (top === 0) return Infinity; // a constant curve: c′ ≡ 0
-  const E = exponentOf(top);
+  let n = -1; // the effective degree of c′ (−1: c′ ≡ 0)
+  for (let j = 1; j <= degree; j++) if (c[ox + j] !== 0 || c[oy + j] !== 0) n = j - 1;
+  if (n < 0) return Infinity; // a constant curve
   if (Math.abs(x) <= 1) {
-    derivativesAt(c, ox, E, n, x, 0);
-    derivativesAt(c, oy, E, n, x, 1);
-    return scaledCurvature(Q[0], Q[1], Q[2], Q[3], -E);
+    derivativesAt(c, ox, n, x, 0);
+    derivativesAt(c, oy, n, x, 1);
+    return scaledCurvature(Q[0], Q[1], Q[2], Q[3], 0);
   }
   const k = exponentOf(x);
   const f = Math.abs(x) * 2 ** -k; // |x| = f·2^k, f ∈ [1, 2)
   const g = Math.sign(x) * Math.pow(f, -(n + 1));
-  reversedAt(c, ox, E, n, 1 / x, 0);
-  reversedAt(c, oy, E, n, 1 / x, 1);
-  return scaledCurvature(Q[0], Q[1], Q[2] * g, Q[3] * g, -E - k * (n + 1));
+  reversedAt(c, ox, n, 1 / x, 0);
+  reversedAt(c, oy, n, 1 / x, 1);
+  return scaledCurvature(Q[0], Q[1], Q[2] * g, Q[3] * g, -k * (n + 1));
 }
 
-/** Q[axis] = c′(x)·2^−E, Q[2 + axis] = c″(x)·2^−E (Horner, |x| ≤ 1; n the degree of c′). */
-function derivativesAt(c: ArrayLike<number>, o: number, E: number, n: number, x: number, axis: number): void {
+/** Q[axis] = c′(x), Q[2 + axis] = c″(x) (Horner, as `uncheckedHornerDerivative`; n the degree of c′). */
+function derivativesAt(c: ArrayLike<number>, o: number, n: number, x: number, axis: number): void {
   let d1 = 0, d2 = 0;
   for (let j = n + 1; j >= 1; j--) {
-    const cj = ldexp(c[o + j], -E);
-    d1 = d1 * x + j * cj;
-    if (j >= 2) d2 = d2 * x + j * (j - 1) * cj;
+    d1 = d1 * x + c[o + j] * j;
+    if (j >= 2) d2 = d2 * x + c[o + j] * (j * (j - 1));
   }
   Q[axis] = d1;
   Q[2 + axis] = d2;
 }
 
-/** Q[axis] = x^−n·c′(x)·2^−E, Q[2 + axis] = x^−(n−1)·c″(x)·2^−E, by Horner in w = 1/x. */
-function reversedAt(c: ArrayLike<number>, o: number, E: number, n: number, w: number, axis: number): void {
+/** Q[axis] = x^−n·c′(x), Q[2 + axis] = x^−(n−1)·c″(x), by Horner in w = 1/x. */
+function reversedAt(c: ArrayLike<number>, o: number, n: number, w: number, axis: number): void {
   let d1 = 0, d2 = 0;
   for (let j = 1; j <= n + 1; j++) {
-    const cj = ldexp(c[o + j], -E);
-    d1 = d1 * w + j * cj;
-    if (j >= 2) d2 = d2 * w + j * (j - 1) * cj;
+    d1 = d1 * w + c[o + j] * j;
+    if (j >= 2) d2 = d2 * w + c[o + j] * (j * (j - 1));
   }
   Q[axis] = d1;
   Q[2 + axis] = d2;

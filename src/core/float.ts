@@ -32,6 +32,11 @@ const WORDS = new Uint32Array(BITS.buffer);
 
 /** x · 2^e for finite x and integer e: exact unless the result is subnormal (then one rounding) or out of range (±Infinity, ±0). */
 export function ldexp(x: number, e: number): number {
+  if (e >= -1022 && e <= 1023) {
+    const r = x * POW2[e + 1074]; // exact whenever the product is a normal double
+    if (Math.abs(r) >= MIN_NORMAL && r - r === 0) return r;
+    if (x === 0) return r;
+  }
   if (x === 0 || !Number.isFinite(x)) return x;
   const ex = exponentOf(x);
   const m = ex < -1022 ? x * TWO_52 * pow2(-(ex + 52)) : x * pow2(-ex); // |m| ∈ [1, 2), exact
@@ -41,6 +46,13 @@ export function ldexp(x: number, e: number): number {
   if (total < -1080) return m * 0;
   return m * pow2(total + 60) * pow2(-60); // exact, then the one rounding into the subnormals
 }
+
+/** POW2[e + 1074] = 2^e, e ∈ −1074 … 1023. */
+const POW2 = (() => {
+  const t = new Float64Array(2098);
+  for (let e = -1074; e <= 1023; e++) t[e + 1074] = e >= -1022 ? 2 ** e : 2 ** (e + 60) * 2 ** -60;
+  return t;
+})();
 
 /** 2^e for integer e in −1074 … 1023, exact. */
 function pow2(e: number): number {
@@ -57,4 +69,10 @@ export function maxExponent(values: ArrayLike<number>, offset: number, count: nu
 /** ±Infinity or NaN: one test for both. */
 export function isNonFinite(x: number): boolean {
   return x - x !== 0;
+}
+
+/** √(x² + y²) for finite x, y; ±Infinity only if the true value exceeds the double range (Math.hypot can overflow just below it). */
+export function hypot(x: number, y: number): number {
+  const r = Math.hypot(x, y);
+  return r === Infinity ? 2 * Math.hypot(0.5 * x, 0.5 * y) : r;
 }

@@ -4,7 +4,7 @@
  * x coefficients at `c[ox..ox+degree]`, y coefficients at `c[oy..oy+degree]`.
  */
 
-import { ldexp, maxExponent } from "./float";
+import { hypot, ldexp, maxExponent } from "./float";
 import { gaussLegendre } from "./quadrature";
 import { horner, hornerDerivative } from "./segment";
 import { describe, requireFinite } from "./validate";
@@ -48,7 +48,7 @@ function loadedSpeed(tau: number, n: number): number {
     y = y * tau + D[6 + j];
   }
   const s = Math.sqrt(x * x + y * y);
-  return s === Infinity || (s < 1e-150 && s !== 0) || (s === 0 && (x !== 0 || y !== 0)) ? Math.hypot(x, y) : s;
+  return s === Infinity || (s < 1e-150 && s !== 0) || (s === 0 && (x !== 0 || y !== 0)) ? hypot(x, y) : s;
 }
 
 /** 8-point Gauss–Legendre on [a, b] of the loaded speed (degree n − 1 derivative). */
@@ -101,7 +101,7 @@ export function speedExtrema(c: ArrayLike<number>, ox: number, oy: number, degre
       for (let j = 2; j <= degree; j++) q[i - 1 + j - 2] += i * c[o + i] * j * (j - 1) * c[o + j];
     }
   }
-  return polynomialRoots(q, 0, n, a, b).filter((r) => r > a && r < b);
+  return rootsOf(q, 0, n, a, b).filter((r) => r > a && r < b);
 }
 
 /**
@@ -164,8 +164,8 @@ export function polynomialRoots(c: ArrayLike<number>, o: number, degree: number,
   return rootsOf(scaled, 0, degree, lo, hi);
 }
 
-/** `polynomialRoots` without the checks and scaling (the recursion). */
-function rootsOf(c: ArrayLike<number>, o: number, degree: number, lo: number, hi: number): number[] {
+/** `polynomialRoots` without the checks and scaling (the recursion; for in-domain internal callers). */
+export function rootsOf(c: ArrayLike<number>, o: number, degree: number, lo: number, hi: number): number[] {
   let n = degree;
   while (n > 0 && c[o + n] === 0) n--;
   if (n === 0) return [];
@@ -233,7 +233,7 @@ export function polynomialRange(c: ArrayLike<number>, o: number, degree: number,
   const d = new Float64Array(Math.max(degree, 1));
   for (let j = 1; j <= degree; j++) d[j - 1] = j * c[o + j];
   let min = Infinity, max = -Infinity;
-  for (const x of [lo, hi, ...polynomialRoots(d, 0, Math.max(degree - 1, 0), lo, hi)]) {
+  for (const x of [lo, hi, ...rootsOf(d, 0, Math.max(degree - 1, 0), lo, hi)]) {
     const v = hornerDerivative(c, o, degree, x, 0);
     if (v < min) min = v;
     if (v > max) max = v;

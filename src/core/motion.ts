@@ -6,6 +6,7 @@
 
 import { sampleTimes } from "./analysis";
 import { signedCurvature } from "./curvature";
+import { hypot } from "./float";
 import type { PiecewiseCurve } from "./piecewise";
 import { describe, requireFinite, requireVec2 } from "./validate";
 import type { Vec2 } from "./vec";
@@ -98,9 +99,9 @@ export function motionProfile(curve: PiecewiseCurve, samplesPerSegment = 64): Mo
   const d3 = curve.sample(t, new Float64Array(2 * n), 3);
   const speed = new Float64Array(n), acceleration = new Float64Array(n), jerk = new Float64Array(n), curvature = new Float64Array(n);
   for (let k = 0; k < n; k++) {
-    speed[k] = Math.hypot(d1[2 * k], d1[2 * k + 1]);
-    acceleration[k] = Math.hypot(d2[2 * k], d2[2 * k + 1]);
-    jerk[k] = Math.hypot(d3[2 * k], d3[2 * k + 1]);
+    speed[k] = hypot(d1[2 * k], d1[2 * k + 1]);
+    acceleration[k] = hypot(d2[2 * k], d2[2 * k + 1]);
+    jerk[k] = hypot(d3[2 * k], d3[2 * k + 1]);
     curvature[k] = signedCurvature(d1[2 * k], d1[2 * k + 1], d2[2 * k], d2[2 * k + 1]);
     if (!Number.isFinite(speed[k] + acceleration[k] + jerk[k])) {
       throw new RangeError(`motionProfile: |c′|, |c″|, |c‴| at t = ${describe(t[k])} must be within ±${describe(Number.MAX_VALUE)}`);
@@ -133,7 +134,7 @@ export function curvatureComb(curve: PiecewiseCurve, samplesPerSegment: number, 
   for (let k = 0; k < n; k++) {
     const x = p[2 * k], y = p[2 * k + 1];
     const dx = d1[2 * k], dy = d1[2 * k + 1];
-    const s = Math.hypot(dx, dy);
+    const s = hypot(dx, dy);
     const kappa = signedCurvature(dx, dy, d2[2 * k], d2[2 * k + 1]);
     let len = s === 0 || kappa === Infinity || scale === 0 || kappa === 0 ? 0 : kappa * scale;
     if (Math.abs(len) > maxLength) len = Math.sign(kappa) * Math.sign(scale) * maxLength;

@@ -7,11 +7,12 @@
  * machinery of `QuinticSpline` and `CubicHermiteSpline`.
  */
 
-import { polynomialCurvature } from "./curvature";
+import { polynomialCurvature, scaledCurvature } from "./curvature";
 import { writeExpansions } from "./expansions";
-import { isNonFinite, MIN_NORMAL } from "./float";
+import { exponentOf, isNonFinite, ldexp, MIN_NORMAL } from "./float";
 import { checkKnots, type Knot } from "./knot";
-import { ARC_LENGTH_TOLERANCE, gaussSpeed, polynomialRange, segmentArcLength } from "./measure";
+import { chainArcLength } from "./arc-length";
+import { polynomialRange } from "./measure";
 import { FALLING, MAX_DEGREE, uncheckedHornerDerivative } from "./segment";
 import { describe, requireFinite, requireOrder } from "./validate";
 import type { Vec2 } from "./vec";
@@ -330,31 +331,7 @@ export abstract class PiecewiseCurve {
     const b = to === undefined ? this.end : requireFinite(to, "to", where);
     if (b < a) return -this.arcLength(b, a);
     if (a === b) return 0;
-    const i0 = this.index(a), i1 = this.index(b);
-    const d = this.degree, c = this.coeffs, far = 2 * (d + 1);
-    const pieces: number[] = []; // offset, lo, hi, width in t
-    let estimate = 0, span = 0;
-    const add = (o: number, lo: number, hi: number, h: number): void => {
-      if (!(hi > lo)) return;
-      pieces.push(o, lo, hi, (hi - lo) * h);
-      span += (hi - lo) * h;
-      estimate += gaussSpeed(c, o, o + d + 1, d, lo, hi);
-    };
-    for (let i = i0; i <= i1; i++) {
-      const ta = i === i0 ? a : this.times[i];
-      const tb = i === i1 ? b : this.times[i + 1];
-      const h = this.widths[i], o = i * this.stride;
-      const tauA = (ta - this.times[i]) / h, tauB = (tb - this.times[i]) / h;
-      if (tauA < 0.5) add(o, tauA, Math.min(tauB, 0.5), h);
-      if (tauB > 0.5) add(o + far, tauA > 0.5 ? (ta - this.times[i + 1]) / h : -0.5, (tb - this.times[i + 1]) / h, h);
-    }
-    const tol = ARC_LENGTH_TOLERANCE * estimate;
-    let total = 0;
-    for (let k = 0; k < pieces.length; k += 4) {
-      const o = pieces[k];
-      const share = span > 0 ? (tol * pieces[k + 3]) / span : tol;
-      total += segmentArcLength(c, o, o + d + 1, d, pieces[k + 1], pieces[k + 2], share);
-    }
+    const total = chainArcLength(this.coeffs, this.times, this.widths, this.stride, this.degree, this.index(a), this.index(b), a, b);
     if (isNonFinite(total)) this.overflow("arcLength", b, "the arc length from `from`");
     return total;
   }
@@ -363,36 +340,50 @@ export abstract class PiecewiseCurve {
    * Signed curvature (x′y″ − y′x″)/|c′|³ at t (units 1/length; positive turning
    * counter-clockwise), any finite t: finite and accurate to a few ulps of the cross product's
    * rounding for any finite curve (computed scaled, in the nearer end's expansion, in reversed
-   * form far outside; see `polynomialCurvature`); underflows to 0 only where |κ| < 2^−1074.
+   * form far outside; see `polynomialCurvature`); underflows to 0 only where |κ| < 2^−1074, saturates at ±MAX_VALUE above it.
    * Infinity where c′(t) = [0, 0] exactly (undefined there).
    */
   curvature(t: number): number {
     requireFinite(t, "t", `${this.name}.curvature`);
     const i = this.index(t);
-    const ox = this.offset(i, t);
+    const ox = this.offset(i, t), x = this.local(i, t);
+    if (x === 0) return this.knotCurvature(i, ox);
     // τ-derivatives suffice: the curvature does not depend on the parametrization's speed.
-    return polynomialCurvature(this.coeffs, ox, ox + this.degree + 1, this.degree, this.local(i, t));
+    return polynomialCurvature(this.coeffs, ox, ox + this.degree + 1, this.degree, x);
+  }
+
+  /** κ at the knot where the expansion at ox starts: from the knot's v (and a, quintic), as `derivative` reads them. */
+  private knotCurvature(i: number, ox: number): number {
+    const k = this.knots[ox === i * this.stride ? i : i + 1];
+    if (this.degree >= 5) return scaledCurvature(k.v[0], k.v[1], k.a[0], k.a[1], 0);
+    // c″ = 2·c2/h² (the cubic's own acceleration), with h's power of two applied exactly
+    const h = this.widths[i], eh = exponentOf(h), f = ldexp(h, -eh);
+    const oy = ox + this.degree + 1;
+    return scaledCurvature(k.v[0], k.v[1], (2 * this.coeffs[ox + 2]) / (f * f), (2 * this.coeffs[oy + 2]) / (f * f), -2 * eh);
   }
 
   /**
-   * Exact bounding box of the curve over [start, end] (no extrapolation): per segment half, the
-   * extremes of x and y at its ends and at the roots of x′, y′ there, in the expansion about the
-   * nearer end (see `polynomialRange`); so the knots' positions are included exactly. Error:
-   * rounding only.
+   * Exact bounding box of the curve over [start, end] (no extrapolation): per segment, the
+   * extremes of x(τ) and y(τ) at τ = 0, 1 and at the roots of x′, y′ in [0, 1] (see
+   * `polynomialRange`), and the knots' own positions (exact). Error: rounding only.
    */
   bounds(): Bounds {
     let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
-    const d = this.degree, m = d + 1;
+    const d = this.degree;
     for (let i = 0; i < this.segmentCount; i++) {
-      const o = i * this.stride;
-      for (const [p, lo, hi] of [[o, 0, 0.5], [o + 2 * m, -0.5, 0]]) {
-        const [x0, x1] = polynomialRange(this.coeffs, p, d, lo, hi);
-        const [y0, y1] = polynomialRange(this.coeffs, p + m, d, lo, hi);
-        xmin = Math.min(xmin, x0);
-        xmax = Math.max(xmax, x1);
-        ymin = Math.min(ymin, y0);
-        ymax = Math.max(ymax, y1);
-      }
+      const ox = i * this.stride;
+      const [x0, x1] = polynomialRange(this.coeffs, ox, d, 0, 1);
+      const [y0, y1] = polynomialRange(this.coeffs, ox + d + 1, d, 0, 1);
+      xmin = Math.min(xmin, x0);
+      xmax = Math.max(xmax, x1);
+      ymin = Math.min(ymin, y0);
+      ymax = Math.max(ymax, y1);
+    }
+    for (const k of this.knots) {
+      xmin = Math.min(xmin, k.p[0]);
+      xmax = Math.max(xmax, k.p[0]);
+      ymin = Math.min(ymin, k.p[1]);
+      ymax = Math.max(ymax, k.p[1]);
     }
     return { xmin, xmax, ymin, ymax };
   }

@@ -4,7 +4,7 @@
  */
 
 import { ldexp, maxExponent, MIN_NORMAL } from "./float";
-import { polynomialRoots } from "./measure";
+import { rootsOf } from "./measure";
 import type { PiecewiseCurve } from "./piecewise";
 
 /** Coefficients of the k-th derivative of Σ c[j] τ^j (length max(1, n − k)). */
@@ -43,7 +43,7 @@ export function polyEval(c: ArrayLike<number>, x: number): number {
 
 /** Real roots in [lo, hi] (ascending) of Σ c[j] τ^j; [] for the zero polynomial. */
 export function polyRoots(c: ArrayLike<number>, lo = 0, hi = 1): number[] {
-  return polynomialRoots(c, 0, c.length - 1, lo, hi);
+  return rootsOf(c, 0, c.length - 1, lo, hi);
 }
 
 /**

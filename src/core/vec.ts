@@ -8,7 +8,7 @@
  * check of the output), never a silent ±Infinity.
  */
 
-import { exponentOf, ldexp } from "./float";
+import { exponentOf, hypot, ldexp } from "./float";
 
 /** u·w (kind 0) or u × w (kind 1) with u and w scaled to [1, 2) first: overflows only if the answer does. */
 function scaledProduct(u: Vec2, w: Vec2, kind: number): number {
@@ -67,13 +67,13 @@ export function cross(u: Vec2, w: Vec2): number {
 
 /** Euclidean length `|u|`, via `Math.hypot` (no overflow or underflow in the squares). */
 export function length(u: Vec2): number {
-  return finite(Math.hypot(u[0], u[1]), "length");
+  return finite(hypot(u[0], u[1]), "length");
 }
 
 /** Euclidean distance `|u − w|`. */
 export function distance(u: Vec2, w: Vec2): number {
-  const d = Math.hypot(u[0] - w[0], u[1] - w[1]);
-  return d - d === 0 ? d : finite(2 * Math.hypot(0.5 * u[0] - 0.5 * w[0], 0.5 * u[1] - 0.5 * w[1]), "distance");
+  const d = hypot(u[0] - w[0], u[1] - w[1]);
+  return d - d === 0 ? d : finite(2 * hypot(0.5 * u[0] - 0.5 * w[0], 0.5 * u[1] - 0.5 * w[1]), "distance");
 }
 
 /**
