@@ -65,8 +65,7 @@ export function playbackElapsed(t: number, start: number, end: number, duration:
   const d = checkDuration(duration, where);
   if (start === end || Number.isNaN(t)) return 0;
   const tc = Math.min(Math.max(t, Math.min(start, end)), Math.max(start, end)); // clamp first: ±Infinity too
-  let f = (tc - start) / (end - start);
-  if (!Number.isFinite(f)) f = (0.5 * tc - 0.5 * start) / (0.5 * end - 0.5 * start);
+  const f = Number.isFinite(end - start) ? (tc - start) / (end - start) : (0.5 * tc - 0.5 * start) / (0.5 * end - 0.5 * start);
   return Math.min(1, Math.max(0, f)) * d;
 }
 

@@ -7,8 +7,8 @@ import { requireFinite } from "./validate";
 /**
  * `count` equally spaced times from `from` to `to` inclusive (count ≥ 2; exactly `from` and
  * `to` at the ends), written into `out` if given (length ≥ count) — e.g. for `sample()`.
- * Domain: any finite from, to (the whole double range: where to − from overflows, the times
- * are from·(1 − i/n) + to·i/n); RangeError for a non-finite end, a bad count or a short `out`.
+ * Domain: any finite from, to (the whole double range: where (to − from)·n overflows, the
+ * times are stepped by to/n − from/n from the nearer end); RangeError for a non-finite end, a bad count or a short `out`.
  */
 export function uniformTimes(from: number, to: number, count: number, out = new Float64Array(count)): Float64Array {
   const where = "uniformTimes";
@@ -25,7 +25,9 @@ export function uniformTimes(from: number, to: number, count: number, out = new 
   if (Number.isFinite(span * n)) {
     for (let i = 0; i <= n; i++) out[i] = i === n ? to : from + (span * i) / n;
   } else {
-    for (let i = 0; i <= n; i++) out[i] = i === n ? to : Number.isFinite(span) ? from + span * (i / n) : from * (1 - i / n) + to * (i / n);
+    // a step that cannot overflow, taken from the nearer end (so no partial sum exceeds |span|/2)
+    const step = Number.isFinite(span) ? span / n : to / n - from / n;
+    for (let i = 0; i <= n; i++) out[i] = i === n ? to : 2 * i <= n ? from + step * i : to - step * (n - i);
   }
   return out;
 }
