@@ -1,4 +1,6 @@
 import { expect, test } from "@playwright/test";
+import { encodeHash } from "../../src/model/hash";
+import type { AppState } from "../../src/model/state";
 import { serveHtml } from "./fixtures/pages";
 import { applet, getState, handleCenter, setState, settle } from "./helpers";
 
@@ -198,4 +200,43 @@ test("typing a knot time that shifts the Data panel's window keeps the focus and
   expect((await getState(page)).knots[9].t).toBe(9.935);
   const focusInApplet = await applet(page).evaluate((el) => el.shadowRoot!.activeElement !== null);
   expect(focusInApplet).toBe(true);
+});
+
+test("a link with a tiny view far from the origin opens drawable, and zooming in far away never freezes", async ({ page }) => {
+  const errors: string[] = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  const far = 5e8;
+  const knots: AppState["knots"] = [
+    { t: 0, p: [far, far], v: [1, 0], a: [0, 1] },
+    { t: 1, p: [far + 1, far], v: [1, 0], a: [0, -1] },
+  ];
+  // The parser allows such a view; before the clamp, each frame's tick loop ran past 2^53 for seconds.
+  const view = { xmin: far, xmax: far + 1e-6, ymin: far, ymax: far + 1e-6 };
+  await page.goto(`/#${encodeHash({ ...(await getState(page)), knots, view })}`);
+  await settle(page);
+  const opened = (await getState(page)).view;
+  expect(opened.xmax - opened.xmin, "widened to a drawable span").toBeGreaterThanOrEqual(1e-9 * far);
+  expect(opened.xmin).toBeLessThanOrEqual(far + 5e-7);
+  expect(opened.xmax).toBeGreaterThanOrEqual(far + 5e-7);
+  // A frame is drawn in well under a second (the old loop blocked for seconds, then threw).
+  const frameMs = await applet(page).evaluate((el) => {
+    const start = performance.now();
+    (el as unknown as { flush(): number }).flush();
+    return performance.now() - start;
+  });
+  expect(frameMs).toBeLessThan(1000);
+
+  // Ctrl + wheel zooms in as far as that distance allows, then says so.
+  const box = (await applet(page).locator("canvas").first().boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 30; i++) {
+    await page.keyboard.down("Control");
+    await page.mouse.wheel(0, -400);
+    await page.keyboard.up("Control");
+  }
+  await settle(page);
+  const zoomed = (await getState(page)).view;
+  expect(zoomed.xmax - zoomed.xmin).toBeGreaterThanOrEqual(1e-9 * far);
+  expect(Object.values(zoomed).every(Number.isFinite)).toBe(true);
+  expect(errors).toEqual([]);
 });
