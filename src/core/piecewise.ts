@@ -288,7 +288,11 @@ export abstract class PiecewiseCurve {
       }
       const oy = ox + d + 1;
       let x = 0, y = 0;
-      if (order === 0) {
+      if (order === 0 && d === 5) {
+        // the quintic's points, unrolled (the hot path of every curve drawn)
+        x = c[ox] + tau * (c[ox + 1] + tau * (c[ox + 2] + tau * (c[ox + 3] + tau * (c[ox + 4] + tau * c[ox + 5]))));
+        y = c[oy] + tau * (c[oy + 1] + tau * (c[oy + 2] + tau * (c[oy + 3] + tau * (c[oy + 4] + tau * c[oy + 5]))));
+      } else if (order === 0) {
         for (let j = d; j >= 0; j--) {
           x = x * tau + c[ox + j];
           y = y * tau + c[oy + j];
