@@ -2,6 +2,7 @@ import "./element/register";
 import type { QuinticHermiteApplet } from "./element/applet-element";
 import { h } from "./dom/elements";
 import { CurrentWork } from "./embed/current-work";
+import { DocumentClaim } from "./embed/document-claim";
 import { reportFrameHeight } from "./embed/frame-height";
 import { openDocument, type Opening } from "./embed/open-document";
 import { RecentWorkDialog, workLabel } from "./embed/recent-work";
@@ -27,8 +28,12 @@ const local = localStore();
 const session = sessionStore();
 const works = new WorkStore(local, embedded ? "quintic-hermite-applet:embed:" : "quintic-hermite-applet:");
 const frameDoc = embedded ? frameDocumentId(location.href, document.referrer) : "";
+// A duplicated tab starts on its original's document; the claim gives it one of its own.
+const claim = new DocumentClaim(() => current.switchTo(newDocumentId(), encodeHash(applet.getState())));
 const current = new CurrentWork(works, frameDoc, byId("page-notice"), (id) => {
-  if (!embedded) writeTabDoc(session, id);
+  if (embedded) return;
+  writeTabDoc(session, id);
+  claim.claim(id);
 });
 
 const urlHash = (): string => location.hash.replace(/^#/, "");

@@ -102,6 +102,31 @@ test("two tabs keep two pieces of work", async ({ context }) => {
   expect((await savedIndex(a)).map((e) => e.summary)).toEqual(["segment, 2 knots", "segment, 2 knots"]);
 });
 
+test("a duplicated tab (same URL, sessionStorage copied) edits a document of its own", async ({ context }) => {
+  const a = await context.newPage();
+  await a.goto("/");
+  const workA = await dragQ0(a, 50, -40);
+  const tabDoc = await a.evaluate(() => sessionStorage.getItem("quintic-hermite-applet:tab-doc"));
+  expect(tabDoc).toBeTruthy();
+  // What the browser's "Duplicate tab" does: the same address, a copy of the tab's sessionStorage.
+  const b = await context.newPage();
+  await b.addInitScript((id) => {
+    if (!sessionStorage.getItem("quintic-hermite-applet:tab-doc")) sessionStorage.setItem("quintic-hermite-applet:tab-doc", id);
+  }, tabDoc!);
+  await b.goto(a.url());
+  await settle(b);
+  expect((await getState(b)).knots, "the duplicate shows the same curve").toEqual(workA.knots);
+  await expect.poll(() => b.evaluate(() => sessionStorage.getItem("quintic-hermite-applet:tab-doc")), { message: "and edits another document" }).not.toBe(tabDoc);
+  const workB = await dragQ0(b, -60, 50);
+  const saved = await a.evaluate((id) => localStorage.getItem(`quintic-hermite-applet:doc:${id}`), tabDoc!);
+  expect(saved, "the original tab's saved copy is untouched").toBe(encodeHash(workA));
+  expect((await savedIndex(a)).length).toBe(2);
+  await a.reload();
+  await settle(a);
+  expect((await getState(a)).knots, "a reload of the original tab shows its own work").toEqual(workA.knots);
+  expect(workB.knots).not.toEqual(workA.knots);
+});
+
 test("a shared link opened and edited keeps the student's own work", async ({ page }) => {
   const chain = await sevenKnots(page);
   const shared = { version: 1, mode: "segment", knots: [{ t: 0, p: [0, 0], v: [1, 1], a: [0, 0] }, { t: 1, p: [2, 0], v: [1, -1], a: [0, 0] }] };
