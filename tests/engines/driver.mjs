@@ -35,3 +35,16 @@ export function parseKey(combo) {
   const parts = combo.split("+");
   return { modifiers: parts.slice(0, -1), key: parts[parts.length - 1] };
 }
+
+/** The `steps` whole-pixel points from `from` (excluded) to `to` (included) of a straight drag. */
+export function dragPath(from, to, steps) {
+  return Array.from({ length: steps }, (_, k) => ({ x: Math.round(from.x + ((to.x - from.x) * (k + 1)) / steps), y: Math.round(from.y + ((to.y - from.y) * (k + 1)) / steps) }));
+}
+
+/** A straight mouse drag by a Playwright or Puppeteer `mouse` (same move/down/up API). */
+export async function mouseDragWith(mouse, from, to, steps) {
+  await mouse.move(from.x, from.y);
+  await mouse.down();
+  for (const p of dragPath(from, to, steps)) await mouse.move(p.x, p.y);
+  await mouse.up();
+}

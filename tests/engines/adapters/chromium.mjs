@@ -1,7 +1,7 @@
 // Chromium through Playwright: Debian's /usr/bin/chromium or $CHROMIUM_PATH (no download).
 import { existsSync } from "node:fs";
 import { chromium } from "@playwright/test";
-import { callSource } from "../driver.mjs";
+import { callSource, mouseDragWith } from "../driver.mjs";
 
 export async function launch({ viewport }) {
   const executablePath = process.env.CHROMIUM_PATH || (existsSync("/usr/bin/chromium") ? "/usr/bin/chromium" : undefined);
@@ -19,12 +19,7 @@ export async function launch({ viewport }) {
       await page.reload({ waitUntil: "load" });
     },
     evaluate: (fn, ...args) => page.evaluate(callSource(fn, args)),
-    async mouseDrag(from, to, steps) {
-      await page.mouse.move(from.x, from.y);
-      await page.mouse.down();
-      for (let i = 1; i <= steps; i++) await page.mouse.move(Math.round(from.x + ((to.x - from.x) * i) / steps), Math.round(from.y + ((to.y - from.y) * i) / steps));
-      await page.mouse.up();
-    },
+    mouseDrag: (from, to, steps) => mouseDragWith(page.mouse, from, to, steps),
     click: (p) => page.mouse.click(p.x, p.y),
     press: (key) => page.keyboard.press(key),
     screenshot: (path) => page.screenshot({ path }),

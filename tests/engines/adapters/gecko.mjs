@@ -1,6 +1,6 @@
 // Gecko: Debian's Firefox ESR through puppeteer-core over WebDriver BiDi (no browser download).
 import puppeteer from "puppeteer-core";
-import { callSource, parseKey } from "../driver.mjs";
+import { callSource, mouseDragWith, parseKey } from "../driver.mjs";
 
 export async function launch({ viewport }) {
   const executablePath = process.env.FIREFOX_PATH || "/usr/lib/firefox-esr/firefox-esr";
@@ -21,12 +21,7 @@ export async function launch({ viewport }) {
       await page.reload({ waitUntil: "load", timeout: 60_000 });
     },
     evaluate: (fn, ...args) => page.evaluate(callSource(fn, args)),
-    async mouseDrag(from, to, steps) {
-      await page.mouse.move(from.x, from.y);
-      await page.mouse.down();
-      for (let i = 1; i <= steps; i++) await page.mouse.move(Math.round(from.x + ((to.x - from.x) * i) / steps), Math.round(from.y + ((to.y - from.y) * i) / steps));
-      await page.mouse.up();
-    },
+    mouseDrag: (from, to, steps) => mouseDragWith(page.mouse, from, to, steps),
     click: (p) => page.mouse.click(p.x, p.y),
     async press(combo) {
       const { modifiers, key } = parseKey(combo);

@@ -4,7 +4,7 @@ import { spawn } from "node:child_process";
 import { writeFile } from "node:fs/promises";
 import { createServer } from "node:net";
 import { Builder, Button, Key, Origin } from "selenium-webdriver";
-import { callSource, parseKey } from "../driver.mjs";
+import { callSource, parseKey, dragPath } from "../driver.mjs";
 
 const MINIBROWSER = process.env.MINIBROWSER_PATH || "/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser";
 
@@ -82,9 +82,7 @@ export async function launch({ viewport }) {
     evaluate: (fn, ...args) => driver.executeScript(`return ${callSource(fn, args)}`),
     async mouseDrag(from, to, steps) {
       const a = driver.actions({ async: true }).move({ x: from.x, y: from.y, origin: Origin.VIEWPORT, duration: 0 }).press(Button.LEFT);
-      for (let i = 1; i <= steps; i++) {
-        a.move({ x: Math.round(from.x + ((to.x - from.x) * i) / steps), y: Math.round(from.y + ((to.y - from.y) * i) / steps), origin: Origin.VIEWPORT, duration: 16 });
-      }
+      for (const p of dragPath(from, to, steps)) a.move({ ...p, origin: Origin.VIEWPORT, duration: 16 });
       await a.release(Button.LEFT).perform();
     },
     click: (p) => driver.actions({ async: true }).move({ x: p.x, y: p.y, origin: Origin.VIEWPORT, duration: 0 }).click().perform(),
