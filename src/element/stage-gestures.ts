@@ -5,6 +5,7 @@ import type { CommitKind } from "../model/commit";
 import { addObstacle, appendKnotAt, moveObstacle, obstacleAt, splitSegment } from "../model/commands";
 import { handleKey } from "../model/handles";
 import { constrainedMove, type MoveRules } from "../model/move-rules";
+import { roundVecToPixel } from "../model/pixel-round";
 import type { AppState, HandleId, ObstacleState, ViewState } from "../model/state";
 import type { PickablePoint } from "../view/stage-model";
 import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
@@ -232,7 +233,8 @@ export class StageGestures {
         host.focusHandle(effect.id);
         break;
       case "drag": {
-        const next = constrainedMove(host.state(), effect.id, toWorld(vp, effect.handleScreen), host.rules());
+        // Rounded to one pixel's worth (≤ 6 significant digits): short numbers, no visible jump.
+        const next = constrainedMove(host.state(), effect.id, toWorld(vp, effect.handleScreen), host.rules(), (v) => roundVecToPixel(v, vp.scale));
         if (next) host.commit(next, "input");
         break;
       }

@@ -24,10 +24,10 @@ export function setKnotValue(state: AppState, index: number, field: "p" | "v" | 
  * vector handles travel with it; a velocity or acceleration handle sets v = pos − p or a = pos − p.
  * A figure-7 path handle (`id.path`) edits that path the same way.
  */
-export function moveHandle(state: AppState, id: HandleId, pos: Vec2): AppState {
+export function moveHandle(state: AppState, id: HandleId, pos: Vec2, round: (v: Vec2) => Vec2 = (v) => v): AppState {
   const knot = handleKnot(state, id);
   if (knot === undefined) return state;
-  const value = id.kind === "p" ? pos : sub(pos, knot.p);
+  const value = round(id.kind === "p" ? pos : sub(pos, knot.p));
   return id.path === undefined ? setKnotValue(state, id.knot, id.kind, value) : setFigure7Value(state, id.path, id.knot, id.kind, value);
 }
 

@@ -17,8 +17,9 @@ export function canMove(state: AppState, id: HandleId, rules: MoveRules): boolea
 /**
  * The one move-and-constrain path for pointer and keys (Mafs' useMovable: pickup + total movement
  * → constrain → commit): handle `id` put at world point `target`, or null when `rules` hold it
- * still — so locking is one rule wherever a move comes from.
+ * still — so locking is one rule wherever a move comes from. `round` (a drag's pixel rounding)
+ * applies to the value stored (the position, or the vector target − anchor).
  */
-export function constrainedMove(state: AppState, id: HandleId, target: Vec2, rules: MoveRules): AppState | null {
-  return canMove(state, id, rules) ? moveHandle(state, id, target) : null;
+export function constrainedMove(state: AppState, id: HandleId, target: Vec2, rules: MoveRules, round?: (v: Vec2) => Vec2): AppState | null {
+  return canMove(state, id, rules) ? moveHandle(state, id, target, round) : null;
 }

@@ -1,0 +1,68 @@
+import { expect, test, type Page } from "@playwright/test";
+import { applet, getState, handleCenter, mouseDrag, setState, settle, touchDrag, watchErrors } from "./helpers";
+
+// A student drags a handle and reads the numbers: a pixel's worth of digits, never float noise;
+// a typed value stays exactly as typed.
+
+/** Significant digits as JavaScript prints the number (1.25e-7 → 3). */
+function sigDigits(x: number): number {
+  return Math.max(1, Math.abs(x).toExponential().split("e")[0].replace(".", "").replace(/0+$/, "").length);
+}
+
+/** CSS px per world unit and page → world, from the canvas box and state.view (not the applet's code). */
+async function mapping(page: Page): Promise<{ scale: number; toWorld(q: { x: number; y: number }): [number, number] }> {
+  const { view } = await getState(page);
+  const box = (await applet(page).locator("canvas.scene").boundingBox())!;
+  const scale = Math.min(box.width / (view.xmax - view.xmin), box.height / (view.ymax - view.ymin));
+  const cx = box.x + box.width / 2;
+  const cy = box.y + box.height / 2;
+  return { scale, toWorld: (q) => [(view.xmin + view.xmax) / 2 + (q.x - cx) / scale, (view.ymin + view.ymax) / 2 - (q.y - cy) / scale] };
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+});
+
+for (const how of ["mouse", "touch"] as const) {
+  for (const zoom of ["default view", "zoomed in 2000×"] as const) {
+    test(`a ${how} drag of q1 (${zoom}) stores v0 to one pixel, at most 6 significant digits`, async ({ page }) => {
+      const watch = watchErrors(page);
+      if (zoom !== "default view") {
+        const s = await getState(page);
+        const [px, py] = [s.knots[0].p[0] + s.knots[0].v[0], s.knots[0].p[1] + s.knots[0].v[1]];
+        expect(await setState(page, { ...s, view: { xmin: px - 0.004, xmax: px + 0.004, ymin: py - 0.003, ymax: py + 0.003 } })).toBeNull();
+        await settle(page);
+      }
+      const from = await handleCenter(page, "q1");
+      const to = { x: from.x + 37.3, y: from.y - 23.7 };
+      if (how === "mouse") await mouseDrag(page, from, to);
+      else await touchDrag(page, from, to);
+      await settle(page);
+      const s = await getState(page);
+      const { scale, toWorld } = await mapping(page);
+      const [wx, wy] = toWorld(to);
+      const tip = [s.knots[0].p[0] + s.knots[0].v[0], s.knots[0].p[1] + s.knots[0].v[1]];
+      expect(Math.hypot(tip[0] - wx, tip[1] - wy) * scale, "within a pixel or so of the finger").toBeLessThan(1.5);
+      for (const c of s.knots[0].v) expect(sigDigits(c), `v0 coordinate ${c}`).toBeLessThanOrEqual(6);
+      expect(s.knots[0].v).not.toEqual([1, 5]);
+      // The Data panel shows those very numbers.
+      const v0x = applet(page).getByRole("textbox", { name: "v0 x", exact: true });
+      expect(Number((await v0x.inputValue()).replace("−", "-"))).toBe(s.knots[0].v[0]);
+      watch.expectClean();
+    });
+  }
+}
+
+test("a typed value is kept exactly as typed, a later drag of another handle leaves it be", async ({ page }) => {
+  const p0x = applet(page).getByRole("textbox", { name: "p0 x", exact: true });
+  await p0x.fill("0.123456789");
+  await p0x.press("Enter");
+  expect((await getState(page)).knots[0].p[0]).toBe(0.123456789);
+  const q4 = await handleCenter(page, "q4");
+  await mouseDrag(page, q4, { x: q4.x + 20, y: q4.y + 15 });
+  const s = await getState(page);
+  expect(s.knots[0].p[0]).toBe(0.123456789);
+  expect(s.knots[1].v).not.toEqual([1, 3]);
+  for (const c of s.knots[1].v) expect(sigDigits(c)).toBeLessThanOrEqual(6);
+});
