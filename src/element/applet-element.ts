@@ -264,7 +264,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   /** State replacement for attribute handling: no history, no event. */
   private replaceState(next: AppState, opts: { fit?: boolean } = {}): void {
     this.endGesture();
-    if (opts.fit) this.fitPending = true;
+    if (opts.fit !== undefined) this.fitPending = opts.fit;
     this.state = next;
     this.history.reset(next);
     if (this.fitPending && this.stage.width > 0) this.fitNow("silent");

@@ -9,6 +9,7 @@ import {
   parseLockedAttr,
   parseModeAttr,
   parseReadonlyAttr,
+  parseStateAttr,
   parseThemeAttr,
   parseViewAttr,
 } from "../model/attributes";
@@ -22,13 +23,13 @@ import type { AppState, HandleId, Mode } from "../model/state";
 import { setFlag, setText } from "../dom/elements";
 
 /** The attributes the element reads; all optional and live. */
-export const OBSERVED_ATTRIBUTES = ["handles", "knots", "mode", "basis", "cubic", "readonly", "locked", "controls", "view", "theme"];
+export const OBSERVED_ATTRIBUTES = ["handles", "knots", "mode", "basis", "cubic", "readonly", "locked", "controls", "view", "theme", "state"];
 
 /** What the attribute layer needs from the element, as closures (like PanelHost). */
 export interface AttributeHost {
   /** The current state (read only). */
   state(): AppState;
-  /** Replaces the state: no undo step, no event; `fit` re-frames the view on it. */
+  /** Replaces the state: no undo step, no event; `fit` true re-frames the view on it, false keeps its view. */
   replace(next: AppState, opts?: { fit?: boolean }): void;
   /** Theme and options changed: restyle and redraw. */
   optionsChanged(): void;
@@ -85,7 +86,7 @@ export class AttributeConfig {
         break;
       case "view": {
         const view = this.read(name, value, parseViewAttr);
-        if (view) this.host.replace(setView(s, view));
+        if (view) this.host.replace(setView(s, view), { fit: false });
         else this.host.replace(s, { fit: true });
         break;
       }
@@ -101,6 +102,11 @@ export class AttributeConfig {
         this.controls = this.read(name, value, parseControlsAttr) ?? "full";
         this.host.optionsChanged();
         break;
+      case "state": {
+        const next = this.read(name, value, parseStateAttr);
+        if (next) this.host.replace(next, { fit: false });
+        break;
+      }
       case "theme":
         this.theme = this.read(name, value, parseThemeAttr) ?? "auto";
         this.host.optionsChanged();

@@ -1,7 +1,8 @@
 import { h } from "../dom/elements";
+import { serializeState } from "../model/parse-state";
 import type { AppState } from "../model/state";
 import { copyField, copyMessage } from "./clipboard";
-import { elementSnippet, iframeSnippet, MODULE_FILE } from "./snippets";
+import { elementSnippet, iframeSnippet, isPlainCurve, MODULE_FILE } from "./snippets";
 
 /** One snippet block: heading, hint, readonly textarea and its Copy button. */
 function snippetBlock(title: string, hint: string, what: string, status: HTMLElement): { root: HTMLElement; text: HTMLTextAreaElement } {
@@ -29,6 +30,7 @@ export class EmbedDialog {
   private readonly status = h("p", { class: "status", role: "status" });
   private readonly iframe: HTMLTextAreaElement;
   private readonly element: HTMLTextAreaElement;
+  private readonly note = h("p", { class: "hint" });
 
   constructor(private readonly state: () => AppState, private readonly pageUrl: () => string) {
     const frame = snippetBlock(
@@ -52,6 +54,7 @@ export class EmbedDialog {
       h("p", { text: "Both snippets show the curve as it is now." }),
       frame.root,
       element.root,
+      this.note,
       this.status,
       h("div", { class: "dialog-actions" }, [close]),
     ]);
@@ -63,6 +66,8 @@ export class EmbedDialog {
     const s = this.state();
     this.iframe.value = iframeSnippet(this.pageUrl(), s);
     this.element.value = elementSnippet(s);
+    // Says plainly what the element snippet carries (the short form frames the curve anew).
+    this.note.textContent = isPlainCurve(serializeState(s)) ? "The element snippet frames the curve itself, not this view." : "The element snippet holds the whole state, this view included.";
     this.status.textContent = "";
     this.dialog.showModal();
     this.iframe.scrollTop = 0;

@@ -1,3 +1,5 @@
+import { knotsFromHandles } from "../core/index";
+import { parseHandlesAttr } from "../model/attributes";
 import { encodeHash } from "../model/hash";
 import { handleIds, handlePosition } from "../model/handles";
 import { serializeState } from "../model/parse-state";
@@ -32,11 +34,28 @@ export function basisAttr(state: AppState): string | null {
 }
 
 /**
- * The element attributes that reproduce `state`'s curve and display: `handles` in segment mode
- * or `knots` (JSON) in piecewise mode, plus `basis` and `cubic` when not the defaults.
+ * Whether the short attributes (handles or knots, basis, cubic) carry `s` (serialized): no
+ * hidden chain, obstacles, limits, figure 7, six points or interval, and handles that read back (large sums
+ * p + v past ±MAX_COORD don't) to within 1e-9. They frame the curve, not `s.view`.
+ */
+export function isPlainCurve(s: AppState): boolean {
+  if (s.chain || s.obstacles.length || s.limits.speed !== null || s.limits.acceleration !== null || s.figure7 || s.sixPoints) return false;
+  if (s.interval[0] !== 0 || s.interval[1] !== 1) return false;
+  if (s.mode !== "segment") return true;
+  const q = parseHandlesAttr(handlesAttr(s));
+  if (!q.ok) return false;
+  const back = knotsFromHandles(q.value);
+  return back.every((k, i) => (["p", "v", "a"] as const).every((f) => k[f].every((x, j) => Math.abs(x - s.knots[i][f][j]) <= 1e-9)));
+}
+
+/**
+ * The element attributes that reproduce `state`: for a plain curve (isPlainCurve) `handles` in
+ * segment mode or `knots` (JSON) in piecewise mode, plus `basis` and `cubic` when not the
+ * defaults; else `state`, the whole state as JSON (view, obstacles, limits, figure 7, interval, …).
  */
 export function elementAttributes(state: AppState): [name: string, value: string][] {
   const s = serializeState(state);
+  if (!isPlainCurve(s)) return [["state", JSON.stringify(s)]];
   const attrs: [string, string][] =
     s.mode === "segment" ? [["handles", handlesAttr(s)]] : [["knots", JSON.stringify(s.knots)]];
   const basis = basisAttr(s);

@@ -1,10 +1,11 @@
 import type { Knot, Vec2 } from "../core/index";
 import { handleIdFromLabel, handleKey } from "./handles";
+import { decodeHash } from "./hash";
 import { MAX_KNOTS } from "./limits";
 import { parseNumberInput } from "./number-input";
 import { parseKnots } from "./parse-knots";
 import { err, ok, type Result } from "./result";
-import type { Mode, ViewState } from "./state";
+import type { AppState, Mode, ViewState } from "./state";
 
 export { handleIdFromLabel, handleKey } from "./handles";
 
@@ -163,4 +164,10 @@ export function parseViewAttr(value: string): Result<ViewState> {
 /** `theme`: "light", "dark" or "auto". */
 export function parseThemeAttr(value: string): Result<Theme> {
   return oneOf("theme", ["light", "dark", "auto"], value);
+}
+
+/** `state`: a whole state as getState gives it (JSON, or a share link's hash text); messages say `state: …`. */
+export function parseStateAttr(value: string): Result<AppState> {
+  const r = decodeHash(value);
+  return r.ok ? r : err(r.error.replace(/^hash/, "state"));
 }

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { encodeHash } from "../../src/model/hash";
 import type { AppState } from "../../src/model/state";
-import { applet, getState, handleCenter, mouseDrag, settle, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, setState, settle, watchErrors } from "./helpers";
 import { fixture, pastePage, serveHtml } from "./fixtures/pages";
 
 // Sharing from the standalone page: the iframe embed (?embed#state + height message), the
@@ -153,4 +153,59 @@ test("without a clipboard, Copy link selects the link and says so", async ({ pag
   const { value, start, end } = await field.evaluate((el: HTMLInputElement) => ({ value: el.value, start: el.selectionStart, end: el.selectionEnd }));
   expect([start, end]).toEqual([0, value.length]);
   expect(value.endsWith(`#${encodeHash(state)}`)).toBe(true);
+});
+
+test("a student's figure 7 with an obstacle, [2, 4] and a zoomed view: the element snippet gives it all back", async ({ page, baseURL }) => {
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  await a.getByRole("combobox", { name: "Preset" }).selectOption("figure-7");
+  for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {
+    const f = a.getByRole("textbox", { name, exact: true });
+    await f.fill(value);
+    await f.press("Enter");
+  }
+  // Draw an obstacle with the mouse, then zoom in with Ctrl + wheel.
+  await a.getByRole("button", { name: "Draw obstacle" }).click();
+  const box = (await a.locator("canvas.scene").boundingBox())!;
+  await mouseDrag(page, { x: box.x + 40, y: box.y + 40 }, { x: box.x + 110, y: box.y + 90 });
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.keyboard.down("Control");
+  await page.mouse.wheel(0, -200);
+  await page.keyboard.up("Control");
+  await settle(page);
+  const state = await getState(page);
+  expect(state.figure7).not.toBeNull();
+  expect(state.obstacles).toHaveLength(1);
+  expect(state.interval).toEqual([2, 4]);
+
+  await page.getByRole("button", { name: "Embed" }).click();
+  const dialog = page.getByRole("dialog", { name: "Embed this applet" });
+  await expect(dialog).toContainText("The element snippet holds the whole state, this view included.");
+  const snippet = await dialog.getByRole("textbox", { name: "Element snippet" }).inputValue();
+  const watch = watchErrors(page);
+  await pastePage(page, baseURL!, snippet);
+  await settle(page);
+  expect(await getState(page)).toEqual(state);
+  watch.expectClean();
+});
+
+test("limits and handle sums past ±1e9 (each value valid): the element snippet still loads, exactly", async ({ page, baseURL }) => {
+  await page.goto("/");
+  await settle(page);
+  const s = await getState(page);
+  s.knots[0] = { ...s.knots[0], p: [9e8, -9e8], v: [6e8, -6e8] };
+  s.limits = { speed: 2.5, acceleration: 40 };
+  s.view = { xmin: -1e9, xmax: 2e9, ymin: -2e9, ymax: 1e9 };
+  expect(await setState(page, s)).toBeNull();
+  const state = await getState(page);
+  await page.getByRole("button", { name: "Embed" }).click();
+  const snippet = await page.getByRole("textbox", { name: "Element snippet" }).inputValue();
+  expect(snippet).not.toContain("handles=");
+  const watch = watchErrors(page);
+  await pastePage(page, baseURL!, snippet);
+  await settle(page);
+  await expect(applet(page).locator(".alert, [role=alert]").filter({ hasText: "Attribute" })).toHaveCount(0);
+  expect(await getState(page)).toEqual(state);
+  watch.expectClean();
 });
