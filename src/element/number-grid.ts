@@ -31,11 +31,13 @@ export class NumberGrid {
   readonly root: HTMLElement;
   private readonly table = h("table", { class: "data", tabindex: "-1" });
   private readonly error = h("div", { class: "field-error", role: "status", id: `qh-field-error-${++gridCount}` });
+  /** The message's own row, put right under the bad field's row (so it is seen where one types). */
+  private readonly errorRow = h("tr", { class: "err-row" }, [h("td", { colspan: "3" }, [this.error])]);
   private inputs: { input: HTMLInputElement; field: NumberField }[] = [];
   private structure = "";
 
   constructor(caption: string) {
-    this.root = h("div", {}, [this.table, this.error]);
+    this.root = h("div", {}, [this.table]);
     this.table.append(h("caption", { class: "sr-only", text: caption }));
   }
 
@@ -76,6 +78,7 @@ export class NumberGrid {
     }
     again.input.value = kept.text;
     if (kept.invalid !== null) again.input.setAttribute("aria-invalid", kept.invalid);
+    if (kept.invalid === "true" && this.error.textContent) this.showError(again.input, this.error.textContent);
     again.input.focus({ preventScroll: true });
     if (kept.caret !== null) again.input.setSelectionRange(kept.caret, kept.caret);
   }
@@ -100,7 +103,7 @@ export class NumberGrid {
           if (ev.key === "Escape") {
             setValue(input, format(entry.field.get()));
             input.removeAttribute("aria-invalid");
-            setText(this.error, "");
+            this.clearError();
           }
         });
         this.inputs.push(entry);
@@ -115,12 +118,25 @@ export class NumberGrid {
     if (message) {
       entry.input.setAttribute("aria-invalid", "true");
       entry.input.setAttribute("aria-describedby", this.error.id);
-      setText(this.error, message);
+      this.showError(entry.input, message);
     } else {
       entry.input.removeAttribute("aria-invalid");
-      setText(this.error, "");
+      this.clearError();
       if (final) setValue(entry.input, format(entry.field.get()));
     }
+  }
+
+  /** The message in the row under `input`'s row, scrolled into view. */
+  private showError(input: HTMLInputElement, message: string): void {
+    const row = input.closest("tr");
+    if (row && row.nextSibling !== this.errorRow) row.after(this.errorRow);
+    setText(this.error, message);
+    this.errorRow.scrollIntoView?.({ block: "nearest" });
+  }
+
+  private clearError(): void {
+    setText(this.error, "");
+    this.errorRow.remove();
   }
 }
 
