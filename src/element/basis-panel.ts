@@ -18,11 +18,14 @@ export class BasisPanel {
   private readonly plot: SizedCanvas;
   private readonly toggles: HTMLInputElement[] = [];
   private readonly caption = h("h3", { text: "Basis functions" });
+  private readonly canvas: HTMLCanvasElement;
+  /** Shown instead of an empty plot (basis="none"). */
+  private readonly empty = h("p", { class: "readout", text: "None shown: tick H0–H5 below to plot them.", hidden: true });
   /** What the canvas shows now (a key of every input of the drawing); "" = must draw. */
   private drawn = "";
 
   constructor(private readonly host: PanelHost, private readonly requestDraw: () => void) {
-    const canvas = h("canvas", { class: "plot", role: "img", "aria-label": "Quintic Hermite basis functions H0 to H5 on [0, 1]" });
+    const canvas = (this.canvas = h("canvas", { class: "plot", role: "img", "aria-label": "Quintic Hermite basis functions H0 to H5 on [0, 1]" }));
     this.plot = new SizedCanvas(canvas, () => {
       this.drawn = "";
       requestDraw();
@@ -35,7 +38,7 @@ export class BasisPanel {
       this.toggles.push(input);
       toggleRow.append(label);
     }
-    this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, canvas, toggleRow]);
+    this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, canvas, this.empty, toggleRow]);
     this.wireCursorDrag(canvas);
   }
 
@@ -52,6 +55,9 @@ export class BasisPanel {
     const s = this.host.state();
     setFlag(this.root, "hidden", !s.basis.visible);
     s.basis.quintic.forEach((on, i) => (this.toggles[i].checked = on));
+    const none = !s.basis.cubic && !s.basis.quintic.includes(true);
+    setFlag(this.canvas, "hidden", none);
+    setFlag(this.empty, "hidden", !none);
   }
 
   /**
