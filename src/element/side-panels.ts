@@ -1,5 +1,6 @@
 import type { Vec2 } from "../core/index";
 import { addSegment, removeSegment, setCubic, setMode, setMotion, spaceKnots } from "../model/commands";
+import { viewIncluding } from "../model/fit-view";
 import { setBasisVisible, BasisPanel } from "./basis-panel";
 import { CursorPanel } from "./cursor-panel";
 import { DataPanel } from "./data-panel";
@@ -42,7 +43,11 @@ export class SidePanels {
       host.commit(setMode(host.state(), layout.piecewiseToggle.checked ? "piecewise" : "segment"), "change"),
     );
     layout.motionToggle.addEventListener("change", () => host.commit(setMotion(host.state(), layout.motionToggle.checked), "change"));
-    layout.addSegment.addEventListener("click", () => !host.readonly() && host.commit(addSegment(host.state()), "change"));
+    layout.addSegment.addEventListener("click", () => {
+      if (host.readonly()) return;
+      const next = addSegment(host.state());
+      host.commit({ ...next, view: viewIncluding(next.view, next.knots.slice(-2)) }, "change");
+    });
     layout.removeSegment.addEventListener("click", () => !host.readonly() && host.commit(removeSegment(host.state()), "change"));
     layout.spacing.addEventListener("change", () => {
       const value = layout.spacing.value;

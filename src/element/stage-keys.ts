@@ -2,6 +2,7 @@ import { keyMove } from "../input/index";
 import type { CommitKind } from "../model/commit";
 import { removeKnot } from "../model/commands";
 import { removeObstacle } from "../model/motion-commands";
+import { viewFollowing } from "../model/fit-view";
 import { handleIds, handlePosition } from "../model/handles";
 import { canMove, constrainedMove, type MoveRules } from "../model/move-rules";
 import type { AppState, HandleId } from "../model/state";
@@ -58,8 +59,10 @@ export class StageKeys {
     const target = keyMove(handlePosition(s, id), ev.key, { shift: ev.shiftKey, alt: ev.altKey }, span);
     if (!target) return;
     ev.preventDefault();
-    const next = constrainedMove(s, id, target, host.rules());
-    if (!next) return;
+    const moved = constrainedMove(s, id, target, host.rules());
+    if (!moved) return;
+    // A handle walked off the canvas: the view follows it (in the same undo step).
+    const next = { ...moved, view: viewFollowing(moved.view, v, handlePosition(moved, id)) };
     host.commit(next, "change");
     host.announce(id);
     host.flush();

@@ -88,3 +88,30 @@ export function fitView(state: AppState, aspect?: number): AppState {
   const b = all.reduce((u, v) => ({ xmin: Math.min(u.xmin, v.xmin), xmax: Math.max(u.xmax, v.xmax), ymin: Math.min(u.ymin, v.ymin), ymax: Math.max(u.ymax, v.ymax) }));
   return { ...state, view: viewAround(b, aspect) };
 }
+
+/**
+ * `view` grown just enough to hold the curve through `knots` and its handles with fittedView's
+ * margin (Add segment: the new segment comes into view); `view` itself when they already fit.
+ */
+export function viewIncluding(view: ViewState, knots: readonly Knot[]): ViewState {
+  const b = fittedView(knots);
+  if (b.xmin >= view.xmin && b.xmax <= view.xmax && b.ymin >= view.ymin && b.ymax <= view.ymax) return view;
+  return { xmin: Math.min(view.xmin, b.xmin), xmax: Math.max(view.xmax, b.xmax), ymin: Math.min(view.ymin, b.ymin), ymax: Math.max(view.ymax, b.ymax) };
+}
+
+/**
+ * `view` shifted so that point `p` is inside `visible` (the rectangle on screen) by at least 5 %
+ * of its size — an arrow key walking a handle off the canvas makes the view follow; `view`
+ * itself when `p` is already well inside, or not finite.
+ */
+export function viewFollowing(view: ViewState, visible: ViewState, p: readonly [number, number]): ViewState {
+  const shift = (x: number, lo: number, hi: number): number => {
+    const m = (hi - lo) / 20;
+    return !Number.isFinite(x) ? 0 : x < lo + m ? x - lo - m : x > hi - m ? x - hi + m : 0;
+  };
+  const dx = shift(p[0], visible.xmin, visible.xmax);
+  const dy = shift(p[1], visible.ymin, visible.ymax);
+  if (dx === 0 && dy === 0) return view;
+  const [cx, cy] = [Math.max(-MAX_VIEW - view.xmin, Math.min(MAX_VIEW - view.xmax, dx)), Math.max(-MAX_VIEW - view.ymin, Math.min(MAX_VIEW - view.ymax, dy))];
+  return { xmin: view.xmin + cx, xmax: view.xmax + cx, ymin: view.ymin + cy, ymax: view.ymax + cy };
+}

@@ -2,7 +2,7 @@ import fc from "fast-check";
 import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline, type Knot } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
-import { curveView, fittedView, fitView } from "../../../src/model/fit-view";
+import { curveView, fittedView, fitView, viewFollowing, viewIncluding } from "../../../src/model/fit-view";
 import { handleIds, handlePosition } from "../../../src/model/handles";
 import { MAX_COORD, MAX_VIEW, MIN_VIEW_SPAN } from "../../../src/model/limits";
 import { PROPERTY_TIMEOUT, deepFreeze, stateArb } from "./helpers";
@@ -95,5 +95,34 @@ describe("curveView", () => {
     const all = fittedView(knots);
     expect(v.ymax - v.ymin).toBeLessThan((all.ymax - all.ymin) / 10);
     expect(all.ymax).toBeGreaterThan(500);
+  });
+});
+
+describe("viewIncluding (Add segment) and viewFollowing (arrow keys)", () => {
+  const view = { xmin: -1, xmax: 6, ymin: -4, ymax: 6 };
+  test("a view that already holds the knots is kept; else it grows to hold them all, keeping what it showed", () => {
+    const s = defaultState();
+    expect(viewIncluding(fittedView(s.knots), s.knots)).toEqual(fittedView(s.knots));
+    const far: Knot[] = [s.knots[1], { t: 2, p: [20, 1], v: [1, 0], a: [0, 0] }];
+    const v = viewIncluding(view, far);
+    expect(v.xmax).toBeGreaterThan(21);
+    expect(v.xmin).toBe(view.xmin);
+    const b = fittedView(far);
+    expect(v.xmin <= b.xmin && v.xmax >= b.xmax && v.ymin <= b.ymin && v.ymax >= b.ymax).toBe(true);
+  });
+
+  test("property: the followed point ends inside the shifted view; the size never changes", () => {
+    fc.assert(
+      fc.property(fc.double({ min: -100, max: 100, noNaN: true }), fc.double({ min: -100, max: 100, noNaN: true }), (x, y) => {
+        const v = viewFollowing(view, view, [x, y]);
+        expect(v.xmax - v.xmin).toBeCloseTo(7, 9);
+        expect(v.ymax - v.ymin).toBeCloseTo(10, 9);
+        expect(x).toBeGreaterThanOrEqual(v.xmin - 1e-9);
+        expect(x).toBeLessThanOrEqual(v.xmax + 1e-9);
+        expect(y).toBeGreaterThanOrEqual(v.ymin - 1e-9);
+        expect(y).toBeLessThanOrEqual(v.ymax + 1e-9);
+        if (x > 0 && x < 5 && y > -3 && y < 5) expect(v).toBe(view);
+      }),
+    );
   });
 });
