@@ -146,7 +146,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       (id, ev) => this.keys.onHandleKey(id, ev),
       (id) => this.setUi(withFocused(this.ui, id)),
     );
-    this.layout.stage.append(this.handles.root);
+    this.layout.stage.append(this.handles.root, this.gestures.obstacles.root);
     this.addEventListener("keydown", (ev) => this.keys.onAppletKey(ev));
     this.panels = new SidePanels(this.layout, host);
     this.panels.onRedraw(() => this.scheduler.request());
@@ -361,6 +361,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     if (ctx) {
       const vp = this.viewport();
       this.handles.follow(this.state, vp, this.config, this.midGesture ? this.gestures.dragged : null, this.ui.focused);
+      this.gestures.obstacles.sync();
       this.renderer.draw(ctx, this.scene(vp, this.ui));
     }
     this.panels.draw(!this.gestures.idle || this.player.playing);

@@ -79,7 +79,7 @@ export function buildLayout(): Layout {
   });
   const durationError = h("span", { class: "field-error", id: "duration-error", role: "status" });
   const comb = checkbox("Curvature comb");
-  const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas; select one and press Delete to remove it");
+  const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas (Enter key: one in the middle); select one and press Delete to remove it");
   drawObstacle.setAttribute("aria-pressed", "false");
   const exportPng = toolButton("Export PNG", "Save the canvas as a PNG image");
   const motionTools = h("div", { class: "group motion-tools" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);

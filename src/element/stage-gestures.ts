@@ -9,6 +9,7 @@ import { roundVecToPixel } from "../model/pixel-round";
 import type { AppState, HandleId, ObstacleState, ViewState } from "../model/state";
 import type { PickablePoint } from "../view/stage-model";
 import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
+import { ObstacleLayer } from "./obstacle-layer";
 
 /** What the canvas gestures read from and ask of the element. */
 export interface GestureHost {
@@ -58,8 +59,11 @@ export class StageGestures {
   armed = false;
   /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
   selectedObstacle: number | null = null;
+  /** The obstacles' buttons and the stage's hint (keyboard, touch). */
+  readonly obstacles: ObstacleLayer;
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
+    this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
     canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
     canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
     canvas.addEventListener("pointerup", (ev) => this.onPointer(ev, "up"));
@@ -138,7 +142,8 @@ export class StageGestures {
 
   /** Escape: cancels the gesture under way (a drag goes back to where it started); false when there is none. */
   escape(): boolean {
-    if (this.idle) return false;
+    if (this.idle && this.armed) this.toggleTool(false);
+    else if (this.idle) return false;
     this.run({ type: "escape" });
     return true;
   }
@@ -155,10 +160,12 @@ export class StageGestures {
     this.host.pointed("dragged", null);
   }
 
-  /** Turns Draw obstacle on or off (off when `allowed` is false). */
-  toggleTool(allowed: boolean): void {
+  /** Turns Draw obstacle on or off (off when `allowed` is false); from the keyboard it adds one in the middle. */
+  toggleTool(allowed: boolean, keyboard = false): void {
+    if (keyboard && allowed && !this.armed) return this.obstacles.addCentred();
     this.armed = !this.armed && allowed;
     this.onToolChange();
+    this.host.requestFrame();
   }
 
   private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {

@@ -53,7 +53,7 @@ export class Toolbar {
       l.duration.value = String(host.state().play.duration);
     });
     l.comb.addEventListener("change", () => host.commit(setComb(host.state(), l.comb.checked), "change"));
-    l.drawObstacle.addEventListener("click", () => gestures.toggleTool(!host.readonly()));
+    l.drawObstacle.addEventListener("click", (ev) => gestures.toggleTool(!host.readonly(), ev.detail === 0));
     l.exportPng.addEventListener("click", () => exportCanvasPng(l.canvas, "quintic-hermite.png"));
     this.syncPlay();
   }

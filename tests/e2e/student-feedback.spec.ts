@@ -1,5 +1,5 @@
 import { expect, test } from "@playwright/test";
-import { applet, getState, setState, settle, watchErrors } from "./helpers";
+import { applet, getState, setState, settle, watchErrors, worldToPage } from "./helpers";
 
 // Feedback a student (or a page author) can see: controls that can't act say so by being disabled; the keys keep working.
 
@@ -59,4 +59,87 @@ test("Ctrl+Z keeps working after clicking Undo until nothing is left (the focus 
   await settle(page);
   expect((await getState(page)).knots[0].v[0]).toBe(2);
   watch.expectClean();
+});
+
+for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
+  test(`a bad number in the Data panel's last row shows its message right under the field, in view (${size.width}×${size.height})`, async ({ page }) => {
+    await page.setViewportSize(size);
+    await page.goto("/");
+    await settle(page);
+    const data = applet(page).getByRole("region", { name: "Data" });
+    const before = await getState(page);
+    const field = data.getByRole("textbox", { name: "a1 y", exact: true });
+    await field.scrollIntoViewIfNeeded();
+    await field.fill("2..5");
+    await expect(field).toHaveAttribute("aria-invalid", "true");
+    const message = data.locator(".field-error");
+    await expect(message).toContainText("a1 y");
+    await expect(message).toBeInViewport();
+    const f = (await field.boundingBox())!;
+    const m = (await message.boundingBox())!;
+    expect(m.y).toBeGreaterThanOrEqual(f.y + f.height - 1);
+    expect(m.y - (f.y + f.height)).toBeLessThan(24);
+    expect((await getState(page)).knots).toEqual(before.knots);
+    // Escape puts the value back and the message goes.
+    await field.press("Escape");
+    await expect(message).toHaveCount(0);
+    expect(Number(await field.inputValue())).toBe(before.knots[1].a[1]);
+  });
+}
+
+/** Whether world point `p` is drawn inside the stage's canvas (from state.view and the canvas box). */
+async function onCanvas(page: import("@playwright/test").Page, p: readonly [number, number]): Promise<boolean> {
+  const box = (await applet(page).locator("canvas.scene").boundingBox())!;
+  const q = await worldToPage(page, p);
+  return q.x >= box.x && q.x <= box.x + box.width && q.y >= box.y && q.y <= box.y + box.height;
+}
+
+test("Add segment brings each new segment into view", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  await a.getByRole("checkbox", { name: "Piecewise" }).check();
+  for (let i = 0; i < 5; i++) {
+    await a.getByRole("button", { name: "Add segment" }).click();
+    await settle(page);
+    const s = await getState(page);
+    expect(s.knots).toHaveLength(3 + i);
+    const last = s.knots[s.knots.length - 1];
+    expect(await onCanvas(page, last.p), `knot ${s.knots.length - 1} on the canvas`).toBe(true);
+    expect(await onCanvas(page, [last.p[0] + last.v[0], last.p[1] + last.v[1]])).toBe(true);
+  }
+  // One undo takes the segment and the view change back together.
+  const before = await getState(page);
+  await page.keyboard.press("Control+z");
+  expect((await getState(page)).knots).toHaveLength(before.knots.length - 1);
+});
+
+test("arrow keys that walk q3 off the canvas make the view follow it", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const q3 = applet(page).getByRole("button", { name: /^q3[:,]/ });
+  await q3.focus();
+  const start = await getState(page);
+  for (let i = 0; i < 12; i++) await page.keyboard.press("Shift+ArrowRight");
+  await settle(page);
+  const s = await getState(page);
+  expect(s.knots[1].p[0]).toBeGreaterThan(start.view.xmax);
+  expect(await onCanvas(page, s.knots[1].p)).toBe(true);
+  expect(s.view.xmin).toBeGreaterThan(start.view.xmin);
+  expect(s.view.xmax - s.view.xmin).toBeCloseTo(start.view.xmax - start.view.xmin, 9);
+  await expect(q3).toBeFocused();
+});
+
+test('basis="none" hides the empty plot and says how to show it; ticking H2 brings the plot back', async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  await a.evaluate((el) => el.setAttribute("basis", "none"));
+  const panel = a.getByRole("region", { name: "Basis functions" });
+  await expect(panel.locator("canvas.plot")).toBeHidden();
+  await expect(panel).toContainText("None shown: tick H0–H5 below to plot them.");
+  await panel.getByRole("checkbox", { name: "H2" }).check();
+  await expect(panel.locator("canvas.plot")).toBeVisible();
+  await expect(panel.getByText("None shown")).toBeHidden();
+  expect((await getState(page)).basis.quintic).toEqual([false, false, true, false, false, false]);
 });
