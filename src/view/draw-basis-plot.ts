@@ -85,7 +85,9 @@ export function basisPlotLayout(width: number, height: number, range: ValueRange
   const w = Math.max(1, width);
   const h = Math.max(1, height);
   const column = w >= 320 ? 104 : 0;
-  const rect: PlotRect = { left: 36, top: 22, right: Math.max(37, w - 12 - column), bottom: Math.max(23, h - 22) };
+  // A header row above the plot (y 4–16) holds the segment's name and, over a narrow plot, τ, so
+  // neither covers a curve or an H label.
+  const rect: PlotRect = { left: 36, top: 34, right: Math.max(37, w - 12 - column), bottom: Math.max(35, h - 22) };
   const tau = linearMap(0, 1, rect.left, rect.right);
   const value = linearMap(range.min, range.max, rect.bottom, rect.top);
   return {
@@ -136,7 +138,7 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
   const ys = tickValues(range.min, range.max, step).map((v) => ({ v, label: formatTick(v, step), strong: Math.abs(v) < step * 1e-6 }));
   drawPlotGrid(ctx, rect, tau, value, [{ v: 0, label: "0" }, { v: 0.5, label: "0.5" }, { v: 1, label: "1" }], ys, palette);
   if (o.segmentLabel) {
-    drawLabel(ctx, o.segmentLabel, rect.left, 6, { color: palette.textMuted, halo: palette.background, font: uiFont(11), baseline: "top" });
+    drawLabel(ctx, o.segmentLabel, rect.left, 4, { color: palette.textMuted, halo: palette.background, font: uiFont(11), baseline: "top" });
   }
 
   const n = Math.max(32, Math.min(400, Math.ceil((rect.right - rect.left) / 2)));
@@ -213,15 +215,9 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
   const lineH = Math.max(11, Math.min(15, (o.height - rect.top - 6) / Math.max(1, listed.length)));
   const font = uiFont(lineH < 14 ? 11 : 12);
   const digits = step < 0.05 ? 4 : 3;
-  if (L.listInside) {
-    ctx.save();
-    ctx.globalAlpha = 0.85;
-    ctx.fillStyle = palette.background;
-    ctx.fillRect(L.listX - 4, rect.top, 100, listed.length * lineH + 6);
-    ctx.restore();
-  }
   listed.forEach((s, k) => {
     const text = `${s.name} = ${(Math.abs(s.v) < 0.5 * 10 ** -digits ? 0 : s.v).toFixed(digits)}`;
-    drawLabel(ctx, text, L.listX, rect.top + 4 + k * lineH, { color: s.color, halo: palette.background, font, baseline: "top" });
+    const inside = L.listInside;
+    drawLabel(ctx, text, inside ? rect.right : L.listX, inside ? 4 : rect.top + 4 + k * lineH, { color: s.color, halo: palette.background, font, baseline: "top", align: inside ? "right" : "left" });
   });
 }

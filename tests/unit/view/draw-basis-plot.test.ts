@@ -133,3 +133,21 @@ describe("the basis plot scales to what is shown (H2 and H3 peak near 0.017)", (
     expect(texts).toContain("H2 = 0.0173");
   });
 });
+
+describe("the basis plot's header (segment name, and τ over a narrow plot)", () => {
+  it("sits above the plot and every H label, so neither covers a curve or H0's label", () => {
+    for (const width of [300, 480]) {
+      for (const t of [0, 0.3, 1]) {
+        const { ctx, ops } = recordingCtx();
+        drawBasisPlot(ctx, { width, height: 190, palette: lightPalette, quintic: [true, true, true, true, true, true], cubic: false, t, segmentLabel: "segment 3 (knots 3–4)" });
+        const rect = basisPlotLayout(width, 190).rect;
+        const texts = ops.filter((o) => o.name === "fillText").map((o) => ({ s: String(o.args[0]), y: Number(o.args[2]) }));
+        const header = texts.filter((x) => x.s.startsWith("segment") || (width < 320 && x.s.startsWith("τ")));
+        expect(header.length).toBe(width < 320 ? 2 : 1);
+        for (const x of header) expect(x.y + 12).toBeLessThanOrEqual(rect.top - 4); // baseline top, 12 px text
+        // H labels (baseline bottom above a peak, top below a trough) start below the header.
+        for (const x of texts.filter((x) => /^H\d$/.test(x.s))) expect(x.y - 12).toBeGreaterThanOrEqual(16);
+      }
+    }
+  });
+});
