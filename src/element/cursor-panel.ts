@@ -39,6 +39,20 @@ export class CursorPanel {
 
   /** Syncs the slider range and the readouts with the state. */
   update(): void {
+    this.follow();
+    const s = this.host.state();
+    const spline = this.host.spline();
+    const [x, y] = spline.point(s.t);
+    setText(this.point, `c(t) = (${x.toFixed(3)}, ${y.toFixed(3)})`);
+    const i = spline.segmentIndex(s.t);
+    const tau = localTau(s.knots, i, s.t);
+    const hs = quinticBasis(tau);
+    const names = ["p0", "v0", "a0", "a1", "v1", "p1"];
+    setText(this.weights, hs.map((v, k) => `H${k} = ${v.toFixed(3)} (${names[k]})`).join(" · "));
+  }
+
+  /** The slider and its t alone (every frame, even mid-Play: they agree with the basis plot's τ). */
+  follow(): void {
     const s = this.host.state();
     const spline = this.host.spline();
     const m = segmentTime(s);
@@ -53,13 +67,6 @@ export class CursorPanel {
     const text = m ? `t = ${t.toFixed(3)} (τ = ${s.t.toFixed(3)})` : `t = ${s.t.toFixed(3)}`;
     setAttr(this.slider, "aria-valuetext", text);
     setText(this.value, text);
-    const [x, y] = spline.point(s.t);
-    setText(this.point, `c(t) = (${x.toFixed(3)}, ${y.toFixed(3)})`);
-    const i = spline.segmentIndex(s.t);
-    const tau = localTau(s.knots, i, s.t);
-    const hs = quinticBasis(tau);
-    const names = ["p0", "v0", "a0", "a1", "v1", "p1"];
-    setText(this.weights, hs.map((v, k) => `H${k} = ${v.toFixed(3)} (${names[k]})`).join(" · "));
   }
 }
 

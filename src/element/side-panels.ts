@@ -142,6 +142,7 @@ export class SidePanels {
     setFlag(this.motion.root, "hidden", !s.motion);
     LEGEND_TEXT[s.figure7 && s.mode === "segment" ? "figure7" : s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
+    this.cursor.follow();
     const now = performance.now();
     const wait = live ? LIVE_READOUT_MS - (now - this.lastLive) : 0;
     if (live && wait <= 0) this.lastLive = now;

@@ -143,3 +143,21 @@ test('basis="none" hides the empty plot and says how to show it; ticking H2 brin
   await expect(panel.getByText("None shown")).toBeHidden();
   expect((await getState(page)).basis.quintic).toEqual([false, false, true, false, false, false]);
 });
+
+test("during Play the t slider keeps up with the cursor the basis plot draws (within one slider step)", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  await a.getByRole("button", { name: "Play" }).click();
+  const seen: number[] = [];
+  for (let k = 0; k < 12; k++) {
+    const { slider, step, t } = await a.evaluate((el) => {
+      const input = el.shadowRoot!.querySelector('input[type="range"][aria-label="t"]') as HTMLInputElement;
+      return { slider: Number(input.value), step: Number(input.step), t: (el as unknown as { getState(): { t: number } }).getState().t };
+    });
+    expect(Math.abs(slider - t), `slider ${slider} vs t ${t}`).toBeLessThanOrEqual(step / 2 + 1e-9);
+    seen.push(t);
+    await page.waitForTimeout(120);
+  }
+  expect(new Set(seen).size).toBeGreaterThan(3); // it was playing
+});
