@@ -57,7 +57,7 @@ export interface QuinticHermiteAppletEventMap extends HTMLElementEventMap {
 
 /**
  * <quintic-hermite-applet>. Attributes (all optional, live): handles, knots, mode, basis, cubic,
- * readonly, locked, controls, view, theme. A bad attribute value shows a message inside the
+ * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON). A bad attribute value shows a message inside the
  * element (role="alert") and that attribute keeps its default.
  */
 export declare class QuinticHermiteApplet extends HTMLElement {
