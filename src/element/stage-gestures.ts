@@ -274,7 +274,8 @@ export class StageGestures {
         host.requestFrame();
         break;
       case "obstacle-drawn":
-        this.addDrawn(rectOf(toWorld(vp, effect.from), toWorld(vp, effect.to)));
+        // Corners rounded to one pixel's worth, like a dragged handle.
+        this.addDrawn(rectOf(roundVecToPixel(toWorld(vp, effect.from), vp.scale), roundVecToPixel(toWorld(vp, effect.to), vp.scale)));
         break;
       case "obstacle-move":
         host.commit(moveObstacle(host.state(), effect.index, effect.dx / vp.scale, -effect.dy / vp.scale), "input");

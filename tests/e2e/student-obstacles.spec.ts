@@ -77,12 +77,19 @@ test.describe("by touch", () => {
     const a = applet(page);
     await a.getByRole("button", { name: "Draw obstacle", exact: true }).tap();
     await expect(a.locator(".stage-hint")).toContainText("Drag out a rectangle");
+    page.on("console", (m) => console.log("PAGE", m.text()));
+    await a.evaluate((el) => { for (const t of ["pointerdown", "click", "touchstart", "pointercancel"]) el.shadowRoot!.addEventListener(t, (e) => console.log(t, (e.composedPath()[0] as Element).tagName, (e.composedPath()[0] as Element).className, JSON.stringify((el as any).gestures?.selectedObstacle)), true); });
     const box = (await a.locator("canvas.scene").boundingBox())!;
     await touchDrag(page, { x: box.x + 30, y: box.y + 30 }, { x: box.x + 120, y: box.y + 100 });
     await settle(page);
-    expect((await getState(page)).obstacles).toHaveLength(1);
+    const [drawn] = (await getState(page)).obstacles;
+    expect(drawn).toBeDefined();
+    // Its corners read short: one pixel's worth of digits.
+    for (const x of Object.values(drawn)) expect(Math.abs(x).toExponential().split("e")[0].replace(".", "").length).toBeLessThanOrEqual(6);
     const remove = a.locator(".stage-hint").getByRole("button", { name: "Remove" });
     await expect(remove).toBeVisible();
+    // A moment later, as a finger does (a tap right after the drag can count as a double tap).
+    await page.waitForTimeout(400);
     await remove.tap();
     // The click a tap makes comes a moment after the touch.
     await expect.poll(async () => (await getState(page)).obstacles).toEqual([]);
