@@ -148,6 +148,9 @@ test("during Play the t slider keeps up with the cursor the basis plot draws (wi
   await page.goto("/");
   await settle(page);
   const a = applet(page);
+  // A long, looping run, so it is still playing however slowly the machine samples it.
+  const s0 = await getState(page);
+  expect(await setState(page, { ...s0, play: { duration: 30, loop: true } })).toBeNull();
   await a.getByRole("button", { name: "Play" }).click();
   const seen: number[] = [];
   for (let k = 0; k < 12; k++) {

@@ -77,8 +77,6 @@ test.describe("by touch", () => {
     const a = applet(page);
     await a.getByRole("button", { name: "Draw obstacle", exact: true }).tap();
     await expect(a.locator(".stage-hint")).toContainText("Drag out a rectangle");
-    page.on("console", (m) => console.log("PAGE", m.text()));
-    await a.evaluate((el) => { for (const t of ["pointerdown", "click", "touchstart", "pointercancel"]) el.shadowRoot!.addEventListener(t, (e) => console.log(t, (e.composedPath()[0] as Element).tagName, (e.composedPath()[0] as Element).className, JSON.stringify((el as any).gestures?.selectedObstacle)), true); });
     const box = (await a.locator("canvas.scene").boundingBox())!;
     await touchDrag(page, { x: box.x + 30, y: box.y + 30 }, { x: box.x + 120, y: box.y + 100 });
     await settle(page);
