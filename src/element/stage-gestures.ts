@@ -5,9 +5,11 @@ import type { CommitKind } from "../model/commit";
 import { addObstacle, appendKnotAt, moveObstacle, obstacleAt, splitSegment } from "../model/commands";
 import { handleKey } from "../model/handles";
 import { constrainedMove, type MoveRules } from "../model/move-rules";
+import { roundVecToPixel } from "../model/pixel-round";
 import type { AppState, HandleId, ObstacleState, ViewState } from "../model/state";
 import type { PickablePoint } from "../view/stage-model";
 import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
+import { ObstacleLayer } from "./obstacle-layer";
 
 /** What the canvas gestures read from and ask of the element. */
 export interface GestureHost {
@@ -57,8 +59,11 @@ export class StageGestures {
   armed = false;
   /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
   selectedObstacle: number | null = null;
+  /** The obstacles' buttons and the stage's hint (keyboard, touch). */
+  readonly obstacles: ObstacleLayer;
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
+    this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
     canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
     canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
     canvas.addEventListener("pointerup", (ev) => this.onPointer(ev, "up"));
@@ -137,7 +142,8 @@ export class StageGestures {
 
   /** Escape: cancels the gesture under way (a drag goes back to where it started); false when there is none. */
   escape(): boolean {
-    if (this.idle) return false;
+    if (this.idle && this.armed) this.toggleTool(false);
+    else if (this.idle) return false;
     this.run({ type: "escape" });
     return true;
   }
@@ -154,10 +160,12 @@ export class StageGestures {
     this.host.pointed("dragged", null);
   }
 
-  /** Turns Draw obstacle on or off (off when `allowed` is false). */
-  toggleTool(allowed: boolean): void {
+  /** Turns Draw obstacle on or off (off when `allowed` is false); from the keyboard it adds one in the middle. */
+  toggleTool(allowed: boolean, keyboard = false): void {
+    if (keyboard && allowed && !this.armed) return this.obstacles.addCentred();
     this.armed = !this.armed && allowed;
     this.onToolChange();
+    this.host.requestFrame();
   }
 
   private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
@@ -232,7 +240,8 @@ export class StageGestures {
         host.focusHandle(effect.id);
         break;
       case "drag": {
-        const next = constrainedMove(host.state(), effect.id, toWorld(vp, effect.handleScreen), host.rules());
+        // Rounded to one pixel's worth (≤ 6 significant digits): short numbers, no visible jump.
+        const next = constrainedMove(host.state(), effect.id, toWorld(vp, effect.handleScreen), host.rules(), (v) => roundVecToPixel(v, vp.scale));
         if (next) host.commit(next, "input");
         break;
       }
@@ -265,7 +274,8 @@ export class StageGestures {
         host.requestFrame();
         break;
       case "obstacle-drawn":
-        this.addDrawn(rectOf(toWorld(vp, effect.from), toWorld(vp, effect.to)));
+        // Corners rounded to one pixel's worth, like a dragged handle.
+        this.addDrawn(rectOf(roundVecToPixel(toWorld(vp, effect.from), vp.scale), roundVecToPixel(toWorld(vp, effect.to), vp.scale)));
         break;
       case "obstacle-move":
         host.commit(moveObstacle(host.state(), effect.index, effect.dx / vp.scale, -effect.dy / vp.scale), "input");
