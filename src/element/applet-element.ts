@@ -26,6 +26,7 @@ import { AttributeConfig, OBSERVED_ATTRIBUTES } from "./attribute-config";
 import { StageRenderer } from "./stage-renderer";
 import { StageGestures } from "./stage-gestures";
 import { StageKeys } from "./stage-keys";
+import { StageScroll } from "./stage-scroll";
 import { Toolbar } from "./toolbar";
 import { ThemeColors } from "./theme";
 import { CurveCache } from "./curve-cache";
@@ -63,6 +64,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly overlays = new SceneOverlays();
   private readonly gestures: StageGestures;
   private readonly keys: StageKeys;
+  private readonly pageScroll: StageScroll;
   private readonly toolbar: Toolbar;
   private readonly player: Player;
   private readonly config: AttributeConfig;
@@ -122,7 +124,7 @@ export class QuinticHermiteApplet extends HTMLElement {
         mark: (op) => this.mark(op),
         pointed: (kind, id) => this.setUi(kind === "hovered" ? withHovered(this.ui, id) : withDragged(this.ui, id)),
         focusStage: () => !this.matches(":focus-within") && this.layout.stage.focus({ preventScroll: true }),
-        hasFocus: () => this.matches(":focus-within"),
+        wheelHint: () => this.pageScroll.hint(),
         requestFrame: () => this.scheduler.request(),
         gestureEnded: () => {
           this.scheduler.flush();
@@ -131,6 +133,11 @@ export class QuinticHermiteApplet extends HTMLElement {
       },
       () => this.toolbar.syncTool(),
     );
+    this.pageScroll = new StageScroll(this.layout.stage, this.layout.canvas, {
+      viewport: () => this.viewport(),
+      setView: (view) => this.setViewSilently(view),
+      grabs: (at) => this.gestures.grabs(at),
+    });
     this.keys = new StageKeys(
       {
         ...common,

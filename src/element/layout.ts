@@ -24,6 +24,9 @@ export interface Layout {
   comb: HTMLInputElement;
   drawObstacle: HTMLButtonElement;
   exportPng: HTMLButtonElement;
+  /** "More": opens the motion tools as a menu where the toolbar is narrow (see Toolbar). */
+  more: HTMLButtonElement;
+  motionTools: HTMLElement;
   main: HTMLElement;
   stage: HTMLElement;
   canvas: HTMLCanvasElement;
@@ -82,12 +85,17 @@ export function buildLayout(): Layout {
   const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas; select one and press Delete to remove it");
   drawObstacle.setAttribute("aria-pressed", "false");
   const exportPng = toolButton("Export PNG", "Save the canvas as a PNG image");
-  const motionTools = h("div", { class: "group motion-tools" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);
+  const more = toolButton("More", "Play, Loop, Duration, Curvature comb, Draw obstacle, Export PNG");
+  more.classList.add("more");
+  more.setAttribute("aria-haspopup", "true");
+  more.setAttribute("aria-expanded", "false");
+  more.setAttribute("aria-controls", "motion-tools");
+  const motionTools = h("div", { class: "group motion-tools", id: "motion-tools", role: "group", "aria-label": "More controls" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
     h("div", { class: "group" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
     h("div", { class: "spacer" }),
-    h("div", { class: "group history" }, [undo, redo, fit]),
+    h("div", { class: "group history" }, [undo, redo, fit, more]),
     motionTools,
   ]);
   const canvas = h("canvas", { class: "scene", role: "img", "aria-label": "Quintic Hermite curve with its handles" });
@@ -119,6 +127,8 @@ export function buildLayout(): Layout {
     comb: comb.input,
     drawObstacle,
     exportPng,
+    more,
+    motionTools,
     main,
     stage,
     canvas,

@@ -6,6 +6,7 @@ import { ExercisesPanel } from "./exercises-panel";
 import { FormulaPanel } from "./formula-panel";
 import { MotionPanel } from "./motion-panel";
 import { buildLegend, LEGEND_TEXT } from "./legend";
+import { fold, Folds } from "./fold";
 import { setFlag, setText } from "../dom/elements";
 import type { Layout } from "./layout";
 import type { PanelHost } from "./panel-host";
@@ -25,6 +26,8 @@ export class SidePanels {
   private readonly exercises: ExercisesPanel;
   private readonly motion: MotionPanel;
   private readonly legend = buildLegend();
+  private readonly motionFold: HTMLDetailsElement;
+  private readonly folds: Folds;
 
   constructor(private readonly layout: Layout, private readonly host: PanelHost) {
     this.basis = new BasisPanel(host, () => this.redraw());
@@ -33,8 +36,18 @@ export class SidePanels {
     this.formula = new FormulaPanel(host);
     this.exercises = new ExercisesPanel(host);
     this.motion = new MotionPanel(host, () => this.redraw());
-    layout.side.append(this.legend.root, this.basis.root, this.cursor.root, this.motion.root, this.data.root, this.formula.root);
-    layout.side.append(this.exercises.root);
+    // Collapsible sections, so the column is one screen, not 3,500 px: the plots open, the rest closed.
+    this.motionFold = fold("Motion", [this.motion.root], true);
+    const folds = [
+      fold("Basis functions", [this.legend.root, this.basis.root], true),
+      fold("Cursor", [this.cursor.root], true),
+      this.motionFold,
+      fold("Data", [this.data.root], false),
+      fold("Power form", [this.formula.root], false),
+      fold("Exercises", [this.exercises.root], false),
+    ];
+    layout.side.append(...folds);
+    this.folds = new Folds(folds, layout.side);
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
     layout.piecewiseToggle.addEventListener("change", () =>
@@ -71,6 +84,7 @@ export class SidePanels {
   }
 
   connect(): void {
+    this.folds.restore();
     this.basis.connect();
     this.motion.connect();
     if (typeof IntersectionObserver === "undefined" || this.observer) return;
@@ -125,6 +139,7 @@ export class SidePanels {
     setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
     // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).
     setFlag(this.motion.root, "hidden", !s.motion);
+    setFlag(this.motionFold, "hidden", !s.motion);
     LEGEND_TEXT[s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
     const now = performance.now();

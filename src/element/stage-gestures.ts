@@ -29,8 +29,6 @@ export interface GestureHost {
   focusHandle(id: HandleId): void;
   /** Gives the stage the focus unless something in the applet has it. */
   focusStage(): void;
-  /** Whether something in the applet has the focus. */
-  hasFocus(): boolean;
   requestFrame(): void;
   /** A gesture ended: bring canvas and handle buttons up to date now. */
   gestureEnded(): void;
@@ -38,6 +36,8 @@ export interface GestureHost {
   say(message: string): void;
   /** Speaks where handle `id` now is. */
   announce(id: HandleId): void;
+  /** A plain wheel over the canvas scrolled the page: hint that Ctrl/⌘ + wheel zooms. */
+  wheelHint(): void;
 }
 
 /**
@@ -151,6 +151,14 @@ export class StageGestures {
     this.host.pointed("dragged", null);
   }
 
+  /** Whether a press at this client point would move something (a handle, an obstacle, or draw one): a touch there must not scroll the page. */
+  grabs(at: { clientX: number; clientY: number }): boolean {
+    if (this.armed || this.machine.kind !== "idle") return true;
+    const pos = this.host.pointer(at);
+    if (hitTest(this.host.pickable(), pos)) return true;
+    return !this.host.rules().readonly && obstacleAt(this.host.state(), toWorld(this.host.viewport(), pos)) !== null;
+  }
+
   /** Turns Draw obstacle on or off (off when `allowed` is false). */
   toggleTool(allowed: boolean): void {
     this.armed = !this.armed && allowed;
@@ -197,7 +205,7 @@ export class StageGestures {
   }
 
   private onWheel(ev: WheelEvent): void {
-    if (!shouldZoom(this.host.hasFocus(), ev.ctrlKey)) return;
+    if (!shouldZoom(ev.ctrlKey, ev.metaKey)) return void (ev.deltaY !== 0 && this.host.wheelHint());
     ev.preventDefault();
     const factor = wheelZoomFactor(ev.deltaY, ev.deltaMode as 0 | 1 | 2, ev.ctrlKey);
     this.host.setView(zoomView(this.host.viewport(), factor, this.host.pointer(ev)));

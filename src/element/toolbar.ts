@@ -55,6 +55,16 @@ export class Toolbar {
     l.comb.addEventListener("change", () => host.commit(setComb(host.state(), l.comb.checked), "change"));
     l.drawObstacle.addEventListener("click", () => gestures.toggleTool(!host.readonly()));
     l.exportPng.addEventListener("click", () => exportCanvasPng(l.canvas, "quintic-hermite.png"));
+    l.more.addEventListener("click", () => this.openMore(l.more.getAttribute("aria-expanded") !== "true"));
+    l.motionTools.addEventListener("keydown", (ev) => {
+      if (ev.key !== "Escape" || l.more.getAttribute("aria-expanded") !== "true") return;
+      ev.stopPropagation();
+      this.openMore(false);
+      l.more.focus();
+    });
+    l.toolbar.addEventListener("focusout", (ev) => {
+      if (!l.toolbar.contains(ev.relatedTarget as Node | null)) this.openMore(false);
+    });
     this.syncPlay();
   }
 
@@ -79,6 +89,17 @@ export class Toolbar {
     setText(l.durationError, "");
     this.host.commit(setPlay(this.host.state(), { duration: r.value }), "change");
     input.value = String(this.host.state().play.duration);
+  }
+
+  /**
+   * Opens or closes the More menu: where the toolbar is narrow (a container query hides the
+   * motion tools there), it shows them below the row, and its first control takes the focus.
+   */
+  private openMore(open: boolean): void {
+    const l = this.layout;
+    l.more.setAttribute("aria-expanded", String(open));
+    l.toolbar.classList.toggle("more-open", open);
+    if (open) l.play.focus();
   }
 
   /** Undo and Redo, Loop, Duration and the comb follow the state. */

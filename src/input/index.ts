@@ -16,3 +16,4 @@ export { WHEEL_ZOOM_MAX, WHEEL_ZOOM_RATE, shouldZoom, wheelZoomFactor } from "./
 export { nearestT, type NearestT } from "./nearest-t";
 export { obstacleDraft, type ObstacleGesture } from "./obstacle-gestures";
 export { doubleClickAction, type DoubleClickAction, type DoubleClickCurve } from "./double-click";
+export { KEY_PAN_SHARE, KEY_ZOOM, viewKeyAction, type ViewKeyAction } from "./view-keys";

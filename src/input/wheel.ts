@@ -25,9 +25,9 @@ export function wheelZoomFactor(deltaY: number, deltaMode: 0 | 1 | 2, ctrlKey = 
 }
 
 /**
- * Whether a wheel event zooms the view (and should be preventDefault-ed): only while the
- * applet has focus, or with Ctrl held, so a course page scrolls past an unfocused applet.
+ * Whether a wheel event zooms the view (and should be preventDefault-ed): only with Ctrl or ⌘
+ * held (a trackpad pinch arrives with Ctrl), as map embeds do; a plain wheel scrolls the page.
  */
-export function shouldZoom(hasFocus: boolean, ctrlKey: boolean): boolean {
-  return hasFocus || ctrlKey;
+export function shouldZoom(ctrlKey: boolean, metaKey = false): boolean {
+  return ctrlKey || metaKey;
 }

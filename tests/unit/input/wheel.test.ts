@@ -38,7 +38,7 @@ describe("wheelZoomFactor", () => {
 });
 
 describe("shouldZoom", () => {
-  it("zooms only with focus or Ctrl", () => {
+  it("zooms only with Ctrl or ⌘: a plain wheel scrolls the page, focused or not", () => {
     expect(shouldZoom(false, false)).toBe(false);
     expect(shouldZoom(true, false)).toBe(true);
     expect(shouldZoom(false, true)).toBe(true);
