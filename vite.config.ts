@@ -21,7 +21,7 @@ function devElementModule(): Plugin {
 }
 
 // One `vite build` makes all of dist/: the standalone page (index.html, ?embed for iframes), the
-// demo course page (demo.html) and then, via vite.lib.config.ts, the single-file element
+// demo course page (demo.html), the lesson (lesson.html; public/ is copied as it is) and then, via vite.lib.config.ts, the single-file element
 // dist/quintic-hermite-applet.js with its typings.
 export default defineConfig({
   base: "./",
@@ -32,6 +32,7 @@ export default defineConfig({
       input: {
         index: resolve(root, "index.html"),
         demo: resolve(root, "demo.html"),
+        lesson: resolve(root, "lesson.html"),
       },
     },
   },

@@ -6,7 +6,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { parseState } from "../../src/model/parse-state";
 import type { AppState } from "../../src/model/state";
-import { applet, getState, handleCenter, mouseDrag, setState, settle, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, setState, settle, watchErrors, openSections } from "./helpers";
 
 const ORIGIN = `http://127.0.0.1:${process.env.E2E_PORT || 4179}`;
 
@@ -59,6 +59,7 @@ test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await expect(applet(page)).toBeVisible();
   await settle(page);
+  await openSections(page);
 });
 
 // ——— setState with garbage ———
@@ -434,7 +435,8 @@ test("the demo page (if built) makes no request beyond its own files", async ({ 
   await page.keyboard.press("ArrowUp");
   await page.waitForTimeout(200);
   for (const u of requests) expect(u.startsWith(`${ORIGIN}/`) || u.startsWith("data:"), `request: ${u}`).toBe(true);
-  expect(requests.slice(atLoad), "no request after load").toEqual([]);
+  // The browser fetches the page's own icon (public/favicon.svg) when it likes, often late.
+  expect(requests.slice(atLoad).filter((u) => u !== `${ORIGIN}/favicon.svg`), "no request after load").toEqual([]);
   watch.expectClean();
   await context.close();
 });
