@@ -27,6 +27,7 @@ import { StageRenderer } from "./stage-renderer";
 import { StageGestures } from "./stage-gestures";
 import { StageKeys } from "./stage-keys";
 import { StageScroll } from "./stage-scroll";
+import { whenNear } from "./near-viewport";
 import { Toolbar } from "./toolbar";
 import { ThemeColors } from "./theme";
 import { CurveCache } from "./curve-cache";
@@ -75,6 +76,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly curves = new CurveCache();
   private readonly colors: ThemeColors;
   private fitPending = true;
+  private cancelStart = (): void => undefined;
 
   constructor() {
     super();
@@ -178,16 +180,20 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   connectedCallback(): void {
+    this.scheduler.pause();
     this.colors.connect();
     this.applyTheme();
-    this.panels.connect();
-    this.stage.connect();
-    this.gestures.connect();
-    this.scheduler.resume();
-    this.scheduler.request();
+    this.cancelStart = whenNear(this, () => {
+      this.panels.connect();
+      this.stage.connect();
+      this.gestures.connect();
+      this.scheduler.resume();
+      this.scheduler.request();
+    });
   }
 
   disconnectedCallback(): void {
+    this.cancelStart();
     this.stage.disconnect();
     this.gestures.disconnect();
     this.panels.disconnect();
@@ -270,7 +276,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   /** State replacement for attribute handling: no history, no event. */
   private replaceState(next: AppState, opts: { fit?: boolean } = {}): void {
     this.endGesture();
-    if (opts.fit) this.fitPending = true;
+    if (opts.fit !== undefined) this.fitPending = opts.fit;
     this.state = next;
     this.history.reset(next);
     if (this.fitPending && this.stage.width > 0) this.fitNow("silent");
