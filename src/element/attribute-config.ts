@@ -28,7 +28,7 @@ export const OBSERVED_ATTRIBUTES = ["handles", "knots", "mode", "basis", "cubic"
 export interface AttributeHost {
   /** The current state (read only). */
   state(): AppState;
-  /** Replaces the state: no undo step, no event; `fit` re-frames the view on it. */
+  /** Replaces the state: no undo step, no event; `fit` re-frames the view on it (false: the view stays as given, even at start-up). */
   replace(next: AppState, opts?: { fit?: boolean }): void;
   /** Theme and options changed: restyle and redraw. */
   optionsChanged(): void;
@@ -51,7 +51,8 @@ export class AttributeConfig {
   readonly: boolean = false;
   locked = new Set<string>();
   controls: ControlsMode = "full";
-  theme: Theme = "auto";
+  /** The `theme` attribute; null (absent or bad): follow the host page's color-scheme. */
+  theme: Theme | null = null;
   private readonly errors = new Map<string, string>();
 
   constructor(private readonly host: AttributeHost, private readonly alert: HTMLElement) {}
@@ -77,7 +78,7 @@ export class AttributeConfig {
         break;
       case "basis": {
         const quintic = this.read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
-        this.host.replace(setBasis(s, { quintic }));
+        this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) })); // "none": no plot
         break;
       }
       case "cubic":
@@ -85,7 +86,8 @@ export class AttributeConfig {
         break;
       case "view": {
         const view = this.read(name, value, parseViewAttr);
-        if (view) this.host.replace(setView(s, view));
+        // The view the page asks for is the view shown: no fit at start-up either.
+        if (view) this.host.replace(setView(s, view), { fit: false });
         else this.host.replace(s, { fit: true });
         break;
       }
@@ -102,7 +104,7 @@ export class AttributeConfig {
         this.host.optionsChanged();
         break;
       case "theme":
-        this.theme = this.read(name, value, parseThemeAttr) ?? "auto";
+        this.theme = this.read(name, value, parseThemeAttr);
         this.host.optionsChanged();
         break;
     }

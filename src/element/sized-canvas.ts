@@ -16,20 +16,28 @@ export class SizedCanvas {
     if (this.observer) return;
     this.observer = new ResizeObserver(() => this.measure());
     this.observer.observe(this.canvas);
+    // A deck rescales its slides on a window resize: the box stays, its on-screen scale changes.
+    globalThis.addEventListener?.("resize", this.remeasure);
     this.measure();
   }
+
+  private readonly remeasure = (): void => this.measure();
 
   /** Stops observing; call when the element is disconnected. */
   disconnect(): void {
     this.observer?.disconnect();
     this.observer = null;
+    globalThis.removeEventListener?.("resize", this.remeasure);
   }
 
   /** Re-reads the CSS size and device pixel ratio; resizes the backing store when they changed. */
   measure(): void {
     const w = this.canvas.clientWidth;
     const h = this.canvas.clientHeight;
-    const dpr = Math.min(4, Math.max(1, globalThis.devicePixelRatio || 1));
+    // Crisp at the on-screen scale: a slide scaled up by a CSS transform or zoom needs more pixels.
+    const shown = this.canvas.getBoundingClientRect().width;
+    const scale = w > 0 && shown > 0 ? shown / w : 1;
+    const dpr = Math.min(4, Math.max(1, (globalThis.devicePixelRatio || 1) * Math.max(1, scale)));
     if (w === this.width && h === this.height && dpr === this.dpr) return;
     this.width = w;
     this.height = h;

@@ -9,7 +9,7 @@ import type { Theme } from "../model/attributes";
 export class ThemeColors {
   private query: MediaQueryList | null = null;
 
-  constructor(private readonly root: HTMLElement, private readonly theme: () => Theme, private readonly onChange: () => void) {}
+  constructor(private readonly root: HTMLElement, private readonly theme: () => Theme | null, private readonly onChange: () => void) {}
 
   /** Starts following the system scheme and applies the colours. */
   connect(): void {
@@ -24,9 +24,12 @@ export class ThemeColors {
     this.query = null;
   }
 
-  /** Whether the dark palette is in use. */
+  /**
+   * Whether the dark palette is in use. No `theme` attribute: the host page's own colour scheme
+   * decides (see pageTheme), so a light course page gets a light applet whatever the OS says.
+   */
   get dark(): boolean {
-    const theme = this.theme();
+    const theme = this.theme() ?? pageTheme(this.root);
     return theme === "dark" || (theme === "auto" && !!this.query?.matches);
   }
 
@@ -58,4 +61,17 @@ export class ThemeColors {
     };
     for (const [k, v] of Object.entries(vars)) this.root.style.setProperty(k, v);
   }
+}
+
+/**
+ * The theme the page asks for at `el`: its computed `color-scheme`, else its
+ * `<meta name="color-scheme">`, else light (what a browser shows a page that says nothing).
+ * "light" or "dark" alone, or "auto" when the page offers both (it follows the system).
+ */
+export function pageTheme(el: Element): Theme {
+  const css = el.isConnected ? getComputedStyle(el).colorScheme : "";
+  const said = /light|dark/.test(css) ? css : (document.querySelector<HTMLMetaElement>('meta[name="color-scheme"]')?.content ?? "");
+  const light = /light/.test(said);
+  const dark = /dark/.test(said);
+  return dark ? (light ? "auto" : "dark") : "light";
 }
