@@ -153,7 +153,9 @@ export class StageGestures {
 
   /** Whether a press at this client point would move something (a handle, an obstacle, or draw one): a touch there must not scroll the page. */
   grabs(at: { clientX: number; clientY: number }): boolean {
-    if (this.armed || this.machine.kind !== "idle") return true;
+    // The pointerdown comes first: a press on empty canvas ("pointing" at nothing) still lets the page scroll.
+    const m = this.machine;
+    if (this.armed || (m.kind !== "idle" && m.kind !== "panning" && !(m.kind === "pointing" && m.hit === null))) return true;
     const pos = this.host.pointer(at);
     if (hitTest(this.host.pickable(), pos)) return true;
     return !this.host.rules().readonly && obstacleAt(this.host.state(), toWorld(this.host.viewport(), pos)) !== null;

@@ -17,7 +17,8 @@ export interface PinchPointer {
  * - `idle`: no button down (or the gesture was ended by Escape; its pointer is then ignored).
  * - `pointing`: pressed, not yet moved beyond the click distance; `hit` is the handle or null.
  * - `dragging`: a handle follows the pointer: handleStart + (pointer − start).
- * - `panning`: the view follows the pointer; `last` is where the last pan left off.
+ * - `panning`: the view follows the pointer (a mouse or pen on empty space, or the finger left
+ *   of a pinch: one finger alone scrolls the page); `last` is where the last pan left off.
  * - `pinching`: two touch pointers that went down on empty space zoom (and pan) the view.
  * - `drawing`: Draw obstacle is armed and the press began on empty canvas: the rectangle from
  *   `start` to `end` follows the pointer (see obstacle-gestures.ts).
@@ -127,6 +128,8 @@ function stepPointing(s: Pointing, ev: InputEvent): StepResult {
       const limit = CLICK_DISTANCE[s.pointerType];
       if (dx * dx + dy * dy <= limit * limit) return same(s);
       if (s.hit === null) {
+        // One finger on empty space leaves the page to scroll (touch-action lets it); two fingers pan.
+        if (s.pointerType === "touch") return { state: { ...s, start: ev.pos, handleStart: ev.pos }, effects: [] };
         return {
           state: { kind: "panning", pointerId: s.pointerId, pointerType: s.pointerType, last: ev.pos },
           effects: [{ type: "cursor", cursor: "move" }, { type: "pan", dx, dy }],

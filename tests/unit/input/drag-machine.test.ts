@@ -248,10 +248,13 @@ describe("pinch", () => {
     expect(product).toBeCloseTo(Math.hypot(80, 80) / 100, 12);
   });
 
-  it("can start from a panning finger, and lifting one finger continues panning", () => {
-    const r = run([t([0, 0], 1), move([20, 0], 1), t([100, 0], 2), up([100, 0], 2)]);
-    expect(r.state).toMatchObject({ kind: "panning", pointerId: 1, last: [20, 0] });
-    const after = run([move([30, 5], 1), up([30, 5], 1)], r.state);
+  it("one finger on empty space never pans (the page scrolls); a pinch from it, less one finger, pans", () => {
+    const one = run([t([0, 0], 1), move([20, 0], 1), move([40, 30], 1)]);
+    expect(one.state.kind).toBe("pointing");
+    expect(ofType(one.effects, "pan")).toEqual([]);
+    const r = run([t([100, 0], 2), up([100, 0], 2)], one.state);
+    expect(r.state).toMatchObject({ kind: "panning", pointerId: 1, last: [40, 30] });
+    const after = run([move([50, 35], 1), up([50, 35], 1)], r.state);
     expect(ofType(after.effects, "pan")).toEqual([{ type: "pan", dx: 10, dy: 5 }]);
     expect(after.state).toEqual(IDLE);
   });
