@@ -1,6 +1,6 @@
 import { expect, test } from "@playwright/test";
 import { QuinticSpline } from "../../src/core/index";
-import { applet, getState, handleCenter, mouseDrag, setState, settle, touchDrag, watchErrors, worldToPage } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, setState, settle, touchDrag, watchErrors, worldToPage, openSections } from "./helpers";
 
 const close = (a: number, b: number, tol = 1e-6) => Math.abs(a - b) <= tol;
 
@@ -8,6 +8,7 @@ test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await expect(applet(page)).toBeVisible();
   await settle(page);
+  await openSections(page);
 });
 
 test("dragging q0 with the mouse carries q1 and q2 (v0 and a0 unchanged)", async ({ page }) => {
@@ -261,8 +262,10 @@ test("where a zero acceleration puts q5 on q3, a press picks up the position q3"
 });
 
 test("mid-drag the readouts follow the handle, also when the pointer holds still", async ({ page }) => {
-  const q3 = await handleCenter(page, "q3");
   const p1x = page.getByRole("textbox", { name: "p1 x" });
+  // In view: a readout scrolled out of sight waits for the drag's end (by design).
+  await p1x.scrollIntoViewIfNeeded();
+  const q3 = await handleCenter(page, "q3");
   await page.mouse.move(q3.x, q3.y);
   await page.mouse.down();
   await page.mouse.move(q3.x + 40, q3.y - 20, { steps: 5 });

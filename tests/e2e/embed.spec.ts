@@ -1,6 +1,6 @@
 import { expect, test, type Page } from "@playwright/test";
 import { knotsFromHandles } from "../../src/core/index";
-import { getState, handleCenter, mouseDrag, setState, settle, watchErrors } from "./helpers";
+import { getState, handleCenter, mouseDrag, openSections, setState, settle, watchErrors } from "./helpers";
 import { expectDrawn, pastePage, recordRequests, STRICT_CSP } from "./fixtures/pages";
 
 // An instructor's course page (demo.html): two differently configured applets, loaded from the
@@ -64,6 +64,10 @@ test("attributes change the applet live", async ({ page }) => {
   expect((await getState(page, SEG)).basis.quintic).toEqual([false, true, true, false, false, false]);
   await setAttr(page, SEG, "basis", "none");
   expect((await getState(page, SEG)).basis.quintic).toEqual([false, false, false, false, false, false]);
+  expect((await getState(page, SEG)).basis.visible, 'basis="none" hides the plot').toBe(false);
+  await setAttr(page, SEG, "basis", "0 5");
+  expect((await getState(page, SEG)).basis.visible).toBe(true);
+  await setAttr(page, SEG, "basis", "none");
   await setAttr(page, SEG, "cubic", "");
   expect((await getState(page, SEG)).basis.cubic).toBe(true);
   await setAttr(page, SEG, "cubic", null);
@@ -193,6 +197,7 @@ test("readonly: no drag, no keyboard move, no typed numbers", async ({ page }) =
   await applet.getByRole("button", { name: /^q4:/ }).focus();
   await page.keyboard.press("ArrowRight");
   expect((await getState(page, SEG)).knots).toEqual(before.knots);
+  await openSections(page);
 
   const field = applet.getByRole("textbox", { name: "v0 x" });
   await expect(field).not.toBeEditable();

@@ -5,7 +5,7 @@ import { CHALLENGES } from "../../src/model/challenges";
 import { exportJson, importJson } from "../../src/model/export-json";
 import { EXERCISE1_POINTS, PRESETS, presetById } from "../../src/model/presets";
 import type { AppState } from "../../src/model/state";
-import { applet, getState, handleCenter, mouseDrag, settle, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, settle, watchErrors, openSections } from "./helpers";
 
 // The Exercises side panel, used as a student would on the standalone page.
 
@@ -13,6 +13,7 @@ test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await expect(applet(page)).toBeVisible();
   await settle(page);
+  await openSections(page);
 });
 
 function panel(page: Page): Locator {

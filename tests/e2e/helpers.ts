@@ -85,3 +85,15 @@ export function watchErrors(page: Page): { errors: string[]; expectClean(): void
   });
   return { errors, expectClean: () => expect(errors).toEqual([]) };
 }
+
+/**
+ * Opens every collapsible section of the side column (Data, Power form, Exercises, …) of each
+ * applet on the page, as a reader would by clicking their names; the applet remembers it for
+ * the tab's session, so a reload keeps them open.
+ */
+export async function openSections(page: Page): Promise<void> {
+  await page.locator("quintic-hermite-applet").evaluateAll((els) => {
+    for (const el of els) for (const d of el.shadowRoot!.querySelectorAll("details.fold")) (d as HTMLDetailsElement).open = true;
+  });
+  await settle(page);
+}

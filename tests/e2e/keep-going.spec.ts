@@ -1,5 +1,5 @@
 import { expect, test } from "@playwright/test";
-import { applet, getState, handleCenter, setState, settle } from "./helpers";
+import { applet, getState, handleCenter, setState, settle, openSections } from "./helpers";
 
 // The applet never freezes, never keeps going after it is gone, and never loses an edit to a
 // lost pointer or a stray key (issue "Never lose a student's work, never freeze").
@@ -7,6 +7,7 @@ import { applet, getState, handleCenter, setState, settle } from "./helpers";
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
 });
 
 test("a removed playing applet stops: no more input events, and it plays again when put back", async ({ page }) => {

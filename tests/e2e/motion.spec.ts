@@ -1,10 +1,11 @@
 import { expect, test } from "@playwright/test";
 import { QuinticSpline, obstacleHits } from "../../src/core/index";
-import { applet, getState, setState, settle, watchErrors, worldToPage } from "./helpers";
+import { applet, getState, setState, settle, watchErrors, worldToPage, openSections } from "./helpers";
 
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
 });
 
 test("Play runs the cursor from start to end over the duration and stops there", async ({ page }) => {

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { QuinticSpline, type Knot } from "../../src/core/index";
 import { knotJumps } from "../../src/core/jumps";
-import { getState, handleCenter, mouseDrag, setState, settle, watchErrors, worldToPage } from "./helpers";
+import { getState, handleCenter, mouseDrag, setState, settle, watchErrors, worldToPage, openSections } from "./helpers";
 
 /** C² check with the core: at every interior knot c, c′, c″ agree from both sides (relative 1e-9). */
 function expectC2(knots: Knot[]): void {
@@ -20,6 +20,7 @@ async function toPiecewise(page: Page): Promise<void> {
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
 });
 
 test("switching to piecewise and back loses nothing", async ({ page }) => {
@@ -179,7 +180,8 @@ test("the t slider runs over the whole chain and the basis panel follows the seg
   await expect(slider).toHaveAttribute("max", "3");
   await slider.fill("2.5");
   expect((await getState(page)).t).toBe(2.5);
-  await expect(page.locator("quintic-hermite-applet .formula-panel h3")).toContainText("segment 2");
+  // The Power form section's heading (its summary) names the segment.
+  await expect(page.locator("quintic-hermite-applet").getByRole("heading", { name: /^Power form/ })).toContainText("segment 2");
 });
 
 test("a dense chain shows a knot's vector handles when its position is pointed at, and they drag", async ({ page }) => {
