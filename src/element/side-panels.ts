@@ -1,3 +1,4 @@
+import type { Vec2 } from "../core/index";
 import { addSegment, removeSegment, setCubic, setMode, setMotion, spaceKnots } from "../model/commands";
 import { setBasisVisible, BasisPanel } from "./basis-panel";
 import { CursorPanel } from "./cursor-panel";
@@ -65,6 +66,11 @@ export class SidePanels {
 
   private redrawRequest: (() => void) | null = null;
   /** Readout panels whose DOM may wait while they are scrolled out of view during a gesture. */
+  /** The points the started challenges ask the curve to pass through (drawn on the canvas). */
+  targets(): Vec2[] {
+    return this.exercises.targets();
+  }
+
   private readonly deferrable = (): { root: HTMLElement; update(): void }[] => [this.cursor, this.motion, this.data, this.formula, this.exercises];
   private readonly offScreen = new Set<Element>();
   private readonly stale = new Set<Element>();
@@ -135,12 +141,16 @@ export class SidePanels {
     l.piecewiseToggle.checked = s.mode === "piecewise";
     l.motionToggle.checked = s.motion;
     setFlag(l.piecewiseTools, "hidden", s.mode !== "piecewise");
-    setFlag(l.removeSegment, "disabled", s.knots.length <= 2);
+    const ro = this.host.readonly();
+    setFlag(l.addSegment, "disabled", ro);
+    setFlag(l.removeSegment, "disabled", ro || s.knots.length <= 2);
+    setFlag(l.spacing, "disabled", ro);
     setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
+    setFlag(this.legend.parabola, "hidden", !s.figure7);
     // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).
     setFlag(this.motion.root, "hidden", !s.motion);
     setFlag(this.motionFold, "hidden", !s.motion);
-    LEGEND_TEXT[s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
+    LEGEND_TEXT[s.figure7 && s.mode === "segment" ? "figure7" : s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
     const now = performance.now();
     const wait = live ? LIVE_READOUT_MS - (now - this.lastLive) : 0;

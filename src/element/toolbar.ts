@@ -39,7 +39,7 @@ export class Toolbar {
     l.loop.addEventListener("change", () => host.commit(setPlay(host.state(), { loop: l.loop.checked }), "change"));
     l.duration.addEventListener("change", () => this.applyDuration());
     l.duration.addEventListener("keydown", (ev) => {
-      if (ev.key !== "ArrowUp" && ev.key !== "ArrowDown") return;
+      if ((ev.key !== "ArrowUp" && ev.key !== "ArrowDown") || ev.shiftKey) return;
       ev.preventDefault();
       const d = host.state().play.duration + (ev.key === "ArrowUp" ? DURATION_STEP : -DURATION_STEP);
       l.duration.value = String(Math.min(MAX_DURATION, Math.max(MIN_DURATION, d)));
@@ -87,7 +87,7 @@ export class Toolbar {
     }
     input.removeAttribute("aria-invalid");
     setText(l.durationError, "");
-    this.host.commit(setPlay(this.host.state(), { duration: r.value }), "change");
+    if (r.value !== this.host.state().play.duration) this.host.commit(setPlay(this.host.state(), { duration: r.value }), "change");
     input.value = String(this.host.state().play.duration);
   }
 
@@ -106,8 +106,16 @@ export class Toolbar {
   sync(): void {
     const l = this.layout;
     const s = this.host.state();
+    const focused = l.undo.matches(":focus") ? l.undo : l.redo.matches(":focus") ? l.redo : null;
     setFlag(l.undo, "disabled", !this.host.canUndo());
     setFlag(l.redo, "disabled", !this.host.canRedo());
+    // A focused button that becomes disabled would drop the focus out of the applet, and Ctrl+Z
+    // with it: the focus moves to the other button, or to the stage.
+    if (focused?.disabled) {
+      const other = focused === l.undo ? l.redo : l.undo;
+      (other.disabled ? l.stage : other).focus({ preventScroll: true });
+    }
+    setFlag(l.drawObstacle, "disabled", this.host.readonly());
     l.loop.checked = s.play.loop;
     if (!l.duration.matches(":focus")) l.duration.value = String(s.play.duration);
     if (l.duration.getAttribute("aria-valuenow") !== String(s.play.duration)) l.duration.setAttribute("aria-valuenow", String(s.play.duration));

@@ -1,9 +1,10 @@
 import type { Vec2 } from "../core/index";
-import { handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole, sameHandle } from "../model/handles";
+import { controlPointRole, handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole, sameHandle } from "../model/handles";
 import type { AppState, HandleId } from "../model/state";
 import type { HandleSprite } from "./draw-handles";
 import type { StageUi } from "./stage-ui";
 import { toScreen, type Viewport } from "./viewport";
+import { drawnHandle } from "./zero-vector";
 
 /** Up to this many handles every handle is labelled; up to LABEL_POSITIONS_MAX only positions. */
 const LABEL_ALL_MAX = 30;
@@ -51,8 +52,9 @@ export interface StageModel {
  * ones; a dense chain (more than DENSE_KNOTS knots on the canvas) shows and picks up only its
  * positions plus the detail knot's and the focused handle's vectors; handles whose arrow lies
  * wholly off-canvas are not drawn (but stay pickable — the pointer can't reach them anyway).
+ * With `drawn` false only `pickable` is built (a hover's hit test needs no sprites).
  */
-export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: StageConfig): StageModel {
+export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: StageConfig, drawn = true): StageModel {
   const shown = vectorsShown(state, ui, vp);
   const all = handleIds(state);
   const ids = positionsOnTop(all.filter((id) => shown === null || id.kind === "p" || id.knot === shown || (ui.focused !== null && sameHandle(id, ui.focused))));
@@ -61,17 +63,18 @@ export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: S
   const sprites: HandleSprite[] = [];
   const pickable: PickablePoint[] = [];
   for (const id of ids) {
-    const screen = toScreen(vp, handlePosition(state, id));
+    const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id));
+    const { screen, zero } = drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), from);
     const locked = config.isLocked(id);
     if (!config.readonly) pickable.push({ id, screen, locked });
-    const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id));
+    if (!drawn) continue;
     if (offCanvas(vp, screen, from)) continue;
     const hovered = is(ui.hovered, id);
     const focused = is(ui.focused, id);
     const active = is(ui.dragged, id);
     const labelled = hovered || focused || active || labelAll || (labelPositions && id.kind === "p");
     const label = labelled ? (state.mode === "segment" ? handleLabel(state, id) : `${id.kind}${id.knot}`) : "";
-    sprites.push({ id, kind: id.kind, screen, from, label, hovered, focused, active, locked });
+    sprites.push({ id, kind: id.kind, screen, from, label, hovered, focused, active, locked, ...(zero ? { zero } : {}) });
   }
   return { sprites, pickable };
 }
@@ -82,12 +85,12 @@ export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: S
  */
 export function handleButton(state: AppState, id: HandleId, vp: Viewport, config: StageConfig): HandleView {
   const [x, y] = handlePosition(state, id);
-  const role = state.mode === "segment" ? `: ${handleRole(id)}` : "";
+  const role = state.mode !== "segment" ? "" : `: ${state.figure7 && id.path === undefined ? controlPointRole(id, 1) : handleRole(id)}`;
   return {
     id,
     key: handleKey(id),
     name: `${handleLabel(state, id)}${role}, x ${x.toFixed(2)}, y ${y.toFixed(2)}`,
-    screen: toScreen(vp, handlePosition(state, id)),
+    screen: drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id))).screen,
     disabled: config.readonly || config.isLocked(id),
   };
 }
