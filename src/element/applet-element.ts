@@ -135,26 +135,11 @@ export class QuinticHermiteApplet extends HTMLElement {
       },
       () => this.toolbar.syncTool(),
     );
-    this.pageScroll = new StageScroll(this.layout.stage, this.layout.canvas, {
-      viewport: () => this.viewport(),
-      setView: (view) => this.setViewSilently(view),
-      grabs: (at) => this.gestures.grabs(at),
-    });
-    this.keys = new StageKeys(
-      {
-        ...common,
-        undo: () => this.undo(),
-        redo: () => this.redo(),
-        commitMark: () => this.history.commitMark(),
-        flush: () => this.scheduler.flush(),
-      },
-      this.gestures,
-      this.layout.stage,
-    );
-    this.handles = new HandleLayer(
-      (id, ev) => this.keys.onHandleKey(id, ev),
-      (id) => this.setUi(withFocused(this.ui, id)),
-    );
+    const scrollHost = { viewport: () => this.viewport(), setView: (view: ViewState) => this.setViewSilently(view), grabs: (at: Touch) => this.gestures.grabs(at) };
+    this.pageScroll = new StageScroll(this.layout.stage, this.layout.canvas, scrollHost);
+    const keyHost = { ...common, undo: () => this.undo(), redo: () => this.redo(), commitMark: () => this.history.commitMark(), flush: () => this.scheduler.flush() };
+    this.keys = new StageKeys(keyHost, this.gestures, this.layout.stage);
+    this.handles = new HandleLayer((id, ev) => this.keys.onHandleKey(id, ev), (id) => this.setUi(withFocused(this.ui, id)));
     this.layout.stage.append(this.handles.root);
     this.addEventListener("keydown", (ev) => this.keys.onAppletKey(ev));
     this.panels = new SidePanels(this.layout, host);

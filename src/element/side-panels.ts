@@ -65,12 +65,12 @@ export class SidePanels {
   }
 
   private redrawRequest: (() => void) | null = null;
-  /** Readout panels whose DOM may wait while they are scrolled out of view during a gesture. */
   /** The points the started challenges ask the curve to pass through (drawn on the canvas). */
   targets(): Vec2[] {
     return this.exercises.targets();
   }
 
+  /** Readout panels whose DOM may wait while they are scrolled out of view during a gesture. */
   private readonly deferrable = (): { root: HTMLElement; update(): void }[] => [this.cursor, this.motion, this.data, this.formula, this.exercises];
   private readonly offScreen = new Set<Element>();
   private readonly stale = new Set<Element>();
