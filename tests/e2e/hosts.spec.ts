@@ -166,7 +166,11 @@ test("on a phone: one finger on empty canvas scrolls the page, one on a handle m
   await swipe(await emptyCanvasPoint(el), -150);
   await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(y0 + 50);
   expect((await getState(page)).view).toEqual(view);
-  await settle(page);
+  // The swipe may have scrolled q1 off the top: bring it back to mid-screen.
+  await el.getByRole("button", { name: /^q1[:,]/ }).evaluate((b) => b.scrollIntoView({ block: "center" }));
+  // …once the first swipe's fling has died down.
+  let last = NaN;
+  await expect.poll(async () => last === (last = await page.evaluate(() => window.scrollY)), { intervals: [300] }).toBe(true);
   const y1 = await page.evaluate(() => window.scrollY);
   const before = await getState(page);
   await swipe(await handleOnScreen(el, "q1"), -40);
