@@ -5,7 +5,7 @@
  */
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type Browser, type Page } from "@playwright/test";
-import { applet, settle, watchErrors } from "./helpers";
+import { applet, openSections, settle, watchErrors } from "./helpers";
 
 type Scheme = "light" | "dark";
 
@@ -87,7 +87,7 @@ for (const scheme of ["light", "dark"] as const) {
 async function unreachedByTab(page: Page, max = 250): Promise<{ total: number; unreached: string[]; reached: number }> {
   const total = await applet(page).evaluate((el) => {
     const root = el.shadowRoot!;
-    const controls = [...root.querySelectorAll<HTMLElement>("button, input, select, textarea, [tabindex]:not([tabindex='-1'])")].filter((c) => {
+    const controls = [...root.querySelectorAll<HTMLElement>("button, input, select, textarea, summary, [tabindex]:not([tabindex='-1'])")].filter((c) => {
       if ((c as HTMLButtonElement).disabled) return false;
       if (c.closest("[hidden]")) return false;
       const r = c.getBoundingClientRect();
@@ -134,6 +134,11 @@ test("keyboard alone reaches every control of the applet, in both modes", async 
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  // The side sections open from their summaries (Tab, Enter); open, their controls are in the Tab order.
+  await applet(page).locator("summary", { hasText: "Data" }).focus();
+  await page.keyboard.press("Enter");
+  await expect(page.getByRole("textbox", { name: "p0 x" })).toBeVisible();
+  await openSections(page);
   const segment = await unreachedByTab(page);
   expect(segment.total).toBeGreaterThan(20);
   expect(segment.unreached, `segment mode: ${segment.reached}/${segment.total} reached; not reached by Tab`).toEqual([]);
@@ -148,6 +153,7 @@ test("keyboard alone reaches every control of the applet, in both modes", async 
   await settle(page);
   await page.reload();
   await settle(page);
+  await openSections(page);
   expect(await page.getByRole("checkbox", { name: "Piecewise" }).isChecked()).toBe(true);
   const piecewise = await unreachedByTab(page);
   expect(piecewise.unreached, `piecewise mode: ${piecewise.reached}/${piecewise.total} reached; not reached by Tab`).toEqual([]);

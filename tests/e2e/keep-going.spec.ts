@@ -183,6 +183,7 @@ test("Export JSON claims only what happened: in a frame it says what to do if th
   await page.goto(host);
   const frame = page.frameLocator("iframe");
   const files = frame.getByRole("region", { name: "Files", exact: true });
+  await frame.locator("summary", { hasText: "Exercises" }).click();
   await files.getByRole("button", { name: "Export JSON" }).click();
   await expect(files.getByRole("status")).toContainText("If nothing arrives, this course page blocks downloads");
   await expect(files.getByRole("status")).not.toContainText("Saved");

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { encodeHash } from "../../src/model/hash";
 import type { AppState } from "../../src/model/state";
-import { applet, getState, handleCenter, mouseDrag, settle, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, settle, watchErrors, openSections } from "./helpers";
 
 // Saved work kept like a document app keeps it: each tab or opened link is its own piece of
 // work with its own saved copy; "Recent work" lists them; a bad link offers the last work;
@@ -31,6 +31,7 @@ async function dragQ0(page: Page, dx: number, dy: number): Promise<AppState> {
 async function sevenKnots(page: Page): Promise<AppState> {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   await applet(page).getByRole("checkbox", { name: "Piecewise" }).check();
   for (let i = 0; i < 5; i++) await applet(page).getByRole("button", { name: "Add segment" }).click();
   const s = await written(page);
@@ -152,6 +153,7 @@ test("Undo is disabled after opening a link or saved work", async ({ page }) => 
   await page.goto("about:blank");
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   expect((await getState(page)).knots).toEqual(work.knots);
   await expect(undoButton(page)).toBeDisabled();
 });
@@ -159,6 +161,7 @@ test("Undo is disabled after opening a link or saved work", async ({ page }) => 
 test("a typed value survives a reload (saved as the curve changes, before the field is left)", async ({ page }) => {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const v0x = applet(page).getByRole("textbox", { name: "v0 x" });
   await v0x.click();
   await page.keyboard.press("ControlOrMeta+A");
@@ -172,6 +175,7 @@ test("a typed value survives a reload (saved as the curve changes, before the fi
   await page.goto("about:blank");
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   expect((await getState(page)).knots[0].v[0], "and the saved copy has it").toBe(2.75);
 });
 
@@ -184,6 +188,7 @@ test("full storage shows a message once, and the URL still holds the work", asyn
   });
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const notice = page.locator("#page-notice");
   await expect(notice).toBeHidden();
   const first = await dragQ0(page, 30, -30);
@@ -215,6 +220,7 @@ test("an ?embed frame never shows the standalone page's work, and keeps its own 
   await page.goto("about:blank");
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   expect((await getState(page)).knots, "the page's work is untouched").toEqual(own.knots);
   expect(await savedIndex(page)).toHaveLength(1);
 });
@@ -230,6 +236,7 @@ test("the old single saved copy is kept: it shows up in Recent work", async ({ p
   await page.goto("about:blank");
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   expect((await getState(page)).knots).toEqual(old.knots);
   await page.getByRole("button", { name: "Recent work" }).click();
   const dialog = page.getByRole("dialog", { name: "Recent work" });

@@ -1,5 +1,5 @@
 import { expect, test } from "@playwright/test";
-import { applet, getState, setState, settle, watchErrors } from "./helpers";
+import { applet, getState, setState, settle, watchErrors, openSections } from "./helpers";
 
 // Feedback a student (or a page author) can see: controls that can't act say so by being disabled; the keys keep working.
 
@@ -7,6 +7,7 @@ test("readonly disables Add segment, Remove segment, Knot spacing, Draw obstacle
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const s = await getState(page);
   expect(await setState(page, { ...s, mode: "piecewise", knots: [s.knots[0], { ...s.knots[1], t: 1 }, { ...s.knots[1], t: 2, p: [5, 0] }] })).toBeNull();
   await settle(page);
@@ -32,6 +33,7 @@ test("Ctrl+Z keeps working after clicking Undo until nothing is left (the focus 
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const a = applet(page);
   const v0x = a.getByRole("textbox", { name: "v0 x", exact: true });
   const start = (await getState(page)).knots[0].v[0];

@@ -1,5 +1,5 @@
 import { expect, test } from "@playwright/test";
-import { applet, getState, settle, watchErrors } from "./helpers";
+import { applet, getState, settle, watchErrors, openSections } from "./helpers";
 
 // Figure 7 as a student reads it: the parabola's control points are p0(t), p1(t), p2(t), never the Hermite p0, p1.
 
@@ -7,6 +7,7 @@ test("figure 7: the legend and the handles' names tell the parabola's control po
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   await applet(page).getByRole("combobox", { name: "Preset" }).selectOption("figure-7");
   await settle(page);
   const legend = applet(page).getByRole("list", { name: "Legend" });

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from "@playwright/test";
-import { applet, getState, handleCenter, mouseDrag, settle, touchDrag, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, settle, touchDrag, watchErrors, openSections } from "./helpers";
 
 // A student working exercise 5 (a0 = a1 = 0): q2 sits on q0 and q5 on q3, yet both can be grabbed.
 
@@ -16,6 +16,7 @@ async function pageToWorld(page: Page, q: { x: number; y: number }): Promise<[nu
 async function loadExercise5(page: Page): Promise<void> {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   await applet(page).getByRole("combobox", { name: "Preset" }).selectOption("exercise-5");
   await settle(page);
   const s = await getState(page);
@@ -66,6 +67,7 @@ test("challenge: Start 'Pass through the target' draws the target; typing p0 ont
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const sec = applet(page).getByRole("region", { name: "Challenges", exact: true });
   const item = sec.getByRole("listitem").filter({ hasText: "Pass through the target" });
   await expect(item).toContainText("not started");

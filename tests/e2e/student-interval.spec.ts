@@ -1,5 +1,5 @@
 import { expect, test } from "@playwright/test";
-import { applet, getState, settle, watchErrors } from "./helpers";
+import { applet, getState, settle, watchErrors, openSections } from "./helpers";
 
 // Exercise 3 as a student does it: run the segment over [2, 4]; the cursor and the Data panel follow.
 
@@ -7,6 +7,7 @@ test("exercise 3: with [t0, t1] = [2, 4] the t slider runs over [2, 4] and the D
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const a = applet(page);
   for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {
     const f = a.getByRole("textbox", { name, exact: true });
