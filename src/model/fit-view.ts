@@ -88,3 +88,17 @@ export function fitView(state: AppState, aspect?: number): AppState {
   const b = all.reduce((u, v) => ({ xmin: Math.min(u.xmin, v.xmin), xmax: Math.max(u.xmax, v.xmax), ymin: Math.min(u.ymin, v.ymin), ymax: Math.max(u.ymax, v.ymax) }));
   return { ...state, view: viewAround(b, aspect) };
 }
+
+/**
+ * fitView for a canvas of `width` × `height` CSS px that also keeps `pad` px free on every side
+ * (room for the handles' labels): fitted to the inner box, then grown by the pad at that scale.
+ * Extreme data that leave no room fall back to the plain fit.
+ */
+export function fitViewPadded(state: AppState, width: number, height: number, pad: number): AppState {
+  const p = Math.min(pad, width / 4, height / 4);
+  const v = fitView(state, (width - 2 * p) / (height - 2 * p)).view;
+  const k = (v.xmax - v.xmin) / (width - 2 * p);
+  const [cx, cy, w, h] = [(v.xmin + v.xmax) / 2, (v.ymin + v.ymax) / 2, (k * width) / 2, (k * height) / 2];
+  if (!(k > 0 && 2 * Math.max(w, h) <= MAX_VIEW && Math.abs(cx) + w <= MAX_VIEW && Math.abs(cy) + h <= MAX_VIEW)) return fitView(state, width / height);
+  return { ...state, view: { xmin: cx - w, xmax: cx + w, ymin: cy - h, ymax: cy + h } };
+}

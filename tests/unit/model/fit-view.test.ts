@@ -2,7 +2,7 @@ import fc from "fast-check";
 import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline, type Knot } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
-import { curveView, fittedView, fitView } from "../../../src/model/fit-view";
+import { curveView, fittedView, fitView, fitViewPadded } from "../../../src/model/fit-view";
 import { handleIds, handlePosition } from "../../../src/model/handles";
 import { MAX_COORD, MAX_VIEW, MIN_VIEW_SPAN } from "../../../src/model/limits";
 import { PROPERTY_TIMEOUT, deepFreeze, stateArb } from "./helpers";
@@ -95,5 +95,34 @@ describe("curveView", () => {
     const all = fittedView(knots);
     expect(v.ymax - v.ymin).toBeLessThan((all.ymax - all.ymin) / 10);
     expect(all.ymax).toBeGreaterThan(500);
+  });
+});
+
+describe("fitViewPadded", () => {
+  test("keeps the pad free in pixels on every side, at the canvas's aspect", () => {
+    fc.assert(
+      fc.property(stateArb, fc.integer({ min: 120, max: 1600 }), fc.integer({ min: 120, max: 1200 }), (s0, width, height) => {
+        const s = fitViewPadded(deepFreeze(s0), width, height, 24);
+        const v = s.view;
+        for (const x of [v.xmin, v.xmax, v.ymin, v.ymax]) expect(Number.isFinite(x)).toBe(true);
+        const k = (v.xmax - v.xmin) / width; // world units per px
+        expect(Math.abs((v.ymax - v.ymin) / height - k)).toBeLessThanOrEqual(1e-9 * k);
+        const plain = fitView(s0, (width - 48) / (height - 48)).view;
+        // Unless extreme data made it fall back, the plain fit sits 24 px inside on every side.
+        if (Math.max(v.xmax - v.xmin, v.ymax - v.ymin) < MAX_VIEW / 2) {
+          for (const [a, b] of [[plain.xmin - v.xmin, 24], [v.xmax - plain.xmax, 24], [plain.ymin - v.ymin, 24], [v.ymax - plain.ymax, 24]]) {
+            expect(a / k).toBeCloseTo(b, 3);
+          }
+        }
+      }),
+    );
+  });
+
+  test("the default state on a 372 × 279 phone stage: 24 px round the 8% margin", () => {
+    const v = fitViewPadded(defaultState(), 372, 279, 24).view;
+    const inner = fitView(defaultState(), 324 / 231).view;
+    const k = (inner.ymax - inner.ymin) / 231;
+    expect(inner.ymax + 24 * k).toBeCloseTo(v.ymax, 9);
+    expect(v.xmax - v.xmin).toBeCloseTo(372 * k, 9);
   });
 });
