@@ -8,7 +8,7 @@ function addSnippets(): void {
   for (const figure of document.querySelectorAll<HTMLElement>("figure.applet-figure")) {
     const applet = figure.querySelector("quintic-hermite-applet");
     if (!applet) continue;
-    const attrs = [...applet.attributes].filter((a) => a.name !== "id").map((a) => (a.value === "" ? ` ${a.name}` : ` ${a.name}="${a.value}"`));
+    const attrs = [...applet.attributes].filter((a) => a.name !== "id").map((a) => (a.value === "" ? ` ${a.name}` : ` ${a.name}=${quoted(a.value)}`));
     const text = `<quintic-hermite-applet${attrs.join("")}></quintic-hermite-applet>`;
     const code = h("textarea", { class: "snippet-text", readonly: true, rows: 2, "aria-label": "Snippet" });
     code.value = text;
@@ -25,6 +25,12 @@ function addSnippets(): void {
     });
     figure.append(h("div", { class: "snippet" }, [copy, status, code]));
   }
+}
+
+/** An attribute value as HTML source: in double quotes, or single ones when it holds double quotes (JSON). */
+function quoted(value: string): string {
+  const v = value.replaceAll("&", "&amp;");
+  return v.includes('"') ? `'${v.replaceAll("'", "&#39;")}'` : `"${v}"`;
 }
 
 addSnippets();

@@ -259,6 +259,18 @@ async function lessonChecks(page: Page, name: string): Promise<void> {
   const n = await applets.count();
   expect(n).toBeGreaterThanOrEqual(6);
   await expect(page.getByRole("button", { name: "Copy snippet" })).toHaveCount(n);
+  // Each snippet, pasted, is the same applet: its attributes (JSON ones too) survive the HTML.
+  const mismatches = await page.evaluate(() =>
+    [...document.querySelectorAll("figure.applet-figure")].flatMap((fig) => {
+      const t = document.createElement("template");
+      t.innerHTML = fig.querySelector("textarea")!.value;
+      const pasted = t.content.querySelector("quintic-hermite-applet");
+      const attrs = (el: Element | null) => JSON.stringify([...(el?.attributes ?? [])].filter((a) => a.name !== "id").map((a) => [a.name, a.value]));
+      const real = fig.querySelector("quintic-hermite-applet");
+      return attrs(pasted) === attrs(real) ? [] : [real!.id];
+    }),
+  );
+  expect(mismatches).toEqual([]);
   // Far below the fold, the last applet has done no work yet; near the viewport it draws.
   const frames = (l: Locator) => l.evaluate((el) => (el as unknown as { drawStats(): { frames: number } }).drawStats().frames);
   expect(await frames(applets.last())).toBe(0);
