@@ -7,7 +7,7 @@ import { handleKey, handleLabel, handlePosition } from "../model/handles";
 import { openState, setView } from "../model/commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
 import { clampView } from "../model/view-span";
-import { fitView } from "../model/fit-view";
+import { fitView, fitViewPadded } from "../model/fit-view";
 import { HISTORY_LIMIT, History as UndoHistory } from "../model/history";
 import { HISTORY_KNOT_BUDGET, stateWeight } from "../model/state-weight";
 import type { Scene } from "../view/render-scene";
@@ -26,6 +26,8 @@ import { AttributeConfig, OBSERVED_ATTRIBUTES } from "./attribute-config";
 import { StageRenderer } from "./stage-renderer";
 import { StageGestures } from "./stage-gestures";
 import { StageKeys } from "./stage-keys";
+import { StageScroll } from "./stage-scroll";
+import { whenNear } from "./near-viewport";
 import { Toolbar } from "./toolbar";
 import { ThemeColors } from "./theme";
 import { CurveCache } from "./curve-cache";
@@ -40,6 +42,9 @@ function styleSheet(): CSSStyleSheet {
   }
   return sheet;
 }
+
+/** CSS px that Fit keeps free round the curve and handles (a handle's label sits beside it). */
+const FIT_PAD_PX = 24;
 
 /**
  * <quintic-hermite-applet>: drag q0..q5 (or a chain's knot handles) and watch the quintic
@@ -63,6 +68,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly overlays = new SceneOverlays();
   private readonly gestures: StageGestures;
   private readonly keys: StageKeys;
+  private readonly pageScroll: StageScroll;
   private readonly toolbar: Toolbar;
   private readonly player: Player;
   private readonly config: AttributeConfig;
@@ -73,6 +79,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly curves = new CurveCache();
   private readonly colors: ThemeColors;
   private fitPending = true;
+  private cancelStart = (): void => undefined;
 
   constructor() {
     super();
@@ -122,7 +129,7 @@ export class QuinticHermiteApplet extends HTMLElement {
         mark: (op) => this.mark(op),
         pointed: (kind, id) => this.setUi(kind === "hovered" ? withHovered(this.ui, id) : withDragged(this.ui, id)),
         focusStage: () => !this.matches(":focus-within") && this.layout.stage.focus({ preventScroll: true }),
-        hasFocus: () => this.matches(":focus-within"),
+        wheelHint: () => this.pageScroll.hint(),
         requestFrame: () => this.scheduler.request(),
         gestureEnded: () => {
           this.scheduler.flush();
@@ -131,21 +138,11 @@ export class QuinticHermiteApplet extends HTMLElement {
       },
       () => this.toolbar.syncTool(),
     );
-    this.keys = new StageKeys(
-      {
-        ...common,
-        undo: () => this.undo(),
-        redo: () => this.redo(),
-        commitMark: () => this.history.commitMark(),
-        flush: () => this.scheduler.flush(),
-      },
-      this.gestures,
-      this.layout.stage,
-    );
-    this.handles = new HandleLayer(
-      (id, ev) => this.keys.onHandleKey(id, ev),
-      (id) => this.setUi(withFocused(this.ui, id)),
-    );
+    const scrollHost = { viewport: () => this.viewport(), setView: (view: ViewState) => this.setViewSilently(view), grabs: (at: Touch) => this.gestures.grabs(at) };
+    this.pageScroll = new StageScroll(this.layout.stage, this.layout.canvas, scrollHost);
+    const keyHost = { ...common, undo: () => this.undo(), redo: () => this.redo(), commitMark: () => this.history.commitMark(), flush: () => this.scheduler.flush() };
+    this.keys = new StageKeys(keyHost, this.gestures, this.layout.stage);
+    this.handles = new HandleLayer((id, ev) => this.keys.onHandleKey(id, ev), (id) => this.setUi(withFocused(this.ui, id)));
     this.layout.stage.append(this.handles.root, this.gestures.obstacles.root);
     this.addEventListener("keydown", (ev) => this.keys.onAppletKey(ev));
     this.panels = new SidePanels(this.layout, host);
@@ -170,16 +167,20 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   connectedCallback(): void {
+    this.scheduler.pause();
     this.colors.connect();
     this.applyTheme();
-    this.panels.connect();
-    this.stage.connect();
-    this.gestures.connect();
-    this.scheduler.resume();
-    this.scheduler.request();
+    this.cancelStart = whenNear(this, () => {
+      this.panels.connect();
+      this.stage.connect();
+      this.gestures.connect();
+      this.scheduler.resume();
+      this.scheduler.request();
+    });
   }
 
   disconnectedCallback(): void {
+    this.cancelStart();
     this.stage.disconnect();
     this.gestures.disconnect();
     this.panels.disconnect();
@@ -305,8 +306,8 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   private fitNow(kind: CommitKind): void {
     this.fitPending = false;
-    const aspect = this.stage.width > 0 && this.stage.height > 0 ? this.stage.width / this.stage.height : undefined;
-    this.commit(fitView(this.state, aspect), kind, kind === "change");
+    const { width, height } = this.stage;
+    this.commit(width > 0 && height > 0 ? fitViewPadded(this.state, width, height, FIT_PAD_PX) : fitView(this.state), kind, kind === "change");
   }
 
   /**

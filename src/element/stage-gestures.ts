@@ -35,8 +35,6 @@ export interface GestureHost {
   focusHandle(id: HandleId): void;
   /** Gives the stage the focus unless something in the applet has it. */
   focusStage(): void;
-  /** Whether something in the applet has the focus. */
-  hasFocus(): boolean;
   requestFrame(): void;
   /** A gesture ended: bring canvas and handle buttons up to date now. */
   gestureEnded(): void;
@@ -44,6 +42,8 @@ export interface GestureHost {
   say(message: string): void;
   /** Speaks where handle `id` now is. */
   announce(id: HandleId): void;
+  /** A plain wheel over the canvas scrolled the page: hint that Ctrl/⌘ + wheel zooms. */
+  wheelHint(): void;
 }
 
 /**
@@ -160,6 +160,16 @@ export class StageGestures {
     this.host.pointed("dragged", null);
   }
 
+  /** Whether a press at this client point would move something (a handle, an obstacle, or draw one): a touch there must not scroll the page. */
+  grabs(at: { clientX: number; clientY: number }): boolean {
+    // The pointerdown comes first: a press on empty canvas ("pointing" at nothing) still lets the page scroll.
+    const m = this.machine;
+    if (this.armed || (m.kind !== "idle" && m.kind !== "panning" && !(m.kind === "pointing" && m.hit === null))) return true;
+    const pos = this.host.pointer(at);
+    if (hitTest(this.host.pickable(), pos)) return true;
+    return !this.host.rules().readonly && obstacleAt(this.host.state(), toWorld(this.host.viewport(), pos)) !== null;
+  }
+
   /** Turns Draw obstacle on or off (off when `allowed` is false); from the keyboard it adds one in the middle. */
   toggleTool(allowed: boolean, keyboard = false): void {
     if (keyboard && allowed && !this.armed) return this.obstacles.addCentred();
@@ -207,7 +217,7 @@ export class StageGestures {
   }
 
   private onWheel(ev: WheelEvent): void {
-    if (!shouldZoom(this.host.hasFocus(), ev.ctrlKey)) return;
+    if (!shouldZoom(ev.ctrlKey, ev.metaKey)) return void (ev.deltaY !== 0 && this.host.wheelHint());
     ev.preventDefault();
     const factor = wheelZoomFactor(ev.deltaY, ev.deltaMode as 0 | 1 | 2, ev.ctrlKey);
     this.host.setView(zoomView(this.host.viewport(), factor, this.host.pointer(ev)));

@@ -115,3 +115,17 @@ export function viewFollowing(view: ViewState, visible: ViewState, p: readonly [
   const [cx, cy] = [Math.max(-MAX_VIEW - view.xmin, Math.min(MAX_VIEW - view.xmax, dx)), Math.max(-MAX_VIEW - view.ymin, Math.min(MAX_VIEW - view.ymax, dy))];
   return { xmin: view.xmin + cx, xmax: view.xmax + cx, ymin: view.ymin + cy, ymax: view.ymax + cy };
 }
+
+/**
+ * fitView for a canvas of `width` × `height` CSS px that also keeps `pad` px free on every side
+ * (room for the handles' labels): fitted to the inner box, then grown by the pad at that scale.
+ * Extreme data that leave no room fall back to the plain fit.
+ */
+export function fitViewPadded(state: AppState, width: number, height: number, pad: number): AppState {
+  const p = Math.min(pad, width / 4, height / 4);
+  const v = fitView(state, (width - 2 * p) / (height - 2 * p)).view;
+  const k = (v.xmax - v.xmin) / (width - 2 * p);
+  const [cx, cy, w, h] = [(v.xmin + v.xmax) / 2, (v.ymin + v.ymax) / 2, (k * width) / 2, (k * height) / 2];
+  if (!(k > 0 && 2 * Math.max(w, h) <= MAX_VIEW && Math.abs(cx) + w <= MAX_VIEW && Math.abs(cy) + h <= MAX_VIEW)) return fitView(state, width / height);
+  return { ...state, view: { xmin: cx - w, xmax: cx + w, ymin: cy - h, ymax: cy + h } };
+}

@@ -1,7 +1,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { encodeHash } from "../../src/model/hash";
 import type { AppState } from "../../src/model/state";
-import { applet, getState, handleCenter, mouseDrag, setState, settle, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, openSections, setState, settle, watchErrors } from "./helpers";
 import { fixture, pastePage, serveHtml } from "./fixtures/pages";
 
 // Sharing from the standalone page: the iframe embed (?embed#state + height message), the
@@ -158,6 +158,7 @@ test("without a clipboard, Copy link selects the link and says so", async ({ pag
 test("a student's figure 7 with an obstacle, [2, 4] and a zoomed view: the element snippet gives it all back", async ({ page, baseURL }) => {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const a = applet(page);
   await a.getByRole("combobox", { name: "Preset" }).selectOption("figure-7");
   for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {

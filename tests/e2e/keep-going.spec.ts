@@ -2,7 +2,7 @@ import { expect, test } from "@playwright/test";
 import { encodeHash } from "../../src/model/hash";
 import type { AppState } from "../../src/model/state";
 import { serveHtml } from "./fixtures/pages";
-import { applet, getState, handleCenter, setState, settle } from "./helpers";
+import { applet, getState, handleCenter, setState, settle, openSections } from "./helpers";
 
 // The applet never freezes, never keeps going after it is gone, and never loses an edit to a
 // lost pointer or a stray key (issue "Never lose a student's work, never freeze").
@@ -10,6 +10,7 @@ import { applet, getState, handleCenter, setState, settle } from "./helpers";
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
 });
 
 test("a removed playing applet stops: no more input events, and it plays again when put back", async ({ page }) => {
@@ -182,6 +183,7 @@ test("Export JSON claims only what happened: in a frame it says what to do if th
   await page.goto(host);
   const frame = page.frameLocator("iframe");
   const files = frame.getByRole("region", { name: "Files", exact: true });
+  await frame.locator("summary", { hasText: "Exercises" }).click();
   await files.getByRole("button", { name: "Export JSON" }).click();
   await expect(files.getByRole("status")).toContainText("If nothing arrives, this course page blocks downloads");
   await expect(files.getByRole("status")).not.toContainText("Saved");

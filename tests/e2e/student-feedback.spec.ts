@@ -1,5 +1,5 @@
 import { expect, test } from "@playwright/test";
-import { applet, getState, setState, settle, watchErrors, worldToPage } from "./helpers";
+import { applet, getState, openSections, setState, settle, watchErrors, worldToPage } from "./helpers";
 
 // Feedback a student (or a page author) can see: controls that can't act say so by being disabled; the keys keep working.
 
@@ -7,6 +7,7 @@ test("readonly disables Add segment, Remove segment, Knot spacing, Draw obstacle
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const s = await getState(page);
   expect(await setState(page, { ...s, mode: "piecewise", knots: [s.knots[0], { ...s.knots[1], t: 1 }, { ...s.knots[1], t: 2, p: [5, 0] }] })).toBeNull();
   await settle(page);
@@ -32,6 +33,7 @@ test("Ctrl+Z keeps working after clicking Undo until nothing is left (the focus 
   const watch = watchErrors(page);
   await page.goto("/");
   await settle(page);
+  await openSections(page);
   const a = applet(page);
   const v0x = a.getByRole("textbox", { name: "v0 x", exact: true });
   const start = (await getState(page)).knots[0].v[0];
@@ -66,6 +68,7 @@ for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) 
     await page.setViewportSize(size);
     await page.goto("/");
     await settle(page);
+    await openSections(page);
     const data = applet(page).getByRole("region", { name: "Data" });
     const before = await getState(page);
     const field = data.getByRole("textbox", { name: "a1 y", exact: true });
@@ -130,12 +133,15 @@ test("arrow keys that walk q3 off the canvas make the view follow it", async ({ 
   await expect(q3).toBeFocused();
 });
 
-test('basis="none" hides the empty plot and says how to show it; ticking H2 brings the plot back', async ({ page }) => {
+test('basis="none" hides the plot; turning Basis functions on says how to show one; ticking H2 brings the plot back', async ({ page }) => {
   await page.goto("/");
   await settle(page);
   const a = applet(page);
   await a.evaluate((el) => el.setAttribute("basis", "none"));
   const panel = a.getByRole("region", { name: "Basis functions" });
+  await expect(panel).toBeHidden();
+  await a.getByRole("checkbox", { name: "Basis functions" }).check();
+  await openSections(page);
   await expect(panel.locator("canvas.plot")).toBeHidden();
   await expect(panel).toContainText("None shown: tick H0–H5 below to plot them.");
   await panel.getByRole("checkbox", { name: "H2" }).check();

@@ -1,5 +1,5 @@
 import { expect, test, type Page } from "@playwright/test";
-import { applet, getState, handleCenter, mouseDrag, setState, settle, touchDrag, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, mouseDrag, openSections, setState, settle, touchDrag, watchErrors } from "./helpers";
 
 // A student drags a handle and reads the numbers: a pixel's worth of digits, never float noise;
 // a typed value stays exactly as typed.
@@ -22,6 +22,7 @@ async function mapping(page: Page): Promise<{ scale: number; toWorld(q: { x: num
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await settle(page);
+  await openSections(page);
 });
 
 for (const how of ["mouse", "touch"] as const) {
