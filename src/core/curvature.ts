@@ -6,6 +6,9 @@
 
 import { exponentOf, ldexp } from "./float";
 
+/** Whether `x` is 0 or of a magnitude within (1e-90, 1e90): safe in the unscaled formula. */
+const mid = (x: number): boolean => x === 0 || (Math.abs(x) > 1e-90 && Math.abs(x) < 1e90);
+
 /**
  * (dx·ddy − dy·ddx)/|d|³ · 2^e for finite inputs, with one final rounding (exact scaling by
  * powers of two in between, so no intermediate overflow or underflow). Infinity when
@@ -13,9 +16,9 @@ import { exponentOf, ldexp } from "./float";
  */
 export function scaledCurvature(dx: number, dy: number, ddx: number, ddy: number, e: number): number {
   if (dx === 0 && dy === 0) return Infinity;
-  const m1 = Math.max(Math.abs(dx), Math.abs(dy)), m2 = Math.max(Math.abs(ddx), Math.abs(ddy));
-  if (e === 0 && m1 > 1e-90 && m1 < 1e90 && m2 < 1e90) {
-    // fast path: no square, cube or product can overflow or underflow (|κ| < 1e270·… stays in range)
+  if (e === 0 && mid(dx) && mid(dy) && mid(ddx) && mid(ddy)) {
+    // fast path: every component is 0 or within (1e-90, 1e90), so no square, cube or product
+    // can overflow or underflow
     const s = Math.sqrt(dx * dx + dy * dy);
     return (dx * ddy - dy * ddx) / (s * s * s);
   }

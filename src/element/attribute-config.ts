@@ -79,12 +79,15 @@ export class AttributeConfig {
         break;
       case "basis": {
         const quintic = this.read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
-        this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) })); // "none": no plot
+        // "none": no plot, unless the cubic basis is shown there
+        this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) || s.basis.cubic }));
         break;
       }
-      case "cubic":
-        this.host.replace(setCubic(s, this.read(name, value, parseCubicAttr) ?? false));
+      case "cubic": {
+        const cubic = this.read(name, value, parseCubicAttr) ?? false;
+        this.host.replace(setBasis(setCubic(s, cubic), cubic ? { visible: true } : {}));
         break;
+      }
       case "view": {
         const view = this.read(name, value, parseViewAttr);
         // The view the page asks for is the view shown: no fit at start-up either.

@@ -21,11 +21,6 @@ export class ExercisesPanel {
 
   constructor(private readonly host: PanelHost) {}
 
-  /**
-   * Cheap when nothing changed: each section recomputes only what its inputs changed. The
-   * sections are built at the first update (after the applet's first frame, see SidePanels),
-   * so the panel's few hundred elements don't delay the first drawing.
-   */
   /** The points the started challenges ask for, drawn on the canvas. */
   targets(): Vec2[] {
     return this.challenges?.targets() ?? [];
@@ -33,6 +28,11 @@ export class ExercisesPanel {
 
   private challenges: ChallengesSection | null = null;
 
+  /**
+   * Cheap when nothing changed: each section recomputes only what its inputs changed. The
+   * sections are built at the first update (after the applet's first frame, see SidePanels),
+   * so the panel's few hundred elements don't delay the first drawing.
+   */
   update(): void {
     if (this.sections === null) {
       const host = this.host;

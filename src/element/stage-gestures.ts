@@ -166,7 +166,7 @@ export class StageGestures {
     const m = this.machine;
     if (this.armed || (m.kind !== "idle" && m.kind !== "panning" && !(m.kind === "pointing" && m.hit === null))) return true;
     const pos = this.host.pointer(at);
-    if (hitTest(this.host.pickable(), pos)) return true;
+    if (hitTest(this.host.pickable().filter((p) => !p.locked), pos)) return true; // a locked handle doesn't move: the page scrolls
     return !this.host.rules().readonly && obstacleAt(this.host.state(), toWorld(this.host.viewport(), pos)) !== null;
   }
 

@@ -10,13 +10,16 @@ export const CLAIM_PREFIX = "quintic-hermite-applet:editing:";
  */
 export class DocumentClaim {
   private release: (() => void) | null = null;
+  private claimed: string | null = null;
 
   constructor(private readonly onTaken: () => void) {}
 
   /** Claims document `id` for this tab, giving up the one claimed before. */
   claim(id: string): void {
+    if (id === this.claimed && this.release !== null) return; // already ours (Restore of the open work)
     this.release?.();
     this.release = null;
+    this.claimed = id;
     const locks = globalThis.navigator?.locks;
     if (!locks) return;
     let free = (): void => {};

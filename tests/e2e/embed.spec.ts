@@ -70,6 +70,7 @@ test("attributes change the applet live", async ({ page }) => {
   await setAttr(page, SEG, "basis", "none");
   await setAttr(page, SEG, "cubic", "");
   expect((await getState(page, SEG)).basis.cubic).toBe(true);
+  expect((await getState(page, SEG)).basis.visible, "the cubic basis has a plot to be shown in").toBe(true);
   await setAttr(page, SEG, "cubic", null);
   expect((await getState(page, SEG)).basis.cubic).toBe(false);
 

@@ -2,7 +2,7 @@
 // exact power-of-two scalings (covariance) and mirrored problems.
 import { describe, expect, it } from "vitest";
 import {
-  interiorMinSpeed, interpolateSixPoints, knotsFromHandles, limitViolations, obstacleHits, playbackElapsed, playbackT,
+  interiorMinSpeed, interpolateSixPoints, knotsFromHandles, limitViolations, obstacleHits, playbackElapsed, playbackT, signedCurvature,
   QuinticSpline, shortestAcceleration, uniformTimes, type Knot, type Vec2,
 } from "../../../src/core/index";
 import { exactDerivative } from "./hermite-exact";
@@ -178,5 +178,15 @@ describe("obstacle slack is relative to the obstacle, not to the coordinates", (
     // x(t) = 1e9 + 2t exactly, so the run is inside for t ∈ [0.5, 1]
     expect(Math.abs(touch[0].t0 - 0.5)).toBeLessThan(1e-9);
     expect(Math.abs(touch[0].t1 - 1)).toBeLessThan(1e-9);
+  });
+});
+
+describe("signedCurvature with components of very different sizes", () => {
+  it("a product below the double range on the unscaled path is not lost: dx = 1e-250, dy = 1e-89, ddy = 1e-80 gives ≈ 1e-63", () => {
+    // cross = dx·ddy = 1e-330 (subnormal range if formed directly), |d|³ ≈ 1e-267: κ ≈ 1e-63,
+    // checked by scaling dx·ddy by 2^600 first (exact) and dividing it back out after.
+    const want = ((1e-250 * 2 ** 600 * 1e-80) / (Math.hypot(1e-250, 1e-89) ** 3)) / 2 ** 600;
+    const got = signedCurvature(1e-250, 1e-89, 0, 1e-80);
+    expect(Math.abs(got - want)).toBeLessThanOrEqual(1e-14 * want);
   });
 });
