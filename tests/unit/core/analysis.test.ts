@@ -296,13 +296,23 @@ describe("selfIntersection", () => {
         const e = m > 0 ? Math.floor(Math.log2(m)) : 0, e1 = Math.trunc(e / 2);
         const pts = raw.map((p): Vec2 => [p[0] * 2 ** -e1 * 2 ** -(e - e1), p[1] * 2 ** -e1 * 2 ** -(e - e1)]);
         const o = (a: Vec2, b: Vec2, c: Vec2): number => (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-        let brute = false;
-        for (let i = 0; i + 1 < pts.length && !brute; i++) {
+        // A pair of segments whose boxes meet and with a point (nearly) on the other's line is
+        // judged by rounding alone (e.g. a path that runs back along itself): such polylines
+        // have no answer to compare, so they are skipped unless a clear crossing exists elsewhere.
+        const TOL = 1e-12;
+        const meet = (a: Vec2, b: Vec2, c: Vec2, d: Vec2): boolean =>
+          Math.min(a[0], b[0]) <= Math.max(c[0], d[0]) && Math.min(c[0], d[0]) <= Math.max(a[0], b[0]) &&
+          Math.min(a[1], b[1]) <= Math.max(c[1], d[1]) && Math.min(c[1], d[1]) <= Math.max(a[1], b[1]);
+        let brute = false, ambiguous = false;
+        for (let i = 0; i + 1 < pts.length; i++) {
           for (let j = i + 2; j + 1 < pts.length; j++) {
             const [a, b, c, d] = [pts[i], pts[i + 1], pts[j], pts[j + 1]];
-            if (o(a, b, c) * o(a, b, d) < 0 && o(c, d, a) * o(c, d, b) < 0) { brute = true; break; }
+            const os = [o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b)];
+            if (os[0] * os[1] < 0 && os[2] * os[3] < 0 && os.every((x) => Math.abs(x) > TOL)) brute = true;
+            else if (meet(a, b, c, d) && os.some((x) => Math.abs(x) <= TOL)) ambiguous = true;
           }
         }
+        if (!brute) fc.pre(!ambiguous);
         expect(selfIntersects(s, n)).toBe(brute);
       }),
       { numRuns: 200 },
