@@ -79,7 +79,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly curves = new CurveCache();
   private readonly colors: ThemeColors;
   private fitPending = true;
-  private cancelStart = (): void => undefined;
+  private start = { cancel: (): void => undefined, now: (): void => undefined };
 
   constructor() {
     super();
@@ -170,7 +170,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.scheduler.pause();
     this.colors.connect();
     this.applyTheme();
-    this.cancelStart = whenNear(this, () => {
+    this.start = whenNear(this, () => {
       this.panels.connect();
       this.stage.connect();
       this.gestures.connect();
@@ -180,7 +180,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   disconnectedCallback(): void {
-    this.cancelStart();
+    this.start.cancel();
     this.stage.disconnect();
     this.gestures.disconnect();
     this.panels.disconnect();
@@ -238,6 +238,7 @@ export class QuinticHermiteApplet extends HTMLElement {
    * rest after a drag, the canvas redrawn in full (see StageRenderer); returns frames drawn so far.
    */
   flush(): number {
+    this.start.now(); // an applet still waiting to near the viewport starts now
     if (this.panels.behind) {
       this.panels.completeNext();
       this.scheduler.request();

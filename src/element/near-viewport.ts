@@ -4,24 +4,31 @@ export const NEAR_SCREENS = 1;
 /**
  * Runs `start` now when `el` is on screen or near it (within NEAR_SCREENS viewport heights, or
  * not laid out at all), else once it scrolls that near (IntersectionObserver), so an applet far
- * below the fold of a long lesson does no work until the reader gets close. Returns a cancel.
+ * below the fold of a long lesson does no work until the reader gets close. Returns `cancel`
+ * (stop waiting) and `now` (start at once if still waiting: a test's flush() on such an applet).
  */
-export function whenNear(el: Element, start: () => void): () => void {
+export function whenNear(el: Element, start: () => void): { cancel(): void; now(): void } {
   const r = el.getBoundingClientRect();
   const vh = globalThis.innerHeight || 800;
   const far = r.height > 0 && (r.top > vh * (1 + NEAR_SCREENS) || r.bottom < -vh * NEAR_SCREENS);
   if (!far || typeof IntersectionObserver === "undefined") {
     start();
-    return () => undefined;
+    return { cancel: () => undefined, now: () => undefined };
   }
-  const io = new IntersectionObserver(
-    (entries) => {
-      if (!entries.some((e) => e.isIntersecting)) return;
-      io.disconnect();
-      start();
-    },
-    { rootMargin: `${NEAR_SCREENS * 100}% 0px` },
-  );
+  let waiting = true;
+  const go = (): void => {
+    if (!waiting) return;
+    waiting = false;
+    io.disconnect();
+    start();
+  };
+  const io = new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && go(), { rootMargin: `${NEAR_SCREENS * 100}% 0px` });
   io.observe(el);
-  return () => io.disconnect();
+  return {
+    cancel: () => {
+      waiting = false;
+      io.disconnect();
+    },
+    now: go,
+  };
 }

@@ -279,6 +279,10 @@ async function lessonChecks(page: Page, name: string): Promise<void> {
   const frames = (l: Locator) => l.evaluate((el) => (el as unknown as { drawStats(): { frames: number } }).drawStats().frames);
   expect(await frames(applets.last())).toBe(0);
   await shot(page, `lesson-${name}`);
+  // A test author's flush() starts a waiting applet at once and draws it.
+  const waiting = applets.nth(n - 2);
+  expect(await frames(waiting)).toBe(0);
+  expect(await waiting.evaluate((el) => (el as unknown as { flush(): number }).flush())).toBeGreaterThan(0);
   for (let i = 0; i < n; i++) {
     await applets.nth(i).scrollIntoViewIfNeeded();
     await expect.poll(() => frames(applets.nth(i))).toBeGreaterThan(0);
