@@ -2,6 +2,7 @@ import { handleIds, sameHandle } from "../model/handles";
 import type { AppState, HandleId } from "../model/state";
 import { h } from "../dom/elements";
 import { handleButton, handleButtons, type HandleView, type StageConfig } from "../view/stage-model";
+import { clampPx } from "./css-px";
 import type { Viewport } from "../view/viewport";
 
 /**
@@ -104,9 +105,3 @@ export class HandleLayer {
 
 /** Beyond this many handles a "Skip the handles" link comes first in their tab order. */
 const SKIP_FROM = 30;
-
-/** Keeps CSS transforms finite and within what browsers lay out. */
-function clampPx(v: number): number {
-  if (!Number.isFinite(v)) return -1000;
-  return Math.max(-1e5, Math.min(1e5, v));
-}
