@@ -8,6 +8,8 @@ import type { Theme } from "../model/attributes";
  */
 export class ThemeColors {
   private query: MediaQueryList | null = null;
+  /** The host page's scheme (pageTheme), read when the colours are applied, not per frame. */
+  private page: Theme = "light";
 
   constructor(private readonly root: HTMLElement, private readonly theme: () => Theme | null, private readonly onChange: () => void) {}
 
@@ -26,10 +28,11 @@ export class ThemeColors {
 
   /**
    * Whether the dark palette is in use. No `theme` attribute: the host page's own colour scheme
-   * decides (see pageTheme), so a light course page gets a light applet whatever the OS says.
+   * decides (see pageTheme, as of the last apply), so a light course page gets a light applet
+   * whatever the OS says.
    */
   get dark(): boolean {
-    const theme = this.theme() ?? pageTheme(this.root);
+    const theme = this.theme() ?? this.page;
     return theme === "dark" || (theme === "auto" && !!this.query?.matches);
   }
 
@@ -40,6 +43,7 @@ export class ThemeColors {
 
   /** Writes the palette onto the root element as CSS custom properties and toggles its `dark` class. */
   apply(): void {
+    this.page = pageTheme(this.root);
     const p = this.palette;
     const dark = this.dark;
     this.root.classList.toggle("dark", dark);
