@@ -37,8 +37,9 @@ export async function buildCore(dir) {
 }
 
 /**
- * Builds into `<dir>/site`: the standalone page index.html (the settings of vite.config.ts,
- * without its other pages, so work in progress elsewhere cannot break the bench), the element
+ * Builds into `<dir>/site`: the standalone page index.html and the lesson lesson.html (the
+ * settings of vite.config.ts, without its demo page, so work in progress there cannot break the
+ * bench; the lesson loads the element from beside it, as an instructor's page does), the element
  * with vite.lib.config.ts, the blank page at `blank/index.html` and the JSXGraph peer at
  * `jsxgraph/index.html`.
  */
@@ -49,7 +50,7 @@ export async function buildSite(dir) {
     configFile: false,
     base: "./",
     logLevel: "warn",
-    build: { target: "es2022", outDir, emptyOutDir: true, rollupOptions: { input: { index: join(ROOT, "index.html") } } },
+    build: { target: "es2022", outDir, emptyOutDir: true, rollupOptions: { input: { index: join(ROOT, "index.html"), lesson: join(ROOT, "lesson.html") } } },
   });
   await build({ root: ROOT, configFile: join(ROOT, "vite.lib.config.ts"), logLevel: "warn", build: { outDir, emptyOutDir: false } });
   for (const page of ["blank", "jsxgraph"]) {

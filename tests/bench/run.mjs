@@ -2,8 +2,8 @@
 /**
  * `npm run bench` / `npm run bench:smoke` (`--smoke`: tiny iteration counts, to check that
  * every benchmark runs and prints). Builds into a temporary folder, then runs the core, size,
- * drawing and start-up benchmarks. Exits non-zero only when a benchmark crashed, never on
- * slowness. `--only=core,size,drag,startup` runs a subset.
+ * drawing, start-up and lesson-scroll benchmarks. Exits non-zero only when a benchmark crashed,
+ * never on slowness. `--only=core,size,drag,startup,scroll` runs a subset.
  */
 import { execFileSync } from "node:child_process";
 import { cpus } from "node:os";
@@ -16,6 +16,7 @@ import { runCoreBench } from "./core.bench.mjs";
 import { runDragBench } from "./drag.bench.mjs";
 import { fmt, printTable, verdict } from "./harness.mjs";
 import { serve } from "./serve.mjs";
+import { runScrollBench } from "./scroll.bench.mjs";
 import { runStartupBench } from "./startup.bench.mjs";
 
 const smoke = process.argv.includes("--smoke");
@@ -49,7 +50,7 @@ try {
     runCoreBench(core, { smoke });
   });
   let site = null;
-  if (wants("size") || wants("drag") || wants("startup")) {
+  if (["size", "drag", "startup", "scroll"].some(wants)) {
     await step("build", async () => {
       site = await buildSite(work.dir);
     }, true);
@@ -62,7 +63,7 @@ try {
     ]);
     console.log("  budget: npm test fails over it (npm run size); goal: where the element should get to");
   });
-  if (site && (wants("drag") || wants("startup"))) {
+  if (site && ["drag", "startup", "scroll"].some(wants)) {
     const server = await serve(site);
     let browser = null;
     try {
@@ -72,8 +73,12 @@ try {
         console.log(`\nBrowser: Chromium ${launched.version} (headless), served at ${server.url}`);
       }, true);
       if (browser) {
-        await step("drag", () => runDragBench(browser, server.url, { smoke }));
+        let drag = null;
+        await step("drag", async () => {
+          drag = await runDragBench(browser, server.url, { smoke });
+        });
         await step("startup", () => runStartupBench(browser, server.url, { smoke }));
+        await step("scroll", () => runScrollBench(browser, server.url, { smoke, drag }));
       }
     } finally {
       await browser?.close();

@@ -1,19 +1,35 @@
 /**
- * Start-up: the applet page's first drawn frame against a blank Vite page's first paint,
- * loaded alternately in fresh browser contexts from the same server. The applet's frame is the
- * `qh:first-frame` mark (the element's own, else the probe's after the first counted draw).
+ * Start-up: the applet page's first drawn frame against a blank Vite page's first paint, and
+ * the lesson page (nine applets, those far below the fold waiting until the reader nears them)
+ * against the applet page, loaded in a rotated order in fresh browser contexts from the same
+ * server. An applet's frame is the `qh:first-frame` mark (the element's own, else the probe's
+ * after the first counted draw); every applet marks its own first frame.
  */
 import { newPage } from "./browser.mjs";
 import { fmt, median, printTable, verdict } from "./harness.mjs";
 import { installProbe } from "./probe.mjs";
 
-/** Loads `path` in a fresh context; resolves to its paint and first-frame times (ms from navigation). */
+/** How long a page with applets is left after its first frame, so every applet started at load has drawn. */
+const SETTLE_MS = 300;
+
+/** The pages loaded, in the order of the first trial. */
+const PAGES = [
+  { key: "blank", path: "blank/index.html", applet: false },
+  { key: "app", path: "index.html", applet: true },
+  { key: "lesson", path: "lesson.html", applet: true },
+];
+
+/**
+ * Loads `path` in a fresh context; resolves to its paint and first-frame times (ms from
+ * navigation) and, for a page with applets, how many it has, how many drew within SETTLE_MS of
+ * the first frame (those that started at load) and when the last of those drew.
+ */
 async function load(browser, url, path, applet) {
   const { context, page } = await newPage(browser);
   try {
     await page.addInitScript(installProbe);
     await page.goto(url + path, { waitUntil: "load" });
-    return await page.evaluate(async (applet) => {
+    return await page.evaluate(async ([applet, settle]) => {
       const until = async (f) => {
         for (let i = 0; i < 300 && !f(); i++) await new Promise((r) => setTimeout(r, 10));
         return f();
@@ -22,32 +38,68 @@ async function load(browser, url, path, applet) {
       const fcp = await until(() => paint("first-contentful-paint"));
       const mark = () => (performance.getEntriesByName("qh:first-frame")[0] ?? performance.getEntriesByName("qh:first-frame:probe")[0])?.startTime;
       const frame = applet ? await until(mark) : undefined;
-      return { fp: paint("first-paint"), fcp, frame, own: !!performance.getEntriesByName("qh:first-frame").length };
-    }, applet);
+      if (!applet) return { fp: paint("first-paint"), fcp };
+      await new Promise((r) => setTimeout(r, settle));
+      const all = [...document.querySelectorAll("quintic-hermite-applet")];
+      const marks = performance.getEntriesByName("qh:first-frame").map((e) => e.startTime);
+      return {
+        fp: paint("first-paint"),
+        fcp,
+        frame,
+        own: marks.length > 0,
+        applets: all.length,
+        drawn: all.filter((el) => el.scheduler?.frames > 0).length,
+        lastFrame: Math.max(frame, ...marks),
+      };
+    }, [applet, SETTLE_MS]);
   } finally {
     await context.close();
   }
 }
 
-/** Alternates blank and applet loads `trials` times; prints the median times and ratio. */
+/** Median and range of a list, as "median (min–max)". */
+function spread(xs, digits = 2) {
+  return `${fmt(median(xs), digits)} (${fmt(Math.min(...xs), digits)}–${fmt(Math.max(...xs), digits)})`;
+}
+
+/**
+ * Loads the blank page, the applet page and the lesson `trials` times each, in a rotated order;
+ * prints the median times and the ratios (the applet's first frame ÷ blank FCP; the lesson's
+ * FCP and first frame ÷ the applet page's, per trial).
+ */
 export async function runStartupBench(browser, url, opts = {}) {
   const trials = opts.smoke ? 2 : 12;
-  const blank = [], app = [];
+  const got = { blank: [], app: [], lesson: [] };
   await load(browser, url, "blank/index.html", false); // warm the server and the browser
   for (let r = 0; r < trials; r++) {
-    const order = r % 2 ? ["app", "blank"] : ["blank", "app"];
-    for (const which of order) {
-      if (which === "blank") blank.push(await load(browser, url, "blank/index.html", false));
-      else app.push(await load(browser, url, "index.html", true));
+    for (let k = 0; k < PAGES.length; k++) {
+      const p = PAGES[(k + r) % PAGES.length];
+      got[p.key].push(await load(browser, url, p.path, p.applet));
     }
   }
-  if (app.some((x) => x.frame === undefined)) throw new Error("the applet never drew its first frame");
+  const { blank, app, lesson } = got;
+  if ([...app, ...lesson].some((x) => x.frame === undefined)) throw new Error("an applet page never drew its first frame");
   const ratio = median(app.map((x, i) => x.frame / blank[i].fcp));
-  const source = app.every((x) => x.own) ? "element mark" : "probe (no qh:first-frame mark)";
-  printTable(`Start-up: median of ${trials} alternating loads, fresh contexts, ms from navigation`, ["page", "first paint", "FCP", "first frame", "× blank FCP", "target", "status"], [
-    ["blank Vite page", fmt(median(blank.map((x) => x.fp)), 1), fmt(median(blank.map((x) => x.fcp)), 1), "", "1.00", "baseline", ""],
-    ["applet (index.html)", fmt(median(app.map((x) => x.fp)), 1), fmt(median(app.map((x) => x.fcp)), 1), fmt(median(app.map((x) => x.frame)), 1), fmt(ratio), "≤ 1.5×", verdict(ratio <= 1.5)],
+  const fcpRatios = lesson.map((x, i) => x.fcp / app[i].fcp);
+  const frameRatios = lesson.map((x, i) => x.frame / app[i].frame);
+  const fcpRatio = median(fcpRatios);
+  const frameRatio = median(frameRatios);
+  const source = [...app, ...lesson].every((x) => x.own) ? "element mark" : "probe (no qh:first-frame mark)";
+  const m = (xs, f) => fmt(median(xs.map(f)), 1);
+  printTable(`Start-up: median of ${trials} loads in a rotated order, fresh contexts, ms from navigation`, ["page", "first paint", "FCP", "first frame", "× blank FCP", "target", "status"], [
+    ["blank Vite page", m(blank, (x) => x.fp), m(blank, (x) => x.fcp), "", "1.00", "baseline", ""],
+    ["applet (index.html)", m(app, (x) => x.fp), m(app, (x) => x.fcp), m(app, (x) => x.frame), fmt(ratio), "≤ 1.5×", verdict(ratio <= 1.5)],
+    [`lesson (lesson.html, ${lesson[0].applets} applets)`, m(lesson, (x) => x.fp), m(lesson, (x) => x.fcp), m(lesson, (x) => x.frame), fmt(median(lesson.map((x, i) => x.frame / blank[i].fcp))), "", ""],
   ]);
   console.log(`  first frame from: ${source}`);
-  return { blankFcp: median(blank.map((x) => x.fcp)), appFrame: median(app.map((x) => x.frame)), ratio, source };
+  console.log(`  lesson ÷ applet page, per trial, median (range): FCP ${spread(fcpRatios)}×, first applet frame ${spread(frameRatios)}×; target ≤ 1×: ${verdict(fcpRatio <= 1)}, ${verdict(frameRatio <= 1)}`);
+  const drawn = [...new Set(lesson.map((x) => x.drawn))].join(" or ");
+  console.log(`  lesson: ${drawn} of ${lesson[0].applets} applets started at load (drew within ${SETTLE_MS} ms of the first); the last of them drew at ${m(lesson, (x) => x.lastFrame)} ms (median)`);
+  return {
+    blankFcp: median(blank.map((x) => x.fcp)),
+    appFrame: median(app.map((x) => x.frame)),
+    ratio,
+    lesson: { fcp: median(lesson.map((x) => x.fcp)), frame: median(lesson.map((x) => x.frame)), fcpRatio, frameRatio, drawnAtLoad: lesson.map((x) => x.drawn) },
+    source,
+  };
 }
