@@ -25,11 +25,12 @@ async function open(browser, url, path) {
   return { context, page };
 }
 
-/** How many of the page's applets have drawn a frame, and how many it has. */
+/** How many of the page's applets have drawn a frame, how many it has, and the frames they drew in all. */
 function started(page) {
   return page.evaluate(() => {
     const all = [...document.querySelectorAll("quintic-hermite-applet")];
-    return { drawn: all.filter((el) => el.scheduler?.frames > 0).length, of: all.length };
+    const frames = all.map((el) => el.scheduler?.frames ?? 0);
+    return { drawn: frames.filter((n) => n > 0).length, of: all.length, frames: frames.reduce((a, b) => a + b, 0) };
   });
 }
 
@@ -88,8 +89,10 @@ async function lessonOnce(browser, url, pace) {
     if (after.drawn < after.of) throw new Error(`the scroll reached the lesson's end with ${after.of - after.drawn} of ${after.of} applets never drawn`);
     await page.evaluate(() => scrollTo({ top: 0, behavior: "instant" }));
     await page.waitForTimeout(500);
+    const top = await started(page);
     const again = await measured(context, page, (p) => scrollDown(p, pace));
-    return { first: { ...first, before: before.drawn, of: before.of }, again };
+    const end = await started(page);
+    return { first: { ...first, before: before.drawn, of: before.of, appletFrames: after.frames - before.frames }, again: { ...again, appletFrames: end.frames - top.frames } };
   } finally {
     await context.close();
   }
@@ -119,6 +122,7 @@ function summarize(rs) {
     loaf: worst((x) => x.loaf),
     loafMax: worst((x) => x.loafMax),
     loafUnsupported: rs.some((x) => x.loafUnsupported),
+    appletFrames: rs.every((x) => x.appletFrames === undefined) ? undefined : pick((x) => x.appletFrames),
   };
 }
 
@@ -133,6 +137,7 @@ function row(name, x) {
     fmt(x.frameMs, 1),
     String(x.dropped),
     x.loafUnsupported ? "n/a" : `${x.loaf} (${fmt(x.loafMax, 0)})`,
+    x.appletFrames === undefined ? "–" : String(x.appletFrames),
   ];
 }
 
@@ -166,11 +171,12 @@ export async function runScrollBench(browser, url, opts = {}) {
     row(`standalone page at rest (index.html)`, idle),
   ];
   const d = opts.drag?.results?.[1];
-  if (d) rows.push(["standalone, 1-segment drag (drag table)", `${fmt(100 * d.busy, 1)}%`, `${fmt(100 * d.script, 1)}%`, "", String(d.browserFrames), fmt(d.frameMs, 1), String(d.dropped), d.loafUnsupported ? "n/a" : `${d.loaf} (${fmt(d.loafMax, 0)})`]);
-  printTable(`Scrolling the lesson: ${fmt(distance, 0)} px at ${pace} px/s, 1280×800, median of ${trials} in a rotated order`, ["case", "main busy", "script", "s", "frames", "frame ms", "dropped", "LoAF (max ms)"], rows);
+  if (d) rows.push(["standalone, 1-segment drag (drag table)", `${fmt(100 * d.busy, 1)}%`, `${fmt(100 * d.script, 1)}%`, "", String(d.browserFrames), fmt(d.frameMs, 1), String(d.dropped), d.loafUnsupported ? "n/a" : `${d.loaf} (${fmt(d.loafMax, 0)})`, String(d.drawn)]);
+  printTable(`Scrolling the lesson: ${fmt(distance, 0)} px at ${pace} px/s, 1280×800, median of ${trials} in a rotated order`, ["case", "main busy", "script", "s", "frames", "frame ms", "dropped", "LoAF (max ms)", "applet frames"], rows);
   const drew = [...new Set(lesson.map((x) => x.first.before))].join(" or ");
   console.log(`  applets: ${drew} of ${lesson[0].first.of} drawn before the scroll (started at load), all ${lesson[0].first.of} by its end`);
   console.log(`  ratios, main busy: first scroll ÷ second ${fmt(first.busy / again.busy)}×; first scroll ÷ the standalone page's one-segment drag ${d ? `${fmt(first.busy / d.busy)}×` : "– (the drag benchmark did not run)"}`);
   console.log("  dropped: browser frames skipped (rAF gaps over 1.5 vsyncs), worst of the runs; LoAF: long animation frames (over 50 ms), worst run");
+  console.log("  applet frames: frames the page's applets drew during the window, all applets together (median)");
   return { first, again, idle, distance, pace };
 }
