@@ -2,10 +2,11 @@
  * Scrolling the lesson: lesson.html scrolled from top to bottom at a steady pace, so each of its
  * applets starts as it nears the viewport, then the same scroll again from the top (every
  * applet started by then), beside the same page without applets scrolled alike (the floor) and
- * the standalone page (index.html) at rest for as long, in a rotated order in one run. The scroll is scripted in the page (scrollTo each frame, at PACE ×
- * the time since the first frame: a late frame jumps further, as a fling does), not wheel
- * events: Playwright waits for each wheel event's handling, so its pace follows the load.
- * Main-thread busy share, long animation frames and dropped frames as in the drag benchmarks.
+ * the standalone page (index.html) at rest for as long, in a rotated order in one run. The
+ * scroll is scripted in the page (scrollTo each frame, at PACE × the time since the first
+ * frame: a late frame jumps further, as a fling does), not wheel events: Playwright waits for
+ * each wheel event's handling, so their pace follows the load. Main-thread busy share, long
+ * animation frames and dropped frames as in the drag benchmarks.
  */
 import { newPage } from "./browser.mjs";
 import { busyShare, debugFrames, droppedFrames, gapsOf } from "./frames.mjs";
