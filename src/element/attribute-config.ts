@@ -14,7 +14,7 @@ import {
   parseViewAttr,
 } from "../model/attributes";
 import type { ControlsMode, Theme } from "../model/attributes";
-import { defaultBasis, defaultKnots } from "../model/defaults";
+import { defaultBasis, defaultKnots, defaultState } from "../model/defaults";
 import { setBasis, setCubic, setMode, setView } from "../model/commands";
 import { replaceCurve } from "../model/mode";
 import { handleKey } from "../model/handles";
@@ -108,6 +108,10 @@ export class AttributeConfig {
         this.host.optionsChanged();
         break;
       case "state": {
+        if (value === null) {
+          this.applyWithoutState();
+          break;
+        }
         const next = this.read(name, value, parseStateAttr);
         if (next) this.host.replace(next, { fit: false });
         break;
@@ -118,6 +122,19 @@ export class AttributeConfig {
         break;
     }
     this.showErrors();
+  }
+
+  /**
+   * `state` removed: the applet becomes what its other attributes describe, as if it had been
+   * written without `state` (the default state, then the curve, basis, cubic and view attributes).
+   */
+  private applyWithoutState(): void {
+    this.host.replace(defaultState(), { fit: true });
+    this.applyCurve("handles", this.host.attribute("handles"));
+    for (const name of ["basis", "cubic", "view"]) {
+      const value = this.host.attribute(name);
+      if (value !== null) this.apply(name, value);
+    }
   }
 
   /**

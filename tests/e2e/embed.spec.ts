@@ -185,6 +185,26 @@ test("getState / setState round-trip on an embedded applet; a bad state is refus
   expect(await getState(page, CHAIN)).toEqual(edited);
 });
 
+test("removing the state attribute gives the applet its other attributes describe", async ({ page }) => {
+  await openDemo(page);
+  const before = await getState(page, SEG);
+  const written = structuredClone(before);
+  written.knots[0].p = [2, -1];
+  written.obstacles = [{ xmin: 1, xmax: 2, ymin: 0, ymax: 1 }];
+  written.basis.quintic = [true, true, true, true, true, true];
+  await setAttr(page, SEG, "state", JSON.stringify(written));
+  const shown = await getState(page, SEG);
+  expect(shown.knots[0].p).toEqual([2, -1]);
+  expect(shown.obstacles).toHaveLength(1);
+  await setAttr(page, SEG, "state", null);
+  const after = await getState(page, SEG);
+  // handles="0,0 1,5 3,-3 4,0 5,5 1,3" and basis="0 5" again; the state's obstacle is gone
+  expect(after.knots).toEqual(knotsFromHandles([[0, 0], [1, 5], [3, -3], [4, 0], [5, 5], [1, 3]]));
+  expect(after.basis.quintic).toEqual([true, false, false, false, false, true]);
+  expect(after.obstacles).toEqual([]);
+  expect(after.mode).toBe("segment");
+});
+
 test("readonly: no drag, no keyboard move, no typed numbers", async ({ page }) => {
   await openDemo(page);
   const applet = page.locator(SEG);
