@@ -110,18 +110,22 @@ export function limitViolations(curve: PiecewiseCurve, limits: MotionLimits): Li
 }
 
 /**
- * The smallest speed |c′| over the open interval (start, end) (the ends excluded: a curve may
- * start or stop at rest), found at the roots of (|dc/dτ|²)′ and at interior knots; null for a
- * curve with no such interior candidate (then the speed is monotone on the single segment).
- * Scaled like `limitViolations`: finite for any finite chain; RangeError if the minimum speed
- * itself exceeds the double range.
+ * The slowest interior point: the smallest local minimum of the speed |c′| inside (start, end)
+ * (the ends excluded: a curve may start or stop at rest), at the roots of (|dc/dτ|²)′ where
+ * (|dc/dτ|²)″ ≥ 0 and at interior knots where the speed stops falling and starts rising; null
+ * when the speed has no interior minimum (monotone, or rising then falling: its lowest values are
+ * at the ends). Scaled like `limitViolations`: finite for any finite chain; RangeError if the
+ * minimum speed itself exceeds the double range.
  */
 export function interiorMinSpeed(curve: PiecewiseCurve): TValue | null {
   let best: TValue | null = null;
+  let falling = false; // the previous segment's speed was falling (or level) at its end
   for (const seg of segments(curve)) {
-    const g = normSquared(seg, 1);
-    const cands = polyRoots(polyDerivative(g, 1)).filter((x) => x > 0 && x < 1);
-    if (seg.i > 0) cands.push(0);
+    const g = normSquared(seg, 1), dg = polyDerivative(g, 1), ddg = polyDerivative(g, 2);
+    // a root of g′ where g curves down is a maximum of the speed, not a slowest point
+    const cands = polyRoots(dg).filter((x) => x > 0 && x < 1 && polyEval(ddg, x) >= 0);
+    if (seg.i > 0 && falling && polyEval(dg, 0) >= 0) cands.push(0);
+    falling = polyEval(dg, 1) <= 0;
     for (const tau of cands) {
       const value = normValue(seg, polyEval(g, tau), 1, "interiorMinSpeed");
       if (best === null || value < best.value) best = { t: timeAt(seg, tau), value };

@@ -148,6 +148,37 @@ describe("CHALLENGES", () => {
     expect(check("cusp", preset("s-curve")).done).toBe(false);
   });
 
+  test("cusp: a speed that only rises then falls has no slowest interior point (not its maximum)", () => {
+    // the straight line preset: |c′| rises to a peak mid-way and falls; no interior minimum
+    const line = spline(preset("straight"));
+    const speeds = Array.from({ length: 2001 }, (_, i) => Math.hypot(...line.derivative(i / 2000, 1)));
+    const peak = speeds.indexOf(Math.max(...speeds));
+    expect(peak).toBeGreaterThan(0);
+    expect(peak).toBeLessThan(2000);
+    expect(speeds.every((v, i) => i === 0 || (i <= peak ? v >= speeds[i - 1] - 1e-12 : v <= speeds[i - 1] + 1e-12))).toBe(true);
+    expect(interiorMinSpeed(line)).toBeNull();
+    const r = check("cusp", preset("straight"));
+    expect(r.done).toBe(false);
+    expect(r.detail).not.toMatch(/Slowest speed/);
+  });
+
+  test("interiorMinSpeed is the smallest interior local minimum of a dense sampling (at or below it, within 1e-5), chains included", () => {
+    const curves = [preset("s-curve"), preset("loop"), preset("figure-8"), preset("cusp")].map(spline);
+    for (const c of curves) {
+      const n = 4000 * c.segmentCount;
+      const ts = Array.from({ length: n + 1 }, (_, i) => c.start + ((c.end - c.start) * i) / n);
+      const v = ts.map((t) => Math.hypot(...c.derivative(t, 1)));
+      const minima = v.filter((x, i) => i > 0 && i < n && x <= v[i - 1] && x <= v[i + 1]);
+      const m = interiorMinSpeed(c);
+      if (minima.length === 0) expect(m).toBeNull();
+      else {
+        // the exact minimum lies at or below the sampled one; 4000 samples a segment are within 1e-5
+        expect(m!.value).toBeLessThanOrEqual(Math.min(...minima) + 1e-12);
+        expect(m!.value).toBeGreaterThan(Math.min(...minima) - 1e-5);
+      }
+    }
+  });
+
   test("straight: collinear data pass; a bend of 1e-2 × chord and an overshoot along the line fail", () => {
     expect(check("straight", preset("straight")).done).toBe(true);
     const bent = seg(k(0, [0, 0], [1, 0], [0, 0]), k(1, [1, 0], [1, 0.06], [0, 0]));
