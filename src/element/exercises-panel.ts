@@ -36,14 +36,17 @@ export class ExercisesPanel {
   update(): void {
     if (this.sections === null) {
       const host = this.host;
+      const challenges = (this.challenges = new ChallengesSection(host));
+      // A preset or an imported file is not the student's work: started challenges start over from it.
+      const given: PanelHost = { ...host, commit: (next, kind) => (host.commit(next, kind), challenges.rebase()) };
       this.sections = [
-        new PresetsSection(host),
+        new PresetsSection(given),
         new SixPointsSection(host),
         new IntervalSection(host),
         new ShortestSection(host),
         new LimitsSection(host),
-        (this.challenges = new ChallengesSection(host)),
-        new FilesSection(host),
+        challenges,
+        new FilesSection(given),
       ];
       this.root.append(...this.sections.map((s) => s.root));
     }

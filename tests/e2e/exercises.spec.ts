@@ -320,6 +320,13 @@ test("challenges: a preset that happens to be straight doesn't tick the straight
   // Bend it: no longer straight.
   await typeValue(v0y, "3");
   await expect(straight).not.toBeChecked();
+
+  // Choosing the preset after Start gives the answer away: it doesn't count either.
+  await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("default");
+  await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("straight");
+  await expect(item).toContainText("already met: change the curve");
+  await expect(straight).not.toBeChecked();
+  await expect(sec).toContainText(`0 of ${CHALLENGES.length} done`);
   watch.expectClean();
 });
 

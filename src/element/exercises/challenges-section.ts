@@ -26,8 +26,9 @@ const SETTLE_MS = 200;
 /**
  * The notes' interactive challenges: title, hint, a Start button, a tick (a disabled checkbox,
  * checked when done, plus "✓ done" text) and the check's one-line detail; a count "2 of 6 done".
- * A challenge counts only once started and only for a curve changed since (a preset that happens
- * to satisfy it doesn't tick it). The checks run only when the knots, limits or obstacles changed.
+ * A challenge counts only once started and only for a curve the student changed since (a preset
+ * that happens to satisfy it does not tick it, chosen before or after Start: see `rebase`). The
+ * checks run only when the knots, limits or obstacles changed.
  */
 export class ChallengesSection implements ExerciseSection {
   readonly root: HTMLElement;
@@ -63,6 +64,13 @@ export class ChallengesSection implements ExerciseSection {
     this.shown = null;
     // A new state object (same data, no history, no event) asks for a frame: the target is drawn.
     this.host.commit({ ...s }, "silent");
+  }
+
+  /** The curve was replaced for the student (a preset, an imported file): each started challenge starts over from it. */
+  rebase(): void {
+    const s = this.host.state();
+    for (const item of this.items) if (item.from) item.from = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
+    this.shown = null;
   }
 
   /** The points the started challenges ask the curve to reach (drawn on the canvas). */
