@@ -22,8 +22,6 @@ import type { Result } from "../model/result";
 import type { AppState, HandleId, Mode } from "../model/state";
 import { setFlag, setText } from "../dom/elements";
 
-/** The attributes the element reads; all optional and live. */
-export const OBSERVED_ATTRIBUTES = ["handles", "knots", "mode", "basis", "cubic", "readonly", "locked", "controls", "view", "theme", "state"];
 
 /** What the attribute layer needs from the element, as closures (like PanelHost). */
 export interface AttributeHost {
@@ -37,6 +35,24 @@ export interface AttributeHost {
   attribute(name: string): string | null;
 }
 
+/** Each attribute the element reads, with its parser; all optional and live. */
+const PARSERS: Record<string, (value: string) => Result<unknown>> = {
+  handles: parseHandlesAttr,
+  knots: parseKnotsAttr,
+  mode: parseModeAttr,
+  basis: parseBasisAttr,
+  cubic: parseCubicAttr,
+  readonly: parseReadonlyAttr,
+  locked: parseLockedAttr,
+  controls: parseControlsAttr,
+  view: parseViewAttr,
+  theme: parseThemeAttr,
+  state: parseStateAttr,
+};
+
+/** The attributes the element reads; all optional and live. */
+export const OBSERVED_ATTRIBUTES = Object.keys(PARSERS);
+
 /** A curve read from the `handles` or `knots` attribute. */
 interface Curve {
   mode: Mode;
@@ -45,8 +61,8 @@ interface Curve {
 
 /**
  * Applies the element's attributes. A bad value shows a short message in the element's alert
- * (naming the attribute and what it expected) and that attribute falls back to its default;
- * nothing is thrown into the page.
+ * (naming the attribute and what it expected) and changes nothing: the applet stays as it was
+ * (at start-up, the default); nothing is thrown into the page.
  */
 export class AttributeConfig {
   readonly: boolean = false;
@@ -63,9 +79,10 @@ export class AttributeConfig {
     return this.locked.has(handleKey(id));
   }
 
-  /** Applies one attribute's new value (null: removed → default). */
+  /** Applies one attribute's new value (null: removed → default; bad: shown in the alert, nothing changes). */
   apply(name: string, value: string | null): void {
     this.errors.delete(name);
+    if (value !== null && this.read(name, value, PARSERS[name]) === null) return this.showErrors();
     const s = this.host.state();
     switch (name) {
       case "handles":
@@ -185,7 +202,7 @@ export class AttributeConfig {
   }
 
   private showErrors(): void {
-    const text = [...this.errors.values()].map((e) => `Attribute ${e}; using the default.`).join(" ");
+    const text = [...this.errors.values()].map((e) => `Attribute ${e}; ignored, nothing changed.`).join(" ");
     setText(this.alert, text);
     setFlag(this.alert, "hidden", text === "");
   }

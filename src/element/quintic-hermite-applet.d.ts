@@ -58,7 +58,7 @@ export interface QuinticHermiteAppletEventMap extends HTMLElementEventMap {
 /**
  * <quintic-hermite-applet>. Attributes (all optional, live): handles, knots, mode, basis, cubic,
  * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON). A bad attribute value shows a message inside the
- * element (role="alert") and that attribute keeps its default.
+ * element (role="alert") and the value is ignored: the applet stays as it was.
  */
 export declare class QuinticHermiteApplet extends HTMLElement {
   /** The attributes the element reads. */

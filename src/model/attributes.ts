@@ -169,5 +169,7 @@ export function parseThemeAttr(value: string): Result<Theme> {
 /** `state`: a whole state as getState gives it (JSON, or a share link's hash text); messages say `state: …`. */
 export function parseStateAttr(value: string): Result<AppState> {
   const r = decodeHash(value);
-  return r.ok ? r : err(r.error.replace(/^hash/, "state"));
+  if (r.ok) return r;
+  // the hash reader's own messages say "hash…"; a field's ("version: missing") gets the attribute's name
+  return err(r.error.startsWith("hash") ? r.error.replace(/^hash/, "state") : `state: ${r.error}`);
 }

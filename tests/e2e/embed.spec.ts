@@ -133,6 +133,7 @@ const BAD: [name: string, value: string][] = [
   ["controls", "lots"],
   ["view", "1 0 0 1"],
   ["theme", "purple"],
+  ["state", "{}"],
 ];
 
 test("each bad attribute shows an alert naming it, and the applet keeps working", async ({ page }) => {
@@ -140,11 +141,15 @@ test("each bad attribute shows an alert naming it, and the applet keeps working"
   await openDemo(page);
   const alert = page.locator(SEG).getByRole("alert");
   await expect(alert).toBeHidden();
+  await setAttr(page, SEG, "handles", "0,0 1,1 2,0 3,0 4,1 5,0");
   for (const [name, value] of BAD) {
+    const good = await getState(page, SEG);
     await setAttr(page, SEG, name, value);
     await expect(alert, `alert for ${name}="${value}"`).toBeVisible();
     await expect(alert).toContainText(name);
-    await expect(alert).toContainText("using the default");
+    await expect(alert).toContainText("ignored, nothing changed");
+    // the applet stays as it was, not reset to the default
+    expect(await getState(page, SEG), `state after ${name}="${value}"`).toEqual(good);
     await setAttr(page, SEG, name, null);
     await expect(alert, `alert cleared after removing ${name}`).toBeHidden();
   }

@@ -9,6 +9,7 @@ import {
   parseLockedAttr,
   parseModeAttr,
   parseReadonlyAttr,
+  parseStateAttr,
   parseThemeAttr,
   parseViewAttr,
 } from "../../../src/model/attributes";
@@ -121,4 +122,16 @@ describe("view attribute", () => {
     ["1 0 0 1", "view: xmax (0) must be greater than xmin (1)"],
     ["0 1 1 1", "view: ymax (1) must be greater than ymin (1)"],
   ])("%j → %s", (v, message) => fails(parseViewAttr(v), message));
+});
+
+describe("state attribute", () => {
+  test.each([
+    ["{}", "state: version: missing (expected 1)"],
+    ['{"version":2}', "state: version: unsupported version 2"],
+    ["{", "state"],
+  ])("%j → a message naming the state attribute: %s", (v, message) => {
+    fails(parseStateAttr(v), message);
+    const r = parseStateAttr(v);
+    expect(!r.ok && r.error.startsWith("state")).toBe(true);
+  });
 });
