@@ -99,6 +99,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     const host: PanelHost = {
       state: () => this.state,
       spline: () => this.spline(),
+      timeSpline: () => this.curves.timed(this.state),
       commit: (next, kind) => this.commit(next, kind),
       palette: () => this.colors.palette,
       readonly: () => this.config.readonly,

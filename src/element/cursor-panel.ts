@@ -1,6 +1,6 @@
 import { quinticBasis } from "../core/index";
 import { setCursor } from "../model/commands";
-import { segmentTime } from "../model/interval-time";
+import { fromAppTime, segmentTime, toAppTime } from "../model/interval-time";
 import { localTau } from "../model/knot-ops";
 import { niceStep } from "../view/nice-step";
 import { h, setText } from "../dom/elements";
@@ -28,11 +28,7 @@ export class CursorPanel {
       this.point,
       this.weights,
     ]);
-    const at = (): number => {
-      const m = segmentTime(host.state());
-      const v = Number(this.slider.value);
-      return m ? (v - m.t0) / m.h : v;
-    };
+    const at = (): number => fromAppTime(host.state(), Number(this.slider.value));
     this.slider.addEventListener("input", () => host.commit(setCursor(host.state(), at()), "input"));
     this.slider.addEventListener("change", () => host.commit(setCursor(host.state(), at()), "change"));
   }
@@ -58,7 +54,7 @@ export class CursorPanel {
     const m = segmentTime(s);
     const start = m ? m.t0 : spline.start;
     const end = m ? m.t0 + m.h : spline.end;
-    const t = m ? m.t0 + m.h * s.t : s.t;
+    const t = toAppTime(s, s.t);
     const step = niceStep(end - start, STEPS);
     setAttr(this.slider, "min", String(start));
     setAttr(this.slider, "max", String(end));

@@ -1,4 +1,5 @@
 import { h, setText } from "../dom/elements";
+import { segmentTime } from "../model/interval-time";
 import type { PanelHost } from "./panel-host";
 
 const SUPERSCRIPTS = ["", "", "²", "³", "⁴", "⁵"];
@@ -24,8 +25,11 @@ export class FormulaPanel {
     const spline = this.host.spline();
     const i = s.mode === "segment" ? 0 : spline.segmentIndex(s.t);
     const c = spline.coefficients(i);
-    const v = s.mode === "segment" ? "t" : "τ";
-    setText(this.caption, s.mode === "segment" ? "Power form" : `Power form, segment ${i} (τ = (t − ${fmt(s.knots[i].t)}) / ${fmt(s.knots[i + 1].t - s.knots[i].t)})`);
+    // one segment on [0, 1] is a polynomial in t; a chain's segment, or exercise 3's interval, in its local τ
+    const m = segmentTime(s);
+    const v = s.mode === "segment" && !m ? "t" : "τ";
+    const local = m ? `(τ = (t − ${fmt(m.t0)}) / ${fmt(m.h)})` : `(τ = (t − ${fmt(s.knots[i].t)}) / ${fmt(s.knots[i + 1].t - s.knots[i].t)})`;
+    setText(this.caption, v === "t" ? "Power form" : s.mode === "segment" ? `Power form ${local}` : `Power form, segment ${i} ${local}`);
     setText(this.x, `x(${v}) = ${polynomial(c.x, v)}`);
     setText(this.y, `y(${v}) = ${polynomial(c.y, v)}`);
     setText(this.length, `Arc length: ${fmt(spline.arcLength(), 6)}`);

@@ -1,5 +1,6 @@
 import { knotJumps } from "../core/jumps";
 import { setCursor } from "../model/commands";
+import { fromAppTime, toAppTime } from "../model/interval-time";
 import { QuantileMemo, drawMotionPlot, motionPlotLayout, motionPlotModel } from "../view/draw-motion-plot";
 import { h, setFlag, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
@@ -75,7 +76,9 @@ export class MotionPanel {
     // While live, the scales only grow (a drag's plots don't jitter, and the still layer lasts);
     // at rest each panel is scaled to its own maximum again.
     const floor = live ? this.liveScales : null;
-    const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.spline(), t: this.host.state().t, floor: floor ?? undefined };
+    // in the applet's time: with exercise 3's interval, over [t0, t1] with dc/dt = (dc/dτ)/h
+    const s = this.host.state();
+    const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.timeSpline(), t: toAppTime(s, s.t), floor: floor ?? undefined };
     const m = motionPlotModel(o, this.memo);
     this.liveScales = live ? m.panels.map(({ vmax, step }) => ({ vmax, step })) : null;
     if (this.still.draw(ctx, o, m, this.plot.dpr, !live)) return;
@@ -92,9 +95,9 @@ export class MotionPanel {
     scrubbable(
       canvas,
       (ev) => {
-        const spline = this.host.spline();
+        const spline = this.host.timeSpline();
         const t = motionPlotLayout(this.plot.width, this.plot.height, spline.start, spline.end).xToT(this.plot.pointer(ev)[0]);
-        this.host.commit(setCursor(this.host.state(), t), "input");
+        this.host.commit(setCursor(this.host.state(), fromAppTime(this.host.state(), t)), "input");
       },
       () => this.host.commit(this.host.state(), "change"),
     );

@@ -8,6 +8,8 @@ import type { Palette } from "../view/palette";
 export interface PanelHost {
   state(): AppState;
   spline(): QuinticSpline;
+  /** The curve as a function of the applet's time t: exercise 3's interval applied (knots at t0, t1), else spline(). */
+  timeSpline(): QuinticSpline;
   commit(next: AppState, kind: CommitKind): void;
   palette(): Palette;
   readonly(): boolean;

@@ -17,8 +17,9 @@ export interface ChallengeResult {
 }
 
 /**
- * An interactive challenge. `check(state, spline)` must get `spline = new QuinticSpline(state.knots)`
- * (the curve on screen); it is pure and never throws for a parsed state.
+ * An interactive challenge. `check(state, spline)` must get the curve on screen as a function of
+ * the applet's time, `new QuinticSpline(timeKnots(state))` (state.knots' spline unless exercise
+ * 3's interval is set: then times and limits are in t); it is pure and never throws for a parsed state.
  */
 export interface Challenge {
   id: string;

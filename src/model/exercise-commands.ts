@@ -6,6 +6,7 @@ import { setMode } from "./mode";
 import { syncFigure7 } from "./motion-commands";
 import { checkSixPoints, checkSixTimes } from "./parse-extras";
 import { readNumber } from "./checks";
+import { timeKnots } from "./interval-time";
 import { err, ok, type Result } from "./result";
 import type { AppState } from "./state";
 
@@ -111,10 +112,8 @@ export function scaledData(state: AppState): ScaledData {
     return { t0: a.t, t1: b.t, h: b.t - a.t, p0: a.p, v0: a.v, a0: a.a, p1: b.p, v1: b.v, a1: b.a, segment: i };
   }
   const [t0, t1] = state.interval;
-  const h = t1 - t0;
-  const v = (u: Vec2): Vec2 => [u[0] / h, u[1] / h];
-  const acc = (u: Vec2): Vec2 => [u[0] / h / h, u[1] / h / h];
-  return { t0, t1, h, p0: k[0].p, v0: v(k[0].v), a0: acc(k[0].a), p1: k[1].p, v1: v(k[1].v), a1: acc(k[1].a), segment: 0 };
+  const [a, b] = timeKnots(state);
+  return { t0, t1, h: t1 - t0, p0: a.p, v0: a.v, a0: a.a, p1: b.p, v1: b.v, a1: b.a, segment: 0 };
 }
 
 /** What `shortestAccelerationCommand` did. */

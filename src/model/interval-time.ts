@@ -1,3 +1,4 @@
+import type { Knot, Vec2 } from "../core/index";
 import type { AppState } from "./state";
 
 /**
@@ -14,4 +15,34 @@ export function segmentTime(state: AppState): { t0: number; h: number } | null {
 export function tFactor(state: AppState, field: "p" | "v" | "a"): number {
   const m = segmentTime(state);
   return m === null || field === "p" ? 1 : field === "v" ? 1 / m.h : 1 / (m.h * m.h);
+}
+
+/** The applet's time t of a curve parameter (state.t's units): t0 + h·τ with an interval, else itself. */
+export function toAppTime(state: AppState, tau: number): number {
+  const m = segmentTime(state);
+  return m ? m.t0 + m.h * tau : tau;
+}
+
+/** The curve parameter of an applet time t: (t − t0)/h with an interval, else t itself (inverse of toAppTime). */
+export function fromAppTime(state: AppState, t: number): number {
+  const m = segmentTime(state);
+  return m ? (t - m.t0) / m.h : t;
+}
+
+/**
+ * The curve as a function of the applet's time: with exercise 3's interval, the segment's two
+ * knots at t0 and t1 with p, v/h and a/h² (the same curve: dc/dt = (dc/dτ)/h, d²c/dt² =
+ * (d²c/dτ²)/h²; a divided by h twice, so h² never overflows); else the state's own knots.
+ * Motion plots, limits and their times read this curve.
+ */
+export function timeKnots(state: AppState): readonly Knot[] {
+  if (segmentTime(state) === null) return state.knots;
+  const [t0, t1] = state.interval;
+  const h = t1 - t0;
+  const div = (u: Vec2, times: number): Vec2 => (times === 1 ? [u[0] / h, u[1] / h] : [u[0] / h / h, u[1] / h / h]);
+  const [k0, k1] = state.knots;
+  return [
+    { t: t0, p: k0.p, v: div(k0.v, 1), a: div(k0.a, 2) },
+    { t: t1, p: k1.p, v: div(k1.v, 1), a: div(k1.a, 2) },
+  ];
 }

@@ -1,4 +1,5 @@
 import { expect, test } from "@playwright/test";
+import { QuinticSpline } from "../../src/core/index";
 import { applet, getState, settle, watchErrors, openSections } from "./helpers";
 
 // Exercise 3 as a student does it: run the segment over [2, 4]; the cursor and the Data panel follow.
@@ -41,5 +42,46 @@ test("exercise 3: with [t0, t1] = [2, 4] the t slider runs over [2, 4] and the D
   await v0x.press("Enter");
   await settle(page);
   expect((await getState(page)).knots[0].v[0]).toBe(3);
+  watch.expectClean();
+});
+
+test("exercise 3: with [t0, t1] = [2, 4] the motion limits, their times and the power form speak of t, not τ", async ({ page }) => {
+  const watch = watchErrors(page);
+  await page.goto("/");
+  await settle(page);
+  await openSections(page);
+  const a = applet(page);
+  const ex = a.getByRole("region", { name: "Exercises" });
+  const limits = ex.getByRole("region", { name: "Motion limits", exact: true });
+  for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {
+    const f = a.getByRole("textbox", { name, exact: true });
+    await f.fill(value);
+    await f.press("Enter");
+  }
+  await settle(page);
+  const s = await getState(page);
+  // Independent answer: the unit segment sampled densely; |dc/dt| = |dc/dτ| / h at t = 2 + 2τ.
+  const unit = new QuinticSpline(s.knots);
+  let top = 0, at = 0;
+  for (let i = 0; i <= 20000; i++) {
+    const tau = i / 20000;
+    const v = Math.hypot(...unit.derivative(tau, 1)) / 2;
+    if (v > top) [top, at] = [v, 2 + 2 * tau];
+  }
+  const text = (await limits.getByText(/^max \|c′\| = /).textContent())!;
+  const m = /max \|c′\| = ([\d.]+) at t = ([\d.]+)/.exec(text);
+  expect(m, text).not.toBeNull();
+  expect(Number(m![1])).toBeCloseTo(top, 2);
+  expect(Math.abs(Number(m![2]) - at)).toBeLessThan(2e-3);
+  // A limit between the t-speed and the τ-speed (twice it) is kept: nothing is over.
+  const speed = limits.getByRole("textbox", { name: "max speed", exact: true });
+  await speed.fill(String(Number((top * 1.5).toPrecision(3))));
+  await speed.press("Enter");
+  await expect(limits.getByText(/^max \|c′\| = /)).toContainText("within the limit");
+
+  const formula = a.getByRole("region", { name: "Power form and arc length" });
+  // the panel's caption heads its section (the summary)
+  await expect(a.getByRole("heading", { name: "Power form (τ = (t − 2) / 2)", exact: true })).toBeVisible();
+  await expect(formula).toContainText("x(τ) = ");
   watch.expectClean();
 });

@@ -1,4 +1,4 @@
-import type { Knot, Vec2 } from "../../core/index";
+import type { Vec2 } from "../../core/index";
 import { CHALLENGE_TARGET, CHALLENGES, type Challenge } from "../../model/challenges";
 import type { AppState } from "../../model/state";
 import { h, setText } from "../../dom/elements";
@@ -16,7 +16,12 @@ interface Item {
   from: Snapshot | null;
 }
 
-type Snapshot = { knots: readonly Knot[]; limits: AppState["limits"]; obstacles: AppState["obstacles"] };
+type Snapshot = Pick<AppState, "knots" | "limits" | "obstacles" | "interval">;
+
+const snapshot = (s: AppState): Snapshot => ({ knots: s.knots, limits: s.limits, obstacles: s.obstacles, interval: s.interval });
+/** Whether the challenge's inputs differ between two snapshots (the arrays are shared while unchanged). */
+const differs = (a: Snapshot, b: Snapshot): boolean =>
+  a.knots !== b.knots || a.limits !== b.limits || a.obstacles !== b.obstacles || a.interval !== b.interval;
 
 /** Checks slower than this (ms) are deferred until the curve settles. */
 const COSTLY_MS = 4;
@@ -28,7 +33,8 @@ const SETTLE_MS = 200;
  * checked when done, plus "✓ done" text) and the check's one-line detail; a count "2 of 6 done".
  * A challenge counts only once started and only for a curve the student changed since (a preset
  * that happens to satisfy it does not tick it, chosen before or after Start: see `rebase`). The
- * checks run only when the knots, limits or obstacles changed.
+ * checks run only when the knots, limits, obstacles or interval changed, on the curve in the
+ * applet's time (exercise 3's interval: times and limits in t).
  */
 export class ChallengesSection implements ExerciseSection {
   readonly root: HTMLElement;
@@ -59,7 +65,7 @@ export class ChallengesSection implements ExerciseSection {
   /** Starts (or restarts) a challenge from the curve as it is now; its target appears on the canvas. */
   private begin(item: Item): void {
     const s = this.host.state();
-    item.from = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
+    item.from = snapshot(s);
     setText(item.start, "Restart");
     this.shown = null;
     // A new state object (same data, no history, no event) asks for a frame: the target is drawn.
@@ -69,7 +75,7 @@ export class ChallengesSection implements ExerciseSection {
   /** The curve was replaced for the student (a preset, an imported file): each started challenge starts over from it. */
   rebase(): void {
     const s = this.host.state();
-    for (const item of this.items) if (item.from) item.from = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
+    for (const item of this.items) if (item.from) item.from = snapshot(s);
     this.shown = null;
   }
 
@@ -84,7 +90,7 @@ export class ChallengesSection implements ExerciseSection {
 
   update(): void {
     const s = this.host.state();
-    if (this.shown && this.shown.knots === s.knots && this.shown.limits === s.limits && this.shown.obstacles === s.obstacles) return;
+    if (this.shown && !differs(this.shown, s)) return;
     // Cheap checks run every frame. Costly ones (a long chain's self-intersection test) wait
     // until the curve has been still for a moment, so a drag never carries them in its frames.
     if (this.lastCost > COSTLY_MS) this.settleThenCheck();
@@ -105,8 +111,8 @@ export class ChallengesSection implements ExerciseSection {
   private check(): void {
     const s = this.host.state();
     const started = performance.now();
-    this.shown = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
-    const spline = this.host.spline();
+    this.shown = snapshot(s);
+    const spline = this.host.timeSpline();
     let done = 0;
     for (const item of this.items) if (this.show(item, s, spline)) done++;
     setText(this.count, `${done} of ${this.items.length} done`);
@@ -119,15 +125,15 @@ export class ChallengesSection implements ExerciseSection {
    */
   private checkInSteps(): void {
     const s = this.host.state();
-    this.shown = { knots: s.knots, limits: s.limits, obstacles: s.obstacles };
-    const spline = this.host.spline();
+    this.shown = snapshot(s);
+    const spline = this.host.timeSpline();
     let i = 0;
     let done = 0;
     let cost = 0;
     const next = (): void => {
       this.timer = null;
       const now = this.host.state();
-      if (now.knots !== s.knots || now.limits !== s.limits || now.obstacles !== s.obstacles) return this.update();
+      if (differs(now, s)) return this.update();
       if (this.host.live()) return this.settleThenCheck(); // a gesture began: wait for it
       const started = performance.now();
       if (this.show(this.items[i++], s, spline)) done++;
@@ -143,7 +149,7 @@ export class ChallengesSection implements ExerciseSection {
   }
 
   /** Runs one challenge's check and shows its result; true when it is done. */
-  private show(item: Item, s: AppState, spline: ReturnType<PanelHost["spline"]>): boolean {
+  private show(item: Item, s: AppState, spline: ReturnType<PanelHost["timeSpline"]>): boolean {
     let result;
     try {
       result = item.challenge.check(s, spline);
@@ -151,7 +157,7 @@ export class ChallengesSection implements ExerciseSection {
       result = { done: false, detail: "Could not be checked for this curve." };
     }
     const f = item.from;
-    const changed = !!f && (f.knots !== s.knots || f.limits !== s.limits || f.obstacles !== s.obstacles);
+    const changed = !!f && differs(f, s);
     const done = result.done && changed;
     if (item.box.checked !== done) item.box.checked = done;
     setText(item.tick, done ? "✓ done" : !f ? "not started" : result.done && !changed ? "already met: change the curve" : "not yet");

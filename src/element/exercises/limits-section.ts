@@ -1,4 +1,4 @@
-import { limitViolations, type Knot, type TInterval, type TValue } from "../../core/index";
+import { limitViolations, type QuinticSpline, type TInterval, type TValue } from "../../core/index";
 import { setLimits } from "../../model/commands";
 import { MAX_LIMIT } from "../../model/limits";
 import { parseNumberInput } from "../../model/number-input";
@@ -27,7 +27,7 @@ export class LimitsSection implements ExerciseSection {
     speed: h("p", { class: "readout ex-limit" }),
     acceleration: h("p", { class: "readout ex-limit" }),
   };
-  private shown: { knots: readonly Knot[]; limits: LimitsState } | null = null;
+  private shown: { spline: QuinticSpline; limits: LimitsState } | null = null;
   private placeholders = false;
 
   constructor(private readonly host: PanelHost) {
@@ -73,11 +73,13 @@ export class LimitsSection implements ExerciseSection {
       for (const input of this.grid.root.querySelectorAll("input")) input.placeholder = "none";
     }
     setInputsReadOnly(this.grid.root, this.host.readonly());
-    if (this.shown?.knots === s.knots && this.shown.limits === s.limits) return;
-    this.shown = { knots: s.knots, limits: s.limits };
+    // with respect to the applet's time (exercise 3's interval: |dc/dt| = |dc/dτ|/h), like the motion plots
+    const spline = this.host.timeSpline();
+    if (this.shown?.spline === spline && this.shown.limits === s.limits) return;
+    this.shown = { spline, limits: s.limits };
     let report;
     try {
-      report = limitViolations(this.host.spline(), s.limits);
+      report = limitViolations(spline, s.limits);
     } catch {
       setText(this.reports.speed, "");
       setText(this.reports.acceleration, "");
