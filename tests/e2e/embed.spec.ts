@@ -133,6 +133,7 @@ const BAD: [name: string, value: string][] = [
   ["controls", "lots"],
   ["view", "1 0 0 1"],
   ["theme", "purple"],
+  ["state", "{}"],
 ];
 
 test("each bad attribute shows an alert naming it, and the applet keeps working", async ({ page }) => {
@@ -140,11 +141,15 @@ test("each bad attribute shows an alert naming it, and the applet keeps working"
   await openDemo(page);
   const alert = page.locator(SEG).getByRole("alert");
   await expect(alert).toBeHidden();
+  await setAttr(page, SEG, "handles", "0,0 1,1 2,0 3,0 4,1 5,0");
   for (const [name, value] of BAD) {
+    const good = await getState(page, SEG);
     await setAttr(page, SEG, name, value);
     await expect(alert, `alert for ${name}="${value}"`).toBeVisible();
     await expect(alert).toContainText(name);
-    await expect(alert).toContainText("using the default");
+    await expect(alert).toContainText("ignored, nothing changed");
+    // the applet stays as it was, not reset to the default
+    expect(await getState(page, SEG), `state after ${name}="${value}"`).toEqual(good);
     await setAttr(page, SEG, name, null);
     await expect(alert, `alert cleared after removing ${name}`).toBeHidden();
   }
@@ -183,6 +188,26 @@ test("getState / setState round-trip on an embedded applet; a bad state is refus
   const message = await setState(page, { ...edited, knots: [] }, CHAIN);
   expect(message).toMatch(/knots/);
   expect(await getState(page, CHAIN)).toEqual(edited);
+});
+
+test("removing the state attribute gives the applet its other attributes describe", async ({ page }) => {
+  await openDemo(page);
+  const before = await getState(page, SEG);
+  const written = structuredClone(before);
+  written.knots[0].p = [2, -1];
+  written.obstacles = [{ xmin: 1, xmax: 2, ymin: 0, ymax: 1 }];
+  written.basis.quintic = [true, true, true, true, true, true];
+  await setAttr(page, SEG, "state", JSON.stringify(written));
+  const shown = await getState(page, SEG);
+  expect(shown.knots[0].p).toEqual([2, -1]);
+  expect(shown.obstacles).toHaveLength(1);
+  await setAttr(page, SEG, "state", null);
+  const after = await getState(page, SEG);
+  // handles="0,0 1,5 3,-3 4,0 5,5 1,3" and basis="0 5" again; the state's obstacle is gone
+  expect(after.knots).toEqual(knotsFromHandles([[0, 0], [1, 5], [3, -3], [4, 0], [5, 5], [1, 3]]));
+  expect(after.basis.quintic).toEqual([true, false, false, false, false, true]);
+  expect(after.obstacles).toEqual([]);
+  expect(after.mode).toBe("segment");
 });
 
 test("readonly: no drag, no keyboard move, no typed numbers", async ({ page }) => {
