@@ -21,8 +21,11 @@ export interface QuinticHermiteState {
   knots: QuinticHermiteKnot[];
   /** The chain kept while editing one segment of it (segment mode), else null. */
   chain: QuinticHermiteKnot[] | null;
-  /** Basis panel shown; H0..H5 each shown (the notes' order p0, v0, a0, a1, v1, p1); cubic overlay. */
-  basis: { visible: boolean; quintic: boolean[]; cubic: boolean };
+  /**
+   * Basis panel shown; H0..H5 each shown (the notes' order p0, v0, a0, a1, v1, p1); cubic overlay;
+   * scaled: with an interval ≠ [0, 1], plot the weights in t (h·H1, h²·H2, …; optional in setState).
+   */
+  basis: { visible: boolean; quintic: boolean[]; cubic: boolean; scaled: boolean };
   /** The world rectangle shown (equal scale on both axes, centred). */
   view: { xmin: number; xmax: number; ymin: number; ymax: number };
   /** The t cursor, within [knots[0].t, knots[last].t]. */

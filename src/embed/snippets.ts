@@ -35,12 +35,12 @@ export function basisAttr(state: AppState): string | null {
 
 /**
  * Whether the short attributes (handles or knots, basis, cubic) carry `s` (serialized): no
- * hidden chain, obstacles, limits, figure 7, six points or interval, and handles that read back (large sums
+ * hidden chain, obstacles, limits, figure 7, six points, interval or scaled weights, and handles that read back (large sums
  * p + v past ±MAX_COORD don't) to within 1e-9. They frame the curve, not `s.view`.
  */
 export function isPlainCurve(s: AppState): boolean {
   if (s.chain || s.obstacles.length || s.limits.speed !== null || s.limits.acceleration !== null || s.figure7 || s.sixPoints) return false;
-  if (s.interval[0] !== 0 || s.interval[1] !== 1) return false;
+  if (s.interval[0] !== 0 || s.interval[1] !== 1 || s.basis.scaled) return false;
   if (s.mode !== "segment") return true;
   const q = parseHandlesAttr(handlesAttr(s));
   if (!q.ok) return false;

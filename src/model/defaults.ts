@@ -10,9 +10,9 @@ import type { AppState, BasisState, LimitsState, PlayState } from "./state";
  */
 export const DEFAULT_HANDLES: readonly Vec2[] = [[0, 0], [1, 5], [3, -3], [4, 0], [5, 5], [1, 3]];
 
-/** Basis panel shown, all six quintic functions visible, cubic comparison off. */
+/** Basis panel shown, all six quintic functions visible, cubic comparison off, H_i unscaled. */
 export function defaultBasis(): BasisState {
-  return { visible: true, quintic: [true, true, true, true, true, true], cubic: false };
+  return { visible: true, quintic: [true, true, true, true, true, true], cubic: false, scaled: false };
 }
 
 /** Evenly spaced knot times 0, 1, …, n − 1. */

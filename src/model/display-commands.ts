@@ -4,8 +4,8 @@ import type { AppState, BasisState, ViewState } from "./state";
 import { clampView } from "./view-span";
 
 /**
- * Changes the basis panel: any of visible, quintic (six booleans; other lengths are ignored)
- * and cubic. Display only — the curve is unchanged.
+ * Changes the basis panel: any of visible, quintic (six booleans; other lengths are ignored),
+ * cubic and scaled. Display only — the curve is unchanged.
  */
 export function setBasis(state: AppState, partial: Partial<BasisState>): AppState {
   const quintic =
@@ -16,6 +16,7 @@ export function setBasis(state: AppState, partial: Partial<BasisState>): AppStat
       visible: partial.visible ?? state.basis.visible,
       quintic,
       cubic: partial.cubic ?? state.basis.cubic,
+      scaled: partial.scaled ?? state.basis.scaled,
     },
   };
 }

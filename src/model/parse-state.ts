@@ -20,18 +20,15 @@ function parseBasis(value: unknown): Result<BasisState> {
   const def = defaultBasis();
   if (value === undefined) return ok(def);
   const rec = asRecord(value);
-  if (rec === null) return err(`basis: expected an object {visible, quintic, cubic}, got ${describe(value)}`);
-  let visible = def.visible, cubic = def.cubic, quintic = def.quintic;
-  if (rec.visible !== undefined) {
-    const r = readBoolean(rec.visible, "basis.visible");
+  if (rec === null) return err(`basis: expected an object {visible, quintic, cubic, scaled}, got ${describe(value)}`);
+  const flags = { visible: def.visible, cubic: def.cubic, scaled: def.scaled };
+  for (const key of ["visible", "cubic", "scaled"] as const) {
+    if (rec[key] === undefined) continue;
+    const r = readBoolean(rec[key], `basis.${key}`);
     if (!r.ok) return r;
-    visible = r.value;
+    flags[key] = r.value;
   }
-  if (rec.cubic !== undefined) {
-    const r = readBoolean(rec.cubic, "basis.cubic");
-    if (!r.ok) return r;
-    cubic = r.value;
-  }
+  let quintic = def.quintic;
   if (rec.quintic !== undefined) {
     const q = rec.quintic;
     if (!Array.isArray(q) || q.length !== 6) {
@@ -44,7 +41,7 @@ function parseBasis(value: unknown): Result<BasisState> {
       quintic.push(r.value);
     }
   }
-  return ok({ visible, quintic, cubic });
+  return ok({ visible: flags.visible, quintic, cubic: flags.cubic, scaled: flags.scaled });
 }
 
 /**
@@ -186,7 +183,7 @@ export function serializeState(state: AppState): AppState {
     mode: state.mode,
     knots: copyKnots(state.knots),
     chain: state.chain === null ? null : copyKnots(state.chain),
-    basis: { visible: state.basis.visible, quintic: [...state.basis.quintic], cubic: state.basis.cubic },
+    basis: { visible: state.basis.visible, quintic: [...state.basis.quintic], cubic: state.basis.cubic, scaled: state.basis.scaled },
     view: { xmin: state.view.xmin, xmax: state.view.xmax, ymin: state.view.ymin, ymax: state.view.ymax },
     t: state.t,
     motion: state.motion,

@@ -11,6 +11,11 @@ export interface BasisState {
   quintic: boolean[];
   /** Overlay the cubic Hermite basis (H0³..H3³) and the cubic curve (same p, v) for comparison. */
   cubic: boolean;
+  /**
+   * Exercise 3: with an interval [t0, t1] ≠ [0, 1] (segment mode), plot the weights in t, h·H1,
+   * h²·H2, h²·H3, h·H4 (h = t1 − t0; H0, H5 as they are), instead of H_i(τ). Display only.
+   */
+  scaled: boolean;
 }
 
 /** The world rectangle to show; the canvas fits it with equal scale on both axes, centred. */

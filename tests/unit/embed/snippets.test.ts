@@ -31,7 +31,7 @@ describe("element snippet", () => {
     const s0 = defaultState();
     const r = addObstacle(s0, { xmin: 1, xmax: 2, ymin: 0.5, ymax: 1.5 });
     expect(r.ok).toBe(true);
-    for (const s of [r.ok ? r.value : s0, { ...s0, limits: { speed: 3, acceleration: null } }, { ...s0, interval: [2, 4] as [number, number] }]) {
+    for (const s of [r.ok ? r.value : s0, { ...s0, limits: { speed: 3, acceleration: null } }, { ...s0, interval: [2, 4] as [number, number] }, { ...s0, basis: { ...s0.basis, scaled: true } }]) {
       expect(isPlainCurve(serializeState(s))).toBe(false);
       const attrs = attrsOf(elementSnippet(s));
       expect([...attrs.keys()]).toEqual(["state"]);

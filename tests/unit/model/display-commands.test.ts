@@ -16,10 +16,11 @@ describe("display commands", () => {
   test("setBasis changes only the given fields and copies quintic", () => {
     const q = [true, false, true, false, true, false];
     const b = setBasis(s, { quintic: q, visible: false });
-    expect(b.basis).toEqual({ visible: false, quintic: q, cubic: false });
+    expect(b.basis).toEqual({ visible: false, quintic: q, cubic: false, scaled: false });
     expect(b.basis.quintic).not.toBe(q);
     expect(b.knots).toBe(s.knots);
     expect(setBasis(s, { quintic: [true] }).basis.quintic).toEqual(s.basis.quintic);
+    expect(setBasis(s, { scaled: true }).basis).toEqual({ ...s.basis, scaled: true });
   });
 
   test("toggleBasisFunction flips one function", () => {

@@ -18,7 +18,7 @@ function base(): Record<string, any> {
       { t: 1.5, p: [3, 0], v: [0, -1], a: [1, 0] },
     ],
     chain: null,
-    basis: { visible: true, quintic: [true, true, true, true, true, true], cubic: false },
+    basis: { visible: true, quintic: [true, true, true, true, true, true], cubic: false, scaled: false },
     view: { xmin: -1, xmax: 4, ymin: -2, ymax: 2 },
     t: 0.5,
     motion: false,
@@ -68,7 +68,16 @@ describe("parseState accepts", () => {
 
   test("partial basis keeps the given fields", () => {
     const r = parseState({ ...base(), basis: { cubic: true } });
-    expect(r.ok && r.value.basis).toEqual({ visible: true, quintic: [true, true, true, true, true, true], cubic: true });
+    expect(r.ok && r.value.basis).toEqual({ visible: true, quintic: [true, true, true, true, true, true], cubic: true, scaled: false });
+  });
+
+  test("basis.scaled (exercise 3's weights in t) round-trips; a non-boolean is refused by name", () => {
+    const r = parseState({ ...base(), basis: { scaled: true } });
+    expect(r.ok && r.value.basis.scaled).toBe(true);
+    expect(r.ok && parseState(serializeState(r.value))).toEqual(r);
+    const bad = parseState({ ...base(), basis: { scaled: "yes" } });
+    expect(bad.ok).toBe(false);
+    expect(!bad.ok && bad.error).toMatch(/^basis\.scaled: expected true or false/);
   });
 
   test("t is clamped into the knots' range", () => {
