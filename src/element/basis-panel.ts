@@ -2,7 +2,9 @@ import { basisRole } from "../view/palette";
 import { basisPlotLayout, drawBasisPlot } from "../view/draw-basis-plot";
 import { sizeKey } from "../view/viewport";
 import { setBasis, setCursor, toggleBasisFunction } from "../model/commands";
+import { segmentTime } from "../model/interval-time";
 import { localTau } from "../model/knot-ops";
+import type { BasisTime } from "../view/basis-weights";
 import { h, setFlag } from "../dom/elements";
 import { checkbox } from "./layout";
 import type { PanelHost } from "./panel-host";
@@ -12,11 +14,14 @@ import { SizedCanvas } from "./sized-canvas";
 /**
  * The basis-function panel: a plot of H0..H5 on τ ∈ [0, 1] for the segment under the cursor,
  * one checkbox per function (names "H0" … "H5"), and a cursor that can be dragged along the plot.
+ * With exercise 3's interval [t0, t1] the axis is t, and "Scaled by h (weights in t)" plots
+ * h·H1, h²·H2, … (the canvas's accessible name lists what is drawn and the cursor's values).
  */
 export class BasisPanel {
   readonly root: HTMLElement;
   private readonly plot: SizedCanvas;
   private readonly toggles: HTMLInputElement[] = [];
+  private readonly scaled = checkbox("Scaled by h (weights in t)");
   private readonly caption = h("h3", { text: "Basis functions" });
   private readonly canvas: HTMLCanvasElement;
   /** Shown instead of an empty plot (basis="none"). */
@@ -25,7 +30,7 @@ export class BasisPanel {
   private drawn = "";
 
   constructor(private readonly host: PanelHost, private readonly requestDraw: () => void) {
-    const canvas = (this.canvas = h("canvas", { class: "plot", role: "img", "aria-label": "Quintic Hermite basis functions H0 to H5 on [0, 1]" }));
+    const canvas = (this.canvas = h("canvas", { class: "plot", role: "img", "aria-label": "Basis functions on τ ∈ [0, 1]" }));
     this.plot = new SizedCanvas(canvas, () => {
       this.drawn = "";
       requestDraw();
@@ -38,7 +43,8 @@ export class BasisPanel {
       this.toggles.push(input);
       toggleRow.append(label);
     }
-    this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, canvas, this.empty, toggleRow]);
+    this.scaled.input.addEventListener("change", () => host.commit(setBasis(host.state(), { scaled: this.scaled.input.checked }), "change"));
+    this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, canvas, this.empty, toggleRow, this.scaled.label]);
     this.wireCursorDrag(canvas);
   }
 
@@ -58,6 +64,8 @@ export class BasisPanel {
     const none = !s.basis.cubic && !s.basis.quintic.includes(true);
     setFlag(this.canvas, "hidden", none);
     setFlag(this.empty, "hidden", !none);
+    setFlag(this.scaled.label, "hidden", segmentTime(s) === null);
+    this.scaled.input.checked = s.basis.scaled;
   }
 
   /**
@@ -72,11 +80,15 @@ export class BasisPanel {
     }
     const { tau, label } = this.local();
     const palette = this.host.palette();
-    const key = `${sizeKey(this.plot.width, this.plot.height, this.plot.dpr)}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${tau}|${label}`;
+    const m = segmentTime(s);
+    const time: BasisTime | null = m && { ...m, scaled: s.basis.scaled };
+    const key = `${sizeKey(this.plot.width, this.plot.height, this.plot.dpr)}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${tau}|${label}|${s.interval}|${s.basis.scaled}`;
     if (key === this.drawn) return;
     const ctx = this.plot.context();
     if (!ctx) return;
-    drawBasisPlot(ctx, { width: this.plot.width, height: this.plot.height, palette, quintic: s.basis.quintic, cubic: s.basis.cubic, t: tau, segmentLabel: label });
+    const lines = drawBasisPlot(ctx, { width: this.plot.width, height: this.plot.height, palette, quintic: s.basis.quintic, cubic: s.basis.cubic, t: tau, segmentLabel: label, time });
+    const what = time ? `${time.scaled ? "Weights in t" : "Basis functions of τ = (t − t0)/h"} on t ∈ [${s.interval[0]}, ${s.interval[1]}]` : "Basis functions on τ ∈ [0, 1]";
+    this.canvas.setAttribute("aria-label", lines.length ? `${what}: ${lines.join(", ")}` : what);
     this.drawn = key;
   }
 

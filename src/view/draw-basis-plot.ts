@@ -1,4 +1,5 @@
 import { cubicBasis, quinticBasis } from "../core/index";
+import { timeCaption, timeLabel, weightFactor, weightName, type BasisTime } from "./basis-weights";
 import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
 import { basisRole, cubicBasisRole, roleColor, type Palette } from "./palette";
@@ -21,6 +22,11 @@ export interface BasisPlotOptions {
   t: number;
   /** E.g. "segment 2 of 3", printed at the top left. */
   segmentLabel?: string;
+  /**
+   * Exercise 3's interval: the horizontal axis in t = t0 + h·τ (numbers t0, midpoint, t1, the
+   * cursor as "t = …"), and with `scaled` the weights in t, h^k·H (see basis-weights.ts).
+   */
+  time?: BasisTime | null;
 }
 
 /** Value range (min, max) of a plot's vertical axis. */
@@ -48,30 +54,33 @@ function basisAt(kind: "q" | "c", i: number, tau: number): number {
   return (kind === "q" ? quinticBasis(tau) : cubicBasis(tau))[i];
 }
 
+/** Each function's [min, max] on τ ∈ [0, 1] (201 samples): quintic H0..H5, then cubic H0³..H3³. */
+const EXTREMA: readonly [number, number][] = Array.from({ length: 10 }, (_, f) => {
+  let lo = Infinity, hi = -Infinity;
+  for (let k = 0; k <= 200; k++) {
+    const v = f < 6 ? basisAt("q", f, k / 200) : basisAt("c", f - 6, k / 200);
+    (lo = Math.min(lo, v)), (hi = Math.max(hi, v));
+  }
+  return [lo, hi];
+});
+
 /**
  * The vertical range that shows the chosen functions: from min(0, their minimum) to their
  * maximum on τ ∈ [0, 1] (H4's minimum ≈ −0.2; H2 and H3 alone peak near 0.017, so they get an
- * axis of their own), plus 6 % padding; [0, 1] when none is shown.
+ * axis of their own), each times its factor when `time.scaled` (h·H1, h²·H2, …), plus 6 %
+ * padding; [0, 1] when none is shown.
  */
-export function basisValueRange(quintic: readonly boolean[], cubic: boolean): ValueRange {
-  const key = quintic.slice(0, 6).map((b) => (b ? 1 : 0)).join("") + (cubic ? 1 : 0);
-  const hit = rangeCache.get(key);
-  if (hit) return hit;
+export function basisValueRange(quintic: readonly boolean[], cubic: boolean, time?: BasisTime | null): ValueRange {
   let lo = 0;
   let hi = quintic.slice(0, 6).some(Boolean) || cubic ? 0 : 1;
-  for (let k = 0; k <= 200; k++) {
-    const tau = k / 200;
-    const q = quinticBasis(tau);
-    for (let i = 0; i < 6; i++) if (quintic[i]) (lo = Math.min(lo, q[i])), (hi = Math.max(hi, q[i]));
-    if (cubic) for (const v of cubicBasis(tau)) (lo = Math.min(lo, v)), (hi = Math.max(hi, v));
+  for (let f = 0; f < 10; f++) {
+    if (!(f < 6 ? quintic[f] : cubic)) continue;
+    const w = f < 6 ? weightFactor("q", f, time) : weightFactor("c", f - 6, time);
+    (lo = Math.min(lo, w * EXTREMA[f][0])), (hi = Math.max(hi, w * EXTREMA[f][1]));
   }
   const pad = (hi - lo) * 0.06;
-  const range = Object.freeze({ min: lo - pad, max: hi + pad });
-  rangeCache.set(key, range);
-  return range;
+  return { min: lo - pad, max: hi + pad };
 }
-
-const rangeCache = new Map<string, ValueRange>();
 
 const ALL_RANGE = basisValueRange([true, true, true, true, true, true], true);
 
@@ -101,16 +110,29 @@ export function basisPlotLayout(width: number, height: number, range: ValueRange
   };
 }
 
-/** Where to put the label of quintic H_i: near its largest |value| on τ ∈ [0.1, 0.9]. */
-const LABEL_SPOTS: readonly { tau: number; v: number }[] = [0, 1, 2, 3, 4, 5].map((i) => {
-  let best = { tau: 0.1, v: basisAt("q", i, 0.1) };
-  for (let k = 10; k <= 90; k++) {
-    const tau = k / 100;
-    const v = basisAt("q", i, tau);
-    if (Math.abs(v) > Math.abs(best.v) + 1e-12) best = { tau, v };
-  }
-  return best;
-});
+/**
+ * Where to put the label of each function (quintic H0..H5, then cubic H0³..H3³) and on which
+ * side: a quintic one at its largest |value| on its side, τ ∈ [0.1, 0.38] for H0–H2 and [0.62, 0.9]
+ * for their mirror partners H3–H5 (so H2's and H3's stay apart), above a peak, below a trough; a
+ * cubic one beside its quintic partner, on the side away from it and clear of the quintic labels.
+ */
+const LABEL_SPOTS: readonly { tau: number; v: number; up: boolean }[] = [
+  ...[0, 1, 2, 3, 4, 5].map((i) => {
+    const [from, to] = i < 3 ? [10, 38] : [62, 90];
+    let best = from / 100;
+    for (let k = from; k <= to; k++) if (Math.abs(basisAt("q", i, k / 100)) > Math.abs(basisAt("q", i, best)) + 1e-12) best = k / 100;
+    const v = basisAt("q", i, best);
+    return { tau: best, v, up: v >= 0 };
+  }),
+  ...([[0.28, false], [0.2, false], [0.8, true], [0.72, false]] as const).map(([tau, up], j) => ({ tau, v: basisAt("c", j, tau), up })),
+];
+
+/** A cursor value for the list: 3 or 4 decimals on an axis of ordinary steps, else 4 significant digits. */
+function valueText(v: number, step: number): string {
+  if (step < 1e-3 || Math.abs(v) >= 1e5) return String(Number(v.toPrecision(4)));
+  const digits = step < 0.05 ? 4 : 3;
+  return (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
+}
 
 /** Dash of quintic H_i: H0, H1, H2 solid; their mirror partners H5, H4, H3 dashed. */
 export function quinticDash(i: number): number[] {
@@ -121,75 +143,60 @@ export function quinticDash(i: number): number[] {
 export const CUBIC_BASIS_DASH: readonly number[] = [2, 3];
 
 /**
- * Draws the basis-function panel: frame and gridlines (τ = 0, ½, 1; value 0, ½, 1), the shown
- * quintic H_i in their role colours (H0–H2 solid, H3–H5 dashed, each labelled), the cubic H_i³
- * dotted when `cubic`, and the τ cursor as a vertical line with a dot on each shown function and
- * a compact list of values ("τ = 0.250", "H0 = 0.500", …) in a column beside the plot — over a
- * plot too narrow for the column, only "τ = …".
+ * Draws the basis-function panel: frame and gridlines (τ = 0, ½, 1, numbered in t with `time`;
+ * values at nice steps), the shown quintic H_i in their role colours (H0–H2 solid, H3–H5 dashed),
+ * the cubic H_i³ dotted when `cubic`, each labelled ("h·H1" when scaled), and the cursor as a
+ * vertical line with a dot on each shown function and a list of values ("τ = 0.250" or
+ * "t = 2.500", "H0 = 0.500", …) in a column beside the plot — over a plot too narrow for the
+ * column, only its first line, in the header. Returns every line of that list (empty without a cursor).
  */
-export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
+export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): string[] {
   const { palette } = o;
-  const range = basisValueRange(o.quintic, o.cubic);
+  const time = o.time ?? null;
+  const range = basisValueRange(o.quintic, o.cubic, time);
   const L = basisPlotLayout(o.width, o.height, range);
   const { rect, tau, value } = L;
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
   // Value gridlines at nice steps of the shown range, labelled with their true values.
   const step = niceStep(range.max - range.min, 3);
   const ys = tickValues(range.min, range.max, step).map((v) => ({ v, label: formatTick(v, step), strong: Math.abs(v) < step * 1e-6 }));
-  drawPlotGrid(ctx, rect, tau, value, [{ v: 0, label: "0" }, { v: 0.5, label: "0.5" }, { v: 1, label: "1" }], ys, palette);
-  if (o.segmentLabel) {
-    drawLabel(ctx, o.segmentLabel, rect.left, 4, { color: palette.textMuted, halo: palette.background, font: uiFont(11), baseline: "top" });
-  }
+  const xs = [0, 0.5, 1].map((v) => ({ v, label: time ? timeLabel(time.t0 + v * time.h, time) : String(v) }));
+  drawPlotGrid(ctx, rect, tau, value, xs, ys, palette);
+  const header = o.segmentLabel ?? (time ? timeCaption(time) : "");
+  drawLabel(ctx, header, rect.left, 4, { color: palette.textMuted, halo: palette.background, font: uiFont(11), baseline: "top" });
 
   const n = Math.max(32, Math.min(400, Math.ceil((rect.right - rect.left) / 2)));
-  // One basis evaluation per τ, shared by all curves: xs[k], then per function its y px.
-  const py: Float64Array[] = Array.from({ length: 10 }, () => new Float64Array(n + 1));
-  const xs = new Float64Array(n + 1);
+  // One basis evaluation per τ, shared by all curves: pts[f] holds x, y px of function f.
+  const fns = [...[0, 1, 2, 3, 4, 5].filter((i) => o.quintic[i]), ...(o.cubic ? [6, 7, 8, 9] : [])];
+  const pts: Float64Array[] = [];
+  for (const f of fns) pts[f] = new Float64Array(2 * (n + 1));
+  const w = (f: number): number => (f < 6 ? weightFactor("q", f, time) : weightFactor("c", f - 6, time));
   for (let k = 0; k <= n; k++) {
-    const s = k / n;
-    xs[k] = tau.toPx(s);
-    const q = quinticBasis(s);
-    for (let i = 0; i < 6; i++) py[i][k] = value.toPx(q[i]);
-    if (o.cubic) {
-      const c = cubicBasis(s);
-      for (let i = 0; i < 4; i++) py[6 + i][k] = value.toPx(c[i]);
-    }
+    const q = quinticBasis(k / n);
+    const c = o.cubic ? cubicBasis(k / n) : q;
+    for (const f of fns) (pts[f][2 * k] = tau.toPx(k / n)), (pts[f][2 * k + 1] = value.toPx(w(f) * (f < 6 ? q[f] : c[f - 6])));
   }
-  const curve = (kind: "q" | "c", i: number): Float64Array => {
-    const y = py[kind === "q" ? i : 6 + i];
-    const pts = new Float64Array(2 * (n + 1));
-    for (let k = 0; k <= n; k++) (pts[2 * k] = xs[k]), (pts[2 * k + 1] = y[k]);
-    return pts;
-  };
-
-  const shown: { name: string; color: string; v: number }[] = [];
-  const cursor = Number.isFinite(o.t) ? Math.min(1, Math.max(0, o.t)) : null;
-  if (o.cubic) {
-    for (let i = 0; i < 4; i++) {
-      const color = roleColor(palette, cubicBasisRole(i));
-      strokePolyline(ctx, curve("c", i), { color, width: 1.5, dash: [...CUBIC_BASIS_DASH], alpha: 0.9 });
-    }
-  }
-  for (let i = 0; i < 6; i++) {
-    if (!o.quintic[i]) continue;
-    const color = roleColor(palette, basisRole(i));
-    strokePolyline(ctx, curve("q", i), { color, width: 2.25, dash: quinticDash(i) });
-    const spot = LABEL_SPOTS[i];
-    const up = spot.v >= 0;
-    drawLabel(ctx, `H${i}`, tau.toPx(spot.tau), value.toPx(spot.v) + (up ? -6 : 6), {
-      color,
+  const name = (f: number): string => (f < 6 ? weightName("q", f, !!time?.scaled) : weightName("c", f - 6, !!time?.scaled));
+  const color = (f: number): string => roleColor(palette, f < 6 ? basisRole(f) : cubicBasisRole(f - 6));
+  // Cubic first (under the quintic lines), then every label over all the lines.
+  for (const f of fns) if (f >= 6) strokePolyline(ctx, pts[f], { color: color(f), width: 1.5, dash: [...CUBIC_BASIS_DASH], alpha: 0.9 });
+  for (const f of fns) if (f < 6) strokePolyline(ctx, pts[f], { color: color(f), width: 2.25, dash: quinticDash(f) });
+  // The cubic labels only where the plot has room for ten (not on a phone's short plot).
+  for (const f of fns.filter((f) => f < 6 || rect.bottom - rect.top >= 100)) {
+    const spot = LABEL_SPOTS[f];
+    drawLabel(ctx, name(f), tau.toPx(spot.tau), value.toPx(w(f) * spot.v) + (spot.up ? -6 : 6), {
+      color: color(f),
       halo: palette.background,
-      font: uiFont(12, "600"),
+      font: uiFont(f < 6 && rect.right - rect.left >= 260 ? 12 : 11, "600"),
       align: "center",
-      baseline: up ? "bottom" : "top",
+      baseline: spot.up ? "bottom" : "top",
     });
   }
-  if (cursor === null) return;
+  const cursor = Number.isFinite(o.t) ? Math.min(1, Math.max(0, o.t)) : null;
+  if (cursor === null) return [];
 
-  shown.push({ name: "τ", color: palette.cursor, v: cursor });
-  for (let i = 0; i < 6; i++) if (o.quintic[i]) shown.push({ name: `H${i}`, color: roleColor(palette, basisRole(i)), v: basisAt("q", i, cursor) });
-  if (o.cubic) for (let i = 0; i < 4; i++) shown.push({ name: `H${i}³`, color: roleColor(palette, cubicBasisRole(i)), v: basisAt("c", i, cursor) });
-
+  const q = quinticBasis(cursor), c = cubicBasis(cursor);
+  const shown = fns.map((f) => ({ name: name(f), color: color(f), v: w(f) * (f < 6 ? q[f] : c[f - 6]) }));
   const cx = clampPx(tau.toPx(cursor));
   ctx.save();
   ctx.setLineDash([]);
@@ -199,7 +206,7 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
   ctx.moveTo(cx, rect.top);
   ctx.lineTo(cx, rect.bottom);
   ctx.stroke();
-  for (const s of shown.slice(1)) {
+  for (const s of shown) {
     ctx.fillStyle = s.color;
     ctx.strokeStyle = palette.background;
     ctx.lineWidth = 1.5;
@@ -209,15 +216,19 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): void {
     ctx.stroke();
   }
   ctx.restore();
-  // Beside the plot the list gets the column, its lines closer when many are shown (cubic on);
-  // over a narrow plot only τ, so no curve is hidden (the cursor panel lists every value).
-  const listed = L.listInside ? shown.slice(0, 1) : shown;
-  const lineH = Math.max(11, Math.min(15, (o.height - rect.top - 6) / Math.max(1, listed.length)));
-  const font = uiFont(lineH < 14 ? 11 : 12);
-  const digits = step < 0.05 ? 4 : 3;
+  const lines = [
+    { text: time ? `t = ${(time.t0 + cursor * time.h).toFixed(3)}` : `τ = ${cursor.toFixed(3)}`, color: palette.cursor },
+    ...shown.map((s) => ({ text: `${s.name} = ${valueText(s.v, step)}`, color: s.color })),
+  ];
+  // Beside the plot the list gets the column from the top (the header row is free there), its
+  // lines closer when many are shown (cubic on); over a narrow plot only the first, so no curve
+  // is hidden (the cursor panel lists every value).
+  const inside = L.listInside;
+  const listed = inside ? lines.slice(0, 1) : lines;
+  const lineH = Math.max(10, Math.min(15, (o.height - 8) / listed.length));
+  const font = uiFont(lineH < 11 ? 10 : lineH < 14 ? 11 : 12);
   listed.forEach((s, k) => {
-    const text = `${s.name} = ${(Math.abs(s.v) < 0.5 * 10 ** -digits ? 0 : s.v).toFixed(digits)}`;
-    const inside = L.listInside;
-    drawLabel(ctx, text, inside ? rect.right : L.listX, inside ? 4 : rect.top + 4 + k * lineH, { color: s.color, halo: palette.background, font, baseline: "top", align: inside ? "right" : "left" });
+    drawLabel(ctx, s.text, inside ? rect.right : L.listX, 4 + k * lineH, { color: s.color, halo: palette.background, font, baseline: "top", align: inside ? "right" : "left" });
   });
+  return lines.map((l) => l.text);
 }

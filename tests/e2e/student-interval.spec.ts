@@ -43,3 +43,44 @@ test("exercise 3: with [t0, t1] = [2, 4] the t slider runs over [2, 4] and the D
   expect((await getState(page)).knots[0].v[0]).toBe(3);
   watch.expectClean();
 });
+
+test("exercise 3: on [2, 4] the basis plot runs over t and, scaled by h, shows the weights in t (h·H1, h²·H2, …) the chain rule gives", async ({ page }) => {
+  const watch = watchErrors(page);
+  await page.goto("/");
+  await settle(page);
+  await openSections(page);
+  const a = applet(page);
+  const panel = a.getByRole("region", { name: "Basis functions" });
+  const scaled = panel.getByRole("checkbox", { name: "Scaled by h (weights in t)" });
+  // On [0, 1] there is nothing to scale: the box is not offered.
+  await expect(scaled).toBeHidden();
+  for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {
+    const f = a.getByRole("textbox", { name, exact: true });
+    await f.fill(value);
+    await f.press("Enter");
+  }
+  await a.getByRole("slider", { name: "t", exact: true }).fill("3");
+  await settle(page);
+  const plot = panel.getByRole("img");
+  const pixels = () => plot.evaluate((c: HTMLCanvasElement) => Array.from(c.getContext("2d")!.getImageData(0, 0, c.width, c.height).data).join(","));
+  const plain = await pixels();
+  // Unscaled, the plot reads H_i(τ) with τ = (t − 2)/2 over the t axis.
+  await expect(plot).toHaveAttribute("aria-label", /^Basis functions of τ = \(t − t0\)\/h on t ∈ \[2, 4\]: t = 3\.000, H0 = 0\.500, H1 = 0\.156, /);
+  await scaled.check();
+  await settle(page);
+  expect((await getState(page)).basis.scaled).toBe(true);
+  expect(await pixels(), "the plot is redrawn").not.toBe(plain);
+  // The weights at t = 3 (τ = 1/2), from the notes' H_i: H1(½) = 5/32, H2(½) = H3(½) = 1/64, H4(½) = −5/32.
+  const h = 2;
+  const f = (v: number) => v.toFixed(3);
+  const expected = ["t = 3.000", "H0 = 0.500", `h·H1 = ${f(h * (5 / 32))}`, `h²·H2 = ${f(h * h / 64)}`, `h²·H3 = ${f(h * h / 64)}`, `h·H4 = ${f(-h * (5 / 32))}`, "H5 = 0.500"];
+  await expect(plot).toHaveAttribute("aria-label", `Weights in t on t ∈ [2, 4]: ${expected.join(", ")}`);
+  // The state's shape is kept and it survives a reload of the page (the URL hash).
+  const s = await getState(page);
+  expect(s.interval).toEqual([2, 4]);
+  await page.reload();
+  await settle(page);
+  expect((await getState(page)).basis.scaled).toBe(true);
+  await expect(a.getByRole("region", { name: "Basis functions" }).getByRole("img")).toHaveAttribute("aria-label", /^Weights in t on t ∈ \[2, 4\]: t = 3\.000, /);
+  watch.expectClean();
+});

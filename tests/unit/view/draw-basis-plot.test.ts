@@ -69,6 +69,21 @@ describe("drawBasisPlot", () => {
     for (const op of list) expect(op.args[2] as number).toBeLessThan(190 - 10);
   });
 
+  it("labels the cubic curves H0³..H3³ on a plot with room (190 px), and on a phone's 130 px plot lists all 11 values inside it", () => {
+    const all = [true, true, true, true, true, true];
+    const texts = (w: number, h: number) => {
+      const { ctx, ops } = recordingCtx();
+      drawBasisPlot(ctx, { width: w, height: h, palette: lightPalette, quintic: all, cubic: true, t: 0.5 });
+      return ops.filter((o) => o.name === "fillText").map((o) => ({ s: String(o.args[0]), y: Number(o.args[2]) }));
+    };
+    for (const w of [318, 480]) for (let j = 0; j < 4; j++) expect(texts(w, 190).map((x) => x.s)).toContain(`H${j}³`);
+    const phone = texts(356, 130);
+    const list = phone.filter((x) => / = /.test(x.s));
+    expect(list.map((x) => x.s.split(" = ")[0])).toEqual(["τ", "H0", "H1", "H2", "H3", "H4", "H5", "H0³", "H1³", "H2³", "H3³"]);
+    const lineH = list[1].y - list[0].y;
+    for (const x of list) expect(x.y + lineH).toBeLessThanOrEqual(130);
+  });
+
   it("places the dot of a shown function at its value", () => {
     const ops = draw([true, false, false, false, false, false], false, lightPalette, 0.25);
     const L = basisPlotLayout(480, 220, basisValueRange([true, false, false, false, false, false], false));
