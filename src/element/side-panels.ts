@@ -29,6 +29,7 @@ export class SidePanels {
   private readonly motion: MotionPanel;
   private readonly legend = buildLegend();
   private readonly motionFold: HTMLDetailsElement;
+  private readonly basisFold: HTMLDetailsElement;
   private readonly folds: Folds;
 
   constructor(private readonly layout: Layout, private readonly host: PanelHost) {
@@ -40,15 +41,18 @@ export class SidePanels {
     this.motion = new MotionPanel(host, () => this.redraw());
     // Collapsible sections, so the column is one screen, not 3,500 px: the plots open, the rest closed.
     this.motionFold = fold("Motion", [this.motion.root], true);
+    this.basisFold = fold("Basis functions", [this.basis.root], true);
     const folds = [
-      fold("Basis functions", [this.legend.root, this.basis.root], true),
+      this.basisFold,
       fold("Cursor", [this.cursor.root], true),
       this.motionFold,
       fold("Data", [this.data.root], false),
       fold("Power form", [this.formula.root], false),
       fold("Exercises", [this.exercises.root], false),
     ];
-    layout.side.append(...folds);
+    // The legend (a key to the canvas) heads the column, in no section: it stays when the basis
+    // plot is hidden, whose section goes with it (the toolbar's "Basis functions" brings both back).
+    layout.side.append(this.legend.root, ...folds);
     this.folds = new Folds(folds, layout.side);
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
@@ -155,6 +159,7 @@ export class SidePanels {
     // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).
     setFlag(this.motion.root, "hidden", !s.motion);
     setFlag(this.motionFold, "hidden", !s.motion);
+    setFlag(this.basisFold, "hidden", !s.basis.visible);
     LEGEND_TEXT[s.figure7 && s.mode === "segment" ? "figure7" : s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
     this.cursor.follow();

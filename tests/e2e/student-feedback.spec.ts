@@ -150,6 +150,23 @@ test('basis="none" hides the plot; turning Basis functions on says how to show o
   expect((await getState(page)).basis.quintic).toEqual([false, false, true, false, false, false]);
 });
 
+test('basis="none": the legend stays in view, outside any section, and no empty "Basis functions" section is left behind', async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  await a.evaluate((el) => el.setAttribute("basis", "none"));
+  await settle(page);
+  const legend = a.getByRole("list", { name: "Legend" });
+  await expect(legend).toBeVisible();
+  await expect(legend).toContainText("position p0, p1 (q0, q3)");
+  expect(await legend.evaluate((el) => el.closest("details")?.dataset.name ?? null), "the legend is in no section").toBeNull();
+  await expect(a.getByRole("heading", { name: "Basis functions" })).toBeHidden();
+  // The toolbar's box brings the section back, with its heading.
+  await a.getByRole("checkbox", { name: "Basis functions" }).check();
+  await expect(a.getByRole("heading", { name: "Basis functions" })).toBeVisible();
+  await expect(legend).toBeVisible();
+});
+
 test("during Play the t slider keeps up with the cursor the basis plot draws (within one slider step)", async ({ page }) => {
   await page.goto("/");
   await settle(page);
