@@ -342,6 +342,11 @@ test("Export JSON downloads the state; Export SVG an SVG picture", async ({ page
   const svgText = readFileSync(await svg.path(), "utf8");
   expect(svgText).toMatch(/<svg[\s>]/);
   expect(svgText).toContain('width="800"');
+  // Axis numbers as on the canvas: a row of x numbers sharing one y, a column of y numbers sharing one x.
+  const numbers = [...svgText.matchAll(/<text x="([-\d.]+)" y="([-\d.]+)"[^>]* fill="#[0-9a-f]{6}">(-?\d+(?:\.\d+)?)<\/text>/g)].map((m) => ({ x: m[1], y: m[2], n: Number(m[3]) }));
+  const most = (key: "x" | "y") => Math.max(0, ...numbers.map((a) => numbers.filter((b) => b[key] === a[key]).length));
+  expect(most("y"), "x-axis numbers").toBeGreaterThanOrEqual(3);
+  expect(most("x"), "y-axis numbers").toBeGreaterThanOrEqual(3);
   watch.expectClean();
 });
 
