@@ -105,5 +105,6 @@ export class MotionPanel {
 function fmtJump(m: number): string {
   if (!Number.isFinite(m)) return "–";
   if (m < 1e-9) return m === 0 ? "0" : `${m.toExponential(0)} ≈ 0`;
-  return String(Number(m.toPrecision(3)));
+  // From 1e6 on "2.99e+18", not 19 digits a reader must count (and a row too wide for the panel).
+  return m >= 1e6 ? m.toPrecision(3) : String(Number(m.toPrecision(3)));
 }
