@@ -53,7 +53,16 @@ export class Toolbar {
       l.duration.value = String(host.state().play.duration);
     });
     l.comb.addEventListener("change", () => host.commit(setComb(host.state(), l.comb.checked), "change"));
-    l.drawObstacle.addEventListener("click", (ev) => gestures.toggleTool(!host.readonly(), ev.detail === 0));
+    // Enter or Space on the button adds an obstacle in the middle; any other click (mouse, touch,
+    // a script's click()) arms the tool. Enter clicks on keydown, Space on keyup: the flag set by
+    // the key is read (and cleared) by the click it makes.
+    let keyed = false;
+    l.drawObstacle.addEventListener("keydown", (ev) => (keyed = ev.key === "Enter" || ev.key === " "));
+    for (const type of ["pointerdown", "blur"]) l.drawObstacle.addEventListener(type, () => (keyed = false));
+    l.drawObstacle.addEventListener("click", () => {
+      gestures.toggleTool(!host.readonly(), keyed);
+      keyed = false;
+    });
     l.exportPng.addEventListener("click", () => exportCanvasPng(l.canvas, "quintic-hermite.png"));
     l.more.addEventListener("click", () => this.openMore(l.more.getAttribute("aria-expanded") !== "true"));
     l.motionTools.addEventListener("keydown", (ev) => {

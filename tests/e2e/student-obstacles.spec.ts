@@ -69,6 +69,31 @@ test("Draw obstacle says on screen what to do, and Escape cancels it", async ({ 
   await expect(hint).toBeHidden();
 });
 
+test("a script's click() arms Draw obstacle as a mouse click does; Space, like Enter, adds one in the middle", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  const draw = a.getByRole("button", { name: "Draw obstacle", exact: true });
+  await draw.evaluate((b: HTMLButtonElement) => b.click());
+  await expect(draw).toHaveAttribute("aria-pressed", "true");
+  expect((await getState(page)).obstacles).toEqual([]);
+  await draw.evaluate((b: HTMLButtonElement) => b.click());
+  await expect(draw).toHaveAttribute("aria-pressed", "false");
+  await draw.focus();
+  await page.keyboard.press(" ");
+  await settle(page);
+  expect((await getState(page)).obstacles).toHaveLength(1);
+  await expect(draw).toHaveAttribute("aria-pressed", "false");
+  // A key on the button that no click follows (Tab away) leaves the next script click a click.
+  await draw.focus();
+  await page.keyboard.down(" ");
+  await page.keyboard.press("Tab");
+  await page.keyboard.up(" ");
+  await draw.evaluate((b: HTMLButtonElement) => b.click());
+  await expect(draw).toHaveAttribute("aria-pressed", "true");
+  expect((await getState(page)).obstacles).toHaveLength(1);
+});
+
 test.describe("by touch", () => {
   test.use({ hasTouch: true });
   test("draw an obstacle with a finger, then remove it with the visible Remove button", async ({ page }) => {
