@@ -2,10 +2,10 @@ import type { QuinticSpline, Vec2 } from "../core/index";
 import { IDLE, doubleClickAction, draggedHandle, hitTest, obstacleDraft, shouldZoom, step, wheelZoomFactor } from "../input/index";
 import type { DragState, Effect, InputEvent, PointerKind } from "../input/index";
 import type { CommitKind } from "../model/commit";
-import { addObstacle, appendKnotAt, moveObstacle, obstacleAt, splitSegment } from "../model/commands";
+import { addObstacle, appendKnotAt, moveObstacle, obstacleAt, resizeObstacle, splitSegment } from "../model/commands";
 import { handleKey } from "../model/handles";
 import { constrainedMove, type MoveRules } from "../model/move-rules";
-import { roundVecToPixel } from "../model/pixel-round";
+import { roundRectToPixel, roundVecToPixel } from "../model/pixel-round";
 import type { AppState, HandleId, ObstacleState, ViewState } from "../model/state";
 import type { PickablePoint } from "../view/stage-model";
 import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
@@ -61,6 +61,8 @@ export class StageGestures {
   selectedObstacle: number | null = null;
   /** The obstacles' buttons and the stage's hint (keyboard, touch). */
   readonly obstacles: ObstacleLayer;
+  /** The obstacle the pointer is moving, where it would be unrounded (rounding each step would drift from the pointer). */
+  private moving: { index: number; exact: ObstacleState } | null = null;
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
@@ -279,6 +281,7 @@ export class StageGestures {
       case "obstacle-select":
         if (this.selectedObstacle !== effect.index) host.requestFrame();
         this.selectedObstacle = effect.index;
+        this.moving = null;
         break;
       case "obstacle-draft":
         host.requestFrame();
@@ -287,10 +290,20 @@ export class StageGestures {
         // Corners rounded to one pixel's worth, like a dragged handle.
         this.addDrawn(rectOf(roundVecToPixel(toWorld(vp, effect.from), vp.scale), roundVecToPixel(toWorld(vp, effect.to), vp.scale)));
         break;
-      case "obstacle-move":
-        host.commit(moveObstacle(host.state(), effect.index, effect.dx / vp.scale, -effect.dy / vp.scale), "input");
+      case "obstacle-move": {
+        // Sides rounded to one pixel's worth, like a dragged handle's; a rectangle thinner than that keeps them exact.
+        const s = host.state();
+        const from = this.moving?.index === effect.index ? this.moving.exact : s.obstacles[effect.index];
+        if (!from) break;
+        const exact = moveObstacle({ ...s, obstacles: [from] }, 0, effect.dx / vp.scale, -effect.dy / vp.scale).obstacles[0];
+        this.moving = { index: effect.index, exact };
+        const rounded = roundRectToPixel(exact, vp.scale);
+        const next = resizeObstacle(s, effect.index, rounded.xmax > rounded.xmin && rounded.ymax > rounded.ymin ? rounded : exact);
+        if (next.ok) host.commit(next.value, "input");
         break;
+      }
       case "obstacle-moved":
+        this.moving = null;
         host.commit(host.state(), "change");
         break;
       case "double-click":

@@ -1,4 +1,5 @@
 import type { Vec2 } from "../core/index";
+import type { ObstacleState } from "./state";
 
 /**
  * `x` rounded to what one pixel means at `scale` px per unit: to the power of ten at or below
@@ -18,4 +19,9 @@ export function roundToPixel(x: number, scale: number): number {
 /** Both coordinates of `v` through {@link roundToPixel}. */
 export function roundVecToPixel(v: Vec2, scale: number): Vec2 {
   return [roundToPixel(v[0], scale), roundToPixel(v[1], scale)];
+}
+
+/** A rectangle's four sides through {@link roundToPixel} (an obstacle moved by the pointer). */
+export function roundRectToPixel(r: ObstacleState, scale: number): ObstacleState {
+  return { xmin: roundToPixel(r.xmin, scale), xmax: roundToPixel(r.xmax, scale), ymin: roundToPixel(r.ymin, scale), ymax: roundToPixel(r.ymax, scale) };
 }

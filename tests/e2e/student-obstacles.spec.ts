@@ -1,5 +1,5 @@
 import { expect, test } from "@playwright/test";
-import { applet, getState, settle, touchDrag, watchErrors } from "./helpers";
+import { applet, getState, mouseDrag, setState, settle, touchDrag, watchErrors, worldToPage } from "./helpers";
 
 // Obstacles as a student handles them without a mouse: the keyboard alone, or a finger.
 
@@ -92,6 +92,28 @@ test("a script's click() arms Draw obstacle as a mouse click does; Space, like E
   await draw.evaluate((b: HTMLButtonElement) => b.click());
   await expect(draw).toHaveAttribute("aria-pressed", "true");
   expect((await getState(page)).obstacles).toHaveLength(1);
+});
+
+test("an obstacle moved by the mouse reads short (one pixel's worth of digits) and follows the pointer; a typed one stays exact", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const typed = { xmin: 2.2, xmax: 3.2, ymin: 2.5, ymax: 3.5 };
+  const exact = { xmin: -1.23456789, xmax: -0.5, ymin: -2.5, ymax: -1.987654321 };
+  const s0 = await getState(page);
+  expect(await setState(page, { ...s0, obstacles: [typed, exact] })).toBeNull();
+  await settle(page);
+  expect((await getState(page)).obstacles[1]).toEqual(exact);
+  const from = await worldToPage(page, [2.7, 3]);
+  await mouseDrag(page, from, { x: from.x + 37.3, y: from.y + 11.6 }, 7);
+  await settle(page);
+  const [moved, untouched] = (await getState(page)).obstacles;
+  expect(untouched).toEqual(exact);
+  for (const x of Object.values(moved)) expect(Math.abs(x).toExponential().split("e")[0].replace(".", "").length, String(x)).toBeLessThanOrEqual(6);
+  const to = await worldToPage(page, [moved.xmin + 0.5, moved.ymin + 0.5]);
+  expect(Math.abs(to.x - (from.x + 37.3))).toBeLessThanOrEqual(1);
+  expect(Math.abs(to.y - (from.y + 11.6))).toBeLessThanOrEqual(1);
+  expect(moved.xmax - moved.xmin).toBeCloseTo(1, 9);
+  expect(moved.ymax - moved.ymin).toBeCloseTo(1, 9);
 });
 
 test.describe("by touch", () => {

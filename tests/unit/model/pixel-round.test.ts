@@ -3,7 +3,7 @@ import { describe, expect, test, vi } from "vitest";
 import { defaultState } from "../../../src/model/defaults";
 import { moveHandle } from "../../../src/model/edit-handles";
 import { handleIds, handlePosition } from "../../../src/model/handles";
-import { roundToPixel, roundVecToPixel } from "../../../src/model/pixel-round";
+import { roundRectToPixel, roundToPixel, roundVecToPixel } from "../../../src/model/pixel-round";
 import { PROPERTY_TIMEOUT } from "./helpers";
 
 vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
@@ -72,5 +72,20 @@ describe("moveHandle with a drag's rounding", () => {
     const s = defaultState();
     const next = moveHandle(s, { knot: 0, kind: "p" }, [0.123456789012, -1 / 3]);
     expect(next.knots[0].p).toEqual([0.123456789012, -1 / 3]);
+  });
+});
+
+describe("roundRectToPixel", () => {
+  test("each side moves by at most half a pixel and reads in ≤ 6 significant digits", () => {
+    fc.assert(
+      fc.property(fc.double({ min: -50, max: 50, noNaN: true }), fc.double({ min: -50, max: 50, noNaN: true }), fc.double({ min: 20, max: 2000, noNaN: true }), (a, b, scale) => {
+        const r = { xmin: a, xmax: a + 1.5, ymin: b, ymax: b + 0.75 };
+        const out = roundRectToPixel(r, scale);
+        for (const k of ["xmin", "xmax", "ymin", "ymax"] as const) {
+          expect(Math.abs(out[k] - r[k]) * scale).toBeLessThanOrEqual(0.5 + 1e-9);
+          expect(sigDigits(out[k])).toBeLessThanOrEqual(6);
+        }
+      }),
+    );
   });
 });
