@@ -23,17 +23,24 @@ export interface NumberRow {
   separator?: boolean;
 }
 
+/** An input of the grid; `error` is the row with the message of a rejected value it still shows. */
+interface Entry {
+  input: HTMLInputElement;
+  field: NumberField;
+  error: { row: HTMLElement; message: string } | null;
+}
+
 /**
  * A table of number inputs. A valid entry is applied while typing; a bad one is marked
- * (aria-invalid + message) and not applied; leaving the field shows the current value again.
+ * (aria-invalid, and a message in a row under the field that describes it) and not applied. A
+ * marked field keeps its text and message, through refreshes and rebuilds, until a valid value
+ * or Escape (which shows the current value again); leaving a valid field shows the value as stored.
  */
 export class NumberGrid {
   readonly root: HTMLElement;
   private readonly table = h("table", { class: "data", tabindex: "-1" });
-  private readonly error = h("div", { class: "field-error", role: "status", id: `qh-field-error-${++gridCount}` });
-  /** The message's own row, put right under the bad field's row (so it is seen where one types). */
-  private readonly errorRow = h("tr", { class: "err-row" }, [h("td", { colspan: "3" }, [this.error])]);
-  private inputs: { input: HTMLInputElement; field: NumberField }[] = [];
+  private readonly id = `qh-field-error-${++gridCount}`;
+  private inputs: Entry[] = [];
   private structure = "";
 
   constructor(caption: string) {
@@ -48,12 +55,10 @@ export class NumberGrid {
     this.refresh();
   }
 
-  /** Writes current values into every input that is not being edited. */
+  /** Writes current values into every input that is neither being edited nor showing a refused value. */
   refresh(): void {
-    for (const { input, field } of this.inputs) {
-      if (input.matches(":focus")) continue;
-      setValue(input, format(field.get()));
-      input.removeAttribute("aria-invalid");
+    for (const { input, field, error } of this.inputs) {
+      if (!error && !input.matches(":focus")) setValue(input, format(field.get()));
     }
   }
 
@@ -65,22 +70,24 @@ export class NumberGrid {
 
   private rebuild(rows: readonly NumberRow[], key: string): void {
     // The field being typed in keeps the focus, its text and its caret across the rebuild (a
-    // typed knot time can shift a long chain's window); if it is gone, the table takes the focus,
-    // so it never falls out of the applet and the applet's keys keep working.
+    // typed knot time can shift a long chain's window), and every refused value its text and
+    // message; if the focused field is gone, the table takes the focus, so it never falls out of
+    // the applet and the applet's keys keep working.
     const active = this.inputs.find((e) => e.input.matches(":focus"));
-    const kept = active && { name: active.field.name, text: active.input.value, caret: active.input.selectionStart, invalid: active.input.getAttribute("aria-invalid") };
+    const caret = active?.input.selectionStart ?? null;
+    const kept = this.inputs.filter((e) => e === active || e.error).map((e) => ({ name: e.field.name, text: e.input.value, message: e.error?.message }));
     this.rebuildRows(rows, key);
-    if (!kept) return;
-    const again = this.inputs.find((e) => e.field.name === kept.name);
-    if (!again) {
-      this.table.focus({ preventScroll: true });
-      return;
+    for (const k of kept) {
+      const again = this.inputs.find((e) => e.field.name === k.name);
+      if (!again) continue;
+      again.input.value = k.text;
+      if (k.message !== undefined) this.mark(again, k.message, false);
     }
-    again.input.value = kept.text;
-    if (kept.invalid !== null) again.input.setAttribute("aria-invalid", kept.invalid);
-    if (kept.invalid === "true" && this.error.textContent) this.showError(again.input, this.error.textContent);
+    if (!active) return;
+    const again = this.inputs.find((e) => e.field.name === active.field.name);
+    if (!again) return this.table.focus({ preventScroll: true });
     again.input.focus({ preventScroll: true });
-    if (kept.caret !== null) again.input.setSelectionRange(kept.caret, kept.caret);
+    if (caret !== null) again.input.setSelectionRange(caret, caret);
   }
 
   private rebuildRows(rows: readonly NumberRow[], key: string): void {
@@ -93,17 +100,16 @@ export class NumberGrid {
       tr.append(h("th", { scope: "row", title: row.title, text: row.label }));
       for (const field of row.fields) {
         const input = h("input", { type: "text", inputmode: "decimal", autocomplete: "off", spellcheck: "false", "aria-label": field.name });
-        const entry = { input, field };
+        const entry: Entry = { input, field, error: null };
         input.addEventListener("input", () => this.apply(entry, false));
         input.addEventListener("change", () => this.apply(entry, true));
         input.addEventListener("blur", () => {
-          if (input.getAttribute("aria-invalid") !== "true") setValue(input, format(entry.field.get()));
+          if (!entry.error) setValue(input, format(entry.field.get()));
         });
         input.addEventListener("keydown", (ev) => {
           if (ev.key === "Escape") {
             setValue(input, format(entry.field.get()));
-            input.removeAttribute("aria-invalid");
-            this.clearError();
+            this.mark(entry, null);
           }
         });
         this.inputs.push(entry);
@@ -113,30 +119,34 @@ export class NumberGrid {
     }
   }
 
-  private apply(entry: { input: HTMLInputElement; field: NumberField }, final: boolean): void {
+  private apply(entry: Entry, final: boolean): void {
     const message = entry.field.set(entry.input.value, final);
-    if (message) {
-      entry.input.setAttribute("aria-invalid", "true");
-      entry.input.setAttribute("aria-describedby", this.error.id);
-      this.showError(entry.input, message);
-    } else {
-      entry.input.removeAttribute("aria-invalid");
-      this.clearError();
-      if (final) setValue(entry.input, format(entry.field.get()));
+    this.mark(entry, message);
+    if (!message && final) setValue(entry.input, format(entry.field.get()));
+  }
+
+  /**
+   * Marks `entry` refused with `message` — aria-invalid, and the message in a row right under the
+   * field's row (scrolled into view when `scroll`), which describes it — or, with null, unmarks it.
+   */
+  private mark(entry: Entry, message: string | null, scroll = true): void {
+    const { input } = entry;
+    if (message === null) {
+      input.removeAttribute("aria-invalid");
+      input.removeAttribute("aria-describedby");
+      entry.error?.row.remove();
+      entry.error = null;
+      return;
     }
-  }
-
-  /** The message in the row under `input`'s row, scrolled into view. */
-  private showError(input: HTMLInputElement, message: string): void {
-    const row = input.closest("tr");
-    if (row && row.nextSibling !== this.errorRow) row.after(this.errorRow);
-    setText(this.error, message);
-    this.errorRow.scrollIntoView?.({ block: "nearest" });
-  }
-
-  private clearError(): void {
-    setText(this.error, "");
-    this.errorRow.remove();
+    const id = `${this.id}-${this.inputs.indexOf(entry)}`;
+    const row = entry.error?.row ?? h("tr", { class: "err-row" }, [h("td", { colspan: "3" }, [h("div", { class: "field-error", role: "status", id })])]);
+    setText(row.querySelector(".field-error")!, message);
+    entry.error = { row, message };
+    input.setAttribute("aria-invalid", "true");
+    input.setAttribute("aria-describedby", id);
+    const tr = input.closest("tr");
+    if (tr && !row.isConnected) tr.after(row);
+    if (scroll) row.scrollIntoView?.({ block: "nearest" });
   }
 }
 

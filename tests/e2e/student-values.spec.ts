@@ -67,3 +67,41 @@ test("a typed value is kept exactly as typed, a later drag of another handle lea
   expect(s.knots[1].v).not.toEqual([1, 3]);
   for (const c of s.knots[1].v) expect(sigDigits(c)).toBeLessThanOrEqual(6);
 });
+
+test("a refused value keeps its text and its message, described, through frames and a rebuild of the rows; Escape clears only its own", async ({ page }) => {
+  const a = applet(page);
+  await a.getByRole("checkbox", { name: "Piecewise" }).check();
+  await settle(page);
+  const data = a.getByRole("region", { name: "Data" });
+  const px = data.getByRole("textbox", { name: "knot 0 p x", exact: true });
+  const vy = data.getByRole("textbox", { name: "knot 1 v y", exact: true });
+  /** The field's text, aria-invalid, and the text of the shown element its aria-describedby names. */
+  const read = (field: typeof px) =>
+    field.evaluate((f: HTMLInputElement) => {
+      const id = f.getAttribute("aria-describedby");
+      const m = id ? (f.getRootNode() as ShadowRoot).getElementById(id) : null;
+      return { value: f.value, invalid: f.getAttribute("aria-invalid"), message: m && m.isConnected && m.checkVisibility() ? m.textContent : null };
+    });
+  await px.fill("2..5");
+  await page.keyboard.press("Tab");
+  await vy.fill("1,5");
+  await page.keyboard.press("Tab");
+  const refused = { px: { value: "2..5", invalid: "true", message: expect.stringContaining("knot 0 p x") }, vy: { value: "1,5", invalid: "true", message: expect.stringContaining("knot 1 v y") } };
+  expect({ px: await read(px), vy: await read(vy) }).toEqual(refused);
+  // Frames (a drag) and a rebuild of the rows (Add segment) keep both.
+  const q = await handleCenter(page, /^knot 1 position/);
+  await mouseDrag(page, q, { x: q.x + 20, y: q.y + 10 });
+  await settle(page);
+  expect({ px: await read(px), vy: await read(vy) }).toEqual(refused);
+  await a.getByRole("button", { name: "Add segment" }).click();
+  await settle(page);
+  expect({ px: await read(px), vy: await read(vy) }).toEqual(refused);
+  expect(await data.locator(".field-error").count()).toBe(2);
+  // Escape shows the value again and drops that field's message only.
+  await px.press("Escape");
+  expect(await read(px)).toEqual({ value: "0", invalid: null, message: null });
+  expect(await read(vy)).toEqual(refused.vy);
+  await vy.fill("1.5");
+  expect(await read(vy)).toEqual({ value: "1.5", invalid: null, message: null });
+  expect(await data.locator(".field-error").count()).toBe(0);
+});
