@@ -7,7 +7,8 @@ import { handleKey, handleLabel, handlePosition } from "../model/handles";
 import { openState, setView } from "../model/commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
 import { clampView } from "../model/view-span";
-import { fitView, fitViewPadded } from "../model/fit-view";
+import { fitView } from "../model/fit-view";
+import { fitStage } from "../view/fit-stage";
 import { HISTORY_LIMIT, History as UndoHistory } from "../model/history";
 import { HISTORY_KNOT_BUDGET, stateWeight } from "../model/state-weight";
 import type { Scene } from "../view/render-scene";
@@ -42,9 +43,6 @@ function styleSheet(): CSSStyleSheet {
   }
   return sheet;
 }
-
-/** CSS px that Fit keeps free round the curve and handles (a handle's label sits beside it). */
-const FIT_PAD_PX = 24;
 
 /**
  * <quintic-hermite-applet>: drag q0..q5 (or a chain's knot handles) and watch the quintic
@@ -308,7 +306,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   private fitNow(kind: CommitKind): void {
     this.fitPending = false;
     const { width, height } = this.stage;
-    this.commit(width > 0 && height > 0 ? fitViewPadded(this.state, width, height, FIT_PAD_PX) : fitView(this.state), kind, kind === "change");
+    this.commit(width > 0 && height > 0 ? fitStage(this.state, width, height) : fitView(this.state), kind, kind === "change");
   }
 
   /**

@@ -79,12 +79,12 @@ function viewAround(b: ViewState, aspect?: number): ViewState {
 }
 
 /**
- * The state with its view fitted to the curve and handles (see fittedView); with figure 7 in
- * segment mode, to the other control points' paths and handles too.
+ * The state with its view fitted to the curve and handles (see fittedView) and the extra
+ * `points`; with figure 7 in segment mode, to the other control points' paths and handles too.
  */
-export function fitView(state: AppState, aspect?: number): AppState {
+export function fitView(state: AppState, aspect?: number, points: readonly (readonly [number, number])[] = []): AppState {
   const curves = state.figure7 !== null && state.mode === "segment" ? [state.knots, ...state.figure7.paths] : [state.knots];
-  const all = curves.map((knots) => contentBounds(knots));
+  const all = curves.map((knots, i) => contentBounds(knots, true, i === 0 ? points : []));
   const b = all.reduce((u, v) => ({ xmin: Math.min(u.xmin, v.xmin), xmax: Math.max(u.xmax, v.xmax), ymin: Math.min(u.ymin, v.ymin), ymax: Math.max(u.ymax, v.ymax) }));
   return { ...state, view: viewAround(b, aspect) };
 }
@@ -117,15 +117,15 @@ export function viewFollowing(view: ViewState, visible: ViewState, p: readonly [
 }
 
 /**
- * fitView for a canvas of `width` × `height` CSS px that also keeps `pad` px free on every side
- * (room for the handles' labels): fitted to the inner box, then grown by the pad at that scale.
- * Extreme data that leave no room fall back to the plain fit.
+ * fitView (of the curve, handles and extra `points`) for a canvas of `width` × `height` CSS px
+ * that also keeps `pad` px free on every side (room for the handles' labels): fitted to the inner
+ * box, then grown by the pad at that scale. Extreme data that leave no room fall back to the plain fit.
  */
-export function fitViewPadded(state: AppState, width: number, height: number, pad: number): AppState {
+export function fitViewPadded(state: AppState, width: number, height: number, pad: number, points: readonly (readonly [number, number])[] = []): AppState {
   const p = Math.min(pad, width / 4, height / 4);
-  const v = fitView(state, (width - 2 * p) / (height - 2 * p)).view;
+  const v = fitView(state, (width - 2 * p) / (height - 2 * p), points).view;
   const k = (v.xmax - v.xmin) / (width - 2 * p);
   const [cx, cy, w, h] = [(v.xmin + v.xmax) / 2, (v.ymin + v.ymax) / 2, (k * width) / 2, (k * height) / 2];
-  if (!(k > 0 && 2 * Math.max(w, h) <= MAX_VIEW && Math.abs(cx) + w <= MAX_VIEW && Math.abs(cy) + h <= MAX_VIEW)) return fitView(state, width / height);
+  if (!(k > 0 && 2 * Math.max(w, h) <= MAX_VIEW && Math.abs(cx) + w <= MAX_VIEW && Math.abs(cy) + h <= MAX_VIEW)) return fitView(state, width / height, points);
   return { ...state, view: { xmin: cx - w, xmax: cx + w, ymin: cy - h, ymax: cy + h } };
 }

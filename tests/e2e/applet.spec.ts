@@ -287,3 +287,18 @@ test("after a drag, the readouts scrolled out of view catch up by themselves", a
   expect(await readout.evaluate((el) => el.getBoundingClientRect().top > el.closest(".side")!.getBoundingClientRect().bottom)).toBe(true);
   await expect(readout).toHaveText(`Arc length: ${Number(length.toPrecision(6))}`);
 });
+
+test("Fit frames where zero vectors' handles are drawn (exercise 5: q2 and q5 sit off q0 and q3), with its margin", async ({ page }) => {
+  const s = await getState(page);
+  s.knots = [{ t: 0, p: [1, 0], v: [1, 1], a: [0, 0] }, { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] }];
+  expect(await setState(page, s)).toBeNull();
+  await applet(page).getByRole("button", { name: "Fit", exact: true }).click();
+  const canvas = (await applet(page).locator("canvas.scene").boundingBox())!;
+  // The pad (24 px) and the margin: at least 8 % / 1.16 of the inner box's shorter side.
+  const room = 24 + (0.08 / 1.16) * (Math.min(canvas.width, canvas.height) - 48) - 1;
+  for (const name of ["q0", "q1", "q2", "q3", "q4", "q5"]) {
+    const c = await handleCenter(page, name);
+    const inside = Math.min(c.x - canvas.x, c.y - canvas.y, canvas.x + canvas.width - c.x, canvas.y + canvas.height - c.y);
+    expect(inside, name).toBeGreaterThanOrEqual(room);
+  }
+});
