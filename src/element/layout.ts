@@ -24,7 +24,7 @@ export interface Layout {
   comb: HTMLInputElement;
   drawObstacle: HTMLButtonElement;
   exportPng: HTMLButtonElement;
-  /** "More": opens the motion tools as a menu where the toolbar is narrow (see Toolbar). */
+  /** "More": where the toolbar is narrow, opens the motion tools as a menu (on a phone the view toggles and Knot times too; see Toolbar). */
   more: HTMLButtonElement;
   motionTools: HTMLElement;
   main: HTMLElement;
@@ -85,14 +85,14 @@ export function buildLayout(): Layout {
   const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas (Enter key: one in the middle); select one and press Delete to remove it");
   drawObstacle.setAttribute("aria-pressed", "false");
   const exportPng = toolButton("Export PNG", "Save the canvas as a PNG image");
-  const more = toolButton("More", "Play, Loop, Duration, Curvature comb, Draw obstacle, Export PNG");
+  const more = toolButton("More", "More controls: Play, Loop, Duration, Curvature comb, Draw obstacle, Export PNG (on a phone, the view toggles and Knot times too)");
   more.classList.add("more");
   more.setAttribute("aria-haspopup", "true");
   more.setAttribute("aria-expanded", "false");
   more.setAttribute("aria-controls", "motion-tools");
   const motionTools = h("div", { class: "group motion-tools", id: "motion-tools", role: "group", "aria-label": "More controls" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
-    h("div", { class: "group" }, [basis.label, cubic.label, motion.label, piecewise.label]),
+    h("div", { class: "group views" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
     h("div", { class: "spacer" }),
     h("div", { class: "group history" }, [undo, redo, fit, more]),

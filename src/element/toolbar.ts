@@ -65,7 +65,7 @@ export class Toolbar {
     });
     l.exportPng.addEventListener("click", () => exportCanvasPng(l.canvas, "quintic-hermite.png"));
     l.more.addEventListener("click", () => this.openMore(l.more.getAttribute("aria-expanded") !== "true"));
-    l.motionTools.addEventListener("keydown", (ev) => {
+    l.toolbar.addEventListener("keydown", (ev) => {
       if (ev.key !== "Escape" || l.more.getAttribute("aria-expanded") !== "true") return;
       ev.stopPropagation();
       this.openMore(false);
@@ -102,7 +102,8 @@ export class Toolbar {
 
   /**
    * Opens or closes the More menu: where the toolbar is narrow (a container query hides the
-   * motion tools there), it shows them below the row, and its first control takes the focus.
+   * motion tools there, and on a phone the view toggles and Knot times), it shows them — the
+   * motion tools below the row — and Play takes the focus; Escape closes it.
    */
   private openMore(open: boolean): void {
     const l = this.layout;

@@ -149,6 +149,51 @@ test("no hidden tools: from 320 px up every toolbar control is in view or behind
   }
 });
 
+test("a chain's toolbar on a phone takes at most two rows; More opens the rest (mouse, keyboard, touch), and from 320 px up every control is reachable", async ({ browser, baseURL }) => {
+  for (const width of [320, 360, 390, 430, 560, 720]) {
+    const context = await browser.newContext({ hasTouch: true, viewport: { width, height: 844 } });
+    const page = await context.newPage();
+    const el = await open(page, baseURL, coursePage(SNIPPET), `/chain-tools-${width}.html`);
+    const more = el.getByRole("button", { name: "More" });
+    const piecewise = el.getByRole("checkbox", { name: "Piecewise" });
+    if (!(await piecewise.isVisible())) await more.tap();
+    await piecewise.check();
+    if ((await more.getAttribute("aria-expanded")) === "true") await more.click();
+    await expect(el.getByRole("button", { name: "Add segment" })).toBeVisible();
+    const rows = await el.getByRole("toolbar").evaluate((bar) => new Set([...bar.querySelectorAll("button, label, select")].filter((c) => (c as HTMLElement).offsetParent !== null && !c.closest(".motion-tools")).map((c) => Math.round(c.getBoundingClientRect().top / 8))).size);
+    if (width <= 560) expect(rows, `rows at ${width}`).toBeLessThanOrEqual(2);
+    if (width === 390) await shot(page, "chain-toolbar-390");
+    const controls = [piecewise, el.getByRole("checkbox", { name: "Basis functions" }), el.getByRole("checkbox", { name: "Motion plots" }), el.getByRole("combobox", { name: "Knot spacing" }), el.getByRole("button", { name: "Add segment" }), el.getByRole("button", { name: "Remove segment" }), el.getByRole("button", { name: "Fit", exact: true }), el.getByRole("button", { name: "Undo" }), el.getByRole("button", { name: "Play" }), el.getByRole("spinbutton", { name: "Duration (s)" }), el.getByRole("button", { name: "Export PNG" })];
+    const box = (await el.boundingBox())!;
+    for (const control of controls) {
+      if (!(await control.isVisible())) {
+        await more.click();
+        await expect(more).toHaveAttribute("aria-expanded", "true");
+      }
+      await expect(control).toBeVisible();
+      const b = (await control.boundingBox())!;
+      expect(b.x >= box.x - 1 && b.x + b.width <= box.x + box.width + 1, `in view at ${width}`).toBe(true);
+      // The focus moving on inside the open menu keeps it open.
+      await control.focus();
+    }
+    if (width <= 560) {
+      await expect(more).toHaveAttribute("aria-expanded", "true");
+      if (width === 390) await shot(page, "chain-toolbar-390-open");
+      await page.keyboard.press("Escape");
+      await expect(more).toHaveAttribute("aria-expanded", "false");
+      await expect(more).toBeFocused();
+      await expect(piecewise).toBeHidden();
+      await page.keyboard.press("Enter");
+      await expect(el.getByRole("button", { name: "Play" })).toBeFocused();
+      await expect(piecewise).toBeVisible();
+      await page.keyboard.press("Escape");
+      await more.tap();
+      await expect(piecewise).toBeVisible();
+    }
+    await context.close();
+  }
+});
+
 test("on a phone: one finger on empty canvas scrolls the page, one on a handle moves it, a tap on More opens it", async ({ browser, baseURL }) => {
   const context = await browser.newContext({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
   const page = await context.newPage();
