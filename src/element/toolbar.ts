@@ -53,10 +53,19 @@ export class Toolbar {
       l.duration.value = String(host.state().play.duration);
     });
     l.comb.addEventListener("change", () => host.commit(setComb(host.state(), l.comb.checked), "change"));
-    l.drawObstacle.addEventListener("click", (ev) => gestures.toggleTool(!host.readonly(), ev.detail === 0));
+    // Enter or Space on the button adds an obstacle in the middle; any other click (mouse, touch,
+    // a script's click()) arms the tool. Enter clicks on keydown, Space on keyup: the flag set by
+    // the key is read (and cleared) by the click it makes.
+    let keyed = false;
+    l.drawObstacle.addEventListener("keydown", (ev) => (keyed = ev.key === "Enter" || ev.key === " "));
+    for (const type of ["pointerdown", "blur"]) l.drawObstacle.addEventListener(type, () => (keyed = false));
+    l.drawObstacle.addEventListener("click", () => {
+      gestures.toggleTool(!host.readonly(), keyed);
+      keyed = false;
+    });
     l.exportPng.addEventListener("click", () => exportCanvasPng(l.canvas, "quintic-hermite.png"));
     l.more.addEventListener("click", () => this.openMore(l.more.getAttribute("aria-expanded") !== "true"));
-    l.motionTools.addEventListener("keydown", (ev) => {
+    l.toolbar.addEventListener("keydown", (ev) => {
       if (ev.key !== "Escape" || l.more.getAttribute("aria-expanded") !== "true") return;
       ev.stopPropagation();
       this.openMore(false);
@@ -93,7 +102,8 @@ export class Toolbar {
 
   /**
    * Opens or closes the More menu: where the toolbar is narrow (a container query hides the
-   * motion tools there), it shows them below the row, and its first control takes the focus.
+   * motion tools there, and on a phone the view toggles and Knot times), it shows them — the
+   * motion tools below the row — and Play takes the focus; Escape closes it.
    */
   private openMore(open: boolean): void {
     const l = this.layout;
