@@ -259,6 +259,8 @@ test("on an RTL page the axes don't mirror: dragging q1 right increases v0's x",
   await expectDragFollows(page, el, 40, 0);
   expect((await getState(page)).knots[0].v[0]).toBeGreaterThan(before.knots[0].v[0]);
   // The t slider is an axis too: its left end is t = 0.
+  // (a reader scrolls the slider into view first: the applet is taller than what's left of the screen)
+  await el.getByRole("slider", { name: "t" }).scrollIntoViewIfNeeded();
   const slider = (await el.getByRole("slider", { name: "t" }).boundingBox())!;
   await page.mouse.click(slider.x + slider.width * 0.1, slider.y + slider.height / 2);
   expect((await getState(page)).t).toBeLessThan(0.3);
