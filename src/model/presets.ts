@@ -145,7 +145,6 @@ export const PRESETS: readonly Preset[] = Object.freeze<Preset[]>([
       ...segmentState(k(0, [0, 0], [4, 0], [0, 0]), k(1, [4, 0], [4, 0], [0, 0])),
       obstacles: [{ xmin: 1.5, ymin: -0.5, xmax: 2.5, ymax: 0.5 }],
       limits: { speed: 8, acceleration: 40 },
-      view: { xmin: -0.5, xmax: 4.5, ymin: -2.5, ymax: 2.5 },
     }),
   },
 ]);

@@ -1,6 +1,6 @@
 // Presets (one-click examples) and challenges: states built here that pass and fail each.
 import { describe, expect, test } from "vitest";
-import { QuinticSpline, chordDeviation, interiorMinSpeed, obstacleHits, selfIntersects, type Knot, type Vec2 } from "../../../src/core/index";
+import { QuinticSpline, chordDeviation, handlesFromKnots, interiorMinSpeed, obstacleHits, selfIntersects, type Knot, type Vec2 } from "../../../src/core/index";
 import { CHALLENGES, loopSamples, reversesAt } from "../../../src/model/challenges";
 import { defaultState } from "../../../src/model/defaults";
 import { parseState } from "../../../src/model/parse-state";
@@ -89,6 +89,16 @@ describe("PRESETS", () => {
     const line = chordDeviation(spline(preset("straight")));
     expect(line.maxOffset).toBeLessThan(1e-12);
     expect(selfIntersects(spline(preset("s-curve")))).toBe(false);
+  });
+
+  test("every segment preset opens with its six handles and its obstacles in view (exercise 1 frames its points: its accelerations run to hundreds)", () => {
+    for (const p of PRESETS) {
+      const s = p.state();
+      if (s.mode !== "segment" || p.id === "exercise-1") continue;
+      const inside = ([x, y]: readonly number[]) => x >= s.view.xmin && x <= s.view.xmax && y >= s.view.ymin && y <= s.view.ymax;
+      for (const q of handlesFromKnots(s.knots[0], s.knots[1])) expect(inside(q), `${p.id}: handle ${q}`).toBe(true);
+      for (const o of s.obstacles) expect(inside([o.xmin, o.ymin]) && inside([o.xmax, o.ymax]), `${p.id}: obstacle`).toBe(true);
+    }
   });
 
   test("obstacle-course: the straight start runs through the obstacle", () => {
