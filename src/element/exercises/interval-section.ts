@@ -1,5 +1,6 @@
 import type { Vec2 } from "../../core/index";
 import { scaledData, setTimeInterval, type ScaledData } from "../../model/commands";
+import { MIN_INTERVAL } from "../../model/limits";
 import { parseNumberInput } from "../../model/number-input";
 import type { AppState } from "../../model/state";
 import { h, setFlag, setText } from "../../dom/elements";
@@ -50,6 +51,8 @@ export class IntervalSection implements ExerciseSection {
         const s = this.host.state();
         const [t0, t1] = s.interval;
         const r = end === 0 ? setTimeInterval(s, parsed.value, t1) : setTimeInterval(s, t0, parsed.value);
+        // t0 typed too large is t0's fault, said beside t0 (the model names t1 for any t1 − t0 too small)
+        if (!r.ok && end === 0 && r.error.startsWith("t1: must exceed")) return `${name}: must be less than t1 (${t1}) by at least ${MIN_INTERVAL}, got ${parsed.value}`;
         if (!r.ok) return r.error.replace(/^t([01]):/, "interval t$1:");
         this.host.commit(r.value, final ? "change" : "input");
         return null;

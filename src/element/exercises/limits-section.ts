@@ -58,7 +58,7 @@ export class LimitsSection implements ExerciseSection {
           value = parsed.value;
         }
         const r = setLimits(this.host.state(), { [key]: value });
-        if (!r.ok) return r.error.replace(`limits.${key}`, name);
+        if (!r.ok) return r.error.replace(`limits.${key}`, name).replace("or null for no limit", "or leave it empty for no limit");
         this.host.commit(r.value, final ? "change" : "input");
         return null;
       },

@@ -85,7 +85,11 @@ export class SixPointsSection implements ExerciseSection {
         const parsed = parseNumberInput(text, name);
         if (!parsed.ok) return parsed.error;
         const six = this.six();
-        const times = six.times.map((t, j) => (j === i ? parsed.value : t));
+        const t = parsed.value, before = six.times[i - 1], after = six.times[i + 1];
+        // the message names the field typed in, beside which it shows
+        if (i > 0 && !(t > before)) return `${name}: must be greater than time ${i - 1} (${num(before)}), got ${num(t)}`;
+        if (i < 5 && !(t < after)) return `${name}: must be less than time ${i + 1} (${num(after)}), got ${num(t)}`;
+        const times = six.times.map((old, j) => (j === i ? t : old));
         return this.apply(setSixPoints(this.host.state(), six.points, times), final);
       },
     };
