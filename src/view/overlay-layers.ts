@@ -1,4 +1,5 @@
-import { curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls, type QuinticSpline, type Vec2 } from "../core/index";
+import { QuinticSpline, curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls, type Vec2 } from "../core/index";
+import { fromAppTime, segmentTime, timeKnots } from "../model/interval-time";
 import { figure7Splines } from "../model/motion-commands";
 import type { AppState } from "../model/state";
 import type { Ctx2D } from "./ctx";
@@ -12,12 +13,18 @@ export interface OverlayAnalysis {
   hits: { index: number; t0: number; t1: number }[];
 }
 
-/** Limit violations and obstacle hits of `spline` (= new QuinticSpline(state.knots)) for `state`; uncached. */
+/**
+ * Limit violations and obstacle hits of `spline` (= new QuinticSpline(state.knots)) for `state`,
+ * as intervals of its parameter; uncached. Limits hold in the applet's time: with exercise 3's
+ * interval they are checked on the curve in t (|dc/dt| = |dc/dτ|/h) and mapped back to τ.
+ */
 export function analyseOverlays(state: AppState, spline: QuinticSpline): OverlayAnalysis {
   const limited = state.limits.speed !== null || state.limits.acceleration !== null;
-  const report = limited ? limitViolations(spline, state.limits) : null;
+  const timed = segmentTime(state) ? new QuinticSpline(timeKnots(state)) : spline;
+  const report = limited ? limitViolations(timed, state.limits) : null;
+  const back = (iv: { t0: number; t1: number }) => (timed === spline ? iv : { t0: fromAppTime(state, iv.t0), t1: fromAppTime(state, iv.t1) });
   return {
-    violations: report ? [...report.speed, ...report.acceleration] : [],
+    violations: report ? [...report.speed, ...report.acceleration].map(back) : [],
     hits: state.obstacles.length ? obstacleHits(spline, state.obstacles) : [],
   };
 }
@@ -36,7 +43,7 @@ export interface OverlayOptions {
  * The scene's overlay layers for `state` (Scene.overlays), in drawing order: obstacles (hit ones
  * in the warning colour), the curve redrawn thick where a limit is broken or an obstacle hit,
  * the curvature comb (if state.comb; teeth up to 0.12 × the visible span), exercise 1's six
- * points, figure 7's paths with the parabola at state.t (clamped into [0, 1]). Pure: the canvas
+ * points, figure 7's paths with the parabola at state.t (while t ∈ [0, 1]). Pure: the canvas
  * (through the element) and the SVG export can share it.
  */
 export function overlayLayers(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette, o: OverlayOptions = {}): ((ctx: Ctx2D) => void)[] {
@@ -61,9 +68,11 @@ export function overlayLayers(state: AppState, spline: QuinticSpline, vp: Viewpo
     const targets = o.targets;
     out.push((ctx) => drawPointMarks(ctx, targets, vp, palette, "target ", "", false));
   }
-  const paths = figure7Splines(state);
+  // The parabola's paths run over t ∈ [0, 1]: past it (a chain's later segments) it is not
+  // drawn, rather than left frozen at its end while the cursor runs on.
+  const paths = state.t >= 0 && state.t <= 1 ? figure7Splines(state) : null;
   if (paths) {
-    const t = Math.min(1, Math.max(0, state.t));
+    const t = state.t;
     const parabola = parabolaAt(paths, t, 48);
     const controls = parabolaControls(paths, t);
     out.push((ctx) => drawMovingParabola(ctx, paths, parabola, controls, vp, palette));
