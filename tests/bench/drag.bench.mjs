@@ -13,7 +13,7 @@ import { newPage } from "./browser.mjs";
 import { ROOT } from "./build.mjs";
 import { floorOnce } from "./floor.mjs";
 import { busyShare, debugFrames, frameFigures } from "./frames.mjs";
-import { aboveFloorRatio, fmt, median, printTable, verdict } from "./harness.mjs";
+import { aboveFloorRatio, fmt, median, printTable, summarizeRuns, verdict } from "./harness.mjs";
 import { jsxgraphOnce, stageGeometry } from "./jsxgraph-drag.mjs";
 import { moveInCircle, restAndPress } from "./pointer.mjs";
 import { installProbe } from "./probe.mjs";
@@ -87,23 +87,11 @@ async function dragOnce(browser, url, state, key, ms, warm = 0) {
 
 /** The medians (and, for counts of trouble, the worst) of one case's runs. */
 function summarize(rs) {
-  const pick = (f) => median(rs.map(f));
-  const worst = (f) => Math.max(...rs.map(f));
-  return {
-    busy: pick((x) => x.busy),
-    script: pick((x) => x.script),
-    frameMs: pick((x) => x.frameMs),
-    dropped: worst((x) => x.dropped),
-    cbP95: pick((x) => x.cbP95),
-    cbMax: worst((x) => x.cbMax),
-    loaf: worst((x) => x.loaf),
-    loafMax: worst((x) => x.loafMax),
-    loafUnsupported: rs.some((x) => x.loafUnsupported),
-    moves: pick((x) => x.moves),
-    browserFrames: pick((x) => x.browserFrames),
-    drawn: pick((x) => x.drawn),
-    idleDrawn: worst((x) => x.idleDrawn),
-  };
+  return summarizeRuns(
+    rs,
+    ["busy", "script", "frameMs", "cbP95", "moves", "browserFrames", "drawn"],
+    ["dropped", "cbMax", "loaf", "loafMax", "idleDrawn"],
+  );
 }
 
 /** One table row: `kind` is "ours", "floor" or "peer" (the last two show only what they measure). */

@@ -65,3 +65,14 @@ export function fmt(x, digits = 2) {
 export function aboveFloorRatio(x, peer, floor) {
   return (x - floor) / (peer - floor);
 }
+
+/**
+ * One case's figures from its runs: the median of each `medians` key, the worst (largest) of
+ * each `worsts` key (counts of trouble), and whether any run lacked long-animation-frame timing.
+ */
+export function summarizeRuns(rs, medians, worsts) {
+  const out = { loafUnsupported: rs.some((x) => x.loafUnsupported) };
+  for (const k of medians) out[k] = median(rs.map((x) => x[k]));
+  for (const k of worsts) out[k] = Math.max(...rs.map((x) => x[k]));
+  return out;
+}

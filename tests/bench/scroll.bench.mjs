@@ -10,7 +10,7 @@
  */
 import { newPage } from "./browser.mjs";
 import { busyShare, debugFrames, droppedFrames, gapsOf } from "./frames.mjs";
-import { fmt, median, printTable } from "./harness.mjs";
+import { fmt, median, printTable, summarizeRuns } from "./harness.mjs";
 import { installProbe } from "./probe.mjs";
 
 /** The scroll's pace in CSS px per second (1.25 screens of 800 px a second: a brisk skim). */
@@ -135,19 +135,9 @@ async function restOnce(browser, url, ms) {
 
 /** The medians (and, for counts of trouble, the worst) of one case's runs. */
 function summarize(rs) {
-  const pick = (f) => median(rs.map(f));
-  const worst = (f) => Math.max(...rs.map(f));
   return {
-    busy: pick((x) => x.busy),
-    script: pick((x) => x.script),
-    elapsedMs: pick((x) => x.elapsedMs),
-    frames: pick((x) => x.frames),
-    frameMs: pick((x) => x.frameMs),
-    dropped: worst((x) => x.dropped),
-    loaf: worst((x) => x.loaf),
-    loafMax: worst((x) => x.loafMax),
-    loafUnsupported: rs.some((x) => x.loafUnsupported),
-    appletFrames: rs.every((x) => x.appletFrames === undefined) ? undefined : pick((x) => x.appletFrames),
+    ...summarizeRuns(rs, ["busy", "script", "elapsedMs", "frames", "frameMs"], ["dropped", "loaf", "loafMax"]),
+    appletFrames: rs.every((x) => x.appletFrames === undefined) ? undefined : median(rs.map((x) => x.appletFrames)),
   };
 }
 
