@@ -1,6 +1,7 @@
 import { quinticBasis } from "../core/index";
 import { setCursor } from "../model/commands";
 import { fromAppTime, segmentTime, toAppTime } from "../model/interval-time";
+import { weightFactor, weightName } from "../view/basis-weights";
 import { localTau } from "../model/knot-ops";
 import { niceStep } from "../view/nice-step";
 import { h, setText } from "../dom/elements";
@@ -44,7 +45,11 @@ export class CursorPanel {
     const tau = localTau(s.knots, i, s.t);
     const hs = quinticBasis(tau);
     const names = ["p0", "v0", "a0", "a1", "v1", "p1"];
-    setText(this.weights, hs.map((v, k) => `H${k} = ${v.toFixed(3)} (${names[k]})`).join(" · "));
+    // with the basis plot's "Scaled by h", the weights in t it shows: h·H1, h²·H2, …
+    const m = segmentTime(s);
+    const time = m && { ...m, scaled: s.basis.scaled };
+    const weight = (v: number, k: number) => `${weightName("q", k, !!time?.scaled)} = ${(v * weightFactor("q", k, time)).toFixed(3)} (${names[k]})`;
+    setText(this.weights, hs.map(weight).join(" · "));
   }
 
   /** The slider and its t alone (every frame, even mid-Play: they agree with the basis plot's τ). */

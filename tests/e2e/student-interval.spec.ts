@@ -117,6 +117,8 @@ test("exercise 3: on [2, 4] the basis plot runs over t and, scaled by h, shows t
   const f = (v: number) => v.toFixed(3);
   const expected = ["t = 3.000", "H0 = 0.500", `h·H1 = ${f(h * (5 / 32))}`, `h²·H2 = ${f(h * h / 64)}`, `h²·H3 = ${f(h * h / 64)}`, `h·H4 = ${f(-h * (5 / 32))}`, "H5 = 0.500"];
   await expect(plot).toHaveAttribute("aria-label", `Weights in t on t ∈ [2, 4]: ${expected.join(", ")}`);
+  // The Cursor panel's weights say the same.
+  await expect(a.getByRole("region", { name: "Cursor" })).toContainText(`h·H1 = ${f(h * (5 / 32))} (v0) · h²·H2 = ${f(h * h / 64)} (a0)`);
   // The state's shape is kept and it survives a reload of the page (the URL hash).
   const s = await getState(page);
   expect(s.interval).toEqual([2, 4]);
