@@ -45,10 +45,10 @@ for (const [w, hgt] of [[760, 900], [1280, 800], [390, 844]]) {
 
 test("a jump to #piecewise stays at the section's heading without scroll anchoring while the applets near it start", async ({ page }) => {
   await page.setViewportSize({ width: 760, height: 900 });
-  await page.addInitScript(() => document.documentElement.style.setProperty("overflow-anchor", "none"));
   await page.goto("/lesson.html");
   await expect(page.locator("#cubic-applet").getByRole("button", { name: /^q1[:,]/ })).toBeAttached();
   expect(await page.locator("#piecewise-applet").evaluate((el) => (el as unknown as { drawStats(): { frames: number } }).drawStats().frames)).toBe(0);
+  await page.evaluate(() => document.documentElement.style.setProperty("overflow-anchor", "none"));
   // Scrolled straight there, as a page without Chromium's fragment anchoring (which keeps
   // re-scrolling to a followed link's target until the reader scrolls) would leave it.
   await page.locator("#piecewise").evaluate((s) => s.scrollIntoView());
