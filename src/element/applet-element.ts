@@ -168,9 +168,10 @@ export class QuinticHermiteApplet extends HTMLElement {
 
   connectedCallback(): void {
     this.scheduler.pause();
-    this.colors.connect();
-    this.applyTheme();
-    this.start = whenNear(this, () => {
+    // Waiting, its DOM shows the state (so its height is the started one's); the rest waits.
+    this.start = whenNear(this, () => (this.panels.prepare(), this.toolbar.sync()), () => {
+      this.colors.connect();
+      this.applyTheme();
       this.panels.connect();
       this.stage.connect();
       this.gestures.connect();

@@ -1,34 +1,68 @@
 /** How far ahead of the viewport (in viewport heights) an applet starts its work. */
 export const NEAR_SCREENS = 1;
 
+interface Waiter {
+  el: Element;
+  prepare: () => void;
+  start: () => void;
+  /** Still to be measured (in the next batch), or observed until it nears. */
+  state: "queued" | "observed" | "done";
+  io?: IntersectionObserver;
+}
+
+/** The applets connected in this task, measured together in one microtask (see whenNear). */
+let queue: Waiter[] = [];
+
 /**
- * Runs `start` now when `el` is on screen or near it (within NEAR_SCREENS viewport heights, or
- * not laid out at all), else once it scrolls that near (IntersectionObserver), so an applet far
- * below the fold of a long lesson does no work until the reader gets close. Returns `cancel`
- * (stop waiting) and `now` (start at once if still waiting: a test's flush() on such an applet).
+ * Once per task: prepares every applet connected in it (DOM writes only), then reads all their
+ * boxes (one layout for the page instead of one per applet: nine on the lesson), then starts
+ * the near ones and observes the rest.
  */
-export function whenNear(el: Element, start: () => void): { cancel(): void; now(): void } {
-  const r = el.getBoundingClientRect();
+function measure(): void {
+  const batch = queue;
+  queue = [];
+  const live = batch.filter((w) => w.state === "queued");
+  for (const w of live) w.prepare();
   const vh = globalThis.innerHeight || 800;
-  const far = r.height > 0 && (r.top > vh * (1 + NEAR_SCREENS) || r.bottom < -vh * NEAR_SCREENS);
-  if (!far || typeof IntersectionObserver === "undefined") {
-    start();
-    return { cancel: () => undefined, now: () => undefined };
-  }
-  let waiting = true;
-  const go = (): void => {
-    if (!waiting) return;
-    waiting = false;
-    io.disconnect();
-    start();
-  };
-  const io = new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && go(), { rootMargin: `${NEAR_SCREENS * 100}% 0px` });
-  io.observe(el);
+  const far = live.map((w) => {
+    const r = w.el.getBoundingClientRect();
+    return r.height > 0 && (r.top > vh * (1 + NEAR_SCREENS) || r.bottom < -vh * NEAR_SCREENS);
+  });
+  live.forEach((w, i) => {
+    if (!far[i] || typeof IntersectionObserver === "undefined") return go(w);
+    w.state = "observed";
+    w.io = new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && go(w), { rootMargin: `${NEAR_SCREENS * 100}% 0px` });
+    w.io.observe(w.el);
+  });
+}
+
+function go(w: Waiter): void {
+  if (w.state === "done") return;
+  w.state = "done";
+  w.io?.disconnect();
+  w.start();
+}
+
+/**
+ * Runs `start` when `el` is on screen or near it (within NEAR_SCREENS viewport heights, or not
+ * laid out at all): in a microtask for an applet near at connect, else once it scrolls that near
+ * (IntersectionObserver), so an applet far below the fold of a long lesson does no work until the
+ * reader gets close. `prepare` runs first in any case, before `el` is measured: the DOM writes
+ * that give a waiting applet its started height (so the page doesn't jump when it starts).
+ * Returns `cancel` (stop waiting) and `now` (start at once if still waiting: a test's flush()).
+ */
+export function whenNear(el: Element, prepare: () => void, start: () => void): { cancel(): void; now(): void } {
+  const w: Waiter = { el, prepare, start, state: "queued" };
+  if (queue.length === 0) queueMicrotask(measure);
+  queue.push(w);
   return {
     cancel: () => {
-      waiting = false;
-      io.disconnect();
+      w.state = "done";
+      w.io?.disconnect();
     },
-    now: go,
+    now: () => {
+      if (w.state === "queued") w.prepare();
+      go(w);
+    },
   };
 }

@@ -94,8 +94,17 @@ export class SidePanels {
     this.redrawRequest = request;
   }
 
-  connect(): void {
+  /**
+   * Before the applet starts (see whenNear): the sections as the reader left them and the
+   * readouts up to date, so a waiting applet has the height it will have once started.
+   */
+  prepare(): void {
     this.folds.restore();
+    this.update();
+    this.started = false; // the first frame still leaves the costly panels below the fold to the next
+  }
+
+  connect(): void {
     this.basis.connect();
     this.motion.connect();
     if (typeof IntersectionObserver === "undefined" || this.observer) return;

@@ -10,6 +10,8 @@ export class ThemeColors {
   private query: MediaQueryList | null = null;
   /** The host page's scheme (pageTheme), read when the colours are applied, not per frame. */
   private page: Theme = "light";
+  /** Between connect and disconnect: apply() reads the page's scheme (a style recalc) only then. */
+  private connected = false;
 
   constructor(private readonly root: HTMLElement, private readonly theme: () => Theme | null, private readonly onChange: () => void) {}
 
@@ -17,6 +19,7 @@ export class ThemeColors {
   connect(): void {
     this.query = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
     this.query?.addEventListener("change", this.onChange);
+    this.connected = true;
     this.apply();
   }
 
@@ -24,6 +27,7 @@ export class ThemeColors {
   disconnect(): void {
     this.query?.removeEventListener("change", this.onChange);
     this.query = null;
+    this.connected = false;
   }
 
   /**
@@ -41,8 +45,12 @@ export class ThemeColors {
     return this.dark ? darkPalette : lightPalette;
   }
 
-  /** Writes the palette onto the root element as CSS custom properties and toggles its `dark` class. */
+  /**
+   * Writes the palette onto the root element as CSS custom properties and toggles its `dark`
+   * class; does nothing until connect (an applet waiting to start forces no style recalc).
+   */
   apply(): void {
+    if (!this.connected) return;
     this.page = pageTheme(this.root);
     const p = this.palette;
     const dark = this.dark;
