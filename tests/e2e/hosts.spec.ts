@@ -68,11 +68,15 @@ async function expectDragFollows(page: Page, el: Locator, dx: number, dy: number
 
 test("in a 720 px column the applet is about one screen tall, for every controls value", async ({ page, baseURL }) => {
   const errors = watchErrors(page);
-  const el = await open(page, baseURL, coursePage(`${SNIPPET}<quintic-hermite-applet id="min" controls="minimal"></quintic-hermite-applet><quintic-hermite-applet id="none" controls="none"></quintic-hermite-applet>`));
-  await settle(page, "#min");
+  // Minimal with the cubic basis (its legend row) and in piecewise mode (its tools' toolbar row)
+  // too: the lesson's #cubic-applet and #piecewise-applet (lesson-layout.spec checks every one).
+  const chain = `knots='[{"t":0,"p":[0,0],"v":[1,2],"a":[0,-2]},{"t":1,"p":[2,1],"v":[2,0],"a":[-1,0]},{"t":2,"p":[4,0],"v":[1,-2],"a":[0,2]}]'`;
+  const minimal = `<quintic-hermite-applet id="min" controls="minimal"></quintic-hermite-applet><quintic-hermite-applet id="min-cubic" cubic basis="0 1 4 5" controls="minimal"></quintic-hermite-applet><quintic-hermite-applet id="min-chain" ${chain} controls="minimal"></quintic-hermite-applet>`;
+  const el = await open(page, baseURL, coursePage(`${SNIPPET}${minimal}<quintic-hermite-applet id="none" controls="none"></quintic-hermite-applet>`));
+  await page.evaluate(() => document.querySelectorAll("quintic-hermite-applet").forEach((a) => (a as unknown as { flush(): number }).flush()));
   const h = async (l: Locator) => (await l.boundingBox())!.height;
   expect(await h(el)).toBeLessThanOrEqual(1000);
-  expect(await h(page.locator("#min"))).toBeLessThanOrEqual(800);
+  for (const id of ["min", "min-cubic", "min-chain"]) expect(await h(page.locator(`#${id}`)), id).toBeLessThanOrEqual(800);
   expect(await h(page.locator("#none"))).toBeLessThanOrEqual(800);
   // The side column's sections: plots open, the rest closed with names a student can see.
   for (const name of ["Data", "Power form", "Exercises"]) await expect(el.locator("summary", { hasText: name })).toBeVisible();
@@ -286,7 +290,8 @@ async function lessonChecks(page: Page, name: string): Promise<void> {
   for (let i = 0; i < n; i++) {
     await applets.nth(i).scrollIntoViewIfNeeded();
     await expect.poll(() => frames(applets.nth(i))).toBeGreaterThan(0);
-    expect((await applets.nth(i).boundingBox())!.height).toBeLessThanOrEqual(1000);
+    const minimal = (await applets.nth(i).getAttribute("controls")) === "minimal";
+    expect((await applets.nth(i).boundingBox())!.height).toBeLessThanOrEqual(minimal && page.viewportSize()!.width >= 760 ? 800 : 1000);
   }
   await expect(page.locator("#exercises-applet").getByRole("heading", { name: "Exercises" })).toBeVisible();
   errors.expectClean();
