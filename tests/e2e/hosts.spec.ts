@@ -154,6 +154,8 @@ test("no hidden tools: from 320 px up every toolbar control is in view or behind
 });
 
 test("a chain's toolbar on a phone takes at most two rows; More opens the rest (mouse, keyboard, touch), and from 320 px up every control is reachable", async ({ browser, baseURL }) => {
+  // six widths, each a fresh page: about 55 s alone on 2 shared cores, so more than the default minute
+  test.setTimeout(180_000);
   for (const width of [320, 360, 390, 430, 560, 720]) {
     const context = await browser.newContext({ hasTouch: true, viewport: { width, height: 844 } });
     const page = await context.newPage();
