@@ -11,7 +11,7 @@ const NO_HITS: ReadonlySet<number> = new Set();
 
 /**
  * The canvas's overlay layers (view/overlay-layers.ts, shared with the SVG export) with their
- * analysis — broken motion limits, obstacle hits — cached per (knots, limits, obstacles), so a
+ * analysis — broken motion limits, obstacle hits — cached per (knots, limits, obstacles, interval, mode), so a
  * redraw recomputes nothing; plus the obstacle being drawn.
  */
 export class SceneOverlays {
@@ -24,7 +24,8 @@ export class SceneOverlays {
 
   /** Limit violations and obstacle hits for `state` (cached). */
   analyse(state: AppState, spline: QuinticSpline): OverlayAnalysis {
-    const key = [state.knots, state.limits, state.obstacles];
+    // the interval and mode too: limits hold in the applet's time (exercise 3's interval)
+    const key = [state.knots, state.limits, state.obstacles, state.interval, state.mode];
     if (key.every((k, i) => k === this.key[i])) return this.analysis;
     this.key = key;
     this.analysis = analyseOverlays(state, spline);

@@ -5,6 +5,8 @@ import { addSegment } from "../../../src/model/knot-commands";
 import { setMode } from "../../../src/model/mode";
 import { presetById } from "../../../src/model/presets";
 import type { AppState } from "../../../src/model/state";
+import { SceneOverlays } from "../../../src/element/scene-overlays";
+import { setTimeInterval } from "../../../src/model/commands";
 import { analyseOverlays, overlayLayers } from "../../../src/view/overlay-layers";
 import { lightPalette } from "../../../src/view/palette";
 import { viewportFromView } from "../../../src/view/viewport";
@@ -38,5 +40,17 @@ describe("the stage's overlays", () => {
     expect(layers({ ...chain, t: 0.5 })).toBe(layers({ ...fig7, t: 0.5 }));
     expect(layers({ ...chain, t: 0.5 })).toBeGreaterThan(0);
     expect(layers({ ...chain, t: 1.6 })).toBe(layers({ ...chain, t: 0.5 }) - 1);
+  });
+
+  it("the canvas's cached analysis follows a change of interval alone (the knots array unchanged)", () => {
+    const base: AppState = { ...defaultState(), limits: { speed: 3, acceleration: null } };
+    const spline = new QuinticSpline(base.knots);
+    const cache = new SceneOverlays();
+    expect(cache.analyse(base, spline).violations.length).toBeGreaterThan(0);
+    const slow = setTimeInterval(base, 0, 10);
+    if (!slow.ok) throw new Error(slow.error);
+    expect(slow.value.knots).toBe(base.knots);
+    expect(cache.analyse(slow.value, spline)).toEqual(analyseOverlays(slow.value, spline));
+    expect(cache.analyse(slow.value, spline).violations).toEqual([]);
   });
 });
