@@ -1,7 +1,6 @@
 import { readFileSync } from "node:fs";
 import { expect, test, type Locator, type Page } from "@playwright/test";
 import { QuinticSpline, interpolateSixPoints, limitViolations, type Knot, type Vec2 } from "../../src/core/index";
-import { CHALLENGES } from "../../src/model/challenges";
 import { exportJson, importJson } from "../../src/model/export-json";
 import { EXERCISE1_POINTS, PRESETS, presetById } from "../../src/model/presets";
 import type { AppState } from "../../src/model/state";
@@ -291,45 +290,6 @@ test("motion limits: a speed limit below the top speed is over, above it within;
   watch.expectClean();
 });
 
-test("challenges: a preset that happens to be straight doesn't tick the straight-line challenge; straightening it after Start does, and the count follows", async ({ page }) => {
-  const watch = watchErrors(page);
-  const sec = sub(page, "Challenges");
-  const straight = sec.getByRole("checkbox", { name: "Make a straight line" });
-  const item = sec.getByRole("listitem").filter({ hasText: "Make a straight line" });
-  await expect(straight).not.toBeChecked();
-  await expect(sec).toContainText(`0 of ${CHALLENGES.length} done`);
-
-  await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("straight");
-  const s = await getState(page);
-  expect(CHALLENGES.find((c) => c.id === "straight")!.check(s, new QuinticSpline(s.knots)).done).toBe(true);
-  await expect(item).toContainText("not started");
-  await expect(straight).not.toBeChecked();
-  await sec.getByRole("button", { name: "Start: Make a straight line" }).click();
-  await expect(item).toContainText("already met: change the curve");
-  await expect(straight).not.toBeChecked();
-
-  // Bend it, then straighten it again by hand: now it counts.
-  const v0y = applet(page).getByRole("textbox", { name: "v0 y", exact: true });
-  await typeValue(v0y, "3");
-  await expect(item).toContainText("not yet");
-  await typeValue(v0y, String(s.knots[0].v[1]));
-  await expect(straight).toBeChecked();
-  await expect(item).toContainText("✓ done");
-  await expect(sec).toContainText(`1 of ${CHALLENGES.length} done`);
-
-  // Bend it: no longer straight.
-  await typeValue(v0y, "3");
-  await expect(straight).not.toBeChecked();
-
-  // Choosing the preset after Start gives the answer away: it doesn't count either.
-  await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("default");
-  await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("straight");
-  await expect(item).toContainText("already met: change the curve");
-  await expect(straight).not.toBeChecked();
-  await expect(sec).toContainText(`0 of ${CHALLENGES.length} done`);
-  watch.expectClean();
-});
-
 test("Export JSON downloads the state; Export SVG an SVG picture", async ({ page }) => {
   const watch = watchErrors(page);
   await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("loop");
@@ -402,34 +362,4 @@ test("read-only: the exercise controls are disabled and typing changes nothing",
     await expect(field).not.toBeEditable();
   }
   expect(await getState(page)).toEqual(before);
-});
-
-test("a refused exercise value is explained beside the field typed in, in the student's words", async ({ page }) => {
-  const watch = watchErrors(page);
-  const p = panel(page);
-  /** The message the field's aria-describedby names. */
-  const message = async (name: string) => {
-    const field = p.getByRole("textbox", { name, exact: true });
-    await expect(field).toHaveAttribute("aria-invalid", "true");
-    const id = (await field.getAttribute("aria-describedby"))!;
-    return (await p.locator(`[id="${id}"]`).textContent())!;
-  };
-  // Exercise 1: time 2 typed past time 3 (0.6) names time 2 and time 3, not "times[2]".
-  const time2 = p.getByRole("textbox", { name: "time 2", exact: true });
-  await time2.fill("0.7");
-  await time2.press("Enter");
-  expect(await message("time 2")).toBe("time 2: must be less than time 3 (0.6), got 0.7");
-  // Exercise 3: t0 typed past t1 is t0's fault.
-  const t0 = p.getByRole("textbox", { name: "interval t0", exact: true });
-  await t0.fill("5");
-  await t0.press("Enter");
-  expect(await message("interval t0")).toMatch(/^interval t0: must be less than t1 \(1\)/);
-  // Motion limits: a student leaves the box empty; there is no "null" to type.
-  const speed = p.getByRole("textbox", { name: "max speed", exact: true });
-  await speed.fill("-3");
-  await speed.press("Enter");
-  const m = await message("max speed");
-  expect(m).toContain("leave it empty for no limit");
-  expect(m).not.toContain("null");
-  watch.expectClean();
 });

@@ -41,6 +41,8 @@ export class ChallengesSection implements ExerciseSection {
   private readonly count = h("p", { class: "readout ex-count" });
   private readonly items: Item[];
   private shown: Snapshot | null = null;
+  /** Curves a preset or an imported file gave (by their knots arrays): Undo back to one doesn't count either. */
+  private readonly given = new WeakSet<object>();
 
   constructor(private readonly host: PanelHost) {
     this.items = CHALLENGES.map((challenge) => {
@@ -76,6 +78,7 @@ export class ChallengesSection implements ExerciseSection {
   rebase(): void {
     const s = this.host.state();
     for (const item of this.items) if (item.from) item.from = snapshot(s);
+    this.given.add(s.knots);
     this.shown = null;
   }
 
@@ -157,7 +160,7 @@ export class ChallengesSection implements ExerciseSection {
       result = { done: false, detail: "Could not be checked for this curve." };
     }
     const f = item.from;
-    const changed = !!f && differs(f, s);
+    const changed = !!f && differs(f, s) && !this.given.has(s.knots);
     const done = result.done && changed;
     if (item.box.checked !== done) item.box.checked = done;
     setText(item.tick, done ? "✓ done" : !f ? "not started" : result.done && !changed ? "already met: change the curve" : "not yet");
