@@ -27,14 +27,16 @@ export interface NumberRow {
 interface Entry {
   input: HTMLInputElement;
   field: NumberField;
-  error: { row: HTMLElement; message: string } | null;
+  /** The refusal shown, and the stored value it was refused against (a change elsewhere ends it). */
+  error: { row: HTMLElement; message: string; value: number } | null;
 }
 
 /**
  * A table of number inputs. A valid entry is applied while typing; a bad one is marked
  * (aria-invalid, and a message in a row under the field that describes it) and not applied. A
- * marked field keeps its text and message, through refreshes and rebuilds, until a valid value
- * or Escape (which shows the current value again); leaving a valid field shows the value as stored.
+ * marked field keeps its text and message, through refreshes and rebuilds, until a valid value,
+ * Escape (which shows the current value again) or a change of its value elsewhere (Undo, a
+ * preset, setState: the new value is shown); leaving a valid field shows the value as stored.
  */
 export class NumberGrid {
   readonly root: HTMLElement;
@@ -57,8 +59,12 @@ export class NumberGrid {
 
   /** Writes current values into every input that is neither being edited nor showing a refused value. */
   refresh(): void {
-    for (const { input, field, error } of this.inputs) {
-      if (!error && !input.matches(":focus")) setValue(input, format(field.get()));
+    for (const entry of this.inputs) {
+      const { input, field, error } = entry;
+      if (input.matches(":focus")) continue;
+      if (error && Object.is(field.get(), error.value)) continue;
+      if (error) this.mark(entry, null);
+      setValue(input, format(field.get()));
     }
   }
 
@@ -75,13 +81,16 @@ export class NumberGrid {
     // the applet and the applet's keys keep working.
     const active = this.inputs.find((e) => e.input.matches(":focus"));
     const caret = active?.input.selectionStart ?? null;
-    const kept = this.inputs.filter((e) => e === active || e.error).map((e) => ({ name: e.field.name, text: e.input.value, message: e.error?.message }));
+    const kept = this.inputs.filter((e) => e === active || e.error).map((e) => ({ name: e.field.name, text: e.input.value, error: e.error }));
     this.rebuildRows(rows, key);
     for (const k of kept) {
       const again = this.inputs.find((e) => e.field.name === k.name);
       if (!again) continue;
       again.input.value = k.text;
-      if (k.message !== undefined) this.mark(again, k.message, false);
+      if (k.error) {
+        this.mark(again, k.error.message, false);
+        again.error!.value = k.error.value; // refused against that value: the refresh below compares
+      }
     }
     if (!active) return;
     const again = this.inputs.find((e) => e.field.name === active.field.name);
@@ -141,7 +150,7 @@ export class NumberGrid {
     const id = `${this.id}-${this.inputs.indexOf(entry)}`;
     const row = entry.error?.row ?? h("tr", { class: "err-row" }, [h("td", { colspan: "3" }, [h("div", { class: "field-error", role: "status", id })])]);
     setText(row.querySelector(".field-error")!, message);
-    entry.error = { row, message };
+    entry.error = { row, message, value: entry.field.get() };
     input.setAttribute("aria-invalid", "true");
     input.setAttribute("aria-describedby", id);
     const tr = input.closest("tr");

@@ -105,3 +105,25 @@ test("a refused value keeps its text and its message, described, through frames 
   expect(await read(vy)).toEqual({ value: "1.5", invalid: null, message: null });
   expect(await data.locator(".field-error").count()).toBe(0);
 });
+
+test("a refused value gives way when its value changes elsewhere (setState, Undo): the field shows the new value, unmarked", async ({ page }) => {
+  const a = applet(page);
+  const data = a.getByRole("region", { name: "Data" });
+  const px = data.getByRole("textbox", { name: "p0 x", exact: true });
+  const py = data.getByRole("textbox", { name: "p0 y", exact: true });
+  await px.fill("abc");
+  await page.keyboard.press("Tab");
+  await expect(px).toHaveAttribute("aria-invalid", "true");
+  // Another field's refusal stays while its own value is unchanged.
+  await py.fill("1..2");
+  await page.keyboard.press("Tab");
+  const s = await getState(page);
+  s.knots[0].p = [3, s.knots[0].p[1]];
+  expect(await setState(page, s)).toBeNull();
+  await settle(page);
+  await expect(px).toHaveValue("3");
+  await expect(px).not.toHaveAttribute("aria-invalid", "true");
+  await expect(py).toHaveAttribute("aria-invalid", "true");
+  await expect(py).toHaveValue("1..2");
+  await expect(data.locator(".field-error")).toHaveCount(1);
+});
