@@ -71,6 +71,7 @@ export class AttributeConfig {
   /** The `theme` attribute; null (absent or bad): follow the host page's color-scheme. */
   theme: Theme | null = null;
   private readonly errors = new Map<string, string>();
+  private lastRead: { parse: unknown; value: string; result: Result<unknown> } | null = null;
 
   constructor(private readonly host: AttributeHost, private readonly alert: HTMLElement) {}
 
@@ -82,6 +83,7 @@ export class AttributeConfig {
   /** Applies one attribute's new value (null: removed → default; bad: shown in the alert, nothing changes). */
   apply(name: string, value: string | null): void {
     this.errors.delete(name);
+    this.lastRead = null;
     if (value !== null && this.read(name, value, PARSERS[name]) === null) return this.showErrors();
     const s = this.host.state();
     switch (name) {
@@ -138,6 +140,7 @@ export class AttributeConfig {
         this.host.optionsChanged();
         break;
     }
+    this.lastRead = null;
     this.showErrors();
   }
 
@@ -195,7 +198,11 @@ export class AttributeConfig {
   /** Parses a present attribute; records its error and returns null when it is bad or absent. */
   private read<T>(name: string, value: string | null, parse: (v: string) => Result<T>): T | null {
     if (value === null) return null;
-    const r = parse(value);
+    // within one apply(), the value is checked before it is used: the second read (a long chain's
+    // state) takes the first's result; apply() forgets it at its start and end
+    const last = this.lastRead;
+    const r = last?.parse === parse && last.value === value ? (last.result as Result<T>) : parse(value);
+    this.lastRead = { parse, value, result: r };
     if (r.ok) return r.value;
     this.errors.set(name, r.error);
     return null;
