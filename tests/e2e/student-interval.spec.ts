@@ -1,20 +1,30 @@
-import { expect, test } from "@playwright/test";
+import { expect, test, type Locator, type Page } from "@playwright/test";
 import { QuinticSpline } from "../../src/core/index";
 import { applet, getState, settle, watchErrors, openSections } from "./helpers";
 
 // Exercise 3 as a student does it: run the segment over [2, 4]; the cursor and the Data panel follow.
 
-test("exercise 3: with [t0, t1] = [2, 4] the t slider runs over [2, 4] and the Data panel shows v/h, a/h²", async ({ page }) => {
-  const watch = watchErrors(page);
+/** The standalone page, settled, its side sections open; its applet. */
+async function open(page: Page): Promise<Locator> {
   await page.goto("/");
   await settle(page);
   await openSections(page);
-  const a = applet(page);
+  return applet(page);
+}
+
+/** Types [t0, t1] = [2, 4] into the Exercises' Time interval, as a student does (t1 first: t0 = 2 needs t1 > 2). */
+async function typeInterval(a: Locator): Promise<void> {
   for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {
     const f = a.getByRole("textbox", { name, exact: true });
     await f.fill(value);
     await f.press("Enter");
   }
+}
+
+test("exercise 3: with [t0, t1] = [2, 4] the t slider runs over [2, 4] and the Data panel shows v/h, a/h²", async ({ page }) => {
+  const watch = watchErrors(page);
+  const a = await open(page);
+  await typeInterval(a);
   await settle(page);
   const s = await getState(page);
   expect(s.interval).toEqual([2, 4]);
@@ -47,17 +57,10 @@ test("exercise 3: with [t0, t1] = [2, 4] the t slider runs over [2, 4] and the D
 
 test("exercise 3: with [t0, t1] = [2, 4] the motion limits, their times and the power form speak of t, not τ", async ({ page }) => {
   const watch = watchErrors(page);
-  await page.goto("/");
-  await settle(page);
-  await openSections(page);
-  const a = applet(page);
+  const a = await open(page);
   const ex = a.getByRole("region", { name: "Exercises" });
   const limits = ex.getByRole("region", { name: "Motion limits", exact: true });
-  for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {
-    const f = a.getByRole("textbox", { name, exact: true });
-    await f.fill(value);
-    await f.press("Enter");
-  }
+  await typeInterval(a);
   await settle(page);
   const s = await getState(page);
   // Independent answer: the unit segment sampled densely; |dc/dt| = |dc/dτ| / h at t = 2 + 2τ.
@@ -88,19 +91,12 @@ test("exercise 3: with [t0, t1] = [2, 4] the motion limits, their times and the 
 
 test("exercise 3: on [2, 4] the basis plot runs over t and, scaled by h, shows the weights in t (h·H1, h²·H2, …) the chain rule gives", async ({ page }) => {
   const watch = watchErrors(page);
-  await page.goto("/");
-  await settle(page);
-  await openSections(page);
-  const a = applet(page);
+  const a = await open(page);
   const panel = a.getByRole("region", { name: "Basis functions" });
   const scaled = panel.getByRole("checkbox", { name: "Scaled by h (weights in t)" });
   // On [0, 1] there is nothing to scale: the box is not offered.
   await expect(scaled).toBeHidden();
-  for (const [name, value] of [["interval t1", "4"], ["interval t0", "2"]]) {
-    const f = a.getByRole("textbox", { name, exact: true });
-    await f.fill(value);
-    await f.press("Enter");
-  }
+  await typeInterval(a);
   await a.getByRole("slider", { name: "t", exact: true }).fill("3");
   await settle(page);
   const plot = panel.getByRole("img");
