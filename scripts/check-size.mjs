@@ -4,7 +4,7 @@
  * prints raw and gzipped sizes beside the budget (70 KB = 70 × 1024 bytes; the aim is 60 KB: the core's
  * range checks (issue 17) took the element from 58.6 to 61.9 KB, the course-page work (issue 14) and the
  * exercises' work (issue 15) to 67.2 KB, and their last fixes (exercise 3 in t everywhere, stable lesson
- * heights, the phone toolbar, Fit with zero vectors) to 69.2 KB; getting back under 60 is open work)
+ * heights, the phone toolbar, Fit with zero vectors) to 69.3 KB; getting back under 60 is open work)
  * and the goal (40 KB),
  * and exits 1 when the gzipped size is over the budget. `npm test` runs it right after the build,
  * so the element can't grow past the budget; the goal is printed, never enforced.
