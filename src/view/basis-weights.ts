@@ -25,12 +25,27 @@ export function weightName(kind: "q" | "c", i: number, scaled: boolean): string 
   return `${k === 2 ? "h²·" : k === 1 ? "h·" : ""}H${i}${kind === "c" ? "³" : ""}`;
 }
 
+/** The plot's function f (0–5 quintic H0..H5, 6–9 cubic H0³..H3³): its factor h^k (see weightFactor). */
+export function plotFactor(f: number, time: BasisTime | null | undefined): number {
+  return f < 6 ? weightFactor("q", f, time) : weightFactor("c", f - 6, time);
+}
+
+/** The plot's function f (0–5 quintic, 6–9 cubic): its name (see weightName). */
+export function plotName(f: number, scaled: boolean): string {
+  return f < 6 ? weightName("q", f, scaled) : weightName("c", f - 6, scaled);
+}
+
+/** The time t = t0 + h·τ of a curve parameter τ on the plot's axis. */
+export function timeAt(time: BasisTime, tau: number): number {
+  return time.t0 + tau * time.h;
+}
+
 /**
  * A time on the axis as short text that still tells t0, the midpoint and t1 apart: as many
  * significant digits as max(|t0|, |t1|)/h needs, plus three (12 at most).
  */
 export function timeLabel(t: number, time: BasisTime): string {
-  const ratio = Math.max(Math.abs(time.t0), Math.abs(time.t0 + time.h)) / time.h;
+  const ratio = Math.max(Math.abs(time.t0), Math.abs(timeAt(time, 1))) / time.h;
   const digits = Math.min(12, Math.max(3, Math.ceil(Math.log10(Math.max(1, ratio))) + 3));
   return String(Number(t.toPrecision(digits)));
 }

@@ -1,5 +1,5 @@
 import { cubicBasis, quinticBasis } from "../core/index";
-import { timeCaption, timeLabel, weightFactor, weightName, type BasisTime } from "./basis-weights";
+import { plotFactor, plotName, timeAt, timeCaption, timeLabel, type BasisTime } from "./basis-weights";
 import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
 import { basisRole, cubicBasisRole, roleColor, type Palette } from "./palette";
@@ -75,7 +75,7 @@ export function basisValueRange(quintic: readonly boolean[], cubic: boolean, tim
   let hi = quintic.slice(0, 6).some(Boolean) || cubic ? 0 : 1;
   for (let f = 0; f < 10; f++) {
     if (!(f < 6 ? quintic[f] : cubic)) continue;
-    const w = f < 6 ? weightFactor("q", f, time) : weightFactor("c", f - 6, time);
+    const w = plotFactor(f, time);
     (lo = Math.min(lo, w * EXTREMA[f][0])), (hi = Math.max(hi, w * EXTREMA[f][1]));
   }
   const pad = (hi - lo) * 0.06;
@@ -160,7 +160,7 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): string[] {
   // Value gridlines at nice steps of the shown range, labelled with their true values.
   const step = niceStep(range.max - range.min, 3);
   const ys = tickValues(range.min, range.max, step).map((v) => ({ v, label: formatTick(v, step), strong: Math.abs(v) < step * 1e-6 }));
-  const xs = [0, 0.5, 1].map((v) => ({ v, label: time ? timeLabel(time.t0 + v * time.h, time) : String(v) }));
+  const xs = [0, 0.5, 1].map((v) => ({ v, label: time ? timeLabel(timeAt(time, v), time) : String(v) }));
   drawPlotGrid(ctx, rect, tau, value, xs, ys, palette);
   const header = o.segmentLabel ?? (time ? timeCaption(time) : "");
   drawLabel(ctx, header, rect.left, 4, { color: palette.textMuted, halo: palette.background, font: uiFont(11), baseline: "top" });
@@ -170,13 +170,13 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): string[] {
   const fns = [...[0, 1, 2, 3, 4, 5].filter((i) => o.quintic[i]), ...(o.cubic ? [6, 7, 8, 9] : [])];
   const pts: Float64Array[] = [];
   for (const f of fns) pts[f] = new Float64Array(2 * (n + 1));
-  const w = (f: number): number => (f < 6 ? weightFactor("q", f, time) : weightFactor("c", f - 6, time));
+  const w = (f: number): number => plotFactor(f, time);
   for (let k = 0; k <= n; k++) {
     const q = quinticBasis(k / n);
     const c = o.cubic ? cubicBasis(k / n) : q;
     for (const f of fns) (pts[f][2 * k] = tau.toPx(k / n)), (pts[f][2 * k + 1] = value.toPx(w(f) * (f < 6 ? q[f] : c[f - 6])));
   }
-  const name = (f: number): string => (f < 6 ? weightName("q", f, !!time?.scaled) : weightName("c", f - 6, !!time?.scaled));
+  const name = (f: number): string => plotName(f, !!time?.scaled);
   const color = (f: number): string => roleColor(palette, f < 6 ? basisRole(f) : cubicBasisRole(f - 6));
   // Cubic first (under the quintic lines), then every label over all the lines.
   for (const f of fns) if (f >= 6) strokePolyline(ctx, pts[f], { color: color(f), width: 1.5, dash: [...CUBIC_BASIS_DASH], alpha: 0.9 });
@@ -217,7 +217,7 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): string[] {
   }
   ctx.restore();
   const lines = [
-    { text: time ? `t = ${(time.t0 + cursor * time.h).toFixed(3)}` : `τ = ${cursor.toFixed(3)}`, color: palette.cursor },
+    { text: time ? `t = ${timeAt(time, cursor).toFixed(3)}` : `τ = ${cursor.toFixed(3)}`, color: palette.cursor },
     ...shown.map((s) => ({ text: `${s.name} = ${valueText(s.v, step)}`, color: s.color })),
   ];
   // Beside the plot the list gets the column from the top (the header row is free there), its
