@@ -48,12 +48,17 @@ function domainBound(table: readonly (readonly number[])[], order: number): numb
   return Math.pow(Number.MAX_VALUE / worst, 1 / (degree - order));
 }
 
+/** domainBound for each table and order 0..MAX_DEGREE, computed once per table on first use. */
+const BOUNDS = new Map<readonly (readonly number[])[], number[]>();
+
 function evaluate(table: readonly (readonly number[])[], t: unknown, derivative: unknown, where: string): number[] {
   const tau = requireFinite(t, "t", where);
   const order = requireOrder(derivative, "derivative", where);
   const degree = table.length - 1;
   if (order <= MAX_DEGREE) {
-    const bound = domainBound(table, order);
+    let bounds = BOUNDS.get(table);
+    if (!bounds) BOUNDS.set(table, (bounds = Array.from({ length: MAX_DEGREE + 1 }, (_, k) => domainBound(table, k))));
+    const bound = bounds[order];
     if (Math.abs(tau) > bound) {
       throw new RangeError(`${where}: t must satisfy |t| ≤ ${describe(bound)} for derivative ${order} (got ${describe(tau)}): the values would overflow`);
     }

@@ -1,4 +1,4 @@
-import { cubicBasis, quinticBasis } from "../core/index";
+import { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, hornerDerivative, quinticBasis } from "../core/index";
 import { plotFactor, plotName, timeAt, timeCaption, timeLabel, type BasisTime } from "./basis-weights";
 import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
@@ -49,9 +49,10 @@ export interface BasisPlotLayout {
   tauToX(tau: number): number;
 }
 
-/** Evaluates quintic H_i (i < 6) or cubic H_j³ at τ. */
+/** Evaluates quintic H_i (i < 6) or cubic H_j³ at τ ∈ [0, 1], by Horner on its row of the power-form table. */
 function basisAt(kind: "q" | "c", i: number, tau: number): number {
-  return (kind === "q" ? quinticBasis(tau) : cubicBasis(tau))[i];
+  const row = (kind === "q" ? QUINTIC_BASIS : CUBIC_BASIS)[i];
+  return hornerDerivative(row, 0, row.length - 1, tau, 0);
 }
 
 /** Each function's [min, max] on τ ∈ [0, 1] (201 samples): quintic H0..H5, then cubic H0³..H3³. */
