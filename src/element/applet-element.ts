@@ -1,7 +1,6 @@
 import type { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { AppState, HandleId, ViewState } from "../model/state";
 import type { CommitKind } from "../model/commit";
-import { defaultState } from "../model/defaults";
 import { parseState, serializeState } from "../model/parse-state";
 import { handleKey, handleLabel, handlePosition } from "../model/handles";
 import { openState, setView } from "../model/commands";
@@ -29,21 +28,10 @@ import { StageGestures } from "./stage-gestures";
 import { StageKeys } from "./stage-keys";
 import { StageScroll } from "./stage-scroll";
 import { whenNear } from "./near-viewport";
+import { initialState, styleSheet } from "./page-shared";
 import { Toolbar } from "./toolbar";
 import { ThemeColors } from "./theme";
 import { CurveCache } from "./curve-cache";
-import stylesText from "./styles.css?inline";
-import exercisesCss from "./exercises/exercises.css?inline";
-
-let sheet: CSSStyleSheet | null = null;
-function styleSheet(): CSSStyleSheet {
-  if (!sheet) {
-    sheet = new CSSStyleSheet();
-    sheet.replaceSync(`${stylesText}\n${exercisesCss}`);
-  }
-  return sheet;
-}
-
 /**
  * <quintic-hermite-applet>: drag q0..q5 (or a chain's knot handles) and watch the quintic
  * Hermite curve, its basis functions and its numbers answer. State in, state out:
@@ -55,7 +43,7 @@ function styleSheet(): CSSStyleSheet {
 export class QuinticHermiteApplet extends HTMLElement {
   static readonly observedAttributes = OBSERVED_ATTRIBUTES;
 
-  private state: AppState = defaultState();
+  private state: AppState = initialState();
   private readonly history = new UndoHistory<AppState>(this.state, HISTORY_LIMIT, { weigh: stateWeight, max: HISTORY_KNOT_BUDGET });
   private readonly layout: Layout;
   private readonly stage: SizedCanvas;

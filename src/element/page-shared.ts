@@ -1,0 +1,26 @@
+import { defaultState } from "../model/defaults";
+import type { AppState } from "../model/state";
+import stylesText from "./styles.css?inline";
+import exercisesCss from "./exercises/exercises.css?inline";
+
+/**
+ * What every applet on a page shares, built once by the first that needs it: the constructed
+ * style sheet (adopted by each shadow root) and the starting state. Nine applets on the lesson
+ * used to build nine of each; the state is immutable, so one copy serves them all.
+ */
+let sheet: CSSStyleSheet | null = null;
+let initial: AppState | null = null;
+
+/** The applet's styles (styles.css and the exercises'), one CSSStyleSheet per page. */
+export function styleSheet(): CSSStyleSheet {
+  if (!sheet) {
+    sheet = new CSSStyleSheet();
+    sheet.replaceSync(`${stylesText}\n${exercisesCss}`);
+  }
+  return sheet;
+}
+
+/** defaultState(), computed once per page (its fitted view costs a bounds search). */
+export function initialState(): AppState {
+  return (initial ??= defaultState());
+}
