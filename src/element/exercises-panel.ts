@@ -28,10 +28,15 @@ export class ExercisesPanel {
 
   private challenges: ChallengesSection | null = null;
 
+  /** Whether the sections exist yet (they are built at the first update). */
+  get built(): boolean {
+    return this.sections !== null;
+  }
+
   /**
    * Cheap when nothing changed: each section recomputes only what its inputs changed. The
-   * sections are built at the first update (after the applet's first frame, see SidePanels),
-   * so the panel's few hundred elements don't delay the first drawing.
+   * sections are built at the first update, when the Exercises section first opens (or a test's
+   * flush(); see SidePanels), so the panel's few hundred elements cost nothing until wanted.
    */
   update(): void {
     if (this.sections === null) {

@@ -54,6 +54,7 @@ export class SidePanels {
     // plot is hidden, whose section goes with it (the toolbar's "Basis functions" brings both back).
     layout.side.append(this.legend.root, ...folds);
     this.folds = new Folds(folds, layout.side);
+    for (const f of folds) f.addEventListener("toggle", () => this.opened(f));
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
     layout.piecewiseToggle.addEventListener("change", () =>
@@ -107,6 +108,7 @@ export class SidePanels {
     this.update();
     this.started = false; // the first frame still leaves the costly panels below the fold to the next
   }
+
 
   connect(): void {
     this.basis.connect();
@@ -183,7 +185,7 @@ export class SidePanels {
     let drain = false;
     for (const panel of this.deferrable()) {
       const hidden = this.offScreen.has(panel.root);
-      if ((first && (panel === this.formula || panel === this.exercises || panel === this.motion)) || (live && (wait > 0 || hidden))) {
+      if ((!full && this.shut(panel)) || (first && (panel === this.formula || panel === this.exercises || panel === this.motion)) || (live && (wait > 0 || hidden))) {
         this.stale.add(panel.root);
         continue;
       }
@@ -213,11 +215,30 @@ export class SidePanels {
   private drain(): void {
     this.drainTimer = null;
     if (this.host.live()) return;
-    const waiting = this.deferrable().filter((p) => this.stale.has(p.root) && this.offScreen.has(p.root));
+    const waiting = this.deferrable().filter((p) => this.stale.has(p.root) && this.offScreen.has(p.root) && !this.shut(p));
     if (waiting.length === 0) return;
     this.stale.delete(waiting[0].root);
     waiting[0].update();
     if (waiting.length > 1) this.drainTimer = setTimeout(() => this.drain(), 0);
+  }
+
+  /**
+   * A panel in a closed section has no size and no reader: its readouts wait until the section
+   * opens (see the folds' toggle listener). The exercises are built the first time theirs opens;
+   * once built they keep up even when closed (a started challenge is judged as the curve moves).
+   */
+  private shut(panel: { root: HTMLElement }): boolean {
+    return !(panel === this.exercises && this.exercises.built) && panel.root.closest("details")?.open === false;
+  }
+
+  /** A section opened: its waiting readouts catch up at once. */
+  private opened(section: HTMLDetailsElement): void {
+    if (!section.open) return;
+    for (const panel of this.deferrable()) {
+      if (!this.stale.has(panel.root) || !section.contains(panel.root)) continue;
+      this.stale.delete(panel.root);
+      panel.update();
+    }
   }
 
   /** Whether some readout is waiting (scrolled out of view during a gesture, or below the fold after the first frame). */
