@@ -17,6 +17,10 @@ const PAGES = [
   { key: "blank", path: "blank/index.html", applet: false },
   { key: "app", path: "index.html", applet: true },
   { key: "lesson", path: "lesson.html", applet: true },
+  // The same two pages with every script blocked: what their own HTML and CSS cost to paint,
+  // the floor under the lesson ÷ applet-page ratio (no script can make a page paint sooner).
+  { key: "appBare", path: "index.html", applet: false, bare: true },
+  { key: "lessonBare", path: "lesson.html", applet: false, bare: true },
 ];
 
 /**
@@ -24,9 +28,10 @@ const PAGES = [
  * navigation) and, for a page with applets, how many it has, how many drew within SETTLE_MS of
  * the first frame (those that started at load) and when the last of those drew.
  */
-async function load(browser, url, path, applet) {
+async function load(browser, url, path, applet, bare = false) {
   const { context, page } = await newPage(browser);
   try {
+    if (bare) await page.route("**/*.js", (route) => route.abort());
     await page.addInitScript(installProbe);
     await page.goto(url + path, { waitUntil: "load" });
     return await page.evaluate(async ([applet, settle]) => {
@@ -63,21 +68,22 @@ function spread(xs, digits = 2) {
 }
 
 /**
- * Loads the blank page, the applet page and the lesson `trials` times each, in a rotated order;
- * prints the median times and the ratios (the applet's first frame ÷ blank FCP; the lesson's
- * FCP and first frame ÷ the applet page's, per trial).
+ * Loads the blank page, the applet page, the lesson and those two with their scripts blocked
+ * `trials` times each, in a rotated order; prints the median times and the ratios (the applet's
+ * first frame ÷ blank FCP; the lesson's FCP and first frame ÷ the applet page's, per trial, and
+ * the same FCP ratio with scripts blocked: the floor the pages' own HTML sets).
  */
 export async function runStartupBench(browser, url, opts = {}) {
   const trials = opts.smoke ? 2 : 12;
-  const got = { blank: [], app: [], lesson: [] };
+  const got = Object.fromEntries(PAGES.map((p) => [p.key, []]));
   await load(browser, url, "blank/index.html", false); // warm the server and the browser
   for (let r = 0; r < trials; r++) {
     for (let k = 0; k < PAGES.length; k++) {
       const p = PAGES[(k + r) % PAGES.length];
-      got[p.key].push(await load(browser, url, p.path, p.applet));
+      got[p.key].push(await load(browser, url, p.path, p.applet, p.bare));
     }
   }
-  const { blank, app, lesson } = got;
+  const { blank, app, lesson, appBare, lessonBare } = got;
   if ([...app, ...lesson].some((x) => x.frame === undefined)) throw new Error("an applet page never drew its first frame");
   const ratio = median(app.map((x, i) => x.frame / blank[i].fcp));
   const fcpRatios = lesson.map((x, i) => x.fcp / app[i].fcp);
@@ -90,16 +96,20 @@ export async function runStartupBench(browser, url, opts = {}) {
     ["blank Vite page", m(blank, (x) => x.fp), m(blank, (x) => x.fcp), "", "1.00", "baseline", ""],
     ["applet (index.html)", m(app, (x) => x.fp), m(app, (x) => x.fcp), m(app, (x) => x.frame), fmt(ratio), "≤ 1.5×", verdict(ratio <= 1.5)],
     [`lesson (lesson.html, ${lesson[0].applets} applets)`, m(lesson, (x) => x.fp), m(lesson, (x) => x.fcp), m(lesson, (x) => x.frame), fmt(median(lesson.map((x, i) => x.frame / blank[i].fcp))), "", ""],
+    ["applet page, scripts blocked", m(appBare, (x) => x.fp), m(appBare, (x) => x.fcp), "", fmt(median(appBare.map((x, i) => x.fcp / blank[i].fcp))), "", ""],
+    ["lesson, scripts blocked", m(lessonBare, (x) => x.fp), m(lessonBare, (x) => x.fcp), "", fmt(median(lessonBare.map((x, i) => x.fcp / blank[i].fcp))), "", ""],
   ]);
+  const bareRatios = lessonBare.map((x, i) => x.fcp / appBare[i].fcp);
   console.log(`  first frame from: ${source}`);
   console.log(`  lesson ÷ applet page, per trial, median (range): FCP ${spread(fcpRatios)}×, first applet frame ${spread(frameRatios)}×; target ≤ 1×: ${verdict(fcpRatio <= 1)}, ${verdict(frameRatio <= 1)}`);
+  console.log(`  the same with every script blocked (the pages' own HTML and CSS): lesson ÷ applet page FCP ${spread(bareRatios)}×, the floor under the ratio above`);
   const drawn = [...new Set(lesson.map((x) => x.drawn))].join(" or ");
   console.log(`  lesson: ${drawn} of ${lesson[0].applets} applets started at load (drew within ${SETTLE_MS} ms of the first); the last of them drew at ${m(lesson, (x) => x.lastFrame)} ms (median)`);
   return {
     blankFcp: median(blank.map((x) => x.fcp)),
     appFrame: median(app.map((x) => x.frame)),
     ratio,
-    lesson: { fcp: median(lesson.map((x) => x.fcp)), frame: median(lesson.map((x) => x.frame)), fcpRatio, frameRatio, drawnAtLoad: lesson.map((x) => x.drawn) },
+    lesson: { fcp: median(lesson.map((x) => x.fcp)), frame: median(lesson.map((x) => x.frame)), fcpRatio, frameRatio, bareFcpRatio: median(bareRatios), drawnAtLoad: lesson.map((x) => x.drawn) },
     source,
   };
 }
