@@ -11,6 +11,11 @@ import type { PanelHost } from "./panel-host";
 
 const FIELD_NAMES = { p: "position", v: "velocity", a: "acceleration" } as const;
 
+/** `v` with coordinate `axis` (0 x, 1 y) replaced by `value`. */
+function withAxis(v: Vec2, axis: 0 | 1, value: number): Vec2 {
+  return axis ? [v[0], value] : [value, v[1]];
+}
+
 /** A long chain lists this many knots at a time (a window around the cursor), so typing stays instant. */
 const MAX_KNOT_ROWS = 12;
 
@@ -89,41 +94,41 @@ export class DataPanel {
   }
 
   private vectorFields(name: string, knot: number, field: "p" | "v" | "a"): NumberField[] {
-    return [0, 1].map((axis) => ({
-      name: `${name} ${axis ? "y" : "x"}`,
-      // Segment mode with exercise 3's interval: values with respect to t (v/h, a/h²).
-      get: () => this.host.state().knots[knot][field][axis] * tFactor(this.host.state(), field),
-      set: (text: string, final: boolean) => {
-        const blocked = this.blocked({ knot, kind: field });
-        if (blocked) return blocked;
-        const parsed = parseNumberInput(text, `${name} ${axis ? "y" : "x"}`);
-        if (!parsed.ok) return parsed.error;
-        const s = this.host.state();
-        const old = s.knots[knot][field];
-        const typed = parsed.value / tFactor(s, field);
-        const value: Vec2 = axis ? [old[0], typed] : [typed, old[1]];
-        this.host.commit(setKnotValue(s, knot, field, value), final ? "change" : "input");
-        return null;
-      },
-    }));
+    // Segment mode with exercise 3's interval: values with respect to t (v/h, a/h²).
+    return this.axisFields(name, { knot, kind: field }, (s, axis) => s.knots[knot][field][axis] * tFactor(s, field), (s, axis, typed) =>
+      setKnotValue(s, knot, field, withAxis(s.knots[knot][field], axis, typed / tFactor(s, field))),
+    );
   }
 
   private handleFields(name: string, id: HandleId): NumberField[] {
-    return [0, 1].map((axis) => ({
-      name: `${name} ${axis ? "y" : "x"}`,
-      get: () => handlePosition(this.host.state(), id)[axis],
-      set: (text: string, final: boolean) => {
-        const blocked = this.blocked(id);
-        if (blocked) return blocked;
-        const parsed = parseNumberInput(text, `${name} ${axis ? "y" : "x"}`);
-        if (!parsed.ok) return parsed.error;
-        const s = this.host.state();
-        const old = handlePosition(s, id);
-        const pos: Vec2 = axis ? [old[0], parsed.value] : [parsed.value, old[1]];
-        this.host.commit(moveHandle(s, id, pos), final ? "change" : "input");
-        return null;
-      },
-    }));
+    return this.axisFields(name, id, (s, axis) => handlePosition(s, id)[axis], (s, axis, typed) => moveHandle(s, id, withAxis(handlePosition(s, id), axis, typed)));
+  }
+
+  /**
+   * The x and y fields of handle `id`'s vector: `read` gives a coordinate as shown, `write` the
+   * state with one typed (the other coordinate kept exactly). Refused while read-only or locked.
+   */
+  private axisFields(
+    name: string,
+    id: HandleId,
+    read: (s: AppState, axis: 0 | 1) => number,
+    write: (s: AppState, axis: 0 | 1, typed: number) => AppState,
+  ): NumberField[] {
+    return ([0, 1] as const).map((axis) => {
+      const label = `${name} ${axis ? "y" : "x"}`;
+      return {
+        name: label,
+        get: () => read(this.host.state(), axis),
+        set: (text: string, final: boolean) => {
+          const blocked = this.blocked(id);
+          if (blocked) return blocked;
+          const parsed = parseNumberInput(text, label);
+          if (!parsed.ok) return parsed.error;
+          this.host.commit(write(this.host.state(), axis, parsed.value), final ? "change" : "input");
+          return null;
+        },
+      };
+    });
   }
 
   /** Why a handle's numbers can't be edited (read-only applet, locked handle), or null. */
