@@ -64,33 +64,26 @@ export function polynomialCurvature(c: ArrayLike<number>, ox: number, oy: number
   for (let j = 1; j <= degree; j++) if (c[ox + j] !== 0 || c[oy + j] !== 0) n = j - 1;
   if (n < 0) return Infinity; // a constant curve
   if (Math.abs(x) <= 1) {
-    derivativesAt(c, ox, n, x, 0);
-    derivativesAt(c, oy, n, x, 1);
+    derivativesAt(c, ox, n, x, 0, false);
+    derivativesAt(c, oy, n, x, 1, false);
     return scaledCurvature(Q[0], Q[1], Q[2], Q[3], 0);
   }
   const k = exponentOf(x);
   const f = Math.abs(x) * 2 ** -k; // |x| = f·2^k, f ∈ [1, 2)
   const g = Math.sign(x) * Math.pow(f, -(n + 1));
-  reversedAt(c, ox, n, 1 / x, 0);
-  reversedAt(c, oy, n, 1 / x, 1);
+  derivativesAt(c, ox, n, 1 / x, 0, true);
+  derivativesAt(c, oy, n, 1 / x, 1, true);
   return scaledCurvature(Q[0], Q[1], Q[2] * g, Q[3] * g, -k * (n + 1));
 }
 
-/** Q[axis] = c′(x), Q[2 + axis] = c″(x) (Horner, as `uncheckedHornerDerivative`; n the degree of c′). */
-function derivativesAt(c: ArrayLike<number>, o: number, n: number, x: number, axis: number): void {
+/**
+ * Q[axis] = c′(x), Q[2 + axis] = c″(x) by Horner (as `uncheckedHornerDerivative`; n the degree
+ * of c′); `reversed`: Q[axis] = x^−n·c′(x), Q[2 + axis] = x^−(n−1)·c″(x), by Horner in w = 1/x.
+ */
+function derivativesAt(c: ArrayLike<number>, o: number, n: number, w: number, axis: number, reversed: boolean): void {
   let d1 = 0, d2 = 0;
-  for (let j = n + 1; j >= 1; j--) {
-    d1 = d1 * x + c[o + j] * j;
-    if (j >= 2) d2 = d2 * x + c[o + j] * (j * (j - 1));
-  }
-  Q[axis] = d1;
-  Q[2 + axis] = d2;
-}
-
-/** Q[axis] = x^−n·c′(x), Q[2 + axis] = x^−(n−1)·c″(x), by Horner in w = 1/x. */
-function reversedAt(c: ArrayLike<number>, o: number, n: number, w: number, axis: number): void {
-  let d1 = 0, d2 = 0;
-  for (let j = 1; j <= n + 1; j++) {
+  for (let k = 1; k <= n + 1; k++) {
+    const j = reversed ? k : n + 2 - k;
     d1 = d1 * w + c[o + j] * j;
     if (j >= 2) d2 = d2 * w + c[o + j] * (j * (j - 1));
   }

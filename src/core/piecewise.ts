@@ -115,16 +115,13 @@ export abstract class PiecewiseCurve {
     return lo;
   }
 
-  /** Local parameter of t in segment i about its nearer end: τ (< ½) or u = (t − t(i+1))/h (τ ≥ ½). */
-  private local(i: number, t: number): number {
+  /**
+   * The expansion of segment i that evaluates t: the offset of its x coefficients, and t's
+   * parameter in it — τ about the start (τ < ½), else u = (t − t(i+1))/h about the end.
+   */
+  private nearer(i: number, t: number): [offset: number, x: number] {
     const tau = (t - this.times[i]) / this.widths[i];
-    return tau < 0.5 ? tau : (t - this.times[i + 1]) / this.widths[i];
-  }
-
-  /** Offset of the x coefficients of the expansion of segment i that evaluates t (see `local`). */
-  private offset(i: number, t: number): number {
-    const tau = (t - this.times[i]) / this.widths[i];
-    return i * this.stride + (tau < 0.5 ? 0 : 2 * (this.degree + 1));
+    return tau < 0.5 ? [i * this.stride, tau] : [i * this.stride + 2 * (this.degree + 1), (t - this.times[i + 1]) / this.widths[i]];
   }
 
   private overflow(where: string, t: number, what: string): never {
@@ -172,25 +169,7 @@ export abstract class PiecewiseCurve {
    * the segment's coefficients, c(knot.t) = knot.p exactly.
    */
   point(t: number): Vec2 {
-    if (!Number.isFinite(t)) requireFinite(t, "t", `${this.name}.point`);
-    const i = this.index(t);
-    const h = this.widths[i];
-    const d = this.degree;
-    let tau = (t - this.times[i]) / h;
-    let ox = i * this.stride;
-    if (tau >= 0.5) {
-      tau = (t - this.times[i + 1]) / h;
-      ox += 2 * (d + 1);
-    }
-    const c = this.coeffs;
-    const oy = ox + d + 1;
-    let x = c[ox + d], y = c[oy + d];
-    for (let j = d - 1; j >= 0; j--) {
-      x = x * tau + c[ox + j];
-      y = y * tau + c[oy + j];
-    }
-    if (x - x !== 0 || y - y !== 0) this.overflow("point", t, "c(t)");
-    return [x, y];
+    return this.evaluate("point", requireFinite(t, "t", `${this.name}.point`), 0);
   }
 
   /**
@@ -204,11 +183,15 @@ export abstract class PiecewiseCurve {
     const where = `${this.name}.derivative`;
     requireFinite(t, "t", where);
     requireOrder(order, "order", where);
-    if (order > this.degree) return [0, 0];
+    return order > this.degree ? [0, 0] : this.evaluate("derivative", t, order);
+  }
+
+  /** The `order`-th derivative (≤ degree) at a finite t, for `point` and `derivative` (`where`: which, for the overflow message). */
+  private evaluate(where: "point" | "derivative", t: number, order: number): Vec2 {
     const i = this.index(t);
     const h = this.widths[i];
-    const x = this.local(i, t);
-    const ox = this.offset(i, t), oy = ox + this.degree + 1;
+    const [ox, x] = this.nearer(i, t);
+    const oy = ox + this.degree + 1;
     let dx = uncheckedHornerDerivative(this.coeffs, ox, this.degree, x, order);
     let dy = uncheckedHornerDerivative(this.coeffs, oy, this.degree, x, order);
     const s = Math.pow(h, order);
@@ -226,7 +209,7 @@ export abstract class PiecewiseCurve {
         dy /= h;
       }
     }
-    if (isNonFinite(dx) || isNonFinite(dy)) this.overflow("derivative", t, `the order-${order} derivative`);
+    if (isNonFinite(dx) || isNonFinite(dy)) this.overflow(where, t, where === "point" ? "c(t)" : `the order-${order} derivative`);
     return [dx, dy];
   }
 
@@ -292,12 +275,8 @@ export abstract class PiecewiseCurve {
         // the quintic's points, unrolled (the hot path of every curve drawn)
         x = c[ox] + tau * (c[ox + 1] + tau * (c[ox + 2] + tau * (c[ox + 3] + tau * (c[ox + 4] + tau * c[ox + 5]))));
         y = c[oy] + tau * (c[oy + 1] + tau * (c[oy + 2] + tau * (c[oy + 3] + tau * (c[oy + 4] + tau * c[oy + 5]))));
-      } else if (order === 0) {
-        for (let j = d; j >= 0; j--) {
-          x = x * tau + c[ox + j];
-          y = y * tau + c[oy + j];
-        }
       } else {
+        // any other degree or order (order 0: factors 1, scale 1)
         for (let j = d; j >= order; j--) {
           const f = fall[row + j];
           x = x * tau + c[ox + j] * f;
@@ -350,7 +329,7 @@ export abstract class PiecewiseCurve {
   curvature(t: number): number {
     requireFinite(t, "t", `${this.name}.curvature`);
     const i = this.index(t);
-    const ox = this.offset(i, t), x = this.local(i, t);
+    const [ox, x] = this.nearer(i, t);
     if (x === 0) return this.knotCurvature(i, ox);
     // τ-derivatives suffice: the curvature does not depend on the parametrization's speed.
     return polynomialCurvature(this.coeffs, ox, ox + this.degree + 1, this.degree, x);
