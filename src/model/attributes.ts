@@ -1,4 +1,5 @@
 import type { Knot, Vec2 } from "../core/index";
+import { describe } from "./checks";
 import { handleIdFromLabel, handleKey } from "./handles";
 import { decodeHash } from "./hash";
 import { MAX_KNOTS } from "./limits";
@@ -18,15 +19,11 @@ export type Theme = "light" | "dark" | "auto";
 /** Longest value read for the short attributes (handles, view): six pairs of long numbers fit easily. */
 export const MAX_SHORT_ATTRIBUTE = 2000;
 
-function shown(value: string): string {
-  return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
-}
-
 function oneOf<T extends string>(name: string, choices: readonly T[], value: string): Result<T> {
   const v = value.trim();
   return (choices as readonly string[]).includes(v)
     ? ok(v as T)
-    : err(`${name}: expected ${choices.map((c) => `"${c}"`).join(", ")}, got ${shown(value)}`);
+    : err(`${name}: expected ${choices.map((c) => `"${c}"`).join(", ")}, got ${describe(value)}`);
 }
 
 /**
@@ -47,7 +44,7 @@ export function parseHandlesAttr(value: string): Result<Vec2[]> {
   const out: Vec2[] = [];
   for (let i = 0; i < 6; i++) {
     const parts = pairs[i].split(",");
-    if (parts.length !== 2) return err(`handles: q${i} should be "x,y", got ${shown(pairs[i])}`);
+    if (parts.length !== 2) return err(`handles: q${i} should be "x,y", got ${describe(pairs[i])}`);
     const x = parseNumberInput(parts[0], `handles: q${i} x`);
     if (!x.ok) return x;
     const y = parseNumberInput(parts[1], `handles: q${i} y`);
@@ -91,11 +88,11 @@ export function parseBasisAttr(value: string): Result<boolean[]> {
   if (v === "all") return ok([true, true, true, true, true, true]);
   if (v === "none") return ok([false, false, false, false, false, false]);
   const tokens = v === "" ? [] : v.split(/[\s,]+/).filter((s) => s !== "");
-  if (tokens.length === 0) return err(`basis: expected "all", "none" or indices 0–5 like "0 1 5", got ${shown(value)}`);
+  if (tokens.length === 0) return err(`basis: expected "all", "none" or indices 0–5 like "0 1 5", got ${describe(value)}`);
   const out = [false, false, false, false, false, false];
   for (const tok of tokens) {
     const m = /^[hH]?([0-5])$/.exec(tok);
-    if (m === null) return err(`basis: expected "all", "none" or indices 0–5 like "0 1 5", got ${shown(tok)}`);
+    if (m === null) return err(`basis: expected "all", "none" or indices 0–5 like "0 1 5", got ${describe(tok)}`);
     out[Number(m[1])] = true;
   }
   return ok(out);
@@ -106,7 +103,7 @@ export function parseBooleanAttr(name: string, value: string): Result<boolean> {
   const v = value.trim();
   if (v === "" || v === "true" || v === name) return ok(true);
   if (v === "false") return ok(false);
-  return err(`${name}: expected no value, "true" or "false", got ${shown(value)}`);
+  return err(`${name}: expected no value, "true" or "false", got ${describe(value)}`);
 }
 
 /** `cubic`: boolean attribute (see parseBooleanAttr). */
@@ -131,7 +128,7 @@ export function parseLockedAttr(value: string): Result<Set<string>> {
     if (tok === "") continue;
     const id = handleIdFromLabel(tok);
     if (id === null) {
-      return err(`locked: expected handle labels q0..q5 or pN, vN, aN (e.g. "q0 v1"), got ${shown(tok)}`);
+      return err(`locked: expected handle labels q0..q5 or pN, vN, aN (e.g. "q0 v1"), got ${describe(tok)}`);
     }
     out.add(handleKey(id));
   }
@@ -147,7 +144,7 @@ export function parseControlsAttr(value: string): Result<ControlsMode> {
 export function parseViewAttr(value: string): Result<ViewState> {
   if (value.length > MAX_SHORT_ATTRIBUTE) return err(`view: too long (${value.length} characters; at most ${MAX_SHORT_ATTRIBUTE})`);
   const tokens = value.trim().split(/[\s,]+/).filter((s) => s !== "");
-  if (tokens.length !== 4) return err(`view: expected four numbers "xmin xmax ymin ymax", got ${shown(value)}`);
+  if (tokens.length !== 4) return err(`view: expected four numbers "xmin xmax ymin ymax", got ${describe(value)}`);
   const names = ["xmin", "xmax", "ymin", "ymax"] as const;
   const nums: number[] = [];
   for (let i = 0; i < 4; i++) {
