@@ -5,6 +5,7 @@
 
 import { ldexp, maxExponent, MIN_NORMAL } from "./float";
 import { rootsOf } from "./measure";
+import { horner } from "./segment";
 import type { PiecewiseCurve } from "./piecewise";
 
 /** Coefficients of the k-th derivative of Σ c[j] τ^j (length max(1, n − k)). */
@@ -36,9 +37,7 @@ export function polyAdd(a: ArrayLike<number>, b: ArrayLike<number>): Float64Arra
 
 /** Σ c[j] x^j by Horner. */
 export function polyEval(c: ArrayLike<number>, x: number): number {
-  let s = 0;
-  for (let j = c.length - 1; j >= 0; j--) s = s * x + c[j];
-  return s;
+  return horner(c, 0, c.length - 1, x);
 }
 
 /** Real roots in [lo, hi] (ascending) of Σ c[j] τ^j; [] for the zero polynomial. */
