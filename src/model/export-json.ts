@@ -18,6 +18,18 @@ export interface JsonSyntaxError {
   message: string;
 }
 
+// The scanner's tokens (sticky: each matches exactly at its lastIndex).
+const SPACE = /[ \t\n\r]*/y;
+/** A string up to its closing quote or to what ends it wrongly (a control character, a bad escape, the end). */
+const STRING_START = /"(?:[^"\\\u0000-\u001f]|\\(?:["\\/bfnrt]|u[0-9a-fA-F]{4}))*/y;
+const DIGIT = /^[0-9]$/;
+const MINUS = /-/y;
+const INTEGER = /0|[0-9]+/y;
+const POINT = /\./y;
+const EXPONENT = /[eE][+-]?/y;
+const DIGITS = /[0-9]+/y;
+const LITERAL = /true|false|null/y;
+
 /**
  * The first syntax error of `text` as JSON (RFC 8259), or null if it is valid JSON. A small
  * iterative scanner (no recursion, so deep nesting is safe), independent of the engine's
@@ -27,65 +39,38 @@ export function jsonSyntaxError(text: string): JsonSyntaxError | null {
   let i = 0;
   const n = text.length;
   const fail = (message: string): JsonSyntaxError => {
-    let line = 1, col = 1;
-    for (let j = 0; j < i && j < n; j++) {
-      if (text.charCodeAt(j) === 10) { line++; col = 1; } else col++;
-    }
+    const lines = text.slice(0, i).split("\n");
     const found = i >= n ? "end of text" : `${JSON.stringify(text[i])}`;
-    return { offset: i, line, column: col, message: `${message}, found ${found}` };
+    return { offset: i, line: lines.length, column: lines[lines.length - 1].length + 1, message: `${message}, found ${found}` };
   };
-  const ws = (): void => {
-    while (i < n) {
-      const c = text.charCodeAt(i);
-      if (c === 32 || c === 9 || c === 10 || c === 13) i++;
-      else break;
-    }
+  /** Whether `re` (sticky) matches at i; if so, i moves past the match. */
+  const eat = (re: RegExp): boolean => {
+    re.lastIndex = i;
+    if (!re.test(text)) return false;
+    i = re.lastIndex;
+    return true;
   };
-  const literal = (word: string): boolean => {
-    if (text.startsWith(word, i)) { i += word.length; return true; }
-    return false;
-  };
-  const digits = (): boolean => {
-    const s = i;
-    while (i < n && text.charCodeAt(i) >= 48 && text.charCodeAt(i) <= 57) i++;
-    return i > s;
-  };
-  /** Scans one scalar, or returns "open" after an opening bracket; an error object on failure. */
+  const ws = (): void => void eat(SPACE);
+  /** Scans one scalar, or returns "open" at an opening bracket; an error object on failure. */
   const scalar = (): JsonSyntaxError | "open" | null => {
     const c = text[i];
     if (c === "{" || c === "[") return "open";
-    if (c === '"') {
-      i++;
-      while (i < n) {
-        const d = text.charCodeAt(i);
-        if (d === 34) { i++; return null; }
-        if (d < 32) return fail("control character in a string");
-        if (d === 92) {
-          i++;
-          const e = text[i];
-          if (e === "u") {
-            if (!/^[0-9a-fA-F]{4}$/.test(text.slice(i + 1, i + 5))) return fail("expected four hex digits after \\u");
-            i += 5;
-          } else if (e !== undefined && '"\\/bfnrt'.includes(e)) i++;
-          else return fail("invalid escape in a string");
-        } else i++;
-      }
-      return fail("unterminated string");
+    if (eat(STRING_START)) {
+      // stopped at the closing quote, or at what is wrong: the end, a control character or a bad escape
+      if (text[i] === '"') { i++; return null; }
+      if (i >= n) return fail("unterminated string");
+      if (text.charCodeAt(i) < 32) return fail("control character in a string");
+      i++; // past the backslash
+      return fail(text[i] === "u" ? "expected four hex digits after \\u" : "invalid escape in a string");
     }
-    if (c === "-" || (c !== undefined && c >= "0" && c <= "9")) {
-      if (c === "-") i++;
-      if (text[i] === "0") i++;
-      else if (!digits()) return fail("expected a digit");
-      if (text[i] === ".") { i++; if (!digits()) return fail("expected a digit after the decimal point"); }
-      if (text[i] === "e" || text[i] === "E") {
-        i++;
-        if (text[i] === "+" || text[i] === "-") i++;
-        if (!digits()) return fail("expected a digit in the exponent");
-      }
+    if (c === "-" || DIGIT.test(c ?? "")) {
+      eat(MINUS);
+      if (!eat(INTEGER)) return fail("expected a digit");
+      if (eat(POINT) && !eat(DIGITS)) return fail("expected a digit after the decimal point");
+      if (eat(EXPONENT) && !eat(DIGITS)) return fail("expected a digit in the exponent");
       return null;
     }
-    if (literal("true") || literal("false") || literal("null")) return null;
-    return fail("expected a value");
+    return eat(LITERAL) ? null : fail("expected a value");
   };
   /** A property name and its colon, at i; an error, or null when read. */
   const propertyName = (): JsonSyntaxError | null => {
