@@ -25,9 +25,10 @@ export function uniformTimes(from: number, to: number, count: number, out = new 
   if (Number.isFinite(span * n)) {
     for (let i = 0; i <= n; i++) out[i] = i === n ? to : from + (span * i) / n;
   } else {
-    // a step that cannot overflow, taken from the nearer end (so no partial sum exceeds |span|/2)
+    // a step that cannot overflow, taken from the nearer end (so no partial sum exceeds |span|/2);
+    // for count = 2 the step is the span itself and may be infinite: there are only the ends
     const step = Number.isFinite(span) ? span / n : to / n - from / n;
-    for (let i = 0; i <= n; i++) out[i] = i === n ? to : 2 * i <= n ? from + step * i : to - step * (n - i);
+    for (let i = 0; i <= n; i++) out[i] = i === n ? to : i === 0 ? from : 2 * i <= n ? from + step * i : to - step * (n - i);
   }
   return out;
 }
