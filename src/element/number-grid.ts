@@ -1,4 +1,8 @@
 import { h, setText } from "../dom/elements";
+import { parseNumberInput } from "../model/number-input";
+import type { Result } from "../model/result";
+import type { AppState } from "../model/state";
+import type { PanelHost } from "./panel-host";
 
 let gridCount = 0;
 
@@ -12,6 +16,32 @@ export interface NumberField {
    * error message when it cannot be applied, and then applies nothing.
    */
   set(text: string, final: boolean): string | null;
+}
+
+/**
+ * A field that edits the state. Refused while the applet is read-only, or when `parse` refuses
+ * the text (by default: not a number); else `next` gives the new state, or an error in the
+ * field's words, and the state is committed ("input" while typing, "change" when the edit ends).
+ */
+export function stateField(
+  host: Pick<PanelHost, "readonly" | "commit">,
+  name: string,
+  get: () => number,
+  next: (value: number) => Result<AppState>,
+  parse = (text: string): Result<number> => parseNumberInput(text, name),
+): NumberField {
+  return {
+    name,
+    get,
+    set: (text, final) => {
+      if (host.readonly()) return "The applet is read-only.";
+      const parsed = parse(text);
+      const r = parsed.ok ? next(parsed.value) : parsed;
+      if (!r.ok) return r.error;
+      host.commit(r.value, final ? "change" : "input");
+      return null;
+    },
+  };
 }
 
 /** A row of the grid: a heading and its fields (usually x and y). */
@@ -50,11 +80,15 @@ export class NumberGrid {
     this.table.append(h("caption", { class: "sr-only", text: caption }));
   }
 
-  /** Rebuilds the rows when their structure (labels) changed; otherwise refreshes values. */
-  update(rows: readonly NumberRow[], structureKey: string): void {
+  /**
+   * Rebuilds the rows when their structure (labels) changed; otherwise refreshes values. With
+   * `readOnly`, every input is made read-only (or editable) too.
+   */
+  update(rows: readonly NumberRow[], structureKey: string, readOnly?: boolean): void {
     if (structureKey !== this.structure) this.rebuild(rows, structureKey);
     else this.rebind(rows);
     this.refresh();
+    if (readOnly !== undefined) for (const { input } of this.inputs) if (input.readOnly !== readOnly) input.readOnly = readOnly;
   }
 
   /** Writes current values into every input that is neither being edited nor showing a refused value. */

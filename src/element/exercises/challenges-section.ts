@@ -61,7 +61,7 @@ export class ChallengesSection implements ExerciseSection {
       start.addEventListener("click", () => this.begin(item));
       return item;
     });
-    this.root = subsection("Challenges", "ex-challenges", [this.count, h("ul", { class: "ex-list" }, this.items.map((i) => i.li))]);
+    this.root = subsection("Challenges", "ex-challenges", null, [this.count, h("ul", { class: "ex-list" }, this.items.map((i) => i.li))]);
   }
 
   /** Starts (or restarts) a challenge from the curve as it is now; its target appears on the canvas. */

@@ -36,7 +36,7 @@ export class FilesSection implements ExerciseSection {
       if (!this.host.readonly()) this.file.click();
     });
     this.file.addEventListener("change", () => void this.importFile());
-    this.root = subsection("Files", "ex-files", [buttonRow([this.exportJsonButton, this.exportSvgButton, this.importButton]), this.file, this.alert, this.status]);
+    this.root = subsection("Files", "ex-files", null, [buttonRow([this.exportJsonButton, this.exportSvgButton, this.importButton]), this.file, this.alert, this.status]);
   }
 
   private async importFile(): Promise<void> {

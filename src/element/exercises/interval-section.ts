@@ -1,14 +1,14 @@
 import type { Vec2 } from "../../core/index";
 import { scaledData, setTimeInterval, type ScaledData } from "../../model/commands";
 import { MIN_INTERVAL } from "../../model/limits";
-import { parseNumberInput } from "../../model/number-input";
+import { err } from "../../model/result";
 import type { AppState } from "../../model/state";
 import { h, setFlag, setText } from "../../dom/elements";
-import { NumberGrid, type NumberRow } from "../number-grid";
+import { NumberGrid, stateField, type NumberField, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";
 import { ReadoutTable } from "./readout-table";
-import { setInputsReadOnly, subsection, type ExerciseSection } from "./section";
+import { subsection, type ExerciseSection } from "./section";
 
 const ROWS = ["p0", "v0", "a0", "p1", "v1", "a1"] as const;
 
@@ -28,8 +28,7 @@ export class IntervalSection implements ExerciseSection {
 
   constructor(private readonly host: PanelHost) {
     this.rows = [{ label: "[t0, t1]", title: "the time interval of the segment", fields: [0, 1].map((end) => this.endField(end as 0 | 1)) }];
-    this.root = subsection("Time interval", "ex-interval", [
-      h("p", { class: "ex-note", text: "Exercise 3: run the same segment over t ∈ [t0, t1] instead of [0, 1]. The curve keeps its shape; v and a scale by the chain rule." }),
+    this.root = subsection("Time interval", "ex-interval", "Exercise 3: run the same segment over t ∈ [t0, t1] instead of [0, 1]. The curve keeps its shape; v and a scale by the chain rule.", [
       this.grid.root,
       this.hLine,
       h("p", { class: "formula", text: "τ = (t − t0) / h" }),
@@ -39,35 +38,24 @@ export class IntervalSection implements ExerciseSection {
     ]);
   }
 
-  private endField(end: 0 | 1): NumberRow["fields"][number] {
+  private endField(end: 0 | 1): NumberField {
     const name = `interval t${end}`;
-    return {
-      name,
-      get: () => this.host.state().interval[end],
-      set: (text, final) => {
-        if (this.host.readonly()) return "The applet is read-only.";
-        const parsed = parseNumberInput(text, name);
-        if (!parsed.ok) return parsed.error;
-        const s = this.host.state();
-        const [t0, t1] = s.interval;
-        const r = end === 0 ? setTimeInterval(s, parsed.value, t1) : setTimeInterval(s, t0, parsed.value);
-        // t0 typed too large is t0's fault, said beside t0 (the model names t1 for any t1 − t0 too small)
-        if (!r.ok && end === 0 && r.error.startsWith("t1: must exceed")) return `${name}: must be less than t1 (${t1}) by at least ${MIN_INTERVAL}, got ${parsed.value}`;
-        if (!r.ok) return r.error.replace(/^t([01]):/, "interval t$1:");
-        this.host.commit(r.value, final ? "change" : "input");
-        return null;
-      },
-    };
+    return stateField(this.host, name, () => this.host.state().interval[end], (v) => {
+      const s = this.host.state();
+      const [t0, t1] = s.interval;
+      const r = end === 0 ? setTimeInterval(s, v, t1) : setTimeInterval(s, t0, v);
+      if (r.ok) return r;
+      // t0 typed too large is t0's fault, said beside t0 (the model names t1 for any t1 − t0 too small)
+      if (end === 0 && r.error.startsWith("t1: must exceed")) return err(`${name}: must be less than t1 (${t1}) by at least ${MIN_INTERVAL}, got ${v}`);
+      return err(r.error.replace(/^t([01]):/, "interval t$1:"));
+    });
   }
 
   update(): void {
     const s = this.host.state();
     const piecewise = s.mode === "piecewise";
     setFlag(this.grid.root, "hidden", piecewise);
-    if (!piecewise) {
-      this.grid.update(this.rows, "interval");
-      setInputsReadOnly(this.grid.root, this.host.readonly());
-    }
+    if (!piecewise) this.grid.update(this.rows, "interval", this.host.readonly());
     const seg = piecewise ? this.host.spline().segmentIndex(s.t) : 0;
     const key = `${s.mode}:${seg}:${s.interval[0]}:${s.interval[1]}`;
     if (key === this.shown && s.knots === this.lastKnots) return;

@@ -2,12 +2,13 @@ import { limitViolations, type QuinticSpline, type TInterval, type TValue } from
 import { setLimits } from "../../model/commands";
 import { MAX_LIMIT } from "../../model/limits";
 import { parseNumberInput } from "../../model/number-input";
+import { err, ok } from "../../model/result";
 import type { LimitsState } from "../../model/state";
 import { h, setText } from "../../dom/elements";
-import { NumberGrid, type NumberField, type NumberRow } from "../number-grid";
+import { NumberGrid, stateField, type NumberField, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";
 import { num } from "./format";
-import { setInputsReadOnly, subsection, type ExerciseSection } from "./section";
+import { subsection, type ExerciseSection } from "./section";
 
 type Key = keyof LimitsState;
 const NAMES: Record<Key, { field: string; symbol: string }> = {
@@ -36,8 +37,7 @@ export class LimitsSection implements ExerciseSection {
       title: `${NAMES[key].field} (empty: no limit)`,
       fields: [this.limitField(key)],
     }));
-    this.root = subsection("Motion limits", "ex-limits", [
-      h("p", { class: "ex-note", text: "Optional: the fastest speed and the hardest acceleration allowed (leave empty for none)." }),
+    this.root = subsection("Motion limits", "ex-limits", "Optional: the fastest speed and the hardest acceleration allowed (leave empty for none).", [
       this.grid.root,
       this.reports.speed,
       this.reports.acceleration,
@@ -46,33 +46,25 @@ export class LimitsSection implements ExerciseSection {
 
   private limitField(key: Key): NumberField {
     const name = NAMES[key].field;
-    return {
+    return stateField(
+      this.host,
       name,
-      get: () => this.host.state().limits[key] ?? NaN, // NaN shows as an empty field
-      set: (text, final) => {
-        if (this.host.readonly()) return "The applet is read-only.";
-        let value: number | null = null;
-        if (text.trim() !== "") {
-          const parsed = parseNumberInput(text, name, MAX_LIMIT);
-          if (!parsed.ok) return parsed.error;
-          value = parsed.value;
-        }
-        const r = setLimits(this.host.state(), { [key]: value });
-        if (!r.ok) return r.error.replace(`limits.${key}`, name).replace("or null for no limit", "or leave it empty for no limit");
-        this.host.commit(r.value, final ? "change" : "input");
-        return null;
+      () => this.host.state().limits[key] ?? NaN, // NaN shows as an empty field
+      (v) => {
+        const r = setLimits(this.host.state(), { [key]: Number.isNaN(v) ? null : v });
+        return r.ok ? r : err(r.error.replace(`limits.${key}`, name).replace("or null for no limit", "or leave it empty for no limit"));
       },
-    };
+      (text) => (text.trim() === "" ? ok(NaN) : parseNumberInput(text, name, MAX_LIMIT)), // empty: no limit
+    );
   }
 
   update(): void {
     const s = this.host.state();
-    this.grid.update(this.rows, "limits");
+    this.grid.update(this.rows, "limits", this.host.readonly());
     if (!this.placeholders) {
       this.placeholders = true;
       for (const input of this.grid.root.querySelectorAll("input")) input.placeholder = "none";
     }
-    setInputsReadOnly(this.grid.root, this.host.readonly());
     // with respect to the applet's time (exercise 3's interval: |dc/dt| = |dc/dτ|/h), like the motion plots
     const spline = this.host.timeSpline();
     if (this.shown?.spline === spline && this.shown.limits === s.limits) return;

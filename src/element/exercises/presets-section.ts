@@ -44,7 +44,7 @@ export class PresetsSection implements ExerciseSection {
       if (!browsing) this.choose(this.select.value);
       browsing = false;
     });
-    this.root = subsection("Presets", "ex-presets", [this.select, this.description]);
+    this.root = subsection("Presets", "ex-presets", null, [this.select, this.description]);
     this.description.textContent = GENERAL;
   }
 

@@ -7,17 +7,13 @@ export interface ExerciseSection {
   update(): void;
 }
 
-/** A sub-section: `<section class="panel ex-section" aria-label=title>` with an h3 heading. */
-export function subsection(title: string, className: string, children: (Node | string)[]): HTMLElement {
-  return h("section", { class: `panel ex-section ${className}`, "aria-label": title }, [h("h3", { text: title }), ...children]);
+/** A sub-section: `<section class="panel ex-section" aria-label=title>` with an h3 heading, then a note (if any) saying what it is for. */
+export function subsection(title: string, className: string, note: string | null, children: (Node | string)[]): HTMLElement {
+  const head = [h("h3", { text: title }), ...(note ? [h("p", { class: "ex-note", text: note })] : [])];
+  return h("section", { class: `panel ex-section ${className}`, "aria-label": title }, [...head, ...children]);
 }
 
 /** A row of buttons (wraps on narrow screens). */
 export function buttonRow(buttons: HTMLElement[]): HTMLElement {
   return h("div", { class: "ex-buttons" }, buttons);
-}
-
-/** Makes every input of `root` read-only (or editable) — the number grids in read-only mode. */
-export function setInputsReadOnly(root: HTMLElement, readOnly: boolean): void {
-  for (const input of root.querySelectorAll("input")) if (input.readOnly !== readOnly) input.readOnly = readOnly;
 }

@@ -24,8 +24,7 @@ export class ShortestSection implements ExerciseSection {
   constructor(private readonly host: PanelHost) {
     this.a0.addEventListener("click", () => this.run("a0"));
     this.a1.addEventListener("click", () => this.run("a1"));
-    this.root = subsection("Shortest curve", "ex-shortest", [
-      h("p", { class: "ex-note", text: "Exercise 5: keep everything but one end acceleration, and choose it to make the curve as short as possible." }),
+    this.root = subsection("Shortest curve", "ex-shortest", "Exercise 5: keep everything but one end acceleration, and choose it to make the curve as short as possible.", [
       this.length,
       buttonRow([this.a0, this.a1]),
       this.result,

@@ -1,16 +1,16 @@
 import { interpolateSixPoints, type Knot, type Vec2 } from "../../core/index";
 import { clearSixPoints, loadSixPoints, setSixPoints } from "../../model/commands";
 import { defaultSixTimes } from "../../model/defaults";
-import { parseNumberInput } from "../../model/number-input";
 import { EXERCISE1_POINTS } from "../../model/presets";
+import { err, type Result } from "../../model/result";
 import type { AppState, SixPointsState } from "../../model/state";
 import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
-import { NumberGrid, type NumberField, type NumberRow } from "../number-grid";
+import { NumberGrid, stateField, type NumberField, type NumberRow } from "../number-grid";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";
 import { ReadoutTable } from "./readout-table";
-import { buttonRow, setInputsReadOnly, subsection, type ExerciseSection } from "./section";
+import { buttonRow, subsection, type ExerciseSection } from "./section";
 
 const DATA_ROWS = ["p0", "v0", "a0", "p1", "v1", "a1"] as const;
 
@@ -44,8 +44,7 @@ export class SixPointsSection implements ExerciseSection {
     }));
     this.load.addEventListener("click", () => this.loadIntoHandles());
     this.clear.addEventListener("click", () => !this.host.readonly() && this.host.commit(clearSixPoints(this.host.state()), "change"));
-    this.root = subsection("Through six points", "ex-six", [
-      h("p", { class: "ex-note", text: "Exercise 1: type six points (x, y) and their times t." }),
+    this.root = subsection("Through six points", "ex-six", "Exercise 1: type six points (x, y) and their times t.", [
       h("div", { class: "ex-grid-head", "aria-hidden": "true" }, [h("span"), h("span", { text: "x" }), h("span", { text: "y" }), h("span", { text: "t" })]),
       this.grid.root,
       this.span,
@@ -60,46 +59,29 @@ export class SixPointsSection implements ExerciseSection {
   }
 
   private pointField(i: number, axis: 0 | 1): NumberField {
-    const name = `point ${i} ${axis ? "y" : "x"}`;
-    return {
-      name,
-      get: () => this.six().points[i][axis],
-      set: (text, final) => {
-        if (this.host.readonly()) return "The applet is read-only.";
-        const parsed = parseNumberInput(text, name);
-        if (!parsed.ok) return parsed.error;
-        const six = this.six();
-        const points = six.points.map((p, j) => (j === i ? (axis ? [p[0], parsed.value] : [parsed.value, p[1]]) : p) as Vec2);
-        return this.apply(setSixPoints(this.host.state(), points, six.times), final);
-      },
-    };
+    return stateField(this.host, `point ${i} ${axis ? "y" : "x"}`, () => this.six().points[i][axis], (v) => {
+      const six = this.six();
+      const points = six.points.map((p, j) => (j === i ? (axis ? [p[0], v] : [v, p[1]]) : p) as Vec2);
+      return this.named(setSixPoints(this.host.state(), points, six.times));
+    });
   }
 
   private timeField(i: number): NumberField {
     const name = `time ${i}`;
-    return {
-      name,
-      get: () => this.six().times[i],
-      set: (text, final) => {
-        if (this.host.readonly()) return "The applet is read-only.";
-        const parsed = parseNumberInput(text, name);
-        if (!parsed.ok) return parsed.error;
-        const six = this.six();
-        const t = parsed.value, before = six.times[i - 1], after = six.times[i + 1];
-        // the message names the field typed in, beside which it shows
-        if (i > 0 && !(t > before)) return `${name}: must be greater than time ${i - 1} (${num(before)}), got ${num(t)}`;
-        if (i < 5 && !(t < after)) return `${name}: must be less than time ${i + 1} (${num(after)}), got ${num(t)}`;
-        const times = six.times.map((old, j) => (j === i ? t : old));
-        return this.apply(setSixPoints(this.host.state(), six.points, times), final);
-      },
-    };
+    return stateField(this.host, name, () => this.six().times[i], (t) => {
+      const six = this.six();
+      const before = six.times[i - 1], after = six.times[i + 1];
+      // the message names the field typed in, beside which it shows
+      if (i > 0 && !(t > before)) return err(`${name}: must be greater than time ${i - 1} (${num(before)}), got ${num(t)}`);
+      if (i < 5 && !(t < after)) return err(`${name}: must be less than time ${i + 1} (${num(after)}), got ${num(t)}`);
+      const times = six.times.map((old, j) => (j === i ? t : old));
+      return this.named(setSixPoints(this.host.state(), six.points, times));
+    });
   }
 
-  /** Commits a valid result; a model error (e.g. `times[3]: must be greater …`) is returned with the field named as on screen. */
-  private apply(r: { ok: true; value: AppState } | { ok: false; error: string }, final: boolean): string | null {
-    if (!r.ok) return r.error.replace(/^times\[(\d)\]/, "time $1").replace(/^points\[(\d)\]/, "point $1");
-    this.host.commit(r.value, final ? "change" : "input");
-    return null;
+  /** A model error (e.g. `times[3]: must be greater …`) with the field named as on screen. */
+  private named(r: Result<AppState>): Result<AppState> {
+    return r.ok ? r : err(r.error.replace(/^times\[(\d)\]/, "time $1").replace(/^points\[(\d)\]/, "point $1"));
   }
 
   private loadIntoHandles(): void {
@@ -117,8 +99,7 @@ export class SixPointsSection implements ExerciseSection {
   update(): void {
     const s = this.host.state();
     const ro = this.host.readonly();
-    this.grid.update(this.rows, "six");
-    setInputsReadOnly(this.grid.root, ro);
+    this.grid.update(this.rows, "six", ro);
     setFlag(this.load, "disabled", ro);
     setFlag(this.clear, "disabled", ro || s.sixPoints === null);
     if (s.sixPoints !== this.shownSix) {
