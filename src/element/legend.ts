@@ -2,29 +2,23 @@ import { h } from "../dom/elements";
 
 const SVG = "http://www.w3.org/2000/svg";
 
-function shape(kind: "p" | "v" | "a" | "curve" | "cubic"): SVGSVGElement {
+/** Each legend key's SVG element and its attributes (a 14 × 14 box): the handles' shapes, the curves' lines. */
+const SHAPES = {
+  p: ["circle", { cx: "7", cy: "7", r: "5", fill: "currentColor" }],
+  v: ["rect", { x: "2.5", y: "2.5", width: "9", height: "9", fill: "currentColor" }],
+  a: ["polygon", { points: "7,1.5 12.5,12 1.5,12", fill: "currentColor" }],
+  curve: ["line", { x1: "1", y1: "7", x2: "13", y2: "7", "stroke-width": "2.5", stroke: "currentColor" }],
+  cubic: ["line", { x1: "1", y1: "7", x2: "13", y2: "7", "stroke-width": "2.5", "stroke-dasharray": "3 2", stroke: "currentColor" }],
+} as const;
+
+function shape(kind: keyof typeof SHAPES): SVGSVGElement {
   const svg = document.createElementNS(SVG, "svg");
   svg.setAttribute("viewBox", "0 0 14 14");
   svg.setAttribute("aria-hidden", "true");
-  svg.setAttribute("class", kind === "p" || kind === "v" || kind === "a" ? `role-${kind}` : kind);
-  const el =
-    kind === "p"
-      ? document.createElementNS(SVG, "circle")
-      : kind === "v"
-        ? document.createElementNS(SVG, "rect")
-        : kind === "a"
-          ? document.createElementNS(SVG, "polygon")
-          : document.createElementNS(SVG, "line");
-  const attrs: Record<string, string> =
-    kind === "p"
-      ? { cx: "7", cy: "7", r: "5" }
-      : kind === "v"
-        ? { x: "2.5", y: "2.5", width: "9", height: "9" }
-        : kind === "a"
-          ? { points: "7,1.5 12.5,12 1.5,12" }
-          : { x1: "1", y1: "7", x2: "13", y2: "7", "stroke-width": "2.5", "stroke-dasharray": kind === "cubic" ? "3 2" : "" };
-  for (const [k, v] of Object.entries(attrs)) if (v) el.setAttribute(k, v);
-  el.setAttribute(kind === "curve" || kind === "cubic" ? "stroke" : "fill", "currentColor");
+  svg.setAttribute("class", kind.length === 1 ? `role-${kind}` : kind);
+  const [tag, attrs] = SHAPES[kind];
+  const el = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
   svg.append(el);
   return svg;
 }

@@ -1,9 +1,9 @@
 /**
- * Offers `text` as a file download: a Blob URL on a temporary <a download>, clicked, then
- * removed; the URL is revoked a little later (revoking at once can cancel the download).
+ * Offers `blob` as a file download: a Blob URL on a temporary <a download> in `parent`, clicked,
+ * then removed; the URL is revoked a little later (revoking at once can cancel the download).
  */
-export function downloadText(parent: HTMLElement, text: string, type: string, filename: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+export function downloadBlob(parent: Element, blob: Blob, filename: string): void {
+  const url = URL.createObjectURL(blob);
   const a = document.createElement("a");
   a.href = url;
   a.download = filename;
@@ -12,6 +12,11 @@ export function downloadText(parent: HTMLElement, text: string, type: string, fi
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 30_000);
+}
+
+/** Offers `text` (of MIME type `type`) as a file download (see downloadBlob). */
+export function downloadText(parent: HTMLElement, text: string, type: string, filename: string): void {
+  downloadBlob(parent, new Blob([text], { type }), filename);
 }
 
 /**
