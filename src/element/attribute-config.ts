@@ -175,10 +175,10 @@ export class AttributeConfig {
   private curve(name: "handles" | "knots", value: string | null, report: boolean): Curve | null {
     if (value === null) return null;
     if (name === "handles") {
-      const q = report ? this.read(name, value, parseHandlesAttr) : okValue(parseHandlesAttr(value));
+      const q = this.read(name, value, parseHandlesAttr, report);
       return q ? { mode: "segment", knots: knotsFromHandles(q) } : null;
     }
-    const knots = report ? this.read(name, value, parseKnotsAttr) : okValue(parseKnotsAttr(value));
+    const knots = this.read(name, value, parseKnotsAttr, report);
     return knots ? { mode: "piecewise", knots } : null;
   }
 
@@ -186,7 +186,7 @@ export class AttributeConfig {
   private modeAttr(fallback: Mode, report: boolean): Mode {
     const value = this.host.attribute("mode");
     if (value === null) return fallback;
-    return (report ? this.read("mode", value, parseModeAttr) : okValue(parseModeAttr(value))) ?? fallback;
+    return this.read("mode", value, parseModeAttr, report) ?? fallback;
   }
 
   /** Re-frame after a curve change unless a valid `view` attribute fixes the view. */
@@ -195,8 +195,8 @@ export class AttributeConfig {
     return view === null || !parseViewAttr(view).ok;
   }
 
-  /** Parses a present attribute; records its error and returns null when it is bad or absent. */
-  private read<T>(name: string, value: string | null, parse: (v: string) => Result<T>): T | null {
+  /** Parses a present attribute; returns null when it is bad (recording its error when `report`) or absent. */
+  private read<T>(name: string, value: string | null, parse: (v: string) => Result<T>, report = true): T | null {
     if (value === null) return null;
     // within one apply(), the value is checked before it is used: the second read (a long chain's
     // state) takes the first's result; apply() forgets it at its start and end
@@ -204,7 +204,7 @@ export class AttributeConfig {
     const r = last?.parse === parse && last.value === value ? (last.result as Result<T>) : parse(value);
     this.lastRead = { parse, value, result: r };
     if (r.ok) return r.value;
-    this.errors.set(name, r.error);
+    if (report) this.errors.set(name, r.error);
     return null;
   }
 
@@ -213,8 +213,4 @@ export class AttributeConfig {
     setText(this.alert, text);
     setFlag(this.alert, "hidden", text === "");
   }
-}
-
-function okValue<T>(r: Result<T>): T | null {
-  return r.ok ? r.value : null;
 }

@@ -7,3 +7,8 @@ export function clampPx(v: number): number {
   if (!Number.isFinite(v)) return -1000;
   return Math.max(-1e5, Math.min(1e5, v));
 }
+
+/** A CSS transform that moves a button to (x, y) CSS px (clamped, see clampPx), to 0.1 px. */
+export function translatePx(x: number, y: number): string {
+  return `translate(${clampPx(x).toFixed(1)}px, ${clampPx(y).toFixed(1)}px)`;
+}

@@ -2,7 +2,7 @@ import { handleIds, sameHandle } from "../model/handles";
 import type { AppState, HandleId } from "../model/state";
 import { h } from "../dom/elements";
 import { handleButton, handleButtons, type HandleView, type StageConfig } from "../view/stage-model";
-import { clampPx } from "./css-px";
+import { translatePx } from "./css-px";
 import type { Viewport } from "../view/viewport";
 
 /**
@@ -62,9 +62,7 @@ export class HandleLayer {
       const button = this.buttons.get(view.key);
       if (!button) continue;
       if (button.getAttribute("aria-label") !== view.name) button.setAttribute("aria-label", view.name);
-      const x = clampPx(view.screen[0]);
-      const y = clampPx(view.screen[1]);
-      const transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      const transform = translatePx(view.screen[0], view.screen[1]);
       if (this.transforms.get(view.key) !== transform) {
         button.style.transform = transform;
         this.transforms.set(view.key, transform);

@@ -4,7 +4,7 @@ import type { CommitKind } from "../model/commit";
 import { addObstacle, removeObstacle, resizeObstacle } from "../model/motion-commands";
 import type { AppState, ObstacleState } from "../model/state";
 import { toScreen, visibleView, type Viewport } from "../view/viewport";
-import { clampPx } from "./css-px";
+import { clampPx, translatePx } from "./css-px";
 
 /** What the obstacle buttons read from and ask of the stage. */
 export interface ObstacleHost {
@@ -109,7 +109,7 @@ export class ObstacleLayer {
 function place(b: HTMLButtonElement, o: ObstacleState, vp: Viewport, off: boolean): void {
   const [x0, y0] = toScreen(vp, [o.xmin, o.ymax]);
   const [x1, y1] = toScreen(vp, [o.xmax, o.ymin]);
-  b.style.transform = `translate(${clampPx(x0).toFixed(1)}px, ${clampPx(y0).toFixed(1)}px)`;
+  b.style.transform = translatePx(x0, y0);
   b.style.width = `${Math.max(8, clampPx(x1 - x0)).toFixed(1)}px`;
   b.style.height = `${Math.max(8, clampPx(y1 - y0)).toFixed(1)}px`;
   setFlag(b, "hidden", off);

@@ -276,8 +276,6 @@ export class StageGestures {
       case "cursor":
         this.canvas.style.cursor = effect.cursor;
         break;
-      case "click":
-        break;
       case "obstacle-select":
         if (this.selectedObstacle !== effect.index) host.requestFrame();
         this.selectedObstacle = effect.index;

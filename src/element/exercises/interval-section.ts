@@ -77,12 +77,11 @@ export class IntervalSection implements ExerciseSection {
     );
     const times = (v: Vec2, f: number): Vec2 => [v[0] * f, v[1] * f];
     const scaled = [d.p0, d.v0, d.a0, d.p1, d.v1, d.a1];
-    const unit = [d.p0, times(d.v0, hh), times(d.a0, hh * hh), d.p1, times(d.v1, hh), times(d.a1, hh * hh)];
-    if (s.mode === "segment") {
-      // the stored values themselves, not v/h·h (no rounding drift)
-      const [k0, k1] = s.knots;
-      unit.splice(0, 6, k0.p, k0.v, k0.a, k1.p, k1.v, k1.a);
-    }
+    const [k0, k1] = s.knots;
+    const unit =
+      s.mode === "segment"
+        ? [k0.p, k0.v, k0.a, k1.p, k1.v, k1.a] // the stored values themselves, not v/h·h (no rounding drift)
+        : [d.p0, times(d.v0, hh), times(d.a0, hh * hh), d.p1, times(d.v1, hh), times(d.a1, hh * hh)];
     ROWS.forEach((_, i) => {
       this.table.set(i, 0, vec(unit[i]));
       this.table.set(i, 1, vec(scaled[i]));
