@@ -1,4 +1,4 @@
-import { h } from "../dom/elements";
+import { h, type Props } from "../dom/elements";
 
 /** The element's shadow DOM, built once, with references to the parts the code drives. */
 export interface Layout {
@@ -40,9 +40,9 @@ export function checkbox(label: string, extra: (Node | string)[] = []): { label:
   return { input, label: h("label", { class: "check" }, [input, ...extra, label]) };
 }
 
-/** A toolbar button. */
-export function toolButton(text: string, title?: string): HTMLButtonElement {
-  return h("button", { type: "button", class: "tool", title, text });
+/** A toolbar button; `props` adds attributes or replaces its class ("tool", and more). */
+export function toolButton(text: string, title?: string, props: Props = {}): HTMLButtonElement {
+  return h("button", { type: "button", class: "tool", title, text, ...props });
 }
 
 /** Builds the static structure: toolbar, stage (canvas + handle layer), side panel, live region. */
@@ -62,9 +62,7 @@ export function buildLayout(): Layout {
     h("option", { value: "chord", text: "By chord length" }),
   ]);
   const piecewiseTools = h("div", { class: "group piecewise-tools", hidden: true }, [addSegment, removeSegment, spacing]);
-  const play = toolButton("Play", "Move a point along the curve as t runs from start to end");
-  play.classList.add("play");
-  play.setAttribute("aria-pressed", "false");
+  const play = toolButton("Play", "Move a point along the curve as t runs from start to end", { class: "tool play", "aria-pressed": "false" });
   const loop = checkbox("Loop");
   // A text field in the role of a spin button: a number field hides what was typed ("1,5" reads
   // as 15, "−1.5" as nothing), so a bad value could not be refused with a message.
@@ -82,14 +80,14 @@ export function buildLayout(): Layout {
   });
   const durationError = h("span", { class: "field-error", id: "duration-error", role: "status" });
   const comb = checkbox("Curvature comb");
-  const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas (Enter key: one in the middle); select one and press Delete to remove it");
-  drawObstacle.setAttribute("aria-pressed", "false");
+  const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas (Enter key: one in the middle); select one and press Delete to remove it", { "aria-pressed": "false" });
   const exportPng = toolButton("Export PNG", "Save the canvas as a PNG image");
-  const more = toolButton("More", "More controls: Play, Loop, Duration, Curvature comb, Draw obstacle, Export PNG (on a phone, the view toggles and Knot times too)");
-  more.classList.add("more");
-  more.setAttribute("aria-haspopup", "true");
-  more.setAttribute("aria-expanded", "false");
-  more.setAttribute("aria-controls", "motion-tools");
+  const more = toolButton("More", "More controls: Play, Loop, Duration, Curvature comb, Draw obstacle, Export PNG (on a phone, the view toggles and Knot times too)", {
+    class: "tool more",
+    "aria-haspopup": "true",
+    "aria-expanded": "false",
+    "aria-controls": "motion-tools",
+  });
   const motionTools = h("div", { class: "group motion-tools", id: "motion-tools", role: "group", "aria-label": "More controls" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
     h("div", { class: "group views" }, [basis.label, cubic.label, motion.label, piecewise.label]),
