@@ -94,14 +94,18 @@ export class ObstacleLayer {
     if (r.ok && rect.xmax > rect.xmin && rect.ymax > rect.ymin) this.host.commit(r.value, "change");
   }
 
-  private removeAt(i: number): void {
+  /**
+   * Removes obstacle `i` (if there is one and the applet isn't read-only) and says so; `refocus`:
+   * the focus goes to the next obstacle's button, or the stage (from a button or Remove).
+   */
+  removeAt(i: number, refocus = true): void {
     const s = this.host.state();
     if (!s.obstacles[i] || this.host.readonly()) return;
     this.sel.selectedObstacle = null;
     this.host.commit(removeObstacle(s, i), "change");
     this.host.say(`Obstacle ${i + 1} removed`);
     this.sync();
-    (this.buttons[Math.min(i, this.buttons.length - 1)] ?? this.root.parentElement)?.focus({ preventScroll: true });
+    if (refocus) (this.buttons[Math.min(i, this.buttons.length - 1)] ?? this.root.parentElement)?.focus({ preventScroll: true });
   }
 }
 

@@ -1,7 +1,6 @@
 import { keyMove } from "../input/index";
 import type { CommitKind } from "../model/commit";
 import { removeKnot } from "../model/commands";
-import { removeObstacle } from "../model/motion-commands";
 import { viewFollowing } from "../model/fit-view";
 import { handleIds, handlePosition } from "../model/handles";
 import { canMove, constrainedMove, type MoveRules } from "../model/move-rules";
@@ -75,10 +74,7 @@ export class StageKeys {
     const onStage = ev.composedPath()[0] === this.stage;
     if ((ev.key === "Delete" || ev.key === "Backspace") && onStage && g.selectedObstacle !== null && !host.rules().readonly) {
       ev.preventDefault();
-      const i = g.selectedObstacle;
-      g.selectedObstacle = null;
-      host.commit(removeObstacle(host.state(), i), "change");
-      host.say(`Obstacle ${i + 1} removed`);
+      g.obstacles.removeAt(g.selectedObstacle, false);
       return;
     }
     if (ev.key === "Escape" && g.escape()) {
