@@ -14,11 +14,6 @@ export function downloadBlob(parent: Element, blob: Blob, filename: string): voi
   setTimeout(() => URL.revokeObjectURL(url), 30_000);
 }
 
-/** Offers `text` (of MIME type `type`) as a file download (see downloadBlob). */
-export function downloadText(parent: HTMLElement, text: string, type: string, filename: string): void {
-  downloadBlob(parent, new Blob([text], { type }), filename);
-}
-
 /**
  * What to say after offering `filename` for download — only what is known to have happened: the
  * file was handed to the browser. Inside a frame (an LMS page) the frame may forbid downloads

@@ -4,7 +4,7 @@ import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { openState } from "../../model/motion-commands";
-import { downloadMessage, downloadText } from "./download";
+import { downloadBlob, downloadMessage } from "./download";
 import { buttonRow, subsection, type ExerciseSection } from "./section";
 
 /**
@@ -23,15 +23,8 @@ export class FilesSection implements ExerciseSection {
   private readonly status = h("p", { class: "readout ex-note", role: "status" });
 
   constructor(private readonly host: PanelHost) {
-    this.exportJsonButton.addEventListener("click", () => {
-      downloadText(this.root, exportJson(this.host.state()), "application/json", "quintic-hermite.json");
-      this.say(downloadMessage("quintic-hermite.json"));
-    });
-    this.exportSvgButton.addEventListener("click", () => {
-      const s = this.host.state();
-      downloadText(this.root, exportSvg(s, this.host.spline(), 800, 600), "image/svg+xml", "quintic-hermite.svg");
-      this.say(downloadMessage("quintic-hermite.svg"));
-    });
+    this.exportJsonButton.addEventListener("click", () => this.offer(exportJson(this.host.state()), "application/json", "quintic-hermite.json"));
+    this.exportSvgButton.addEventListener("click", () => this.offer(exportSvg(this.host.state(), this.host.spline(), 800, 600), "image/svg+xml", "quintic-hermite.svg"));
     this.importButton.addEventListener("click", () => {
       if (!this.host.readonly()) this.file.click();
     });
@@ -56,17 +49,19 @@ export class FilesSection implements ExerciseSection {
     this.alert.hidden = true;
     setText(this.alert, "");
     this.host.commit(openState(r.value), "change");
-    this.say(`Imported ${file.name}.`);
+    setText(this.status, `Imported ${file.name}.`);
+  }
+
+  /** Offers `text` (of MIME type `type`) as the download `filename` and says so. */
+  private offer(text: string, type: string, filename: string): void {
+    downloadBlob(this.root, new Blob([text], { type }), filename);
+    setText(this.status, downloadMessage(filename));
   }
 
   private fail(message: string, name: string): void {
     setText(this.status, "");
     setText(this.alert, `Could not import ${name}: ${message.replace(/^import: /, "")}. The curve is unchanged.`);
     this.alert.hidden = false;
-  }
-
-  private say(text: string): void {
-    setText(this.status, text);
   }
 
   update(): void {
