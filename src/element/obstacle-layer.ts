@@ -4,7 +4,7 @@ import type { CommitKind } from "../model/commit";
 import { addObstacle, removeObstacle, resizeObstacle } from "../model/motion-commands";
 import type { AppState, ObstacleState } from "../model/state";
 import { toScreen, visibleView, type Viewport } from "../view/viewport";
-import { clampPx } from "./css-px";
+import { clampPx, translatePx } from "./css-px";
 
 /** What the obstacle buttons read from and ask of the stage. */
 export interface ObstacleHost {
@@ -94,14 +94,18 @@ export class ObstacleLayer {
     if (r.ok && rect.xmax > rect.xmin && rect.ymax > rect.ymin) this.host.commit(r.value, "change");
   }
 
-  private removeAt(i: number): void {
+  /**
+   * Removes obstacle `i` (if there is one and the applet isn't read-only) and says so; `refocus`:
+   * the focus goes to the next obstacle's button, or the stage (from a button or Remove).
+   */
+  removeAt(i: number, refocus = true): void {
     const s = this.host.state();
     if (!s.obstacles[i] || this.host.readonly()) return;
     this.sel.selectedObstacle = null;
     this.host.commit(removeObstacle(s, i), "change");
     this.host.say(`Obstacle ${i + 1} removed`);
     this.sync();
-    (this.buttons[Math.min(i, this.buttons.length - 1)] ?? this.root.parentElement)?.focus({ preventScroll: true });
+    if (refocus) (this.buttons[Math.min(i, this.buttons.length - 1)] ?? this.root.parentElement)?.focus({ preventScroll: true });
   }
 }
 
@@ -109,7 +113,7 @@ export class ObstacleLayer {
 function place(b: HTMLButtonElement, o: ObstacleState, vp: Viewport, off: boolean): void {
   const [x0, y0] = toScreen(vp, [o.xmin, o.ymax]);
   const [x1, y1] = toScreen(vp, [o.xmax, o.ymin]);
-  b.style.transform = `translate(${clampPx(x0).toFixed(1)}px, ${clampPx(y0).toFixed(1)}px)`;
+  b.style.transform = translatePx(x0, y0);
   b.style.width = `${Math.max(8, clampPx(x1 - x0)).toFixed(1)}px`;
   b.style.height = `${Math.max(8, clampPx(y1 - y0)).toFixed(1)}px`;
   setFlag(b, "hidden", off);
