@@ -11,16 +11,23 @@ const SHAPES = {
   cubic: ["line", { x1: "1", y1: "7", x2: "13", y2: "7", "stroke-width": "2.5", "stroke-dasharray": "3 2", stroke: "currentColor" }],
 } as const;
 
+/** Each key's SVG, built once per page: the legends clone it (cloning is several times cheaper than building). */
+const built = new Map<keyof typeof SHAPES, SVGSVGElement>();
+
 function shape(kind: keyof typeof SHAPES): SVGSVGElement {
-  const svg = document.createElementNS(SVG, "svg");
-  svg.setAttribute("viewBox", "0 0 14 14");
-  svg.setAttribute("aria-hidden", "true");
-  svg.setAttribute("class", kind.length === 1 ? `role-${kind}` : kind);
-  const [tag, attrs] = SHAPES[kind];
-  const el = document.createElementNS(SVG, tag);
-  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
-  svg.append(el);
-  return svg;
+  let svg = built.get(kind);
+  if (!svg) {
+    svg = document.createElementNS(SVG, "svg");
+    svg.setAttribute("viewBox", "0 0 14 14");
+    svg.setAttribute("aria-hidden", "true");
+    svg.setAttribute("class", kind.length === 1 ? `role-${kind}` : kind);
+    const [tag, attrs] = SHAPES[kind];
+    const el = document.createElementNS(SVG, tag);
+    for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+    svg.append(el);
+    built.set(kind, svg);
+  }
+  return svg.cloneNode(true) as SVGSVGElement;
 }
 
 /** Legend texts per mode: segment handles are q0..q5, a chain's are each knot k's p, v, a. */
