@@ -1,4 +1,5 @@
 import { hornerDerivative, type Knot } from "../core/index";
+import { SegmentCache } from "./segment-cache";
 
 /** What the motion plot needs of a spline (QuinticSpline fits). */
 export interface MotionCurve {
@@ -25,16 +26,10 @@ export function motionSeries(spline: MotionCurve, order: number, perSegment = 64
   const knots = spline.knots;
   const d = spline.degree;
   const n = Math.max(1, Math.floor(perSegment));
-  const out: MotionPiece[] = [];
-  for (let i = 0; i + 1 < knots.length; i++) {
+  return seriesCache(order).values(`${n}`, knots, (i) => {
     const t0 = knots[i].t;
     const h = knots[i + 1].t - t0;
     const c = spline.coefficients(i);
-    const hit = cached(order, i, n, t0, h, c);
-    if (hit) {
-      out.push(hit);
-      continue;
-    }
     const s = Math.pow(h, order);
     const ts = new Float64Array(n + 1);
     const vs = new Float64Array(n + 1);
@@ -45,46 +40,22 @@ export function motionSeries(spline: MotionCurve, order: number, perSegment = 64
       const y = hornerDerivative(c.y, 0, d, tau, order) / s;
       vs[k] = Math.hypot(x, y);
     }
-    out.push(remember(order, i, n, t0, h, c, { t: ts, v: vs }));
-  }
-  return out;
+    return { t: ts, v: vs };
+  });
 }
 
 /**
- * Samples computed in earlier frames, per series (orders 1–3, curvature as 4) and segment,
- * with the segment's data they came from: a drag changes two segments of a chain, so the other
- * pieces are reused — compared by value (t0, h, n and the coefficients), so never stale.
+ * Samples computed in earlier frames, per series (orders 1–3, curvature as 4) and segment: a
+ * drag changes two segments of a chain, so the other pieces are reused — kept while the
+ * segment's knots and the sample count are the same by value, so never stale (a segment's
+ * polynomial is a function of its two knots).
  */
-const pieceCache = new Map<number, { sig: Float64Array; piece: MotionPiece }[]>();
+const caches = new Map<number, SegmentCache<MotionPiece>>();
 
-function signature(n: number, t0: number, h: number, c: { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> }): Float64Array {
-  const m = c.x.length;
-  const sig = new Float64Array(3 + 2 * m);
-  sig[0] = n;
-  sig[1] = t0;
-  sig[2] = h;
-  for (let k = 0; k < m; k++) {
-    sig[3 + k] = c.x[k];
-    sig[3 + m + k] = c.y[k];
-  }
-  return sig;
-}
-
-function cached(series: number, i: number, n: number, t0: number, h: number, c: { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> }): MotionPiece | null {
-  const e = pieceCache.get(series)?.[i];
-  if (!e) return null;
-  const sig = e.sig;
-  const m = c.x.length;
-  if (sig.length !== 3 + 2 * m || sig[0] !== n || sig[1] !== t0 || sig[2] !== h) return null;
-  for (let k = 0; k < m; k++) if (sig[3 + k] !== c.x[k] || sig[3 + m + k] !== c.y[k]) return null;
-  return e.piece;
-}
-
-function remember(series: number, i: number, n: number, t0: number, h: number, c: { readonly x: ArrayLike<number>; readonly y: ArrayLike<number> }, piece: MotionPiece): MotionPiece {
-  let list = pieceCache.get(series);
-  if (!list) pieceCache.set(series, (list = []));
-  list[i] = { sig: signature(n, t0, h, c), piece };
-  return piece;
+function seriesCache(series: number): SegmentCache<MotionPiece> {
+  let c = caches.get(series);
+  if (!c) caches.set(series, (c = new SegmentCache()));
+  return c;
 }
 
 /**
@@ -96,12 +67,11 @@ export function curvatureSeries(spline: MotionCurve, perSegment = 64): MotionPie
   const knots = spline.knots;
   const d = spline.degree;
   const n = Math.max(1, Math.floor(perSegment));
-  return v.map((piece, i) => {
+  return seriesCache(CURVATURE).values(`${n}`, knots, (i) => {
+    const piece = v[i];
     const t0 = knots[i].t;
     const h = knots[i + 1].t - t0;
     const c = spline.coefficients(i);
-    const hit = cached(CURVATURE, i, n, t0, h, c);
-    if (hit) return hit;
     const vs = new Float64Array(piece.t.length);
     for (let k = 0; k < piece.t.length; k++) {
       const tau = (piece.t[k] - t0) / h;
@@ -110,7 +80,7 @@ export function curvatureSeries(spline: MotionCurve, perSegment = 64): MotionPie
       const sp = Math.hypot(x1, y1);
       vs[k] = sp === 0 ? Infinity : Math.abs(x1 * y2 - y1 * x2) / (sp * sp * sp);
     }
-    return remember(CURVATURE, i, n, t0, h, c, { t: piece.t, v: vs });
+    return { t: piece.t, v: vs };
   });
 }
 

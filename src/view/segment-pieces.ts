@@ -1,6 +1,7 @@
-import { sameKnot, type Knot } from "../core/index";
+import type { Knot } from "../core/index";
 import { boxOfPoints, type Box } from "./box";
 import { sampleSegment, type PointCurve } from "./sample-curve";
+import { SegmentCache } from "./segment-cache";
 import { viewportKey, type Viewport } from "./viewport";
 
 /** One segment of a curve as drawn: its screen polyline (CSS px, x,y interleaved) and its box. */
@@ -23,29 +24,15 @@ export interface SegmentedCurve extends PointCurve {
  * quintic and the cubic chain.
  */
 export class SegmentSampler {
-  private key = "";
-  private cache: { a: Knot; b: Knot; piece: Piece }[] = [];
+  private readonly cache = new SegmentCache<Piece>();
 
   /** The pieces of `spline` on `vp`, segment i at index i. */
   pieces(spline: SegmentedCurve, vp: Viewport): Piece[] {
-    const knots = spline.knots;
-    const segs = Math.max(0, knots.length - 1);
-    const key = `${viewportKey(vp)}:${segs}`;
-    if (key !== this.key) {
-      this.key = key;
-      this.cache = [];
-    }
-    this.cache.length = Math.min(this.cache.length, segs);
-    const out: Piece[] = [];
-    for (let i = 0; i < segs; i++) {
-      const a = knots[i], b = knots[i + 1];
-      let hit = this.cache[i];
-      if (!hit || !sameKnot(hit.a, a) || !sameKnot(hit.b, b)) {
-        const pts = sampleSegment(spline, vp, i);
-        hit = this.cache[i] = { a, b, piece: { pts, box: boxOfPoints(pts) } };
-      }
-      out.push(hit.piece);
-    }
-    return out;
+    // The point cap is shared across segments (see sampleSegment): a new count samples afresh.
+    const key = `${viewportKey(vp)}:${spline.knots.length}`;
+    return this.cache.values(key, spline.knots, (i) => {
+      const pts = sampleSegment(spline, vp, i);
+      return { pts, box: boxOfPoints(pts) };
+    });
   }
 }
