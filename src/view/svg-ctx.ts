@@ -37,6 +37,13 @@ const initialState = (): DrawState => ({
   clip: null,
 });
 
+/** The checks a canvas makes before it takes a drawing-state value (a rejected value is ignored); the others take any value. */
+const CHECKS: Partial<Record<keyof DrawState, (v: number) => boolean>> = {
+  lineWidth: (v) => v > 0 && Number.isFinite(v),
+  globalAlpha: (v) => v >= 0 && v <= 1,
+  lineDashOffset: Number.isFinite,
+};
+
 const TAU = 2 * Math.PI;
 const ANCHOR: Partial<Record<CanvasTextAlign, string>> = { center: "middle", right: "end", end: "end" };
 const BASELINE: Partial<Record<CanvasTextBaseline, string>> = {
@@ -56,7 +63,7 @@ const finite = (...xs: number[]): boolean => xs.every(Number.isFinite);
  * clip a <clipPath> that later elements reference (nested clips intersect). Styles, dashes and
  * globalAlpha become attributes; colours must be strings. Every number goes through svgNumber
  * (finite, ±1e7, 2 decimals), every text through escapeXml; calls with non-finite arguments are
- * ignored as a canvas ignores them. measureText is approximate (0.6 em per character);
+ * ignored as a canvas ignores them. measureText gives only a width, approximate (0.6 em a character);
  * drawImage draws nothing (draw the backdrop itself instead).
  */
 export class SvgCtx implements Ctx2D {
@@ -75,26 +82,33 @@ export class SvgCtx implements Ctx2D {
   private sy = 0;
   private clips = 0;
 
-  get strokeStyle(): Paint { return this.s.strokeStyle; }
-  set strokeStyle(v: Paint) { this.s.strokeStyle = v; }
-  get fillStyle(): Paint { return this.s.fillStyle; }
-  set fillStyle(v: Paint) { this.s.fillStyle = v; }
-  get lineWidth(): number { return this.s.lineWidth; }
-  set lineWidth(v: number) { if (v > 0 && Number.isFinite(v)) this.s.lineWidth = v; }
-  get lineCap(): CanvasLineCap { return this.s.lineCap; }
-  set lineCap(v: CanvasLineCap) { this.s.lineCap = v; }
-  get lineJoin(): CanvasLineJoin { return this.s.lineJoin; }
-  set lineJoin(v: CanvasLineJoin) { this.s.lineJoin = v; }
-  get font(): string { return this.s.font; }
-  set font(v: string) { this.s.font = v; }
-  get textAlign(): CanvasTextAlign { return this.s.textAlign; }
-  set textAlign(v: CanvasTextAlign) { this.s.textAlign = v; }
-  get textBaseline(): CanvasTextBaseline { return this.s.textBaseline; }
-  set textBaseline(v: CanvasTextBaseline) { this.s.textBaseline = v; }
-  get globalAlpha(): number { return this.s.globalAlpha; }
-  set globalAlpha(v: number) { if (v >= 0 && v <= 1) this.s.globalAlpha = v; }
-  get lineDashOffset(): number { return this.s.lineDashOffset; }
-  set lineDashOffset(v: number) { if (Number.isFinite(v)) this.s.lineDashOffset = v; }
+  // The drawing state's properties (all of DrawState but the dash and clip, which have methods),
+  // read and written through `s`; see CHECKS.
+  declare strokeStyle: Paint;
+  declare fillStyle: Paint;
+  declare lineWidth: number;
+  declare lineCap: CanvasLineCap;
+  declare lineJoin: CanvasLineJoin;
+  declare font: string;
+  declare textAlign: CanvasTextAlign;
+  declare textBaseline: CanvasTextBaseline;
+  declare globalAlpha: number;
+  declare lineDashOffset: number;
+
+  static {
+    for (const name of Object.keys(initialState()) as (keyof DrawState)[]) {
+      if (name === "dash" || name === "clip") continue;
+      const ok = CHECKS[name];
+      Object.defineProperty(SvgCtx.prototype, name, {
+        get(this: SvgCtx) {
+          return this.s[name];
+        },
+        set(this: SvgCtx, v: never) {
+          if (!ok || ok(v)) (this.s as unknown as Record<string, unknown>)[name] = v;
+        },
+      });
+    }
+  }
 
   save(): void {
     this.stack.push({ ...this.s, dash: [...this.s.dash] });
@@ -201,23 +215,9 @@ export class SvgCtx implements Ctx2D {
     this.text(text, x, y, ` fill="none"${this.strokeAttributes()}`);
   }
 
+  /** Only the width (the one metric the view reads), approximate: see the class doc. */
   measureText(text: string): TextMetrics {
-    const width = approximateTextWidth(String(text), parseFont(this.s.font));
-    const size = parseFont(this.s.font).size;
-    return {
-      width,
-      actualBoundingBoxLeft: 0,
-      actualBoundingBoxRight: width,
-      actualBoundingBoxAscent: 0.8 * size,
-      actualBoundingBoxDescent: 0.2 * size,
-      fontBoundingBoxAscent: 0.9 * size,
-      fontBoundingBoxDescent: 0.25 * size,
-      emHeightAscent: 0.8 * size,
-      emHeightDescent: 0.2 * size,
-      alphabeticBaseline: 0,
-      hangingBaseline: 0.8 * size,
-      ideographicBaseline: -0.2 * size,
-    } as TextMetrics;
+    return { width: approximateTextWidth(String(text), parseFont(this.s.font)) } as TextMetrics;
   }
 
   /** Clips later drawing to the current path (within this save level), intersected with any clip in effect. */
