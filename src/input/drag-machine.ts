@@ -1,5 +1,5 @@
 import type { HandleId } from "../model/state";
-import type { Effect, InputEvent, PointerKind } from "./events";
+import { endsGesture, movesOrLifts, type Effect, type InputEvent, type PointerKind } from "./events";
 import type { Vec2 } from "./types";
 import { startObstacleGesture, stepObstacleGesture, type ObstacleGesture } from "./obstacle-gestures";
 
@@ -79,8 +79,7 @@ export function step(state: DragState, ev: InputEvent): StepResult {
       return stepPanning(state, ev);
     case "pinching":
       return stepPinching(state, ev);
-    case "drawing":
-    case "moving-obstacle":
+    default:
       return stepObstacleGesture(state, ev);
   }
 }
@@ -118,55 +117,43 @@ type Panning = Extract<DragState, { kind: "panning" }>;
 type Pinching = Extract<DragState, { kind: "pinching" }>;
 
 function stepPointing(s: Pointing, ev: InputEvent): StepResult {
-  switch (ev.type) {
-    case "down":
-      return s.hit === null ? maybePinch(s, s.start, ev) : same(s);
-    case "move": {
-      if (ev.pointerId !== s.pointerId) return same(s);
-      const dx = ev.pos[0] - s.start[0];
-      const dy = ev.pos[1] - s.start[1];
-      const limit = CLICK_DISTANCE[s.pointerType];
-      if (dx * dx + dy * dy <= limit * limit) return same(s);
-      if (s.hit === null) {
-        // One finger on empty space leaves the page to scroll (touch-action lets it); two fingers pan.
-        if (s.pointerType === "touch") return { state: { ...s, start: ev.pos, handleStart: ev.pos }, effects: [] };
-        return {
-          state: { kind: "panning", pointerId: s.pointerId, pointerType: s.pointerType, last: ev.pos },
-          effects: [{ type: "cursor", cursor: "move" }, { type: "pan", dx, dy }],
-        };
-      }
-      const dragging: Dragging = {
-        kind: "dragging",
-        pointerId: s.pointerId,
-        id: s.hit,
-        start: s.start,
-        handleStart: s.handleStart,
-        last: ev.pos,
-      };
-      return {
-        state: dragging,
-        effects: [{ type: "drag-start", id: s.hit }, dragEffect(dragging, ev.pos)],
-      };
-    }
-    case "up":
-      if (ev.pointerId !== s.pointerId) return same(s);
-      return {
-        state: IDLE,
-        effects: [
-          { type: "click", pos: s.start, hit: s.hit },
-          { type: "release", pointerId: s.pointerId },
-          { type: "cursor", cursor: s.hit ? "grab" : "default" },
-        ],
-      };
-    case "cancel":
-      if (ev.pointerId !== s.pointerId) return same(s);
-      return toIdle([s.pointerId]);
-    case "escape":
-      return toIdle([s.pointerId]);
-    case "hover":
-    case "dblclick":
-      return same(s);
+  if (ev.type === "down") return s.hit === null ? maybePinch(s, s.start, ev) : same(s);
+  if (endsGesture(ev, s.pointerId)) return toIdle([s.pointerId]);
+  if (!movesOrLifts(ev, s.pointerId)) return same(s);
+  if (ev.type === "up") {
+    return {
+      state: IDLE,
+      effects: [
+        { type: "click", pos: s.start, hit: s.hit },
+        { type: "release", pointerId: s.pointerId },
+        { type: "cursor", cursor: s.hit ? "grab" : "default" },
+      ],
+    };
   }
+  const dx = ev.pos[0] - s.start[0];
+  const dy = ev.pos[1] - s.start[1];
+  const limit = CLICK_DISTANCE[s.pointerType];
+  if (dx * dx + dy * dy <= limit * limit) return same(s);
+  if (s.hit === null) {
+    // One finger on empty space leaves the page to scroll (touch-action lets it); two fingers pan.
+    if (s.pointerType === "touch") return { state: { ...s, start: ev.pos, handleStart: ev.pos }, effects: [] };
+    return {
+      state: { kind: "panning", pointerId: s.pointerId, pointerType: s.pointerType, last: ev.pos },
+      effects: [{ type: "cursor", cursor: "move" }, { type: "pan", dx, dy }],
+    };
+  }
+  const dragging: Dragging = {
+    kind: "dragging",
+    pointerId: s.pointerId,
+    id: s.hit,
+    start: s.start,
+    handleStart: s.handleStart,
+    last: ev.pos,
+  };
+  return {
+    state: dragging,
+    effects: [{ type: "drag-start", id: s.hit }, dragEffect(dragging, ev.pos)],
+  };
 }
 
 function dragEffect(s: Dragging, pos: Vec2): Effect {
@@ -178,17 +165,11 @@ function dragEffect(s: Dragging, pos: Vec2): Effect {
 }
 
 function stepDragging(s: Dragging, ev: InputEvent): StepResult {
-  if (ev.type === "escape" || (ev.type === "cancel" && ev.pointerId === s.pointerId)) {
-    return {
-      state: IDLE,
-      effects: [
-        { type: "drag-cancel", id: s.id },
-        { type: "release", pointerId: s.pointerId },
-        { type: "cursor", cursor: "default" },
-      ],
-    };
+  if (endsGesture(ev, s.pointerId)) {
+    const idle = toIdle([s.pointerId]);
+    return { state: IDLE, effects: [{ type: "drag-cancel", id: s.id }, ...idle.effects] };
   }
-  if ((ev.type !== "move" && ev.type !== "up") || ev.pointerId !== s.pointerId) return same(s);
+  if (!movesOrLifts(ev, s.pointerId)) return same(s);
   const moved = ev.pos[0] !== s.last[0] || ev.pos[1] !== s.last[1];
   if (ev.type === "move") {
     return moved ? { state: { ...s, last: ev.pos }, effects: [dragEffect(s, ev.pos)] } : same(s);
@@ -203,27 +184,15 @@ function stepDragging(s: Dragging, ev: InputEvent): StepResult {
 }
 
 function stepPanning(s: Panning, ev: InputEvent): StepResult {
-  switch (ev.type) {
-    case "down":
-      return maybePinch(s, s.last, ev);
-    case "move":
-    case "up": {
-      if (ev.pointerId !== s.pointerId) return same(s);
-      const dx = ev.pos[0] - s.last[0];
-      const dy = ev.pos[1] - s.last[1];
-      const effects: Effect[] = dx !== 0 || dy !== 0 ? [{ type: "pan", dx, dy }] : [];
-      if (ev.type === "move") return { state: { ...s, last: ev.pos }, effects };
-      effects.push({ type: "release", pointerId: s.pointerId }, { type: "cursor", cursor: "default" });
-      return { state: IDLE, effects };
-    }
-    case "cancel":
-      return ev.pointerId === s.pointerId ? toIdle([s.pointerId]) : same(s);
-    case "escape":
-      return toIdle([s.pointerId]);
-    case "hover":
-    case "dblclick":
-      return same(s);
-  }
+  if (ev.type === "down") return maybePinch(s, s.last, ev);
+  if (endsGesture(ev, s.pointerId)) return toIdle([s.pointerId]);
+  if (!movesOrLifts(ev, s.pointerId)) return same(s);
+  const dx = ev.pos[0] - s.last[0];
+  const dy = ev.pos[1] - s.last[1];
+  const effects: Effect[] = dx !== 0 || dy !== 0 ? [{ type: "pan", dx, dy }] : [];
+  if (ev.type === "move") return { state: { ...s, last: ev.pos }, effects };
+  effects.push({ type: "release", pointerId: s.pointerId }, { type: "cursor", cursor: "default" });
+  return { state: IDLE, effects };
 }
 
 /** A second touch pointer joins a first touch pointer (at `firstPos`) on empty space. */
@@ -239,42 +208,33 @@ function maybePinch(s: Pointing | Panning, firstPos: Vec2, ev: Extract<InputEven
 const MIN_PINCH_DISTANCE = 1;
 
 function stepPinching(s: Pinching, ev: InputEvent): StepResult {
-  switch (ev.type) {
-    case "move": {
-      const isA = ev.pointerId === s.a.pointerId;
-      if (!isA && ev.pointerId !== s.b.pointerId) return same(s);
-      const a = isA ? { pointerId: s.a.pointerId, pos: ev.pos } : s.a;
-      const b = isA ? s.b : { pointerId: s.b.pointerId, pos: ev.pos };
-      const oldCenter = mid(s.a.pos, s.b.pos);
-      const center = mid(a.pos, b.pos);
-      const effects: Effect[] = [];
-      const dx = center[0] - oldCenter[0];
-      const dy = center[1] - oldCenter[1];
-      if (dx !== 0 || dy !== 0) effects.push({ type: "pan", dx, dy });
-      const d0 = dist(s.a.pos, s.b.pos);
-      const d1 = dist(a.pos, b.pos);
-      if (d0 >= MIN_PINCH_DISTANCE && d1 >= MIN_PINCH_DISTANCE && d0 !== d1) {
-        effects.push({ type: "pinch", factor: d1 / d0, center });
-      }
-      return { state: { kind: "pinching", a, b }, effects };
-    }
-    case "up":
-    case "cancel": {
-      // The remaining finger carries on panning from where it is.
-      const rest = ev.pointerId === s.a.pointerId ? s.b : ev.pointerId === s.b.pointerId ? s.a : null;
-      if (rest === null) return same(s);
-      return {
-        state: { kind: "panning", pointerId: rest.pointerId, pointerType: "touch", last: rest.pos },
-        effects: [{ type: "release", pointerId: ev.pointerId }],
-      };
-    }
-    case "escape":
-      return toIdle([s.a.pointerId, s.b.pointerId]);
-    case "down":
-    case "hover":
-    case "dblclick":
-      return same(s);
+  if (ev.type === "escape") return toIdle([s.a.pointerId, s.b.pointerId]);
+  if (ev.type === "up" || ev.type === "cancel") {
+    // The remaining finger carries on panning from where it is.
+    const rest = ev.pointerId === s.a.pointerId ? s.b : ev.pointerId === s.b.pointerId ? s.a : null;
+    if (rest === null) return same(s);
+    return {
+      state: { kind: "panning", pointerId: rest.pointerId, pointerType: "touch", last: rest.pos },
+      effects: [{ type: "release", pointerId: ev.pointerId }],
+    };
   }
+  if (ev.type !== "move") return same(s);
+  const isA = ev.pointerId === s.a.pointerId;
+  if (!isA && ev.pointerId !== s.b.pointerId) return same(s);
+  const a = isA ? { pointerId: s.a.pointerId, pos: ev.pos } : s.a;
+  const b = isA ? s.b : { pointerId: s.b.pointerId, pos: ev.pos };
+  const oldCenter = mid(s.a.pos, s.b.pos);
+  const center = mid(a.pos, b.pos);
+  const effects: Effect[] = [];
+  const dx = center[0] - oldCenter[0];
+  const dy = center[1] - oldCenter[1];
+  if (dx !== 0 || dy !== 0) effects.push({ type: "pan", dx, dy });
+  const d0 = dist(s.a.pos, s.b.pos);
+  const d1 = dist(a.pos, b.pos);
+  if (d0 >= MIN_PINCH_DISTANCE && d1 >= MIN_PINCH_DISTANCE && d0 !== d1) {
+    effects.push({ type: "pinch", factor: d1 / d0, center });
+  }
+  return { state: { kind: "pinching", a, b }, effects };
 }
 
 /** Back to idle: releases `pointerIds` and resets the cursor. */

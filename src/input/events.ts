@@ -75,3 +75,13 @@ export type Effect =
   | { type: "obstacle-move"; index: number; dx: number; dy: number }
   | { type: "obstacle-moved"; index: number }
   | { type: "double-click"; pos: Vec2 };
+
+/** Whether `ev` ends the gesture of pointer `pointerId` as cancelled: Escape, or a cancel of that pointer. */
+export function endsGesture(ev: InputEvent, pointerId: number): boolean {
+  return ev.type === "escape" || (ev.type === "cancel" && ev.pointerId === pointerId);
+}
+
+/** Whether `ev` is a move or release of pointer `pointerId` (the only events that drive its gesture on). */
+export function movesOrLifts(ev: InputEvent, pointerId: number): ev is Extract<InputEvent, { type: "move" | "up" }> {
+  return (ev.type === "move" || ev.type === "up") && ev.pointerId === pointerId;
+}

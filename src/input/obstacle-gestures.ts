@@ -1,5 +1,5 @@
 import type { DragState, StepResult } from "./drag-machine";
-import type { Effect, InputEvent } from "./events";
+import { endsGesture, movesOrLifts, type Effect, type InputEvent } from "./events";
 import type { Vec2 } from "./types";
 
 /**
@@ -33,11 +33,11 @@ export function startObstacleGesture(ev: Down): StepResult | null {
 /** One event of an obstacle gesture; only its own pointer drives it. Escape or cancel drops a drawing and ends a move where it is. */
 export function stepObstacleGesture(s: ObstacleGesture, ev: InputEvent): StepResult {
   const release: Effect = { type: "release", pointerId: s.pointerId };
-  if (ev.type === "escape" || (ev.type === "cancel" && ev.pointerId === s.pointerId)) {
+  if (endsGesture(ev, s.pointerId)) {
     const end: Effect = s.kind === "drawing" ? { type: "obstacle-draft" } : { type: "obstacle-moved", index: s.index };
     return { state: IDLE_STATE, effects: [end, release] };
   }
-  if ((ev.type !== "move" && ev.type !== "up") || ev.pointerId !== s.pointerId) return { state: s, effects: [] };
+  if (!movesOrLifts(ev, s.pointerId)) return { state: s, effects: [] };
   if (s.kind === "drawing") {
     if (ev.type === "move") return { state: { ...s, end: ev.pos }, effects: [{ type: "obstacle-draft" }] };
     return { state: IDLE_STATE, effects: [{ type: "obstacle-drawn", from: s.start, to: ev.pos }, release] };
