@@ -166,7 +166,7 @@ export function drawMotionBase(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMo
     drawLabel(ctx, formatTick(vmax, step), rect.left - 4, rect.top + 1, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "top" });
     drawLabel(ctx, "0", rect.left - 4, rect.bottom, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "bottom" });
     const drawn = keep ? pieces.filter((_, i) => keep(i)) : pieces;
-    if (m.pxPerSegment < DENSE_PX) fillPolygons(ctx, envelope(drawn, L, y, vmax, rect), color);
+    if (m.pxPerSegment < DENSE_PX) fillEnvelope(ctx, drawn, L, y, vmax, rect, color);
     else strokePolyline(ctx, brokenAtKnots(drawn, L, y, vmax), { color, width: 2 });
   });
   const bottom = L.panels[MOTION_PANELS - 1].bottom;
@@ -207,7 +207,7 @@ export function drawMotionTop(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMod
   }
 }
 
-/** Segments narrower than this (px) are drawn as the plot's envelope (see envelope). */
+/** Segments narrower than this (px) are drawn as the plot's envelope (see fillEnvelope). */
 const DENSE_PX = 2;
 
 /**
@@ -235,9 +235,10 @@ function brokenAtKnots(pieces: readonly MotionPiece[], L: MotionPlotLayout, y: L
  * pixel column the least and greatest value, as a filled band 2 px thicker than that range (the
  * width of the line it stands for) — what the pieces would cover, at a fraction of the points,
  * and filled rather than stroked (a stroked zigzag cost Skia four times as much). One polygon per
- * run of columns with samples; values above vmax are drawn at vmax; NaN samples are skipped.
+ * run of columns with samples, all in one path and one fill; values above vmax are drawn at vmax;
+ * NaN samples are skipped.
  */
-function envelope(pieces: readonly MotionPiece[], L: MotionPlotLayout, y: LinearMap, vmax: number, rect: PlotRect): Float64Array[] {
+function fillEnvelope(ctx: Ctx2D, pieces: readonly MotionPiece[], L: MotionPlotLayout, y: LinearMap, vmax: number, rect: PlotRect, color: string): void {
   const cols = Math.max(1, Math.ceil(rect.right - rect.left) + 1);
   const lo = new Float64Array(cols).fill(Infinity);
   const hi = new Float64Array(cols).fill(-Infinity);
@@ -265,46 +266,23 @@ function envelope(pieces: readonly MotionPiece[], L: MotionPlotLayout, y: Linear
     top[c] = y.toPx(a) - 1;
     bottom[c] = y.toPx(b) + 1;
   }
-  const bands: Float64Array[] = [];
   const x = (k: number) => rect.left + k + 0.5;
+  ctx.save();
+  ctx.fillStyle = color;
+  ctx.beginPath();
   for (let c = 0; c < cols; c++) {
     if (!(lo[c] <= hi[c])) continue;
     let e = c;
     while (e + 1 < cols && lo[e + 1] <= hi[e + 1]) e++;
     // Top edge left to right, bottom edge back, 1 px past the end columns (a lone column is 2 px wide too).
-    const band = new Float64Array(4 * (e - c + 3));
-    let j = 0;
-    band[j++] = x(c) - 1;
-    band[j++] = top[c];
-    for (let k = c; k <= e; k++) {
-      band[j++] = x(k);
-      band[j++] = top[k];
-    }
-    band[j++] = x(e) + 1;
-    band[j++] = top[e];
-    band[j++] = x(e) + 1;
-    band[j++] = bottom[e];
-    for (let k = e; k >= c; k--) {
-      band[j++] = x(k);
-      band[j++] = bottom[k];
-    }
-    band[j++] = x(c) - 1;
-    band[j++] = bottom[c];
-    bands.push(band);
-    c = e;
-  }
-  return bands;
-}
-
-/** Fills closed polygons (flat x, y pairs in CSS px) as one path. */
-function fillPolygons(ctx: Ctx2D, polygons: readonly Float64Array[], color: string): void {
-  ctx.save();
-  ctx.fillStyle = color;
-  ctx.beginPath();
-  for (const pts of polygons) {
-    ctx.moveTo(pts[0], pts[1]);
-    for (let i = 2; i < pts.length; i += 2) ctx.lineTo(pts[i], pts[i + 1]);
+    ctx.moveTo(x(c) - 1, top[c]);
+    for (let k = c; k <= e; k++) ctx.lineTo(x(k), top[k]);
+    ctx.lineTo(x(e) + 1, top[e]);
+    ctx.lineTo(x(e) + 1, bottom[e]);
+    for (let k = e; k >= c; k--) ctx.lineTo(x(k), bottom[k]);
+    ctx.lineTo(x(c) - 1, bottom[c]);
     ctx.closePath();
+    c = e;
   }
   ctx.fill();
   ctx.restore();

@@ -1,9 +1,9 @@
 import type { Vec2 } from "../core/index";
 import { fitViewPadded } from "../model/fit-view";
-import { handleAnchor, handleIds, handlePosition } from "../model/handles";
+import { handleIds } from "../model/handles";
 import type { AppState } from "../model/state";
-import { toScreen, toWorld, viewportFromView, type Viewport } from "./viewport";
-import { drawnHandle } from "./zero-vector";
+import { toWorld, viewportFromView, type Viewport } from "./viewport";
+import { handleOnScreen } from "./zero-vector";
 
 /** CSS px that Fit keeps free round the curve and handles (a handle's label sits beside it). */
 export const FIT_PAD_PX = 24;
@@ -28,8 +28,7 @@ export function fitStage(state: AppState, width: number, height: number): AppSta
 function zeroHandlePoints(state: AppState, vp: Viewport): Vec2[] {
   const points: Vec2[] = [];
   for (const id of handleIds(state)) {
-    if (id.kind === "p") continue;
-    const d = drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), toScreen(vp, handleAnchor(state, id)));
+    const d = handleOnScreen(state, id, vp);
     if (d.zero) points.push(toWorld(vp, d.screen));
   }
   return points;

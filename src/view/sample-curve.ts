@@ -115,28 +115,20 @@ export interface PointCurve {
 
 /**
  * Segment i of `spline` (screen space) on its closed interval [t_i, t_{i+1}], so joints are exact
- * samples. The point cap is shared across segments; refinement is culled more than half a
- * viewport off-screen; `initial` is the most uniform starts: a segment spanning few px gets
+ * samples. The point cap (MAX_SAMPLE_POINTS) is shared across segments; refinement is culled more
+ * than half a viewport off-screen; at most 8 uniform starts: a segment spanning few px gets
  * fewer (≥ 2).
  */
-export function sampleSegment(spline: PointCurve, vp: Viewport, i: number, opts: SampleOptions = {}): Float64Array {
+export function sampleSegment(spline: PointCurve, vp: Viewport, i: number): Float64Array {
   const knots = spline.knots;
-  const segs = knots.length - 1;
-  const total = opts.maxPoints ?? MAX_SAMPLE_POINTS;
-  const per = Math.max(16, Math.floor(total / Math.max(1, segs)));
-  const clip = opts.clip ?? {
-    xmin: -vp.width / 2,
-    ymin: -vp.height / 2,
-    xmax: vp.width * 1.5,
-    ymax: vp.height * 1.5,
-  };
+  const per = Math.max(16, Math.floor(MAX_SAMPLE_POINTS / Math.max(1, knots.length - 1)));
+  const clip = { xmin: -vp.width / 2, ymin: -vp.height / 2, xmax: vp.width * 1.5, ymax: vp.height * 1.5 };
   const at = (t: number): Vec2 => toScreen(vp, spline.point(t));
-  const initial = opts.initial ?? 8;
   const t0 = knots[i].t, t1 = knots[i + 1].t;
   // A segment a few px long on screen needs fewer uniform starts (refinement still adds
   // points where it bends): its size is read off a 5-point polyline of it.
-  const n = Math.max(2, Math.min(initial, Math.ceil(polylineLength(at, t0, t1, 4) / 12)));
-  return sampleCurve(at, t0, t1, { ...opts, initial: Number.isFinite(n) ? n : initial, maxPoints: per, clip });
+  const n = Math.max(2, Math.min(8, Math.ceil(polylineLength(at, t0, t1, 4) / 12)));
+  return sampleCurve(at, t0, t1, { initial: Number.isFinite(n) ? n : 8, maxPoints: per, clip });
 }
 
 /** Length in px of the polyline through `n` + 1 equally spaced points of `at` on [t0, t1]. */

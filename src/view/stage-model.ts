@@ -1,10 +1,10 @@
 import type { Vec2 } from "../core/index";
-import { controlPointRole, handleAnchor, handleIds, handleKey, handleLabel, handlePosition, handleRole, sameHandle } from "../model/handles";
+import { controlPointRole, handleIds, handleKey, handleLabel, handlePosition, handleRole, sameHandle } from "../model/handles";
 import type { AppState, HandleId } from "../model/state";
 import type { HandleSprite } from "./draw-handles";
 import type { StageUi } from "./stage-ui";
 import { toScreen, type Viewport } from "./viewport";
-import { drawnHandle } from "./zero-vector";
+import { handleOnScreen } from "./zero-vector";
 
 /** Up to this many handles every handle is labelled; up to LABEL_POSITIONS_MAX only positions. */
 const LABEL_ALL_MAX = 30;
@@ -63,8 +63,7 @@ export function stageModel(state: AppState, ui: StageUi, vp: Viewport, config: S
   const sprites: HandleSprite[] = [];
   const pickable: PickablePoint[] = [];
   for (const id of ids) {
-    const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id));
-    const { screen, zero } = drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), from);
+    const { screen, zero, from } = handleOnScreen(state, id, vp);
     const locked = config.isLocked(id);
     if (!config.readonly) pickable.push({ id, screen, locked });
     if (!drawn) continue;
@@ -90,7 +89,7 @@ export function handleButton(state: AppState, id: HandleId, vp: Viewport, config
     id,
     key: handleKey(id),
     name: `${handleLabel(state, id)}${role}, x ${x.toFixed(2)}, y ${y.toFixed(2)}`,
-    screen: drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id))).screen,
+    screen: handleOnScreen(state, id, vp).screen,
     disabled: config.readonly || config.isLocked(id),
   };
 }

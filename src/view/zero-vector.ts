@@ -1,4 +1,7 @@
 import type { Vec2 } from "../core/index";
+import { handleAnchor, handlePosition } from "../model/handles";
+import type { AppState, HandleId } from "../model/state";
+import { toScreen, type Viewport } from "./viewport";
 
 /** A vector handle closer than this (CSS px) to its anchor is drawn, hit and focused off its anchor, as a zero vector. */
 export const ZERO_VECTOR_PX = 6;
@@ -15,4 +18,10 @@ export function drawnHandle(kind: "p" | "v" | "a", screen: Vec2, anchor: Vec2 | 
   if (kind === "p" || !anchor || !(Math.hypot(screen[0] - anchor[0], screen[1] - anchor[1]) < ZERO_VECTOR_PX)) return { screen, zero: false };
   const d = ZERO_OFFSET_PX * Math.SQRT1_2;
   return { screen: [anchor[0] - d, anchor[1] + (kind === "v" ? -d : d)], zero: true };
+}
+
+/** Where handle `id` of `state` is drawn and picked up in `vp` (see drawnHandle), with its arrow's origin (its anchor on screen; none for a position). */
+export function handleOnScreen(state: AppState, id: HandleId, vp: Viewport): { screen: Vec2; zero: boolean; from: Vec2 | undefined } {
+  const from = id.kind === "p" ? undefined : toScreen(vp, handleAnchor(state, id));
+  return { ...drawnHandle(id.kind, toScreen(vp, handlePosition(state, id)), from), from };
 }
