@@ -166,9 +166,10 @@ export class SvgCtx implements Ctx2D {
   /** Canvas arc semantics: a line from the current point to the start, then clockwise (or anticlockwise) from a0 to a1; a sweep ≥ 2π is a full circle. */
   arc(x: number, y: number, r: number, a0: number, a1: number, anticlockwise = false): void {
     if (!finite(x, y, r, a0, a1) || r < 0) return;
-    let sweep = a1 - a0;
-    if (!anticlockwise) sweep = sweep >= TAU ? TAU : ((sweep % TAU) + TAU) % TAU;
-    else sweep = -sweep >= TAU ? -TAU : -((((-sweep) % TAU) + TAU) % TAU);
+    // The sweep in the arc's own direction, reduced into [0, 2π) unless it is a full turn or more.
+    const dir = anticlockwise ? -1 : 1;
+    const turn = dir * (a1 - a0);
+    const sweep = dir * (turn >= TAU ? TAU : ((turn % TAU) + TAU) % TAU);
     const at = (a: number): [number, number] => [x + r * Math.cos(a), y + r * Math.sin(a)];
     const [bx, by] = at(a0);
     if (!this.hasPoint) this.moveTo(bx, by);
