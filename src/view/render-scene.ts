@@ -4,7 +4,6 @@ import { drawCubicPieces, drawCurvePieces, drawKnotTicks } from "./draw-curve";
 import { drawCursor } from "./draw-cursor";
 import { drawGrid } from "./draw-grid";
 import { drawHandles, type HandleSprite } from "./draw-handles";
-import { drawLegend } from "./draw-legend";
 import type { Palette } from "./palette";
 import { SegmentSampler, type Piece } from "./segment-pieces";
 import type { Viewport } from "./viewport";
@@ -22,6 +21,11 @@ export interface Scene {
   cursorT: number | null;
   /** Piecewise mode: mark the interior knots on the curve. */
   piecewise: boolean;
+  /**
+   * Not drawn: the canvas has no legend (the key to it is the DOM legend, element/legend.ts).
+   * Kept only because still-layer.ts still reads it; remove the two together.
+   * @deprecated
+   */
   showLegend?: boolean;
   /**
    * A pre-rendered background + grid for this viewport and palette (a static layer, redrawn
@@ -46,8 +50,8 @@ export interface ScenePieces {
 
 /**
  * Part of a scene (see render-region.ts): the segments, knot ticks and handles to draw, and
- * whether the cursor is. Overlays and the legend are not part of any selection (a scene drawn in
- * parts has neither).
+ * whether the cursor is. Overlays are not part of any selection (a scene drawn in parts has
+ * none).
  */
 export interface SceneSelection {
   segment(i: number): boolean;
@@ -74,9 +78,9 @@ export function drawBackdrop(ctx: Ctx2D, vp: Viewport, palette: Palette, grid = 
 
 /**
  * Draws the main canvas: background, grid, dashed cubic, quintic curve, knot ticks (piecewise),
- * arrows and handles, cursor, legend. Reads `scene` only. The caller sizes the canvas to
+ * arrows and handles, cursor. Reads `scene` only. The caller sizes the canvas to
  * width·dpr × height·dpr device px and calls `ctx.setTransform(dpr, 0, 0, dpr, 0, 0)` first: all
- * coordinates here are CSS px. With `only`, just that part (backdrop always; no overlays, no legend).
+ * coordinates here are CSS px. With `only`, just that part (backdrop always; no overlays).
  */
 export function renderScene(ctx: Ctx2D, scene: Scene, only?: SceneSelection): void {
   const { viewport: vp, palette } = scene;
@@ -97,6 +101,5 @@ export function renderScene(ctx: Ctx2D, scene: Scene, only?: SceneSelection): vo
   if (scene.cursorT !== null && Number.isFinite(scene.cursorT) && (!only || only.cursor)) {
     drawCursor(ctx, scene.spline, vp, scene.cursorT, palette, { vectors: scene.cursorVectors });
   }
-  if (scene.showLegend && !only) drawLegend(ctx, palette, { cubic: scene.cubic !== null, piecewise: scene.piecewise });
   ctx.restore();
 }
