@@ -2,17 +2,6 @@ import type { Vec2 } from "../core/index";
 import type { Ctx2D } from "./ctx";
 import { clampPx, isFinitePoint, MAX_PX, SHAPE_MARGIN } from "./safe";
 
-/** Options for {@link drawArrow}. */
-export interface ArrowStyle {
-  color: string;
-  width?: number;
-  /** Arrowhead length in px. Default 10. */
-  head?: number;
-  /** Stop the arrowhead this many px short of `to` (e.g. a handle's radius). Default 0. */
-  inset?: number;
-  dash?: number[];
-}
-
 /** Where an arrow's parts go (CSS px): the shaft from (fx, fy) to (sx, sy), the head's tip and base corners. */
 export interface ArrowGeometry {
   fx: number; fy: number; sx: number; sy: number;
@@ -62,22 +51,20 @@ export function traceArrowHead(ctx: Ctx2D, g: ArrowGeometry): void {
   ctx.closePath();
 }
 
-/** Draws an arrow from `from` to `to` (CSS px) with a filled head; see {@link arrowGeometry}. */
-export function drawArrow(ctx: Ctx2D, from: Vec2, to: Vec2, style: ArrowStyle): void {
-  const g = arrowGeometry(from, to, style.head ?? 10, style.inset ?? 0);
-  if (!g) return;
-  ctx.save();
-  ctx.strokeStyle = style.color;
-  ctx.fillStyle = style.color;
-  ctx.lineWidth = style.width ?? 2;
+/**
+ * Draws arrows in one stroke (shafts: `width` px, round caps, dashed when `dash` is given) and
+ * one fill (solid heads), in `color`; the caller saves and restores the context round it.
+ */
+export function drawArrows(ctx: Ctx2D, arrows: readonly ArrowGeometry[], color: string, width: number, dash: number[] = []): void {
+  ctx.strokeStyle = ctx.fillStyle = color;
+  ctx.lineWidth = width;
   ctx.lineCap = "round";
-  ctx.setLineDash(style.dash ?? []);
+  ctx.setLineDash(dash);
   ctx.beginPath();
-  traceArrowShaft(ctx, g);
+  for (const g of arrows) traceArrowShaft(ctx, g);
   ctx.stroke();
   ctx.setLineDash([]);
   ctx.beginPath();
-  traceArrowHead(ctx, g);
+  for (const g of arrows) traceArrowHead(ctx, g);
   ctx.fill();
-  ctx.restore();
 }

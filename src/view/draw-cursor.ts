@@ -1,5 +1,5 @@
 import type { Vec2 } from "../core/index";
-import { drawArrow } from "./arrow";
+import { arrowGeometry, drawArrows } from "./arrow";
 import type { Ctx2D } from "./ctx";
 import type { Palette } from "./palette";
 import { clampPx, isFinitePoint, SHAPE_MARGIN } from "./safe";
@@ -37,8 +37,12 @@ export function drawCursor(
     const v = spline.derivative(t, 1);
     const a = spline.derivative(t, 2);
     const tip = (d: Vec2): Vec2 => toScreen(vp, [c[0] + d[0], c[1] + d[1]]);
-    drawArrow(ctx, s, tip(a), { color: palette.acceleration, width: 1.75, head: 8, dash: [5, 3] });
-    drawArrow(ctx, s, tip(v), { color: palette.velocity, width: 1.75, head: 8, dash: [5, 3] });
+    ctx.save();
+    for (const [d, color] of [[a, palette.acceleration], [v, palette.velocity]] as const) {
+      const g = arrowGeometry(s, tip(d), 8);
+      if (g) drawArrows(ctx, [g], color, 1.75, [5, 3]);
+    }
+    ctx.restore();
   }
   const x = clampPx(s[0], SHAPE_MARGIN);
   const y = clampPx(s[1], SHAPE_MARGIN);

@@ -1,6 +1,6 @@
 import type { Vec2 } from "../core/index";
 import type { HandleId } from "../model/state";
-import { arrowGeometry, traceArrowHead, traceArrowShaft, type ArrowGeometry } from "./arrow";
+import { arrowGeometry, drawArrows, type ArrowGeometry } from "./arrow";
 import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
 import { roleColor, type Palette, type Role } from "./palette";
@@ -162,16 +162,7 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
       if (arrows.length === 0) continue;
       ctx.save();
       ctx.globalAlpha = locked ? 0.45 : 1;
-      ctx.strokeStyle = ctx.fillStyle = roleColor(palette, kind);
-      ctx.lineWidth = 2;
-      ctx.lineCap = "round";
-      ctx.setLineDash([]);
-      ctx.beginPath();
-      for (const g of arrows) traceArrowShaft(ctx, g);
-      ctx.stroke();
-      ctx.beginPath();
-      for (const g of arrows) traceArrowHead(ctx, g);
-      ctx.fill();
+      drawArrows(ctx, arrows, roleColor(palette, kind), 2);
       ctx.restore();
     }
   }
