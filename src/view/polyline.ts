@@ -7,8 +7,6 @@ export interface StrokeStyle {
   width: number;
   /** Dash pattern in px; solid when absent. */
   dash?: number[];
-  /** Where in the dash pattern the line starts, px (canvas lineDashOffset). Default 0. */
-  dashOffset?: number;
   alpha?: number;
 }
 
@@ -91,7 +89,6 @@ export function strokePolylines(ctx: Ctx2D, lines: readonly ArrayLike<number>[],
   ctx.lineJoin = "round";
   ctx.lineCap = "round";
   ctx.setLineDash(style.dash ?? []);
-  if (style.dashOffset !== undefined) ctx.lineDashOffset = style.dashOffset;
   if (style.alpha !== undefined) ctx.globalAlpha = style.alpha;
   ctx.beginPath();
   for (const pts of drawn) tracePolyline(ctx, pts);

@@ -111,7 +111,8 @@ export class SvgCtx implements Ctx2D {
   }
 
   save(): void {
-    this.stack.push({ ...this.s, dash: [...this.s.dash] });
+    // A shallow copy: setLineDash replaces the dash array, never changes it in place.
+    this.stack.push({ ...this.s });
   }
 
   restore(): void {
