@@ -73,9 +73,8 @@ export class SvgCtx implements Ctx2D {
   private readonly stack: DrawState[] = [];
   private readonly body: string[] = [];
   private d: string[] = [];
-  /** Whether the path has anything a fill or stroke shows (not just moveTo). */
+  /** Whether the path has anything a fill or stroke shows (not just moveTo); it has a current point when `d` isn't empty. */
   private inked = false;
-  private hasPoint = false;
   private cx = 0;
   private cy = 0;
   private sx = 0;
@@ -128,20 +127,18 @@ export class SvgCtx implements Ctx2D {
   beginPath(): void {
     this.d = [];
     this.inked = false;
-    this.hasPoint = false;
   }
 
   moveTo(x: number, y: number): void {
     if (!finite(x, y)) return;
     this.d.push(`M${n(x)} ${n(y)}`);
-    this.hasPoint = true;
     this.cx = this.sx = x;
     this.cy = this.sy = y;
   }
 
   lineTo(x: number, y: number): void {
     if (!finite(x, y)) return;
-    if (!this.hasPoint) return this.moveTo(x, y);
+    if (this.d.length === 0) return this.moveTo(x, y);
     this.d.push(`L${n(x)} ${n(y)}`);
     this.inked = true;
     this.cx = x;
@@ -149,7 +146,7 @@ export class SvgCtx implements Ctx2D {
   }
 
   closePath(): void {
-    if (!this.hasPoint) return;
+    if (this.d.length === 0) return;
     this.d.push("Z");
     this.cx = this.sx;
     this.cy = this.sy;
@@ -159,7 +156,6 @@ export class SvgCtx implements Ctx2D {
     if (!finite(x, y, w, h)) return;
     this.d.push(`M${n(x)} ${n(y)}L${n(x + w)} ${n(y)}L${n(x + w)} ${n(y + h)}L${n(x)} ${n(y + h)}Z`);
     this.inked = true;
-    this.hasPoint = true;
     this.cx = this.sx = x;
     this.cy = this.sy = y;
   }
@@ -173,7 +169,7 @@ export class SvgCtx implements Ctx2D {
     const sweep = dir * (turn >= TAU ? TAU : ((turn % TAU) + TAU) % TAU);
     const at = (a: number): [number, number] => [x + r * Math.cos(a), y + r * Math.sin(a)];
     const [bx, by] = at(a0);
-    if (!this.hasPoint) this.moveTo(bx, by);
+    if (this.d.length === 0) this.moveTo(bx, by);
     else if (Math.abs(bx - this.cx) + Math.abs(by - this.cy) > 1e-9) this.lineTo(bx, by);
     if (sweep === 0 || r === 0) return;
     const flag = sweep > 0 ? 1 : 0;
