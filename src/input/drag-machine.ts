@@ -1,5 +1,5 @@
 import type { HandleId } from "../model/state";
-import { endsGesture, movesOrLifts, type Effect, type InputEvent, type PointerKind } from "./events";
+import { endsGesture, movesOrLifts, type Cursor, type Effect, type InputEvent, type PointerKind } from "./events";
 import type { Vec2 } from "./types";
 import { startObstacleGesture, stepObstacleGesture, type ObstacleGesture } from "./obstacle-gestures";
 
@@ -120,16 +120,7 @@ function stepPointing(s: Pointing, ev: InputEvent): StepResult {
   if (ev.type === "down") return s.hit === null ? maybePinch(s, s.start, ev) : same(s);
   if (endsGesture(ev, s.pointerId)) return toIdle([s.pointerId]);
   if (!movesOrLifts(ev, s.pointerId)) return same(s);
-  if (ev.type === "up") {
-    return {
-      state: IDLE,
-      effects: [
-        { type: "click", pos: s.start, hit: s.hit },
-        { type: "release", pointerId: s.pointerId },
-        { type: "cursor", cursor: s.hit ? "grab" : "default" },
-      ],
-    };
-  }
+  if (ev.type === "up") return toIdle([s.pointerId], s.hit ? "grab" : "default", [{ type: "click", pos: s.start, hit: s.hit }]);
   const dx = ev.pos[0] - s.start[0];
   const dy = ev.pos[1] - s.start[1];
   const limit = CLICK_DISTANCE[s.pointerType];
@@ -165,22 +156,15 @@ function dragEffect(s: Dragging, pos: Vec2): Effect {
 }
 
 function stepDragging(s: Dragging, ev: InputEvent): StepResult {
-  if (endsGesture(ev, s.pointerId)) {
-    const idle = toIdle([s.pointerId]);
-    return { state: IDLE, effects: [{ type: "drag-cancel", id: s.id }, ...idle.effects] };
-  }
+  if (endsGesture(ev, s.pointerId)) return toIdle([s.pointerId], "default", [{ type: "drag-cancel", id: s.id }]);
   if (!movesOrLifts(ev, s.pointerId)) return same(s);
   const moved = ev.pos[0] !== s.last[0] || ev.pos[1] !== s.last[1];
   if (ev.type === "move") {
     return moved ? { state: { ...s, last: ev.pos }, effects: [dragEffect(s, ev.pos)] } : same(s);
   }
   const effects: Effect[] = moved ? [dragEffect(s, ev.pos)] : [];
-  effects.push(
-    { type: "drag-end", id: s.id },
-    { type: "release", pointerId: s.pointerId },
-    { type: "cursor", cursor: "grab" },
-  );
-  return { state: IDLE, effects };
+  effects.push({ type: "drag-end", id: s.id });
+  return toIdle([s.pointerId], "grab", effects);
 }
 
 function stepPanning(s: Panning, ev: InputEvent): StepResult {
@@ -191,8 +175,7 @@ function stepPanning(s: Panning, ev: InputEvent): StepResult {
   const dy = ev.pos[1] - s.last[1];
   const effects: Effect[] = dx !== 0 || dy !== 0 ? [{ type: "pan", dx, dy }] : [];
   if (ev.type === "move") return { state: { ...s, last: ev.pos }, effects };
-  effects.push({ type: "release", pointerId: s.pointerId }, { type: "cursor", cursor: "default" });
-  return { state: IDLE, effects };
+  return toIdle([s.pointerId], "default", effects);
 }
 
 /** A second touch pointer joins a first touch pointer (at `firstPos`) on empty space. */
@@ -237,10 +220,10 @@ function stepPinching(s: Pinching, ev: InputEvent): StepResult {
   return { state: { kind: "pinching", a, b }, effects };
 }
 
-/** Back to idle: releases `pointerIds` and resets the cursor. */
-function toIdle(pointerIds: number[]): StepResult {
-  const effects: Effect[] = pointerIds.map((pointerId) => ({ type: "release", pointerId }));
-  effects.push({ type: "cursor", cursor: "default" });
+/** Back to idle: the effects `first`, then `pointerIds` released and the cursor set to `cursor`. */
+function toIdle(pointerIds: number[], cursor: Cursor = "default", first: Effect[] = []): StepResult {
+  const effects: Effect[] = [...first, ...pointerIds.map((pointerId): Effect => ({ type: "release", pointerId }))];
+  effects.push({ type: "cursor", cursor });
   return { state: IDLE, effects };
 }
 
