@@ -29,5 +29,5 @@ export function formatTick(value: number, step: number): string {
   } else {
     text = snapped.toFixed(decimals);
   }
-  return text === "-0" || /^-0(\.0*)?$/.test(text) ? "0" : text;
+  return /^-0(\.0*)?$/.test(text) ? "0" : text;
 }

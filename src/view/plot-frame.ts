@@ -2,12 +2,10 @@ import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
 import type { Palette } from "./palette";
 
-/** A linear map between a data interval and a pixel interval (either may be reversed). */
+/** A linear map between a data interval [d0, d1] and a pixel interval (either may be reversed). */
 export interface LinearMap {
   readonly d0: number;
   readonly d1: number;
-  readonly p0: number;
-  readonly p1: number;
   /** Data → px. */
   toPx(d: number): number;
   /** Px → data. */
@@ -21,8 +19,6 @@ export function linearMap(d0: number, d1: number, p0: number, p1: number): Linea
   return {
     d0,
     d1: d0 + dd,
-    p0,
-    p1,
     toPx: (d) => p0 + ((d - d0) / dd) * dp,
     fromPx: (p) => (dp === 0 ? d0 : d0 + ((p - p0) / dp) * dd),
   };

@@ -200,9 +200,8 @@ export class SvgCtx implements Ctx2D {
 
   fillRect(x: number, y: number, w: number, h: number): void {
     if (!finite(x, y, w, h) || w === 0 || h === 0) return;
-    const [x0, w0] = w < 0 ? [x + w, -w] : [x, w];
-    const [y0, h0] = h < 0 ? [y + h, -h] : [y, h];
-    this.body.push(`<rect x="${n(x0)}" y="${n(y0)}" width="${n(w0)}" height="${n(h0)}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
+    // A negative width or height extends the rectangle left or up, as on a canvas.
+    this.body.push(`<rect x="${n(Math.min(x, x + w))}" y="${n(Math.min(y, y + h))}" width="${n(Math.abs(w))}" height="${n(Math.abs(h))}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
   }
 
   fillText(text: string, x: number, y: number): void {
