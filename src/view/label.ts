@@ -11,9 +11,11 @@ export interface LabelStyle {
   color: string;
   /** Stroked behind the text so it stays readable over lines (usually the background colour). */
   halo: string;
-  font?: string;
+  /** A canvas font (see uiFont). */
+  font: string;
+  /** Default "left". */
   align?: CanvasTextAlign;
-  baseline?: CanvasTextBaseline;
+  baseline: CanvasTextBaseline;
 }
 
 /** Draws `text` at (x, y) CSS px with a 3 px halo; skips non-finite positions. */
@@ -22,9 +24,9 @@ export function drawLabel(ctx: Ctx2D, text: string, x: number, y: number, style:
   const cx = clampPx(x);
   const cy = clampPx(y);
   ctx.save();
-  ctx.font = style.font ?? uiFont(12);
+  ctx.font = style.font;
   ctx.textAlign = style.align ?? "left";
-  ctx.textBaseline = style.baseline ?? "alphabetic";
+  ctx.textBaseline = style.baseline;
   ctx.lineJoin = "round";
   ctx.lineWidth = 3;
   ctx.strokeStyle = style.halo;

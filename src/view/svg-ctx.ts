@@ -254,7 +254,7 @@ export class SvgCtx implements Ctx2D {
     let out = ` stroke="${this.paint(s.strokeStyle)}" stroke-width="${n(s.lineWidth)}"`;
     if (s.lineCap !== "butt") out += ` stroke-linecap="${s.lineCap}"`;
     out += s.lineJoin !== "miter" ? ` stroke-linejoin="${s.lineJoin}"` : ' stroke-miterlimit="10"';
-    if (s.dash.length > 0 && s.dash.some((x) => x > 0)) {
+    if (s.dash.some((x) => x > 0)) {
       out += ` stroke-dasharray="${s.dash.map(n).join(" ")}"`;
       if (s.lineDashOffset !== 0) out += ` stroke-dashoffset="${n(s.lineDashOffset)}"`;
     }
