@@ -26,13 +26,7 @@ export interface HandleSprite {
 /** Base handle size (radius of the position circle) in px; hovered/active handles grow 25 %. */
 export const HANDLE_RADIUS = 7;
 
-/** Outline path of a handle shape: circle (p), square (v), upward triangle (a), size r. */
-export function traceHandleShape(ctx: Ctx2D, kind: Role, x: number, y: number, r: number): void {
-  ctx.beginPath();
-  addHandleShape(ctx, kind, x, y, r);
-}
-
-/** Adds a handle's shape as a closed subpath of the current path (so many can share one fill). */
+/** Adds a handle's shape as a closed subpath of the current path (so many can share one fill): circle (p), square (v), upward triangle (a), size r. */
 function addHandleShape(ctx: Ctx2D, kind: Role, x: number, y: number, r: number): void {
   if (kind === "p") {
     ctx.moveTo(x + r, y);
@@ -92,7 +86,8 @@ function drawOne(ctx: Ctx2D, s: HandleSprite, palette: Palette): void {
     ctx.fill();
   }
   ctx.globalAlpha = s.locked ? 0.45 : 1;
-  traceHandleShape(ctx, s.kind, x, y, r);
+  ctx.beginPath();
+  addHandleShape(ctx, s.kind, x, y, r);
   fillAndOutline(ctx, color, palette);
   ctx.restore();
   if (s.focused) {
