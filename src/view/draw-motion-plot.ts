@@ -4,7 +4,7 @@ import { formatTick, niceStep } from "./nice-step";
 import type { Palette } from "./palette";
 import { clearPanel, linearMap, type LinearMap, type PlotRect } from "./plot-frame";
 import { strokePolyline } from "./polyline";
-import { curvatureSeries, motionSeries, type MotionCurve, type MotionPiece } from "./motion-series";
+import { curvatureMagnitude, curvatureSeries, motionSeries, type MotionCurve, type MotionPiece } from "./motion-series";
 import { clampPx } from "./safe";
 import { tickValues } from "./ticks";
 
@@ -187,8 +187,7 @@ export function drawMotionTop(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMod
   m.panels.forEach(({ rect, vmax, color }, k) => {
     let label = NAMES[k];
     if (cursor !== null) {
-      const d = spline.derivative(cursor, Math.min(k + 1, 3));
-      const mag = k < 3 ? Math.hypot(d[0], d[1]) : Math.abs(curvatureAt(spline, cursor));
+      const mag = k < 3 ? Math.hypot(...spline.derivative(cursor, k + 1)) : curvatureMagnitude(...spline.derivative(cursor, 1), ...spline.derivative(cursor, 2));
       if (Number.isFinite(mag)) label += ` = ${formatTick(mag, niceStep(vmax, 100))}`;
     }
     drawLabel(ctx, label, rect.left + 6, rect.top + 4, { color, halo: palette.background, font: uiFont(12, "600"), baseline: "top" });
@@ -314,12 +313,4 @@ function quantile(pieces: readonly MotionPiece[], q: number): number {
   if (m === 0) return 0;
   const finite = all.subarray(0, m).sort(); // typed-array sort: numeric, no comparator calls
   return finite[Math.min(m - 1, Math.floor(q * m))];
-}
-
-/** Signed curvature at t from the curve's first two derivatives (Infinity where c′ = 0). */
-function curvatureAt(spline: MotionCurve, t: number): number {
-  const [x1, y1] = spline.derivative(t, 1);
-  const [x2, y2] = spline.derivative(t, 2);
-  const sp = Math.hypot(x1, y1);
-  return sp === 0 ? Infinity : (x1 * y2 - y1 * x2) / (sp * sp * sp);
 }

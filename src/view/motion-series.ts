@@ -77,11 +77,16 @@ export function curvatureSeries(spline: MotionCurve, perSegment = 64): MotionPie
       const tau = (piece.t[k] - t0) / h;
       const x1 = hornerDerivative(c.x, 0, d, tau, 1) / h, y1 = hornerDerivative(c.y, 0, d, tau, 1) / h;
       const x2 = hornerDerivative(c.x, 0, d, tau, 2) / (h * h), y2 = hornerDerivative(c.y, 0, d, tau, 2) / (h * h);
-      const sp = Math.hypot(x1, y1);
-      vs[k] = sp === 0 ? Infinity : Math.abs(x1 * y2 - y1 * x2) / (sp * sp * sp);
+      vs[k] = curvatureMagnitude(x1, y1, x2, y2);
     }
     return { t: piece.t, v: vs };
   });
+}
+
+/** |κ| = |x′y″ − y′x″| / |c′|³ from the first two derivatives (Infinity where c′ = 0). */
+export function curvatureMagnitude(x1: number, y1: number, x2: number, y2: number): number {
+  const sp = Math.hypot(x1, y1);
+  return sp === 0 ? Infinity : Math.abs(x1 * y2 - y1 * x2) / (sp * sp * sp);
 }
 
 /** The curvature series' slot in the piece cache (after orders 1–3). */
