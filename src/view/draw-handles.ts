@@ -1,6 +1,6 @@
 import type { Vec2 } from "../core/index";
 import type { HandleId } from "../model/state";
-import { arrowGeometry, traceArrowHead, traceArrowShaft, type ArrowGeometry } from "./arrow";
+import { arrowGeometry, drawArrows, type ArrowGeometry } from "./arrow";
 import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
 import { roleColor, type Palette, type Role } from "./palette";
@@ -26,13 +26,7 @@ export interface HandleSprite {
 /** Base handle size (radius of the position circle) in px; hovered/active handles grow 25 %. */
 export const HANDLE_RADIUS = 7;
 
-/** Outline path of a handle shape: circle (p), square (v), upward triangle (a), size r. */
-export function traceHandleShape(ctx: Ctx2D, kind: Role, x: number, y: number, r: number): void {
-  ctx.beginPath();
-  addHandleShape(ctx, kind, x, y, r);
-}
-
-/** Adds a handle's shape as a closed subpath of the current path (so many can share one fill). */
+/** Adds a handle's shape as a closed subpath of the current path (so many can share one fill): circle (p), square (v), upward triangle (a), size r. */
 function addHandleShape(ctx: Ctx2D, kind: Role, x: number, y: number, r: number): void {
   if (kind === "p") {
     ctx.moveTo(x + r, y);
@@ -92,7 +86,8 @@ function drawOne(ctx: Ctx2D, s: HandleSprite, palette: Palette): void {
     ctx.fill();
   }
   ctx.globalAlpha = s.locked ? 0.45 : 1;
-  traceHandleShape(ctx, s.kind, x, y, r);
+  ctx.beginPath();
+  addHandleShape(ctx, s.kind, x, y, r);
   fillAndOutline(ctx, color, palette);
   ctx.restore();
   if (s.focused) {
@@ -162,16 +157,7 @@ export function drawHandles(ctx: Ctx2D, sprites: readonly HandleSprite[], palett
       if (arrows.length === 0) continue;
       ctx.save();
       ctx.globalAlpha = locked ? 0.45 : 1;
-      ctx.strokeStyle = ctx.fillStyle = roleColor(palette, kind);
-      ctx.lineWidth = 2;
-      ctx.lineCap = "round";
-      ctx.setLineDash([]);
-      ctx.beginPath();
-      for (const g of arrows) traceArrowShaft(ctx, g);
-      ctx.stroke();
-      ctx.beginPath();
-      for (const g of arrows) traceArrowHead(ctx, g);
-      ctx.fill();
+      drawArrows(ctx, arrows, roleColor(palette, kind), 2);
       ctx.restore();
     }
   }

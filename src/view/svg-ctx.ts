@@ -37,6 +37,13 @@ const initialState = (): DrawState => ({
   clip: null,
 });
 
+/** The checks a canvas makes before it takes a drawing-state value (a rejected value is ignored); the others take any value. */
+const CHECKS: Partial<Record<keyof DrawState, (v: number) => boolean>> = {
+  lineWidth: (v) => v > 0 && Number.isFinite(v),
+  globalAlpha: (v) => v >= 0 && v <= 1,
+  lineDashOffset: Number.isFinite,
+};
+
 const TAU = 2 * Math.PI;
 const ANCHOR: Partial<Record<CanvasTextAlign, string>> = { center: "middle", right: "end", end: "end" };
 const BASELINE: Partial<Record<CanvasTextBaseline, string>> = {
@@ -56,7 +63,7 @@ const finite = (...xs: number[]): boolean => xs.every(Number.isFinite);
  * clip a <clipPath> that later elements reference (nested clips intersect). Styles, dashes and
  * globalAlpha become attributes; colours must be strings. Every number goes through svgNumber
  * (finite, ±1e7, 2 decimals), every text through escapeXml; calls with non-finite arguments are
- * ignored as a canvas ignores them. measureText is approximate (0.6 em per character);
+ * ignored as a canvas ignores them. measureText gives only a width, approximate (0.6 em a character);
  * drawImage draws nothing (draw the backdrop itself instead).
  */
 export class SvgCtx implements Ctx2D {
@@ -66,38 +73,45 @@ export class SvgCtx implements Ctx2D {
   private readonly stack: DrawState[] = [];
   private readonly body: string[] = [];
   private d: string[] = [];
-  /** Whether the path has anything a fill or stroke shows (not just moveTo). */
+  /** Whether the path has anything a fill or stroke shows (not just moveTo); it has a current point when `d` isn't empty. */
   private inked = false;
-  private hasPoint = false;
   private cx = 0;
   private cy = 0;
   private sx = 0;
   private sy = 0;
   private clips = 0;
 
-  get strokeStyle(): Paint { return this.s.strokeStyle; }
-  set strokeStyle(v: Paint) { this.s.strokeStyle = v; }
-  get fillStyle(): Paint { return this.s.fillStyle; }
-  set fillStyle(v: Paint) { this.s.fillStyle = v; }
-  get lineWidth(): number { return this.s.lineWidth; }
-  set lineWidth(v: number) { if (v > 0 && Number.isFinite(v)) this.s.lineWidth = v; }
-  get lineCap(): CanvasLineCap { return this.s.lineCap; }
-  set lineCap(v: CanvasLineCap) { this.s.lineCap = v; }
-  get lineJoin(): CanvasLineJoin { return this.s.lineJoin; }
-  set lineJoin(v: CanvasLineJoin) { this.s.lineJoin = v; }
-  get font(): string { return this.s.font; }
-  set font(v: string) { this.s.font = v; }
-  get textAlign(): CanvasTextAlign { return this.s.textAlign; }
-  set textAlign(v: CanvasTextAlign) { this.s.textAlign = v; }
-  get textBaseline(): CanvasTextBaseline { return this.s.textBaseline; }
-  set textBaseline(v: CanvasTextBaseline) { this.s.textBaseline = v; }
-  get globalAlpha(): number { return this.s.globalAlpha; }
-  set globalAlpha(v: number) { if (v >= 0 && v <= 1) this.s.globalAlpha = v; }
-  get lineDashOffset(): number { return this.s.lineDashOffset; }
-  set lineDashOffset(v: number) { if (Number.isFinite(v)) this.s.lineDashOffset = v; }
+  // The drawing state's properties (all of DrawState but the dash and clip, which have methods),
+  // read and written through `s`; see CHECKS.
+  declare strokeStyle: Paint;
+  declare fillStyle: Paint;
+  declare lineWidth: number;
+  declare lineCap: CanvasLineCap;
+  declare lineJoin: CanvasLineJoin;
+  declare font: string;
+  declare textAlign: CanvasTextAlign;
+  declare textBaseline: CanvasTextBaseline;
+  declare globalAlpha: number;
+  declare lineDashOffset: number;
+
+  static {
+    for (const name of Object.keys(initialState()) as (keyof DrawState)[]) {
+      if (name === "dash" || name === "clip") continue;
+      const ok = CHECKS[name];
+      Object.defineProperty(SvgCtx.prototype, name, {
+        get(this: SvgCtx) {
+          return this.s[name];
+        },
+        set(this: SvgCtx, v: never) {
+          if (!ok || ok(v)) (this.s as unknown as Record<string, unknown>)[name] = v;
+        },
+      });
+    }
+  }
 
   save(): void {
-    this.stack.push({ ...this.s, dash: [...this.s.dash] });
+    // A shallow copy: setLineDash replaces the dash array, never changes it in place.
+    this.stack.push({ ...this.s });
   }
 
   restore(): void {
@@ -113,20 +127,18 @@ export class SvgCtx implements Ctx2D {
   beginPath(): void {
     this.d = [];
     this.inked = false;
-    this.hasPoint = false;
   }
 
   moveTo(x: number, y: number): void {
     if (!finite(x, y)) return;
     this.d.push(`M${n(x)} ${n(y)}`);
-    this.hasPoint = true;
     this.cx = this.sx = x;
     this.cy = this.sy = y;
   }
 
   lineTo(x: number, y: number): void {
     if (!finite(x, y)) return;
-    if (!this.hasPoint) return this.moveTo(x, y);
+    if (this.d.length === 0) return this.moveTo(x, y);
     this.d.push(`L${n(x)} ${n(y)}`);
     this.inked = true;
     this.cx = x;
@@ -134,7 +146,7 @@ export class SvgCtx implements Ctx2D {
   }
 
   closePath(): void {
-    if (!this.hasPoint) return;
+    if (this.d.length === 0) return;
     this.d.push("Z");
     this.cx = this.sx;
     this.cy = this.sy;
@@ -144,7 +156,6 @@ export class SvgCtx implements Ctx2D {
     if (!finite(x, y, w, h)) return;
     this.d.push(`M${n(x)} ${n(y)}L${n(x + w)} ${n(y)}L${n(x + w)} ${n(y + h)}L${n(x)} ${n(y + h)}Z`);
     this.inked = true;
-    this.hasPoint = true;
     this.cx = this.sx = x;
     this.cy = this.sy = y;
   }
@@ -152,12 +163,13 @@ export class SvgCtx implements Ctx2D {
   /** Canvas arc semantics: a line from the current point to the start, then clockwise (or anticlockwise) from a0 to a1; a sweep ≥ 2π is a full circle. */
   arc(x: number, y: number, r: number, a0: number, a1: number, anticlockwise = false): void {
     if (!finite(x, y, r, a0, a1) || r < 0) return;
-    let sweep = a1 - a0;
-    if (!anticlockwise) sweep = sweep >= TAU ? TAU : ((sweep % TAU) + TAU) % TAU;
-    else sweep = -sweep >= TAU ? -TAU : -((((-sweep) % TAU) + TAU) % TAU);
+    // The sweep in the arc's own direction, reduced into [0, 2π) unless it is a full turn or more.
+    const dir = anticlockwise ? -1 : 1;
+    const turn = dir * (a1 - a0);
+    const sweep = dir * (turn >= TAU ? TAU : ((turn % TAU) + TAU) % TAU);
     const at = (a: number): [number, number] => [x + r * Math.cos(a), y + r * Math.sin(a)];
     const [bx, by] = at(a0);
-    if (!this.hasPoint) this.moveTo(bx, by);
+    if (this.d.length === 0) this.moveTo(bx, by);
     else if (Math.abs(bx - this.cx) + Math.abs(by - this.cy) > 1e-9) this.lineTo(bx, by);
     if (sweep === 0 || r === 0) return;
     const flag = sweep > 0 ? 1 : 0;
@@ -188,9 +200,8 @@ export class SvgCtx implements Ctx2D {
 
   fillRect(x: number, y: number, w: number, h: number): void {
     if (!finite(x, y, w, h) || w === 0 || h === 0) return;
-    const [x0, w0] = w < 0 ? [x + w, -w] : [x, w];
-    const [y0, h0] = h < 0 ? [y + h, -h] : [y, h];
-    this.body.push(`<rect x="${n(x0)}" y="${n(y0)}" width="${n(w0)}" height="${n(h0)}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
+    // A negative width or height extends the rectangle left or up, as on a canvas.
+    this.body.push(`<rect x="${n(Math.min(x, x + w))}" y="${n(Math.min(y, y + h))}" width="${n(Math.abs(w))}" height="${n(Math.abs(h))}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
   }
 
   fillText(text: string, x: number, y: number): void {
@@ -201,23 +212,9 @@ export class SvgCtx implements Ctx2D {
     this.text(text, x, y, ` fill="none"${this.strokeAttributes()}`);
   }
 
+  /** Only the width (the one metric the view reads), approximate: see the class doc. */
   measureText(text: string): TextMetrics {
-    const width = approximateTextWidth(String(text), parseFont(this.s.font));
-    const size = parseFont(this.s.font).size;
-    return {
-      width,
-      actualBoundingBoxLeft: 0,
-      actualBoundingBoxRight: width,
-      actualBoundingBoxAscent: 0.8 * size,
-      actualBoundingBoxDescent: 0.2 * size,
-      fontBoundingBoxAscent: 0.9 * size,
-      fontBoundingBoxDescent: 0.25 * size,
-      emHeightAscent: 0.8 * size,
-      emHeightDescent: 0.2 * size,
-      alphabeticBaseline: 0,
-      hangingBaseline: 0.8 * size,
-      ideographicBaseline: -0.2 * size,
-    } as TextMetrics;
+    return { width: approximateTextWidth(String(text), parseFont(this.s.font)) } as TextMetrics;
   }
 
   /** Clips later drawing to the current path (within this save level), intersected with any clip in effect. */
@@ -257,7 +254,7 @@ export class SvgCtx implements Ctx2D {
     let out = ` stroke="${this.paint(s.strokeStyle)}" stroke-width="${n(s.lineWidth)}"`;
     if (s.lineCap !== "butt") out += ` stroke-linecap="${s.lineCap}"`;
     out += s.lineJoin !== "miter" ? ` stroke-linejoin="${s.lineJoin}"` : ' stroke-miterlimit="10"';
-    if (s.dash.length > 0 && s.dash.some((x) => x > 0)) {
+    if (s.dash.some((x) => x > 0)) {
       out += ` stroke-dasharray="${s.dash.map(n).join(" ")}"`;
       if (s.lineDashOffset !== 0) out += ` stroke-dashoffset="${n(s.lineDashOffset)}"`;
     }
