@@ -40,7 +40,7 @@ export class StillLayer {
    * The picture equals renderScene(ctx, scene) up to anti-aliasing at redrawn edges.
    */
   draw(ctx: CanvasRenderingContext2D, scene: Scene, knot: number | null | undefined): boolean {
-    if (knot === undefined || scene.showLegend || (scene.overlays?.length ?? 0) > 0) return false;
+    if (knot === undefined || (scene.overlays?.length ?? 0) > 0) return false;
     const pieces = scenePieces(scene);
     const vp = scene.viewport;
     let still: HTMLCanvasElement | null;
@@ -72,7 +72,7 @@ export class StillLayer {
    * without a pressed knot don't use it.
    */
   prepare(scene: Scene, knot: number): void {
-    if (scene.showLegend || (scene.overlays?.length ?? 0) > 0) return;
+    if ((scene.overlays?.length ?? 0) > 0) return;
     if (!this.ensure(scene, liveParts(knot, scenePieces(scene).quintic.length))) return;
     this.preparedKnot = knot;
     if (!this.warmed) {

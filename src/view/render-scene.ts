@@ -22,12 +22,6 @@ export interface Scene {
   /** Piecewise mode: mark the interior knots on the curve. */
   piecewise: boolean;
   /**
-   * Not drawn: the canvas has no legend (the key to it is the DOM legend, element/legend.ts).
-   * Kept only because still-layer.ts still reads it; remove the two together.
-   * @deprecated
-   */
-  showLegend?: boolean;
-  /**
    * A pre-rendered background + grid for this viewport and palette (a static layer, redrawn
    * only when the view, size or theme changes); drawn with drawImage instead of drawGrid.
    */

@@ -60,7 +60,6 @@ function sceneOf(knots: Knot[], view: { xmin: number; xmax: number; ymin: number
     ).sprites,
     cursorT: spline.start + opts.u * (spline.end - spline.start),
     piecewise: knots.length > 2,
-    showLegend: true,
     cursorVectors: true,
   };
 }
