@@ -3,7 +3,8 @@
  * the lesson page (nine applets, those far below the fold waiting until the reader nears them)
  * against the applet page, loaded in a rotated order in fresh browser contexts from the same
  * server. An applet's frame is the `qh:first-frame` mark (the element's own, else the probe's
- * after the first counted draw); every applet marks its own first frame.
+ * after the first counted draw); every applet marks its own first frame. Both pages are loaded
+ * again with every script blocked: their own HTML's paint, the floor under the lesson's ratio.
  */
 import { newPage } from "./browser.mjs";
 import { fmt, median, printTable, verdict } from "./harness.mjs";
