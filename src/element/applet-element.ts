@@ -233,6 +233,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     }
     this.renderer.settleIfDue();
     this.scheduler.flush();
+    this.panels.updateClosed();
     return this.scheduler.frames;
   }
 

@@ -85,6 +85,8 @@ export class SidePanels {
   private readonly offScreen = new Set<Element>();
   private readonly stale = new Set<Element>();
   private observer: IntersectionObserver | null = null;
+  /** Between connect() (the applet started) and disconnect(). */
+  private connected = false;
   /** When the readouts were last brought up to date during a gesture (performance.now() ms). */
   private lastLive = -Infinity;
   private catchUp: ReturnType<typeof setTimeout> | null = null;
@@ -111,6 +113,7 @@ export class SidePanels {
 
 
   connect(): void {
+    this.connected = true;
     this.basis.connect();
     this.motion.connect();
     if (typeof IntersectionObserver === "undefined" || this.observer) return;
@@ -127,6 +130,7 @@ export class SidePanels {
   }
 
   disconnect(): void {
+    this.connected = false;
     this.basis.disconnect();
     this.motion.disconnect();
     if (this.catchUp !== null) clearTimeout(this.catchUp);
@@ -231,19 +235,32 @@ export class SidePanels {
     return !(panel === this.exercises && this.exercises.built) && panel.root.closest("details")?.open === false;
   }
 
-  /** A section opened: its waiting readouts catch up at once. */
+  /**
+   * A section opened: its waiting readouts catch up at once — once the applet has drawn its first
+   * frame (a section restored open by prepare() waits for the start and that frame, as before).
+   */
   private opened(section: HTMLDetailsElement): void {
-    if (!section.open) return;
+    if (!section.open || !this.started || !this.connected) return;
+    this.updateWaiting((p) => section.contains(p.root));
+  }
+
+  /** Updates the waiting panels that `which` picks, now. */
+  private updateWaiting(which: (panel: { root: HTMLElement }) => boolean): void {
     for (const panel of this.deferrable()) {
-      if (!this.stale.has(panel.root) || !section.contains(panel.root)) continue;
+      if (!this.stale.has(panel.root) || !which(panel)) continue;
       this.stale.delete(panel.root);
       panel.update();
     }
   }
 
-  /** Whether some readout is waiting (scrolled out of view during a gesture, or below the fold after the first frame). */
+  /** For flush(): the panels in closed sections brought up to date too (no frame needed: text only). */
+  updateClosed(): void {
+    this.updateWaiting((p) => this.shut(p));
+  }
+
+  /** Whether some readout waits for a frame (scrolled out of view during a gesture, or below the fold after the first frame); closed sections' don't count (see updateClosed). */
   get behind(): boolean {
-    return this.stale.size > 0;
+    return this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
   }
 
   /** Makes the next update bring every readout up to date (for flush()). */
