@@ -20,7 +20,19 @@ export function styleSheet(): CSSStyleSheet {
   return sheet;
 }
 
-/** defaultState(), computed once per page (its fitted view costs a bounds search). */
+/**
+ * defaultState(), computed once per page (its fitted view costs a bounds search) and deeply
+ * frozen: every applet on the page starts from this one object, so a write into it would be a
+ * bug that leaks between applets — frozen, it throws where it happens instead.
+ */
 export function initialState(): AppState {
-  return (initial ??= defaultState());
+  return (initial ??= deepFreeze(defaultState()));
+}
+
+function deepFreeze<T>(value: T): T {
+  if (value && typeof value === "object" && !Object.isFrozen(value)) {
+    Object.freeze(value);
+    for (const v of Object.values(value)) deepFreeze(v);
+  }
+  return value;
 }
