@@ -128,6 +128,11 @@ describe("class 3: the six-point interpolant", () => {
 });
 
 describe("class 4: finite input, finite output (or RangeError)", () => {
+  it("uniformTimes with count 2 over a span that overflows gives just the two ends (was NaN first)", () => {
+    expect(Array.from(uniformTimes(-MAX, MAX, 2))).toEqual([-MAX, MAX]);
+    expect(Array.from(uniformTimes(MAX, -0.75 * MAX, 2))).toEqual([MAX, -0.75 * MAX]);
+  });
+
   it("uniformTimes over the whole double range: −MAX, −MAX/2, 0, MAX/2, MAX", () => {
     expect(Array.from(uniformTimes(-MAX, MAX, 5))).toEqual([-MAX, -MAX / 2, 0, MAX / 2, MAX]);
   });
