@@ -111,7 +111,6 @@ export class SidePanels {
     this.started = false; // the first frame still leaves the costly panels below the fold to the next
   }
 
-
   connect(): void {
     this.connected = true;
     this.basis.connect();
