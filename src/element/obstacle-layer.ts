@@ -100,8 +100,11 @@ export class ObstacleLayer {
    */
   removeAt(i: number, refocus = true): void {
     const s = this.host.state();
-    if (!s.obstacles[i]) this.sel.selectedObstacle = null; // a stale selection (the obstacle went by Undo) is dropped
-    if (!s.obstacles[i] || this.host.readonly()) return;
+    if (!s.obstacles[i]) {
+      this.sel.selectedObstacle = null; // a stale selection (the obstacle went by Undo) is dropped
+      return;
+    }
+    if (this.host.readonly()) return;
     this.sel.selectedObstacle = null;
     this.host.commit(removeObstacle(s, i), "change");
     this.host.say(`Obstacle ${i + 1} removed`);
