@@ -17,6 +17,13 @@ export interface SelfCrossing {
   point: Vec2;
 }
 
+/**
+ * The rounding margin of `selfIntersection`, as a fraction of the polyline's largest coordinate:
+ * sides decided by less are rounding noise (2⁻⁴⁰ ≈ 9.1e-13, about 4000 units in the last place,
+ * room for the error of evaluating the samples).
+ */
+export const CROSSING_MARGIN = 2 ** -40;
+
 /** Sample times: per segment τ = j / n (j = 0..n − 1), then `end`; knots exactly. */
 export function sampleTimes(curve: PiecewiseCurve, samplesPerSegment: number): Float64Array {
   if (!Number.isInteger(samplesPerSegment) || samplesPerSegment < 1 || samplesPerSegment > 1e6) {
@@ -33,16 +40,24 @@ export function sampleTimes(curve: PiecewiseCurve, samplesPerSegment: number): F
 }
 
 /**
- * The crossing of the curve with itself with the smallest t0, or null. The curve is sampled at `samplesPerSegment`
- * (default 128) equal τ steps per segment; two non-adjacent pieces of that polyline that cross
- * properly (strictly opposite sides both ways) are a crossing, and so is the polyline passing
- * through one of its own vertices from one side to the other (see `vertexCrossing`; e.g. a
- * figure-8 crossing exactly at a knot). Touching, collinear overlap and pieces sharing an end
- * do not count, so a cusp, a curve retracing a straight line, or a closed curve meeting its
- * start is not a crossing. A loop smaller than about one sampling step can be
- * missed; times are those of the polyline crossing (error ~ the square of the step). Pairs are
- * found with a uniform grid over the bounding box (about one piece per cell), so typically O(n).
- * Any finite chain (the polyline is scaled by a power of two before the orientation tests).
+ * The crossing of the curve with itself with the smallest t0, or null.
+ *
+ * What counts: the curve *crosses* itself, from one side to the other, by more than rounding.
+ * The curve is sampled at `samplesPerSegment` (default 128) equal τ steps per segment (knots
+ * exactly), and every side is decided in coordinates scaled to the polyline's largest |x| or
+ * |y|, M (a power of two, so the answer is the same for the curve scaled by any power of two):
+ * - two non-adjacent pieces cross when each one's ends lie on strictly opposite sides of the
+ *   other's line, every end farther from that line than δ = `CROSSING_MARGIN` · M;
+ * - the polyline passing through one of its own vertices (within δ) counts when the vertex's
+ *   neighbours lie on opposite sides by more than δ (see `vertexCrossing`; e.g. a figure-8
+ *   crossing exactly at a knot).
+ * Hence not crossings: a curve that runs back along itself (retracing a line or an arc: its two
+ * passes are within rounding of each other), one that touches itself at a point (a tangency,
+ * or an end lying on the curve), a closed curve meeting its start, a cusp, and a degenerate
+ * curve (every sample within δ of one point). A loop smaller than about one sampling step can
+ * be missed; times are those of the polyline crossing (error ~ the square of the step). Pairs
+ * are found with a uniform grid over the bounding box (about one piece per cell), so
+ * typically O(n). Any finite chain.
  */
 export function selfIntersection(curve: PiecewiseCurve, samplesPerSegment = 128): SelfCrossing | null {
   const ts = sampleTimes(curve, samplesPerSegment);
@@ -51,7 +66,12 @@ export function selfIntersection(curve: PiecewiseCurve, samplesPerSegment = 128)
   // scale the polyline to coordinates below 2 (exact: a power of two), so that the orientation
   // products neither overflow nor underflow; the crossing point is scaled back
   const e = maxExponent(pts, 0, 2 * n);
-  for (let k = 0; k < 2 * n; k++) pts[k] = ldexp(pts[k], -e);
+  let m = 0;
+  for (let k = 0; k < 2 * n; k++) {
+    pts[k] = ldexp(pts[k], -e);
+    m = Math.max(m, Math.abs(pts[k]));
+  }
+  const delta = CROSSING_MARGIN * m;
   let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
   for (let k = 0; k < n; k++) {
     xmin = Math.min(xmin, pts[2 * k]); xmax = Math.max(xmax, pts[2 * k]);
@@ -64,8 +84,9 @@ export function selfIntersection(curve: PiecewiseCurve, samplesPerSegment = 128)
   const grid = new Map<number, number[]>();
   for (let k = 0; k < pieces; k++) {
     const ax = pts[2 * k], ay = pts[2 * k + 1], bx = pts[2 * k + 2], by = pts[2 * k + 3];
-    const i0 = cell(Math.min(ax, bx), xmin, cw), i1 = cell(Math.max(ax, bx), xmin, cw);
-    const j0 = cell(Math.min(ay, by), ymin, ch), j1 = cell(Math.max(ay, by), ymin, ch);
+    // the piece's box grown by δ, so that a vertex within δ of it finds it in the vertex's cell
+    const i0 = cell(Math.min(ax, bx) - delta, xmin, cw), i1 = cell(Math.max(ax, bx) + delta, xmin, cw);
+    const j0 = cell(Math.min(ay, by) - delta, ymin, ch), j1 = cell(Math.max(ay, by) + delta, ymin, ch);
     for (let i = i0; i <= i1; i++) {
       for (let j = j0; j <= j1; j++) {
         const key = i * g + j;
@@ -86,10 +107,13 @@ export function selfIntersection(curve: PiecewiseCurve, samplesPerSegment = 128)
         if (best !== null && k >= best.t0Index) continue;
         const ax = pts[2 * k], ay = pts[2 * k + 1], bx = pts[2 * k + 2], by = pts[2 * k + 3];
         const cx = pts[2 * m], cy = pts[2 * m + 1], dx = pts[2 * m + 2], dy = pts[2 * m + 3];
+        // orient(a, b, c) = |ab| · (signed distance of c from line ab)
         const o1 = orient(ax, ay, bx, by, cx, cy), o2 = orient(ax, ay, bx, by, dx, dy);
         if (!(o1 * o2 < 0)) continue;
         const o3 = orient(cx, cy, dx, dy, ax, ay), o4 = orient(cx, cy, dx, dy, bx, by);
         if (!(o3 * o4 < 0)) continue;
+        const ab = delta * Math.hypot(bx - ax, by - ay), cd = delta * Math.hypot(dx - cx, dy - cy);
+        if (!(Math.abs(o1) > ab && Math.abs(o2) > ab && Math.abs(o3) > cd && Math.abs(o4) > cd)) continue;
         const s = o3 / (o3 - o4); // along k
         const r = o1 / (o1 - o2); // along m
         const found = {
@@ -103,7 +127,7 @@ export function selfIntersection(curve: PiecewiseCurve, samplesPerSegment = 128)
     }
   }
   const lookup = (x: number, y: number): readonly number[] => grid.get(cell(x, xmin, cw) * g + cell(y, ymin, ch)) ?? [];
-  const atVertex = vertexCrossing(pts, n, ts, lookup);
+  const atVertex = vertexCrossing(pts, n, ts, lookup, delta);
   if (atVertex !== null && (best === null || atVertex.t0 < best.t0 || (atVertex.t0 === best.t0 && atVertex.t1 < best.t1))) {
     return { t0: atVertex.t0, t1: atVertex.t1, point: [ldexp(atVertex.x, e), ldexp(atVertex.y, e)] };
   }

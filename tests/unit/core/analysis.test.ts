@@ -1,5 +1,6 @@
 // Curve analyses (src/core/analysis.ts) against closed forms and brute-force dense sampling.
 import fc from "fast-check";
+import { propertyTimeout, runs } from "../runs";
 import { describe, expect, test, vi } from "vitest";
 import {
   QuinticSpline,
@@ -18,7 +19,7 @@ import {
 } from "../../../src/core/index";
 import { knotsArb } from "./helpers";
 
-vi.setConfig({ testTimeout: 60_000 });
+vi.setConfig({ testTimeout: propertyTimeout(60_000) });
 
 const k = (t: number, p: Vec2, v: Vec2, a: Vec2): Knot => ({ t, p, v, a });
 /** c(t) = (t², 0) on [0, 1]: speed 2t, acceleration 2 (the quintic reproduces the quadratic exactly). */
@@ -116,7 +117,7 @@ describe("limitViolations", () => {
           }
         }
       }),
-      { numRuns: 40 },
+      runs(40),
     );
   });
 
@@ -186,7 +187,7 @@ describe("obstacleHits", () => {
           }
         },
       ),
-      { numRuns: 80 },
+      runs(80),
     );
   });
 
@@ -220,7 +221,7 @@ describe("closestPoint, chordDeviation, interiorMinSpeed", () => {
         }
       }),
       {
-        numRuns: 80,
+        ...runs(80),
         examples: [[[{ t: 0, p: [7.350197083695674, 0], v: [0, 0], a: [0, 0] }, { t: 0.1, p: [-4.766822891966172e-8, 0], v: [0, 0], a: [0, 0] }], [0, 0]]],
       },
     );
@@ -283,40 +284,176 @@ describe("selfIntersection", () => {
     for (const c of [line, cusp, s, closed]) expect(selfIntersects(c)).toBe(false);
   });
 
-  test("property: same answer as an O(n²) brute-force test on the same polyline", () => {
+  // The oracle: the definition in selfIntersection's doc, brute force over every pair, written
+  // apart from the code under test. Sides within a factor 4 of the margin δ either way are
+  // "rounding decides": such polylines are skipped unless a clear crossing exists elsewhere.
+  type Verdict = "crosses" | "no crossing" | "rounding decides";
+  function bruteCrossing(s: QuinticSpline, n: number): Verdict {
+    const raw = Array.from(sampleTimes(s, n), (t) => s.point(t));
+    const big = Math.max(...raw.map((p) => Math.max(Math.abs(p[0]), Math.abs(p[1]))));
+    if (big === 0) return "no crossing";
+    // scaled by a power of two to coordinates ~1: tiny or huge curves are judged by their shape
+    const e = Math.floor(Math.log2(big)), e1 = Math.trunc(e / 2);
+    const pts = raw.map((p): Vec2 => [p[0] * 2 ** -e1 * 2 ** -(e - e1), p[1] * 2 ** -e1 * 2 ** -(e - e1)]);
+    const m = Math.max(...pts.map((p) => Math.max(Math.abs(p[0]), Math.abs(p[1]))));
+    const delta = 2 ** -40 * m, lo = delta / 4, hi = delta * 4;
+    const sub = (a: Vec2, b: Vec2): Vec2 => [a[0] - b[0], a[1] - b[1]];
+    const len = (a: Vec2): number => Math.hypot(a[0], a[1]);
+    /** Signed distance of c from the line through a and b. */
+    const side = (a: Vec2, b: Vec2, c: Vec2): number => {
+      const u = sub(b, a), w = sub(c, a);
+      return (u[0] * w[1] - u[1] * w[0]) / len(u);
+    };
+    /** Distance of c from the segment ab. */
+    const toSegment = (a: Vec2, b: Vec2, c: Vec2): number => {
+      const u = sub(b, a), w = sub(c, a), uu = u[0] * u[0] + u[1] * u[1];
+      const f = uu > 0 ? Math.min(1, Math.max(0, (u[0] * w[0] + u[1] * w[1]) / uu)) : 0;
+      return len(sub(c, [a[0] + f * u[0], a[1] + f * u[1]]));
+    };
+    let crosses = false, unsure = false;
+    const last = pts.length - 1;
+    for (let i = 0; i < last; i++) {
+      for (let j = i + 2; j < last; j++) {
+        const [a, b, c, d] = [pts[i], pts[i + 1], pts[j], pts[j + 1]];
+        if (len(sub(b, a)) <= hi || len(sub(d, c)) <= hi) {
+          // a piece about as short as the margin: a contact is decided by rounding
+          if (Math.min(toSegment(a, b, c), toSegment(a, b, d), toSegment(c, d, a), toSegment(c, d, b)) <= hi) unsure = true;
+          continue;
+        }
+        const ds = [side(a, b, c), side(a, b, d), side(c, d, a), side(c, d, b)];
+        const opposite = ds[0] * ds[1] < 0 && ds[2] * ds[3] < 0;
+        if (opposite && ds.every((x) => Math.abs(x) > hi)) crosses = true;
+        else if (opposite && ds.some((x) => Math.abs(x) > lo)) unsure = true; // a crossing by a margin within 4× of δ
+        // an end of one piece touching the other (within the margin band or closer): the polyline
+        // passes through its own vertex, touches, or retraces; only a vertex passage clearly from
+        // one side to the other, with both pieces' other ends well clear, is a crossing
+        for (const [p, q, r, vp] of [[c, a, b, j], [d, a, b, j + 1], [a, c, d, i], [b, c, d, i + 1]] as const) {
+          if (toSegment(q, r, p) > hi) continue;
+          const inside = toSegment(q, r, p) <= lo && Math.min(len(sub(p, q)), len(sub(p, r))) > hi;
+          const s1 = vp > 0 && vp < last ? side(q, r, pts[vp - 1]) : 0, s2 = vp > 0 && vp < last ? side(q, r, pts[vp + 1]) : 0;
+          if (inside && Math.abs(s1) > hi && Math.abs(s2) > hi) {
+            if (s1 * s2 < 0) crosses = true; // through the other piece from one side to the other
+          } else {
+            unsure = true;
+          }
+        }
+      }
+    }
+    return crosses ? "crosses" : unsure ? "rounding decides" : "no crossing";
+  }
+
+  test("property: same answer as an O(n²) brute-force test of its definition on the same polyline", () => {
+    let judged = 0;
     fc.assert(
       fc.property(knotsArb(4), (ks) => {
         const s = new QuinticSpline(ks);
-        const n = 12;
-        const ts = sampleTimes(s, n);
-        // crossing is scale invariant: brute force on the polyline scaled by a power of two to
-        // coordinates ~1, so that tiny or huge curves are judged by their shape, not by underflow
-        const raw = Array.from(ts, (t) => s.point(t));
-        const m = Math.max(...raw.map((p) => Math.max(Math.abs(p[0]), Math.abs(p[1]))));
-        const e = m > 0 ? Math.floor(Math.log2(m)) : 0, e1 = Math.trunc(e / 2);
-        const pts = raw.map((p): Vec2 => [p[0] * 2 ** -e1 * 2 ** -(e - e1), p[1] * 2 ** -e1 * 2 ** -(e - e1)]);
-        const o = (a: Vec2, b: Vec2, c: Vec2): number => (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-        // A pair of segments whose boxes meet and with a point (nearly) on the other's line is
-        // judged by rounding alone (e.g. a path that runs back along itself): such polylines
-        // have no answer to compare, so they are skipped unless a clear crossing exists elsewhere.
-        const TOL = 1e-12;
-        const meet = (a: Vec2, b: Vec2, c: Vec2, d: Vec2): boolean =>
-          Math.min(a[0], b[0]) <= Math.max(c[0], d[0]) && Math.min(c[0], d[0]) <= Math.max(a[0], b[0]) &&
-          Math.min(a[1], b[1]) <= Math.max(c[1], d[1]) && Math.min(c[1], d[1]) <= Math.max(a[1], b[1]);
-        let brute = false, ambiguous = false;
-        for (let i = 0; i + 1 < pts.length; i++) {
-          for (let j = i + 2; j + 1 < pts.length; j++) {
-            const [a, b, c, d] = [pts[i], pts[i + 1], pts[j], pts[j + 1]];
-            const os = [o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b)];
-            if (os[0] * os[1] < 0 && os[2] * os[3] < 0 && os.every((x) => Math.abs(x) > TOL)) brute = true;
-            else if (meet(a, b, c, d) && os.some((x) => Math.abs(x) <= TOL)) ambiguous = true;
-          }
-        }
-        if (!brute) fc.pre(!ambiguous);
-        expect(selfIntersects(s, n)).toBe(brute);
+        const verdict = bruteCrossing(s, 12);
+        fc.pre(verdict !== "rounding decides");
+        judged++;
+        expect(selfIntersects(s, 12)).toBe(verdict === "crosses");
       }),
-      { numRuns: 200 },
+      runs(200),
     );
+    // a skip is a polyline with a contact within the margin band: rare in random data
+    expect(judged).toBeGreaterThan(runs(200).numRuns / 2);
+  });
+
+  test("property: the answer and its times are the same for the curve scaled by any power of two", () => {
+    // scaling is exact while every number formed on the way stays a normal double: data of 0 or
+    // ≥ 2^-300 in size, scaled by 2^k, |k| ≤ 600
+    const flush = (u: Vec2): Vec2 => [Math.abs(u[0]) < 2 ** -300 ? 0 : u[0], Math.abs(u[1]) < 2 ** -300 ? 0 : u[1]];
+    const knots = knotsArb(4).map((ks) => ks.map((kn) => ({ t: kn.t, p: flush(kn.p), v: flush(kn.v), a: flush(kn.a) })));
+    fc.assert(
+      fc.property(knots, fc.integer({ min: -600, max: 600 }), (ks, k) => {
+        const scale = (u: Vec2): Vec2 => [u[0] * 2 ** k, u[1] * 2 ** k];
+        const scaled = ks.map((kn) => ({ t: kn.t, p: scale(kn.p), v: scale(kn.v), a: scale(kn.a) }));
+        const a = selfIntersection(new QuinticSpline(ks), 12), b = selfIntersection(new QuinticSpline(scaled), 12);
+        expect(b === null).toBe(a === null);
+        if (a !== null && b !== null) {
+          expect(b.t0).toBe(a.t0);
+          expect(b.t1).toBe(a.t1);
+        }
+      }),
+      runs(100),
+    );
+  });
+
+  test("a curve that runs back along itself does not cross itself: a line out and back, at any scale", () => {
+    const d: Vec2 = [Math.cos(0.5), Math.sin(0.5)]; // a direction whose multiples round
+    for (const f of [1, 2 ** -1000, 2 ** 1000, 1e-200, 1e200, 3.7]) {
+      const p = (x: number): Vec2 => [d[0] * x * f, d[1] * x * f];
+      // one segment out and back (p0 = p1), and a chain out and back with rests at the knots
+      const segment = new QuinticSpline([k(0, p(0), p(3), p(0)), k(1, p(0), p(-3), p(0))]);
+      const chain = new QuinticSpline([k(0, p(0), p(0), p(0)), k(1, p(2), p(0), p(0)), k(1.7, p(0.5), p(0), p(0)), k(2, p(1.5), p(0), p(0))]);
+      expect(selfIntersects(segment)).toBe(false);
+      expect(selfIntersects(chain)).toBe(false);
+    }
+  });
+
+  test("a curve that touches itself at a point does not cross itself; one that passes through does", () => {
+    // a straight run along y = 0, then a hook that comes back down and ends on it at (0, 0)
+    const run = k(-1, [-1, 0], [2, 0], [0, 0]);
+    const ends = new QuinticSpline([run, k(0, [1, 0], [2, 0], [0, 0]), k(1, [0, 0], [0, -3], [0, 0])]);
+    expect(selfIntersects(ends)).toBe(false);
+    // the same hook tangent to the run from above at (0, 0), going on to the left
+    const tangent = new QuinticSpline([run, k(0, [1, 0], [2, 0], [0, 0]), k(1, [0, 0], [-2, 0], [0, 0]), k(2, [-0.5, 1], [-1, 0], [0, 0])]);
+    expect(selfIntersects(tangent)).toBe(false);
+    // the hook going on through the run: a crossing at (0, 0), exactly at a sample of the run
+    const through = new QuinticSpline([run, k(0, [1, 0], [2, 0], [0, 0]), k(1, [0, 0], [0, -3], [0, 0]), k(2, [0, -1], [0, -1], [0, 0])]);
+    const x = selfIntersection(through);
+    expect(x).not.toBeNull();
+    expect(Math.hypot(x!.point[0], x!.point[1])).toBeLessThan(1e-12);
+  });
+
+  test("a degenerate curve (every sample within rounding of one point) does not cross itself", () => {
+    const u = 2 ** -52;
+    const c = new QuinticSpline([k(0, [1, 1], [u, -u], [u, u]), k(1, [1 + u, 1], [-u, u], [u, -u]), k(2, [1, 1 + u], [u, u], [-u, u])]);
+    expect(selfIntersects(c)).toBe(false);
+    expect(selfIntersects(new QuinticSpline([k(0, [0, 0], [0, 0], [0, 0]), k(1, [0, 0], [0, 0], [0, 0])]))).toBe(false);
+  });
+
+  test("a loop crosses itself at any scale: scaled by 2^±1000, 1e±200 and 3.7, shifted by 10", () => {
+    for (const f of [2 ** -1000, 2 ** 1000, 1e-200, 1e200, 3.7]) {
+      const sc = (u: Vec2): Vec2 => [u[0] * f, u[1] * f];
+      const c = new QuinticSpline([k(0, sc([0, 0]), sc([8, 8]), [0, 0]), k(1, sc([1, 0]), sc([8, -8]), [0, 0])]);
+      const x = selfIntersection(c);
+      expect(x).not.toBeNull();
+      expect(x!.point[0] / f).toBeCloseTo(0.5, 3);
+    }
+    const shifted = new QuinticSpline([k(0, [10, 10], [8, 8], [0, 0]), k(1, [11, 10], [8, -8], [0, 0])]);
+    expect(selfIntersects(shifted)).toBe(true);
+  });
+
+  // Every seed that ever failed in CI or a random run, as the counterexample it shrank to.
+  test("seed 338309490: a three-knot chain running back along the line x ≈ 0 at 1e-9 (rounding, not a crossing)", () => {
+    const c = new QuinticSpline([
+      { t: 0, p: [0, 0], v: [0, 0], a: [0, 0] },
+      { t: 1.3610587030490406, p: [7.46717795140223e-60, -1.3330403492745654e-9], v: [0, 0], a: [0, 0] },
+      { t: 1.4610587030490407, p: [3.799128442674263e-62, 0], v: [-1.9528147810335586e-58, 0], a: [0, 0] },
+    ]);
+    expect(selfIntersects(c, 12)).toBe(false);
+    expect(selfIntersects(c)).toBe(false);
+  });
+
+  test("seed -583862812: out to (−1.7e-17, −10) and back to the start along one line (rounding, not a crossing)", () => {
+    const c = new QuinticSpline([
+      { t: 0, p: [0, 0], v: [0, 0], a: [0, 0] },
+      { t: 0.1, p: [0, 0], v: [0, 0], a: [0, 0] },
+      { t: 0.3185527037649454, p: [-1.6917200165035416e-17, -9.999999999999991], v: [0, 0], a: [0, 0] },
+      { t: 0.42918743875152376, p: [0, 0], v: [0, 0], a: [0, 0] },
+    ]);
+    expect(selfIntersects(c, 12)).toBe(false);
+    expect(selfIntersects(c)).toBe(false);
+  });
+
+  test("seed 20261222 (found while the margin was written): down and up through the start along x ≈ 0 at 1e-25, whose closing ray is shorter than the margin", () => {
+    const c = new QuinticSpline([
+      { t: 0, p: [0, 0], v: [0, 0], a: [0, 0] },
+      { t: 0.1, p: [3.7714351552844235e-129, 0], v: [0, 6.878295422967834e-24], a: [0, 0] },
+      { t: 0.2, p: [0, 1.3282089424466637e-102], v: [0, 0], a: [0, 0] },
+      { t: 0.30000000000000004, p: [0, 5e-324], v: [1.4031025901580715e-113, 0], a: [0, -8.044828724407754e-104] },
+    ]);
+    expect(selfIntersects(c, 12)).toBe(false);
   });
 
   test("a 999-segment chain is checked quickly", () => {

@@ -128,7 +128,7 @@ describe("class 3: the six-point interpolant", () => {
 });
 
 describe("class 4: finite input, finite output (or RangeError)", () => {
-  it("uniformTimes with count 2 over a span that overflows gives just the two ends (was NaN first)", () => {
+  it("seed 1929583280 (finite.test): uniformTimes with count 2 over a span that overflows gives just the two ends (was NaN first)", () => {
     expect(Array.from(uniformTimes(-MAX, MAX, 2))).toEqual([-MAX, MAX]);
     expect(Array.from(uniformTimes(MAX, -0.75 * MAX, 2))).toEqual([MAX, -0.75 * MAX]);
   });
