@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
+import { propertyTimeout, runs } from "../runs";
 import { interpolateSixPoints, QuinticSpline, shortestAcceleration, type Knot, type Vec2 } from "../../../src/core/index";
 import { expectClose, expectVecClose, vec } from "./helpers";
 
@@ -163,9 +164,9 @@ describe("Exercise 5: shortestAcceleration", () => {
           expect(lengthWith(which, [best[0] + 0.01 * Math.cos(th), best[1] + 0.01 * Math.sin(th)], b0, b1)).toBeGreaterThanOrEqual(L - 1e-6);
         }
       }),
-      { numRuns: 25 },
+      runs(25),
     );
-  }, 60_000);
+  }, propertyTimeout(60_000));
 
   it("a straight, uniformly traversed segment is already shortest (length 1; no NaN from |c′| = 0 handling)", () => {
     const b0: Knot = { t: 0, p: [0, 0], v: [1, 0], a: [0, 0] };

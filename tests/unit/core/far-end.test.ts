@@ -4,6 +4,7 @@
 // exact Taylor coefficients there.
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
+import { runs } from "../runs";
 import { QuinticSpline, type Knot, type Vec2 } from "../../../src/core/index";
 import { exactDerivative, exactDerivativeDouble, taylorAbout } from "./hermite-exact";
 import { abs, div, fromDouble, mul, q, sub, toDouble } from "./rational";
@@ -54,7 +55,7 @@ describe("interpolation is exact at both ends", () => {
           }
         }
       }),
-      { numRuns: 300 },
+      runs(300),
     );
   });
 });
@@ -115,7 +116,7 @@ describe("the far end is as accurate as the near end", () => {
           }
         }
       }),
-      { numRuns: 100 },
+      runs(100),
     );
   });
 
@@ -133,7 +134,7 @@ describe("the far end is as accurate as the near end", () => {
           });
         }
       }),
-      { numRuns: 100 },
+      runs(100),
     );
   });
 });

@@ -4,6 +4,7 @@
 // range, subnormals included, and chains scaled by 2^±300.
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
+import { propertyTimeout, runs } from "../runs";
 import * as core from "../../../src/core/index";
 import type { Knot, PiecewiseCurve, Vec2 } from "../../../src/core/index";
 
@@ -71,8 +72,8 @@ const covered = new Set<string>();
 function prop<T extends unknown[]>(names: string[], arbs: { [K in keyof T]: fc.Arbitrary<T[K]> }, body: (...args: T) => void, numRuns = 150): void {
   for (const n of names) covered.add(n);
   it(`${names.join(", ")}: finite in → finite out or RangeError`, () => {
-    fc.assert(fc.property(...(arbs as unknown as [fc.Arbitrary<unknown>]), (...args: unknown[]) => body(...(args as T))), { numRuns });
-  }, 60_000);
+    fc.assert(fc.property(...(arbs as unknown as [fc.Arbitrary<unknown>]), (...args: unknown[]) => body(...(args as T))), runs(numRuns));
+  }, propertyTimeout(60_000));
 }
 
 const build = (Kind: "QuinticSpline" | "CubicHermiteSpline", ks: Knot[]): PiecewiseCurve | undefined =>

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
+import { runs } from "../runs";
 import { gaussLegendre, polynomialRoots, QuinticSpline, type Knot, type Vec2 } from "../../../src/core/index";
 import { dataScale, expectClose, knotsArb } from "./helpers";
 
@@ -127,7 +128,7 @@ describe("arcLength: closed forms (relative error ≤ 1e-9 claimed, tested at 1e
         // floor for near-degenerate random data (lengths ~1e-14): rounding of the chord sum
         expectClose(L, P, 1e-6 * L + 1e-12 * dataScale(ks));
       }),
-      { numRuns: 40 },
+      runs(40),
     );
   });
 
@@ -206,7 +207,7 @@ describe("bounds", () => {
         expect(ymin - b.ymin).toBeLessThanOrEqual(slack);
         expect(b.ymax - ymax).toBeLessThanOrEqual(slack);
       }),
-      { numRuns: 50 },
+      runs(50),
     );
   });
 

@@ -1,5 +1,6 @@
 // Playback timing, motion profile, curvature comb and figure 7 (src/core/motion.ts).
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test } from "vitest";
 import {
   QuinticSpline,
@@ -96,7 +97,7 @@ describe("motionProfile", () => {
           if (m.speed[i] > 1e-6 && Number.isFinite(kappa) && Math.abs(kappa) < 1e6) rel(m.curvature[i], kappa);
         });
       }),
-      { numRuns: 50 },
+      runs(50),
     );
   });
 });
@@ -145,7 +146,7 @@ describe("curvatureComb", () => {
         const c = curvatureComb(new QuinticSpline(ks), 12, scale, 1e6);
         for (const x of c) expect(Number.isFinite(x)).toBe(true);
       }),
-      { numRuns: 100 },
+      runs(100),
     );
   });
 

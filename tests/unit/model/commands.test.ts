@@ -1,4 +1,5 @@
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test, vi } from "vitest";
 import * as cmd from "../../../src/model/commands";
 import { handleIds } from "../../../src/model/handles";
@@ -43,7 +44,7 @@ describe("commands", () => {
           s = deepFreeze(next);
         }
       }),
-      { numRuns: 100 },
+      runs(100),
     );
   });
 });

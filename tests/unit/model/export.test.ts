@@ -1,5 +1,6 @@
 // exportJson / importJson (src/model/export-json.ts) and exportSvg (src/view/export-svg.ts).
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
@@ -28,7 +29,7 @@ describe("exportJson / importJson", () => {
         const r = importJson(exportJson(s));
         expect(r).toEqual({ ok: true, value: s });
       }),
-      { numRuns: 100 },
+      runs(100),
     );
   });
 
@@ -73,7 +74,7 @@ describe("exportJson / importJson", () => {
           expect(e.offset).toBeLessThanOrEqual(text.length);
         }
       }),
-      { numRuns: 2000 },
+      runs(2000),
     );
   });
 

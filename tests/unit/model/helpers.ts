@@ -3,6 +3,7 @@ import { expect } from "vitest";
 import type { Knot, Vec2 } from "../../../src/core/index";
 import { MAX_COORD, MAX_KNOTS, MAX_VIEW } from "../../../src/model/limits";
 import type { AppState } from "../../../src/model/state";
+import { propertyTimeout } from "../runs";
 
 /** Freezes `value` and everything reachable from it, so a mutating command throws in strict mode. */
 export function deepFreeze<T>(value: T): T {
@@ -194,4 +195,4 @@ export function expectClose(a: Vec2, b: Vec2, tol = 1e-9): void {
  * Timeout for files with property tests: a few hundred generated cases take well under a second
  * alone, but several times Vitest's 5 s default on a loaded machine running other suites.
  */
-export const PROPERTY_TIMEOUT = 30_000;
+export const PROPERTY_TIMEOUT = propertyTimeout(30_000);

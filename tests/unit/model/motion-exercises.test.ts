@@ -1,5 +1,6 @@
 // The motion-and-exercises state fields: parsing, defaults and commands.
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test, vi } from "vitest";
 import { QuinticSpline, interpolateSixPoints, type Vec2 } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
@@ -120,7 +121,7 @@ describe("new AppState fields: defaults and parseState", () => {
         if (s.figure7 !== null) expect(copy.figure7!.paths[0]).not.toBe(s.figure7.paths[0]);
         expect(unwrap(parseState(JSON.parse(JSON.stringify(copy))))).toEqual(s);
       }),
-      { numRuns: 100 },
+      runs(100),
     );
   });
 });
@@ -247,7 +248,7 @@ describe("exercise 3: setInterval, scaledData", () => {
           expect(Math.hypot(a[0] - b[0], a[1] - b[1])).toBeLessThan(1e-9 * scale);
         }
       }),
-      { numRuns: 100 },
+      runs(100),
     );
   });
 

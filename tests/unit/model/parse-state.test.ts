@@ -1,4 +1,5 @@
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test, vi } from "vitest";
 import { defaultState } from "../../../src/model/defaults";
 import { encodeHash } from "../../../src/model/hash";
@@ -195,8 +196,8 @@ describe("parseState never throws", () => {
   };
 
   test("on arbitrary values", () => {
-    fc.assert(fc.property(fc.anything({ withNullPrototype: true, withObjectString: true, withSparseArray: true }), check), { numRuns: 500 });
-    fc.assert(fc.property(fc.jsonValue(), check), { numRuns: 500 });
+    fc.assert(fc.property(fc.anything({ withNullPrototype: true, withObjectString: true, withSparseArray: true }), check), runs(500));
+    fc.assert(fc.property(fc.jsonValue(), check), runs(500));
   });
 
   test("accepts every generated valid state unchanged", () => {
@@ -232,7 +233,7 @@ describe("parseState never throws", () => {
       fc.property(stateArb, fc.array(fc.nat(), { minLength: 1, maxLength: 5 }), poison, (s, path, v) => {
         check(mutateAt(JSON.parse(JSON.stringify(s)), path, v));
       }),
-      { numRuns: 500 },
+      runs(500),
     );
   });
 

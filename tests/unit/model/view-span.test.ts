@@ -1,5 +1,6 @@
 // clampView (src/model/view-span.ts) and its use in setView and parseView.
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test } from "vitest";
 import { setView } from "../../../src/model/display-commands";
 import { MAX_VIEW, MIN_DRAWN_SPAN, REL_VIEW_SPAN } from "../../../src/model/limits";
@@ -48,7 +49,7 @@ describe("clampView", () => {
         expect(clamped).toBe(!(isDrawableSpan(v.xmin, v.xmax) && isDrawableSpan(v.ymin, v.ymax)));
         expect(clampView(w)).toEqual({ view: w, clamped: false });
       }),
-      { numRuns: 1000 },
+      runs(1000),
     );
   });
 });

@@ -11,6 +11,7 @@
  * overflow to Infinity, tiny knot spacing).
  */
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test } from "vitest";
 import {
   parseBasisAttr,
@@ -149,8 +150,8 @@ describe("parseNumberInput (the data inputs, and every number in an attribute)",
   };
 
   test("arbitrary and number-like text: a finite number within the bound, or a message naming the field", () => {
-    fc.assert(fc.property(anyString, (s) => void check(s)), { numRuns: 1000 });
-    fc.assert(fc.property(numberToken, fc.constantFrom(1, 1e3, MAX_COORD, Number.MAX_VALUE, Infinity), (s, bound) => void check(s, bound)), { numRuns: 1000 });
+    fc.assert(fc.property(anyString, (s) => void check(s)), runs(1000));
+    fc.assert(fc.property(numberToken, fc.constantFrom(1, 1e3, MAX_COORD, Number.MAX_VALUE, Infinity), (s, bound) => void check(s, bound)), runs(1000));
   });
 
   test("an accepted number is the one the text spells (no silent rounding to something else)", () => {
@@ -160,7 +161,7 @@ describe("parseNumberInput (the data inputs, and every number in an attribute)",
         expect(r.ok).toBe(true);
         if (r.ok) expect(r.value).toBe(x === 0 ? 0 : x);
       }),
-      { numRuns: 500 },
+      runs(500),
     );
   });
 
@@ -256,7 +257,7 @@ describe("attribute parsers never throw and name the attribute", () => {
         const r = checked(() => parse(s), errorName(name), s);
         if (r.ok) valueOk(r.value);
       }),
-      { numRuns: 400 },
+      runs(400),
     );
   });
 
@@ -270,7 +271,7 @@ describe("attribute parsers never throw and name the attribute", () => {
         const r = checked(() => parse(s), errorName(name), s);
         if (r.ok) valueOk(r.value);
       }),
-      { numRuns: 400 },
+      runs(400),
     );
   });
 
@@ -294,7 +295,7 @@ describe("attribute parsers never throw and name the attribute", () => {
       fc.property(fc.constantFrom("cubic", "readonly", "x"), anyString, (name, s) => {
         checked(() => parseBooleanAttr(name, s), `${name}: `, s);
       }),
-      { numRuns: 300 },
+      runs(300),
     );
   });
 });
@@ -392,7 +393,7 @@ describe("knots attribute: wrong data", () => {
           round.every((kn, i) => i === 0 || (kn.t as number) > (round[i - 1].t as number));
         expect(r.ok).toBe(expected);
       }),
-      { numRuns: 500 },
+      runs(500),
     );
   });
 });
@@ -424,7 +425,7 @@ describe("decodeHash (a link)", () => {
         const r = check(h.slice(0, Math.floor(frac * h.length)));
         if (frac < 0.99) expect(r.ok).toBe(false);
       }),
-      { numRuns: 300 },
+      runs(300),
     );
   });
 
@@ -433,16 +434,16 @@ describe("decodeHash (a link)", () => {
     const plain = decodeURIComponent(h);
     fc.assert(
       fc.property(edits, fc.boolean(), (es, encoded) => void check(applyEdits(encoded ? h : plain, es))),
-      { numRuns: 800 },
+      runs(800),
     );
   });
 
   test("arbitrary text, with and without '#'", () => {
-    fc.assert(fc.property(anyString, fc.boolean(), (s, hash) => void check(hash ? `#${s}` : s)), { numRuns: 500 });
+    fc.assert(fc.property(anyString, fc.boolean(), (s, hash) => void check(hash ? `#${s}` : s)), runs(500));
   });
 
   test("arbitrary JSON values, encoded", () => {
-    fc.assert(fc.property(fc.jsonValue(), (v) => void check(encodeURIComponent(JSON.stringify(v)))), { numRuns: 300 });
+    fc.assert(fc.property(fc.jsonValue(), (v) => void check(encodeURIComponent(JSON.stringify(v)))), runs(300));
   });
 
   const base = (): Record<string, any> => JSON.parse(JSON.stringify(defaultState()));
@@ -507,7 +508,7 @@ describe("parseState (setState) on hostile objects", () => {
         const s = { version: 1, mode: "piecewise", knots: [knot(0), knot(1), knot(2)], get view() { return i % 4 ? undefined : { xmin: next(), xmax: 1, ymin: 0, ymax: 1 }; }, get t() { return next(); } };
         check(s);
       }),
-      { numRuns: 300 },
+      runs(300),
     );
   });
 
@@ -529,7 +530,7 @@ describe("parseState (setState) on hostile objects", () => {
           expect(r.value.ymin).toBeLessThan(r.value.ymax);
         }
       }),
-      { numRuns: 500 },
+      runs(500),
     );
   });
 });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
+import { runs } from "../runs";
 import { quinticBasis } from "../../../src/core/index";
 import { basisPlotLayout, basisValueRange, drawBasisPlot } from "../../../src/view/draw-basis-plot";
 import { darkPalette, lightPalette, type Palette } from "../../../src/view/palette";
@@ -37,7 +38,7 @@ describe("drawBasisPlot", () => {
           expect(texts.some((s) => s.startsWith(`H${i} = `))).toBe(shown[i]);
         }
       }),
-      { numRuns: 40 },
+      runs(40),
     );
   });
 

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
+import { runs } from "../runs";
 import { CubicHermiteSpline, QuinticSpline, type Knot } from "../../../src/core/index";
 import { darkPalette, lightPalette } from "../../../src/view/palette";
 import { defaultState } from "../../../src/model/defaults";
@@ -83,7 +84,7 @@ describe("renderScene", () => {
           }
         },
       ),
-      { numRuns: 150 },
+      runs(150),
     );
   });
 

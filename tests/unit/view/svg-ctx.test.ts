@@ -1,5 +1,6 @@
 // SvgCtx (src/view/svg-ctx.ts): a Ctx2D that records SVG elements.
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test } from "vitest";
 import { SvgCtx } from "../../../src/view/svg-ctx";
 import { xmlProblem } from "./xml-check";
@@ -162,7 +163,7 @@ describe("SvgCtx", () => {
         expect(outsideText).not.toMatch(/NaN|Infinity|\de[+-]?\d/);
         for (const v of outsideText.match(/-?\d+(\.\d+)?/g) ?? []) expect(Math.abs(Number(v))).toBeLessThanOrEqual(1e7);
       }),
-      { numRuns: 300 },
+      runs(300),
     );
   });
 });

@@ -1,5 +1,6 @@
 // tickValues (src/view/ticks.ts): bounded, ascending, inside the range, for any input.
 import fc from "fast-check";
+import { runs } from "../runs";
 import { describe, expect, test } from "vitest";
 import { MAX_TICKS, tickValues } from "../../../src/view/ticks";
 
@@ -36,7 +37,7 @@ describe("tickValues", () => {
           if (i > 0) expect(ts[i]).toBeGreaterThan(ts[i - 1]);
         }
       }),
-      { numRuns: 2000 },
+      runs(2000),
     );
   });
 });
