@@ -83,6 +83,7 @@ export class AttributeConfig {
   /** Applies one attribute's new value (null: removed → default; bad: shown in the alert, nothing changes). */
   apply(name: string, value: string | null): void {
     this.errors.delete(name);
+    this.errors.delete(`property ${name}`);
     this.lastRead = null;
     if (value !== null && this.read(name, value, PARSERS[name]) === null) return this.showErrors();
     const s = this.host.state();
@@ -141,6 +142,13 @@ export class AttributeConfig {
         break;
     }
     this.lastRead = null;
+    this.showErrors();
+  }
+
+  /** A property set to a value no attribute text can carry (`message`, shown like a bad attribute's); null clears it. */
+  reject(name: string, message: string | null): void {
+    if (message === null && !this.errors.delete(`property ${name}`)) return;
+    if (message !== null) this.errors.set(`property ${name}`, message);
     this.showErrors();
   }
 
@@ -204,12 +212,12 @@ export class AttributeConfig {
     const r = last?.parse === parse && last.value === value ? (last.result as Result<T>) : parse(value);
     this.lastRead = { parse, value, result: r };
     if (r.ok) return r.value;
-    if (report) this.errors.set(name, r.error);
+    if (report) this.errors.set(name, `Attribute ${r.error}; ignored, nothing changed.`);
     return null;
   }
 
   private showErrors(): void {
-    const text = [...this.errors.values()].map((e) => `Attribute ${e}; ignored, nothing changed.`).join(" ");
+    const text = [...this.errors.values()].join(" ");
     setText(this.alert, text);
     setFlag(this.alert, "hidden", text === "");
   }

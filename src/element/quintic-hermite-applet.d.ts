@@ -1,5 +1,8 @@
-// Typings for <quintic-hermite-applet> (dist/quintic-hermite-applet.d.ts, next to the module).
-// Self-contained: copy both files into a project and `import "./quintic-hermite-applet.js"`.
+// Typings for <quintic-hermite-applet> (dist/quintic-hermite-applet.d.ts, next to the script).
+// Self-contained: copy both files into a project and `import "./quintic-hermite-applet.js"`, or
+// install the package and `import "quintic-hermite-applet"`. The script exports nothing at run
+// time (it registers the element): the class is a type here; customElements.get gives it.
+// JSX for React: quintic-hermite-applet/react; Vue's GlobalComponents: quintic-hermite-applet/vue.
 
 /** A point or vector [x, y]. */
 export type QuinticHermiteVec2 = readonly [x: number, y: number];
@@ -52,24 +55,82 @@ export interface QuinticHermiteState {
   obstacles: { xmin: number; ymin: number; xmax: number; ymax: number }[];
 }
 
-/** Events: `input` while a handle moves, `change` when an edit ends; detail is the new state. */
+/** The applet's events (bubbling, composed); detail is the new state. */
 export interface QuinticHermiteAppletEventMap extends HTMLElementEventMap {
+  /** While a handle moves (a drag, a scrub, playback): the state so far. */
   input: CustomEvent<QuinticHermiteState>;
+  /** When an edit ends (a drag let go, a value typed, undo): the new state; one undo step. */
   change: CustomEvent<QuinticHermiteState>;
+}
+
+/**
+ * What each attribute takes as a property (all optional): text as in the attribute, or a value
+ * (pairs, lists, objects). The frameworks' typings (quintic-hermite-applet/react, /vue) use it.
+ */
+export interface QuinticHermiteAppletProperties {
+  /** Six "x,y" pairs q0..q5, e.g. "0,0 1,0.5 0.5,2 4,1 5,0 3.5,-1", or six [x, y] pairs. */
+  handles?: string | readonly QuinticHermiteVec2[] | null;
+  /** A chain's knots, t increasing (implies piecewise): JSON text or the array itself. */
+  knots?: string | readonly QuinticHermiteKnot[] | null;
+  /** "segment" or "piecewise". */
+  mode?: "segment" | "piecewise" | null;
+  /** "all", "none" (no plot) or indices 0–5 of the H functions shown: "0 1 5" or [0, 1, 5]. */
+  basis?: string | readonly number[] | null;
+  /** Overlay the cubic Hermite comparison. */
+  cubic?: boolean | null;
+  /** Nothing can be dragged or edited. */
+  readonly?: boolean | null;
+  /** Labels of handles that cannot move (q0..q5, or pN/vN/aN): "q0 q3" or ["q0", "q3"]. */
+  locked?: string | readonly string[] | null;
+  /** "full", "minimal" or "none" (canvas only). */
+  controls?: "full" | "minimal" | "none" | null;
+  /** "xmin xmax ymin ymax" or [xmin, xmax, ymin, ymax] (default: fitted to the curve). */
+  view?: string | readonly number[] | null;
+  /** "light", "dark" or "auto" (the reader's system); default: the page's color-scheme. */
+  theme?: "light" | "dark" | "auto" | null;
+  /** A whole state as getState() gives it: JSON text or the object. */
+  state?: string | QuinticHermiteState | null;
 }
 
 /**
  * <quintic-hermite-applet>. Attributes (all optional, live): handles, knots, mode, basis, cubic,
  * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON). A bad attribute value shows a message inside the
  * element (role="alert") and the value is ignored: the applet stays as it was.
+ * Each attribute is also a property of the same name: reading gives the attribute's text (null
+ * when absent; cubic and readonly true or false), writing sets the attribute (null removes it;
+ * a property set before the script loaded is taken up when the element is defined).
+ * @cssprop --qh-aspect - The canvas's aspect ratio (width / height) where the applet is over 760 px wide. Default: 4 / 3.
+ * @cssprop --qh-aspect-narrow - The canvas's aspect ratio where the applet is 760 px wide or less. Default: 2 / 1 (4 / 3 at 560 px or less).
  */
-export declare class QuinticHermiteApplet extends HTMLElement {
+declare class QuinticHermiteApplet extends HTMLElement {
   /** The attributes the element reads. */
   static readonly observedAttributes: string[];
+  get handles(): string | null;
+  set handles(value: QuinticHermiteAppletProperties["handles"]);
+  get knots(): string | null;
+  set knots(value: QuinticHermiteAppletProperties["knots"]);
+  get mode(): string | null;
+  set mode(value: QuinticHermiteAppletProperties["mode"]);
+  get basis(): string | null;
+  set basis(value: QuinticHermiteAppletProperties["basis"]);
+  get cubic(): boolean;
+  set cubic(value: QuinticHermiteAppletProperties["cubic"] | string);
+  get readonly(): boolean;
+  set readonly(value: QuinticHermiteAppletProperties["readonly"] | string);
+  get locked(): string | null;
+  set locked(value: QuinticHermiteAppletProperties["locked"]);
+  get controls(): string | null;
+  set controls(value: QuinticHermiteAppletProperties["controls"]);
+  get view(): string | null;
+  set view(value: QuinticHermiteAppletProperties["view"]);
+  get theme(): string | null;
+  set theme(value: QuinticHermiteAppletProperties["theme"]);
+  get state(): string | null;
+  set state(value: QuinticHermiteAppletProperties["state"]);
   /** A deep copy of the current state. */
   getState(): QuinticHermiteState;
   /** Replaces the state; throws an Error naming the bad field and changes nothing when invalid. */
-  setState(state: QuinticHermiteState | unknown, options?: { history?: "push" | "reset" }): void;
+  setState(state: QuinticHermiteState, options?: { history?: "push" | "reset" }): void;
   /** Re-frames the view on the curve and all handles. */
   fit(): void;
   /** Undoes the last edit, if any. */
@@ -92,8 +153,7 @@ export declare class QuinticHermiteApplet extends HTMLElement {
   removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;
 }
 
-/** Defines the element under `name` (default "quintic-hermite-applet") unless already defined. */
-export declare function defineQuinticHermiteApplet(name?: string): void;
+export type { QuinticHermiteApplet };
 
 declare global {
   interface HTMLElementTagNameMap {
