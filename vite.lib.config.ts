@@ -7,13 +7,20 @@ import { BUDGET, GOAL } from "./scripts/check-size.mjs";
 
 const root = import.meta.dirname;
 
-/** Ships the hand-written typings next to the module: dist/quintic-hermite-applet.d.ts. */
+/**
+ * Ships the hand-written typings next to the script: dist/quintic-hermite-applet.d.ts, and the
+ * frameworks' dist/react.d.ts (JSX) and dist/vue.d.ts (GlobalComponents), which import it.
+ */
 function typings(): Plugin {
+  const files: Record<string, string> = {
+    "quintic-hermite-applet.d.ts": "src/element/quintic-hermite-applet.d.ts",
+    "react.d.ts": "src/element/quintic-hermite-applet-react.d.ts",
+    "vue.d.ts": "src/element/quintic-hermite-applet-vue.d.ts",
+  };
   return {
     name: "qh-element-typings",
     generateBundle() {
-      const source = readFileSync(resolve(root, "src/element/quintic-hermite-applet.d.ts"), "utf8");
-      this.emitFile({ type: "asset", fileName: "quintic-hermite-applet.d.ts", source });
+      for (const [fileName, path] of Object.entries(files)) this.emitFile({ type: "asset", fileName, source: readFileSync(resolve(root, path), "utf8") });
     },
   };
 }
@@ -40,8 +47,9 @@ function sizeReport(): Plugin {
   };
 }
 
-// dist/quintic-hermite-applet.js: one self-contained ES module (styles inlined, no further
-// requests) that defines <quintic-hermite-applet> when loaded. `vite build` runs this after the
+// dist/quintic-hermite-applet.js: one self-contained script (styles inlined, no further requests)
+// that defines <quintic-hermite-applet> when loaded: an IIFE with no exports, so it runs as a
+// classic script and as a module, and imported in Node (SSR) it defines nothing and throws nothing. `vite build` runs this after the
 // site build (see vite.config.ts); it can also run alone. It must not empty dist/.
 export default defineConfig({
   plugins: [typings(), sizeReport()],
@@ -53,8 +61,9 @@ export default defineConfig({
     // Vite leaves whitespace and comments in ES library builds; minify the output itself too.
     rollupOptions: { output: { minify: true } },
     lib: {
-      entry: resolve(root, "src/element/register.ts"),
-      formats: ["es"],
+      entry: resolve(root, "src/element/script.ts"),
+      formats: ["iife"],
+      name: "QuinticHermiteApplet",
       fileName: () => "quintic-hermite-applet.js",
     },
   },
