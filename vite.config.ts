@@ -22,7 +22,7 @@ function devElementModule(): Plugin {
 
 // One `vite build` makes all of dist/: the standalone page (index.html, ?embed for iframes), the
 // demo course page (demo.html), the lesson (lesson.html; public/ is copied as it is) and then, via vite.lib.config.ts, the single-file element
-// dist/quintic-hermite-applet.js with its typings.
+// dist/quintic-hermite-applet.js with its typings, and via vite.core.config.ts the math core dist/core/.
 export default defineConfig({
   base: "./",
   plugins: [devElementModule()],
@@ -40,6 +40,7 @@ export default defineConfig({
     async buildApp(builder) {
       await builder.build(builder.environments.client);
       await build({ configFile: resolve(root, "vite.lib.config.ts"), mode: builder.config.mode });
+      await build({ configFile: resolve(root, "vite.core.config.ts"), mode: builder.config.mode });
     },
   },
   server: { host: "127.0.0.1" },
