@@ -56,7 +56,7 @@ export interface QuinticHermiteState {
 }
 
 /** The applet's events (bubbling, composed); detail is the new state. */
-export interface QuinticHermiteAppletEventMap extends HTMLElementEventMap {
+export interface QuinticHermiteAppletEventMap extends Omit<HTMLElementEventMap, "input" | "change"> {
   /** While a handle moves (a drag, a scrub, playback): the state so far. */
   input: CustomEvent<QuinticHermiteState>;
   /** When an edit ends (a drag let go, a value typed, undo): the new state; one undo step. */
