@@ -64,12 +64,12 @@ export function elementAttributes(state: AppState): [name: string, value: string
   return attrs;
 }
 
-/** The copy-paste element snippet: the module script tag and the configured element tag. */
+/** The copy-paste element snippet: the script tag (classic, deferred: it works from file:// too) and the configured element tag. */
 export function elementSnippet(state: AppState, moduleSrc: string = MODULE_FILE): string {
   const attrs = elementAttributes(state)
     .map(([name, value]) => (value === "" ? ` ${name}` : ` ${name}=${quoteAttr(value)}`))
     .join("");
-  return `<script type="module" src=${quoteAttr(moduleSrc)}></script>\n<quintic-hermite-applet${attrs}></quintic-hermite-applet>`;
+  return `<script src=${quoteAttr(moduleSrc)} defer></script>\n<quintic-hermite-applet${attrs}></quintic-hermite-applet>`;
 }
 
 /** The standalone page's URL for `state` in embed mode: `?embed` (no page chrome) and the state hash. */

@@ -85,7 +85,7 @@ test("the element snippet, pasted into a fresh page, reproduces the segment", as
   await page.getByRole("button", { name: "Embed" }).click();
   const dialog = page.getByRole("dialog", { name: "Embed this applet" });
   const snippet = await dialog.getByRole("textbox", { name: "Element snippet" }).inputValue();
-  expect(snippet).toContain('<script type="module" src="quintic-hermite-applet.js"></script>');
+  expect(snippet).toContain('<script src="quintic-hermite-applet.js" defer></script>');
   expect(snippet).toMatch(/<quintic-hermite-applet handles="[^"]+" basis="0 1 3 4 5" cubic><\/quintic-hermite-applet>/);
   await dialog.getByRole("button", { name: "Copy element snippet" }).click();
   await expect(dialog.getByRole("status")).toHaveText("Element snippet copied to the clipboard.");
