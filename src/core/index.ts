@@ -45,3 +45,28 @@ export {
   type MotionProfile,
   type PlaybackPosition,
 } from "./motion";
+export {
+  ZERO,
+  add as addRational,
+  div as divRational,
+  equal as equalRational,
+  formatRational,
+  fromDouble as rationalFromDouble,
+  integer as rationalInteger,
+  mul as mulRational,
+  parseRational,
+  rational,
+  simplestRational,
+  sub as subRational,
+  toNumber as rationalToNumber,
+  type Rational,
+} from "./rational";
+export {
+  exactPowerForm,
+  exactSixPoints,
+  hermiteBasisMatrix,
+  hermiteConditions,
+  invert as invertRational,
+  type ExactEnd,
+  type RationalMatrix,
+} from "./exact-hermite";

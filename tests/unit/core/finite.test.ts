@@ -194,6 +194,29 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => core.parabolaAt([c, c, c], t, n + 1), "parabolaAt");
   }, 100);
 
+  const ratio = fc.tuple(fc.bigInt({ min: -(10n ** 400n), max: 10n ** 400n }), fc.bigInt({ min: 1n, max: 10n ** 400n }));
+  prop(["ZERO", "rational", "rationalInteger", "rationalFromDouble", "simplestRational", "rationalToNumber", "addRational", "subRational", "mulRational", "divRational", "equalRational", "formatRational", "parseRational"], [num, ratio, ratio, fc.string()], (x, [n1, d1], [n2, d2], text) => {
+    const a = core.rational(n1, d1), b = core.rational(n2, d2);
+    finiteOrRange(() => core.rationalToNumber(core.rationalFromDouble(x)), "rationalFromDouble");
+    finiteOrRange(() => core.rationalToNumber(core.simplestRational(x)), "simplestRational");
+    for (const [name, f] of [["addRational", core.addRational], ["subRational", core.subRational], ["mulRational", core.mulRational], ["divRational", core.divRational]] as const) {
+      finiteOrRange(() => core.rationalToNumber(f(a, b)), name);
+    }
+    finiteOrRange(() => core.rationalToNumber(core.rationalInteger(Math.trunc(Math.max(-1e15, Math.min(1e15, x))))), "rationalInteger");
+    finiteOrRange(() => core.equalRational(a, core.ZERO), "equalRational");
+    finiteOrRange(() => core.formatRational(a).length, "formatRational");
+    finiteOrRange(() => { const p = core.parseRational(text); return p === null ? 0 : core.rationalToNumber(p); }, "parseRational");
+  }, 100);
+
+  prop(["hermiteConditions", "hermiteBasisMatrix", "exactPowerForm", "invertRational", "exactSixPoints"], [fc.integer({ min: 0, max: 5 }), fc.array(fc.integer({ min: -1000, max: 1000 }), { minLength: 6, maxLength: 6 }), fc.uniqueArray(fc.integer({ min: -50, max: 50 }), { minLength: 6, maxLength: 6 })], (k, data, times) => {
+    const toNum = (m: readonly (readonly core.Rational[])[]): number[][] => m.map((row) => row.map(core.rationalToNumber));
+    finiteOrRange(() => core.hermiteConditions(k), "hermiteConditions");
+    finiteOrRange(() => toNum(core.hermiteBasisMatrix(k)), "hermiteBasisMatrix");
+    finiteOrRange(() => core.exactPowerForm(data.slice(0, 2 * k + 2).map(core.rationalInteger), k).map(core.rationalToNumber), "exactPowerForm");
+    finiteOrRange(() => toNum(core.invertRational([[core.rationalInteger(data[0]), core.rationalInteger(data[1])], [core.rationalInteger(data[2]), core.rationalInteger(data[3])]])), "invertRational");
+    finiteOrRange(() => core.exactSixPoints(data.map(core.rationalInteger), times.map((t) => core.rational(BigInt(t), 7n))).map((e) => [e.p, e.v, e.a].map(core.rationalToNumber)), "exactSixPoints");
+  }, 50);
+
   it("covers every runtime export of src/core/index.ts", () => {
     expect(Object.keys(core).filter((k) => !covered.has(k))).toEqual([]);
   });
