@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { describe, expect, test, vi } from "vitest";
-import { QuinticSpline, type Knot } from "../../../src/core/index";
+import { QuinticSpline, type Knot, type Vec2 } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
 import { curveView, fittedView, fitView, fitViewPadded, viewFollowing, viewIncluding } from "../../../src/model/fit-view";
 import { handleIds, handlePosition } from "../../../src/model/handles";
@@ -135,7 +135,10 @@ describe("fitViewPadded", () => {
         const v = s.view;
         for (const x of [v.xmin, v.xmax, v.ymin, v.ymax]) expect(Number.isFinite(x)).toBe(true);
         const k = (v.xmax - v.xmin) / width; // world units per px
-        expect(Math.abs((v.ymax - v.ymin) / height - k)).toBeLessThanOrEqual(1e-9 * k);
+        // the corners are doubles: each is within half an ulp of its magnitude, so a small view
+        // far from the origin (span 1e-5 at x = −100) has its aspect only to ~1e-9 (seed 1107215233)
+        const ulp = Math.max(...[v.xmin, v.xmax, v.ymin, v.ymax].map(Math.abs)) * Number.EPSILON;
+        expect(Math.abs((v.ymax - v.ymin) / height - k)).toBeLessThanOrEqual(1e-9 * k + (4 * ulp) / Math.min(width, height));
         const plain = fitView(s0, (width - 48) / (height - 48)).view;
         // Unless extreme data made it fall back, the plain fit sits 24 px inside on every side.
         if (Math.max(v.xmax - v.xmin, v.ymax - v.ymin) < MAX_VIEW / 2) {
@@ -145,6 +148,18 @@ describe("fitViewPadded", () => {
         }
       }),
     );
+  });
+
+  test("seed 1107215233 (fuzz): a curve 1.5e-5 long at x = −100 on a 120 × 120 stage keeps its aspect to the corners' rounding", () => {
+    const s0 = { ...defaultState(), mode: "piecewise" as const, knots: [
+      { t: 0, p: [-99.99998993097094, 0] as Vec2, v: [0, 0] as Vec2, a: [0, 0] as Vec2 },
+      { t: 0.25, p: [-99.99998532947883, 0] as Vec2, v: [0, 0] as Vec2, a: [0, 0] as Vec2 },
+    ] };
+    const v = fitViewPadded(s0, 120, 120, 24).view;
+    const k = (v.xmax - v.xmin) / 120;
+    expect(Math.abs((v.ymax - v.ymin) / 120 - k)).toBeLessThanOrEqual(1e-9 * k + (4 * 100 * Number.EPSILON) / 120);
+    expect(v.xmin).toBeLessThan(-99.99998993097094);
+    expect(v.xmax).toBeGreaterThan(-99.99998532947883);
   });
 
   test("the default state on a 372 × 279 phone stage: 24 px round the 8% margin", () => {
