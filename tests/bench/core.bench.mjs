@@ -1,7 +1,7 @@
 /**
  * Core speed: QuinticSpline.point(t) and sample() against a hand-written Horner loop, the
  * straightforward six-basis-functions evaluation and bezier-js, all in the same run; then how
- * sampling and arc length grow with the number of segments.
+ * sampling, arc length and the self-crossing test grow with the number of segments.
  */
 import { Bezier } from "bezier-js";
 import { fmt, interleave, median, medianRatio, printTable, verdict } from "./harness.mjs";
@@ -133,14 +133,16 @@ function runGrowth(core, smoke) {
       {
         sample: () => { for (let r = 0; r < reps; r++) spline.sample(ts, out); },
         arc: () => { for (let r = 0; r < reps; r++) spline.arcLength(); },
+        cross: () => { for (let r = 0; r < reps; r++) core.selfIntersects(spline, 32); },
       },
       trials,
       1,
     );
     const sampleUs = (median(ms.sample) * 1e3) / (reps * n);
     const arcUs = (median(ms.arc) * 1e3) / (reps * n);
-    result.push({ segments: n, sampleUsPerSegment: sampleUs, arcUsPerSegment: arcUs });
-    rows.push([String(n), fmt(sampleUs, 3), fmt(arcUs, 2)]);
+    const crossUs = (median(ms.cross) * 1e3) / (reps * n);
+    result.push({ segments: n, sampleUsPerSegment: sampleUs, arcUsPerSegment: arcUs, crossUsPerSegment: crossUs });
+    rows.push([String(n), fmt(sampleUs, 3), fmt(arcUs, 2), fmt(crossUs, 2)]);
   }
   const base = result[0];
   const last = result[result.length - 1];
@@ -148,7 +150,8 @@ function runGrowth(core, smoke) {
     "1000 / 10",
     fmt(last.sampleUsPerSegment / base.sampleUsPerSegment),
     fmt(last.arcUsPerSegment / base.arcUsPerSegment),
+    fmt(last.crossUsPerSegment / base.crossUsPerSegment),
   ]);
-  printTable("Linear growth: time per segment (µs); ratio ≈ 1 means linear", ["segments", "sample 32 pts", "arcLength()"], rows);
+  printTable("Linear growth: time per segment (µs); ratio ≈ 1 means linear", ["segments", "sample 32 pts", "arcLength()", "selfIntersects (32/seg)"], rows);
   return result;
 }

@@ -28,11 +28,9 @@ test("Loop keeps playing; Pause stops where it is", async ({ page }) => {
   await page.getByRole("checkbox", { name: "Loop", exact: true }).check();
   expect((await getState(page)).play.loop).toBe(true);
   await page.getByRole("button", { name: "Play" }).click();
-  await page.waitForTimeout(300);
   const a = (await getState(page)).t;
-  await page.waitForTimeout(300);
-  const b = (await getState(page)).t;
-  expect(a).not.toBe(b);
+  // it moves on (polled: frames come when the machine gives them, not on a schedule)
+  await expect.poll(async () => (await getState(page)).t).not.toBe(a);
   await page.getByRole("button", { name: "Pause" }).click();
   const c = (await getState(page)).t;
   await page.waitForTimeout(300);

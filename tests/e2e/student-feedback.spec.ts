@@ -176,7 +176,8 @@ test("during Play the t slider keeps up with the cursor the basis plot draws (wi
   expect(await setState(page, { ...s0, play: { duration: 30, loop: true } })).toBeNull();
   await a.getByRole("button", { name: "Play" }).click();
   const seen: number[] = [];
-  for (let k = 0; k < 12; k++) {
+  // sampled until it has moved through four values (a slow machine just takes more samples)
+  for (let k = 0; k < 200 && (k < 12 || new Set(seen).size <= 3); k++) {
     const { slider, step, t } = await a.evaluate((el) => {
       const input = el.shadowRoot!.querySelector('input[type="range"][aria-label="t"]') as HTMLInputElement;
       return { slider: Number(input.value), step: Number(input.step), t: (el as unknown as { getState(): { t: number } }).getState().t };

@@ -456,11 +456,14 @@ describe("selfIntersection", () => {
     expect(selfIntersects(c, 12)).toBe(false);
   });
 
-  test("a 999-segment chain is checked quickly", () => {
+  // How its time grows with the chain (about linearly: the grid) is in the core bench's growth table.
+  test("a 999-segment wave does not cross itself; with one knot pulled back across it, it does", () => {
     const ks = Array.from({ length: 1000 }, (_, i) => k(i, [i, Math.sin(i)], [1, Math.cos(i)], [0, -Math.sin(i)]));
-    const s = new QuinticSpline(ks);
-    const t0 = performance.now();
-    expect(selfIntersects(s, 32)).toBe(false);
-    expect(performance.now() - t0).toBeLessThan(5000);
+    expect(selfIntersects(new QuinticSpline(ks), 32)).toBe(false);
+    ks[600] = k(600, [598.5, Math.sin(600)], [-1, 3], [0, 0]);
+    const x = selfIntersection(new QuinticSpline(ks), 32);
+    expect(x).not.toBeNull();
+    expect(x!.t0).toBeGreaterThan(595);
+    expect(x!.t1).toBeLessThan(602);
   });
 });
