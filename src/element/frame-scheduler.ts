@@ -1,15 +1,20 @@
+import { onPrintChange } from "./print-media";
+
 /**
  * The applet's one animation-frame loop: coalesces redraw requests into at most one draw per
  * frame, and none when nothing asked for one. `request()` is cheap to call on every pointer
  * move. An animation (playback) registers a tick that runs at the start of each frame, before
  * the draw, for as long as it keeps asking for frames. Paused (the element is disconnected),
- * nothing runs, and requests wait for resume().
+ * nothing runs, and requests wait for resume(). While it runs, printing draws a pending frame at
+ * once (no animation frame comes while a page prints; the canvases have just been re-measured:
+ * they subscribe first, see print-media.ts).
  */
 export class FrameScheduler {
   private pending = 0;
   private paused = false;
   private waiting = false;
   private tick: ((now: number) => void) | null = null;
+  private unprint: (() => void) | null = null;
   /** Frames actually drawn (for tests and benchmarks). */
   frames = 0;
 
@@ -55,6 +60,8 @@ export class FrameScheduler {
     }
     this.pending = 0;
     this.paused = true;
+    this.unprint?.();
+    this.unprint = null;
   }
 
   /** Runs again; a frame asked for while paused is drawn next. */
@@ -62,5 +69,6 @@ export class FrameScheduler {
     this.paused = false;
     if (this.waiting || this.tick) this.request();
     this.waiting = false;
+    this.unprint ??= onPrintChange(() => this.flush());
   }
 }

@@ -1,3 +1,5 @@
+import { onPrintChange } from "./print-media";
+
 /** How far ahead of the viewport (in viewport heights) an applet starts its work. */
 export const NEAR_SCREENS = 1;
 
@@ -12,6 +14,18 @@ interface Waiter {
 
 /** The applets connected in this task, measured together in one microtask (see whenNear). */
 let queue: Waiter[] = [];
+/** Every applet still waiting (queued or observed): printing starts them all. */
+const waiting = new Set<Waiter>();
+let printWatched = false;
+
+/** A printed page shows every applet: those still waiting start when printing starts (and draw in it, see print-media.ts). */
+function startAllForPrint(printing: boolean): void {
+  if (!printing) return;
+  for (const w of [...waiting]) {
+    if (w.state === "queued") w.prepare();
+    go(w);
+  }
+}
 
 /**
  * Once per task: prepares every applet connected in it (DOM writes only), then reads all their
@@ -37,6 +51,7 @@ function measure(): void {
 }
 
 function go(w: Waiter): void {
+  waiting.delete(w);
   if (w.state === "done") return;
   w.state = "done";
   w.io?.disconnect();
@@ -50,13 +65,18 @@ function go(w: Waiter): void {
  * reader gets close. `prepare` runs first in any case, before `el` is measured: the DOM writes
  * that give a waiting applet its started height (so the page doesn't jump when it starts).
  * Returns `cancel` (stop waiting) and `now` (start at once if still waiting: a test's flush()).
+ * Printing starts every applet still waiting.
  */
 export function whenNear(el: Element, prepare: () => void, start: () => void): { cancel(): void; now(): void } {
   const w: Waiter = { el, prepare, start, state: "queued" };
+  if (!printWatched) onPrintChange(startAllForPrint);
+  printWatched = true;
   if (queue.length === 0) queueMicrotask(measure);
   queue.push(w);
+  waiting.add(w);
   return {
     cancel: () => {
+      waiting.delete(w);
       w.state = "done";
       w.io?.disconnect();
     },

@@ -1,6 +1,10 @@
+import { isPrinting, onPrintChange, PRINT_DPR } from "./print-media";
+
 /**
  * A canvas whose backing store follows its CSS box × devicePixelRatio (via ResizeObserver),
- * so drawing stays sharp on high-DPI screens. `onResize` is called when the size changes.
+ * so drawing stays sharp on high-DPI screens. `onResize` is called when the size changes. While
+ * the page prints, it follows the print layout's box (re-measured when printing starts and ends:
+ * no ResizeObserver runs then) at PRINT_DPR or more.
  */
 export class SizedCanvas {
   /** CSS px size of the canvas box. */
@@ -8,6 +12,7 @@ export class SizedCanvas {
   height = 0;
   dpr = 1;
   private observer: ResizeObserver | null = null;
+  private unprint: (() => void) | null = null;
 
   constructor(readonly canvas: HTMLCanvasElement, private readonly onResize: () => void) {}
 
@@ -18,6 +23,7 @@ export class SizedCanvas {
     this.observer.observe(this.canvas);
     // A deck rescales its slides on a window resize: the box stays, its on-screen scale changes.
     globalThis.addEventListener?.("resize", this.remeasure);
+    this.unprint = onPrintChange(this.remeasure);
     this.measure();
   }
 
@@ -28,6 +34,8 @@ export class SizedCanvas {
     this.observer?.disconnect();
     this.observer = null;
     globalThis.removeEventListener?.("resize", this.remeasure);
+    this.unprint?.();
+    this.unprint = null;
   }
 
   /** Re-reads the CSS size and device pixel ratio; resizes the backing store when they changed. */
@@ -37,13 +45,21 @@ export class SizedCanvas {
     // Crisp at the on-screen scale: a slide scaled up by a CSS transform or zoom needs more pixels.
     const shown = this.canvas.getBoundingClientRect().width;
     const scale = w > 0 && shown > 0 ? shown / w : 1;
-    const dpr = Math.min(4, Math.max(1, (globalThis.devicePixelRatio || 1) * Math.max(1, scale)));
-    if (w === this.width && h === this.height && dpr === this.dpr) return;
+    const screen = Math.min(4, Math.max(1, (globalThis.devicePixelRatio || 1) * Math.max(1, scale)));
+    const printing = isPrinting();
+    const dpr = printing ? Math.max(PRINT_DPR, screen) : screen;
+    // Printed, Chromium draws a canvas drawn for print as vector graphics, and squeezes the picture
+    // when the backing store is larger than the box × dpr (a 582.75 px box with 583 × 2 rows printed
+    // 565 px tall): so the box's own fractional size (its used width and height), rounded down.
+    const used = printing ? getComputedStyle(this.canvas) : null;
+    const px = (css: number, exact: string | undefined): number => Math.max(1, used ? Math.floor((parseFloat(exact ?? "") || css) * dpr) : Math.round(css * dpr));
+    const [bw, bh] = [px(w, used?.width), px(h, used?.height)];
+    if (w === this.width && h === this.height && dpr === this.dpr && bw === this.canvas.width && bh === this.canvas.height) return;
     this.width = w;
     this.height = h;
     this.dpr = dpr;
-    this.canvas.width = Math.max(1, Math.round(w * dpr));
-    this.canvas.height = Math.max(1, Math.round(h * dpr));
+    this.canvas.width = bw;
+    this.canvas.height = bh;
     this.onResize();
   }
 

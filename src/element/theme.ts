@@ -1,10 +1,11 @@
 import { darkPalette, lightPalette, type Palette } from "../view/palette";
 import type { Theme } from "../model/attributes";
+import { isPrinting, onPrintChange } from "./print-media";
 
 /**
  * The applet's colours: the `theme` attribute's choice (light, dark, or auto — the reader's
  * system scheme, followed live while connected), as a palette for the canvas and as CSS custom
- * properties on the shadow root's top element for the controls.
+ * properties on the shadow root's top element for the controls. Printed, it is light (paper).
  */
 export class ThemeColors {
   private query: MediaQueryList | null = null;
@@ -12,6 +13,7 @@ export class ThemeColors {
   private page: Theme = "light";
   /** Between connect and disconnect: apply() reads the page's scheme (a style recalc) only then. */
   private connected = false;
+  private unprint: (() => void) | null = null;
 
   constructor(private readonly root: HTMLElement, private readonly theme: () => Theme | null, private readonly onChange: () => void) {}
 
@@ -20,6 +22,7 @@ export class ThemeColors {
     this.query = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
     this.query?.addEventListener("change", this.onChange);
     this.connected = true;
+    this.unprint = onPrintChange(this.onChange);
     this.apply();
   }
 
@@ -28,14 +31,17 @@ export class ThemeColors {
     this.query?.removeEventListener("change", this.onChange);
     this.query = null;
     this.connected = false;
+    this.unprint?.();
+    this.unprint = null;
   }
 
   /**
    * Whether the dark palette is in use. No `theme` attribute: the host page's own colour scheme
    * decides (see pageTheme, as of the last apply), so a light course page gets a light applet
-   * whatever the OS says.
+   * whatever the OS says. Never while printing.
    */
   get dark(): boolean {
+    if (isPrinting()) return false;
     const theme = this.theme() ?? this.page;
     return theme === "dark" || (theme === "auto" && !!this.query?.matches);
   }
