@@ -10,6 +10,7 @@ export { hornerDerivative, quinticBezier, writeQuinticCoefficients } from "./seg
 export { PiecewiseCurve, type Bounds, type SegmentCoefficients } from "./piecewise";
 export { QuinticSpline } from "./spline";
 export { CubicHermiteSpline, writeCubicCoefficients } from "./cubic";
+export { quinticToCubics, splitBezier, type CubicPieces } from "./cubic-pieces";
 export { ARC_LENGTH_TOLERANCE, polynomialRoots } from "./measure";
 export { signedCurvature } from "./curvature";
 export { gaussLegendre, type QuadratureRule } from "./quadrature";

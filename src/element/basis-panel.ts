@@ -1,10 +1,9 @@
 import { basisRole } from "../view/palette";
 import { basisPlotLayout, drawBasisPlot } from "../view/draw-basis-plot";
+import { basisPlotOptions } from "../view/figure";
 import { sizeKey } from "../view/viewport";
 import { setBasis, setCursor, toggleBasisFunction } from "../model/commands";
 import { segmentTime } from "../model/interval-time";
-import { localTau } from "../model/knot-ops";
-import type { BasisTime } from "../view/basis-weights";
 import { h, setFlag } from "../dom/elements";
 import { checkbox } from "./layout";
 import type { PanelHost } from "./panel-host";
@@ -78,27 +77,17 @@ export class BasisPanel {
       this.drawn = "";
       return;
     }
-    const { tau, label } = this.local();
     const palette = this.host.palette();
-    const m = segmentTime(s);
-    const time: BasisTime | null = m && { ...m, scaled: s.basis.scaled };
-    const key = `${sizeKey(this.plot.width, this.plot.height, this.plot.dpr)}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${tau}|${label}|${s.interval}|${s.basis.scaled}`;
+    const o = basisPlotOptions(s, this.host.spline(), palette, this.plot.width, this.plot.height);
+    const time = o.time;
+    const key = `${sizeKey(this.plot.width, this.plot.height, this.plot.dpr)}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${o.t}|${o.segmentLabel}|${s.interval}|${s.basis.scaled}`;
     if (key === this.drawn) return;
     const ctx = this.plot.context();
     if (!ctx) return;
-    const lines = drawBasisPlot(ctx, { width: this.plot.width, height: this.plot.height, palette, quintic: s.basis.quintic, cubic: s.basis.cubic, t: tau, segmentLabel: label, time });
+    const lines = drawBasisPlot(ctx, o);
     const what = time ? `${time.scaled ? "Weights in t" : "Basis functions of τ = (t − t0)/h"} on t ∈ [${s.interval[0]}, ${s.interval[1]}]` : "Basis functions on τ ∈ [0, 1]";
     this.canvas.setAttribute("aria-label", lines.length ? `${what}: ${lines.join(", ")}` : what);
     this.drawn = key;
-  }
-
-  /** The cursor as the local τ of its segment, and a caption naming the segment in piecewise mode. */
-  private local(): { tau: number; label?: string } {
-    const s = this.host.state();
-    const spline = this.host.spline();
-    const i = spline.segmentIndex(s.t);
-    const tau = localTau(s.knots, i, s.t);
-    return { tau, label: s.mode === "piecewise" ? `segment ${i} (knots ${i}–${i + 1})` : undefined };
   }
 
   private wireCursorDrag(canvas: HTMLCanvasElement): void {

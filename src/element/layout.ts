@@ -23,7 +23,8 @@ export interface Layout {
   durationError: HTMLElement;
   comb: HTMLInputElement;
   drawObstacle: HTMLButtonElement;
-  exportPng: HTMLButtonElement;
+  /** "Export": opens the export dialog (PNG, SVG, TikZ; see ExportDialog). */
+  exportFigure: HTMLButtonElement;
   /** "More": where the toolbar is narrow, opens the motion tools as a menu (on a phone the view toggles and Knot times too; see Toolbar). */
   more: HTMLButtonElement;
   motionTools: HTMLElement;
@@ -81,14 +82,14 @@ export function buildLayout(): Layout {
   const durationError = h("span", { class: "field-error", id: "duration-error", role: "status" });
   const comb = checkbox("Curvature comb");
   const drawObstacle = toolButton("Draw obstacle", "Then drag out a rectangle on the canvas (Enter key: one in the middle); select one and press Delete to remove it", { "aria-pressed": "false" });
-  const exportPng = toolButton("Export PNG", "Save the canvas as a PNG image");
-  const more = toolButton("More", "More controls: Play, Loop, Duration, Curvature comb, Draw obstacle, Export PNG (on a phone, the view toggles and Knot times too)", {
+  const exportFigure = toolButton("Export", "Save the figure as PNG or SVG, or the curve as TikZ for LaTeX", { "aria-haspopup": "dialog" });
+  const more = toolButton("More", "More controls: Play, Loop, Duration, Curvature comb, Draw obstacle, Export (on a phone, the view toggles and Knot times too)", {
     class: "tool more",
     "aria-haspopup": "true",
     "aria-expanded": "false",
     "aria-controls": "motion-tools",
   });
-  const motionTools = h("div", { class: "group motion-tools", id: "motion-tools", role: "group", "aria-label": "More controls" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);
+  const motionTools = h("div", { class: "group motion-tools", id: "motion-tools", role: "group", "aria-label": "More controls" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportFigure]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
     h("div", { class: "group views" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
@@ -124,7 +125,7 @@ export function buildLayout(): Layout {
     durationError,
     comb: comb.input,
     drawObstacle,
-    exportPng,
+    exportFigure,
     more,
     motionTools,
     main,

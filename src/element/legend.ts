@@ -1,4 +1,6 @@
 import { h } from "../dom/elements";
+import type { AppState } from "../model/state";
+import type { LegendEntry } from "../view/figure";
 
 const SVG = "http://www.w3.org/2000/svg";
 
@@ -30,6 +32,9 @@ function shape(kind: keyof typeof SHAPES): SVGSVGElement {
   return svg.cloneNode(true) as SVGSVGElement;
 }
 
+/** The legend's key to figure 7's parabola. */
+const PARABOLA_TEXT = "figure 7's parabola; rings: its control points p0(t), p1(t), p2(t)";
+
 /** Legend texts per mode: segment handles are q0..q5, a chain's are each knot k's p, v, a. */
 export const LEGEND_TEXT = {
   segment: ["position p0, p1 (q0, q3)", "velocity v0, v1 (q1, q4)", "acceleration a0, a1 (q2, q5)", "cubic Hermite (same p, v)"],
@@ -42,7 +47,7 @@ export const LEGEND_TEXT = {
 export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; parabola: HTMLElement; segmentNames: HTMLElement[] } {
   const names = LEGEND_TEXT.segment.map((text) => h("span", { text }));
   const cubic = h("span", { class: "key cubic-key", hidden: true }, [shape("cubic"), names[3]]);
-  const parabola = h("span", { class: "key", role: "listitem", hidden: true }, [shape("curve"), "figure 7's parabola; rings: its control points p0(t), p1(t), p2(t)"]);
+  const parabola = h("span", { class: "key", role: "listitem", hidden: true }, [shape("curve"), PARABOLA_TEXT]);
   const root = h("div", { class: "legend", role: "list", "aria-label": "Legend" }, [
     h("span", { class: "key", role: "listitem" }, [shape("p"), names[0]]),
     h("span", { class: "key", role: "listitem" }, [shape("v"), names[1]]),
@@ -53,4 +58,18 @@ export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; parabola
   ]);
   cubic.setAttribute("role", "listitem");
   return { root, cubic, parabola, segmentNames: names };
+}
+
+/** The legend's entries for `state`, as the side column shows them (for an exported figure). */
+export function legendEntries(state: AppState): LegendEntry[] {
+  const names = LEGEND_TEXT[state.figure7 && state.mode === "segment" ? "figure7" : state.mode];
+  const entries: LegendEntry[] = [
+    { shape: "p", text: names[0] },
+    { shape: "v", text: names[1] },
+    { shape: "a", text: names[2] },
+    { shape: "curve", text: "quintic curve" },
+  ];
+  if (state.basis.cubic) entries.push({ shape: "cubic", text: names[3] });
+  if (state.figure7) entries.push({ shape: "curve", text: PARABOLA_TEXT });
+  return entries;
 }

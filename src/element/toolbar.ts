@@ -1,10 +1,12 @@
+import type { QuinticSpline } from "../core/index";
 import type { CommitKind } from "../model/commit";
 import { setComb, setPlay } from "../model/motion-commands";
 import type { AppState } from "../model/state";
 import { setFlag, setText } from "../dom/elements";
 import { MAX_DURATION, MIN_DURATION } from "../model/limits";
 import { parseNumberInput } from "../model/number-input";
-import { exportCanvasPng } from "./export-png";
+import { ExportDialog } from "./export-dialog";
+import type { Palette } from "../view/palette";
 import type { Layout } from "./layout";
 import type { Player } from "./player";
 import type { StageGestures } from "./stage-gestures";
@@ -15,6 +17,8 @@ const DURATION_STEP = 0.5;
 /** What the toolbar reads from and asks of the element. */
 export interface ToolbarHost {
   state(): AppState;
+  spline(): QuinticSpline;
+  palette(): Palette;
   commit(next: AppState, kind: CommitKind): void;
   readonly(): boolean;
   canUndo(): boolean;
@@ -26,10 +30,12 @@ export interface ToolbarHost {
 
 /**
  * The toolbar above the canvas: Fit, Undo, Redo, Play, Loop, Duration, Curvature comb, Draw
- * obstacle and Export PNG. Its controls follow the state (undo, setState, links) in sync(),
- * called inside the frame.
+ * obstacle and Export (its dialog built at the first click). Its controls follow the state (undo,
+ * setState, links) in sync(), called inside the frame.
  */
 export class Toolbar {
+  private exportDialog: ExportDialog | null = null;
+
   constructor(private readonly layout: Layout, private readonly host: ToolbarHost, private readonly player: Player, private readonly gestures: StageGestures) {
     const l = layout;
     l.fit.addEventListener("click", () => host.fit());
@@ -63,7 +69,10 @@ export class Toolbar {
       gestures.toggleTool(!host.readonly(), keyed);
       keyed = false;
     });
-    l.exportPng.addEventListener("click", () => exportCanvasPng(l.canvas, "quintic-hermite.png"));
+    l.exportFigure.addEventListener("click", () => {
+      const stageSize = (): { width: number; height: number } => ({ width: l.canvas.clientWidth, height: l.canvas.clientHeight });
+      (this.exportDialog ??= new ExportDialog(l.root, { state: () => host.state(), spline: () => host.spline(), palette: () => host.palette(), stageSize })).open();
+    });
     l.more.addEventListener("click", () => this.openMore(l.more.getAttribute("aria-expanded") !== "true"));
     l.toolbar.addEventListener("keydown", (ev) => {
       if (ev.key !== "Escape" || l.more.getAttribute("aria-expanded") !== "true") return;

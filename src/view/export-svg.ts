@@ -4,7 +4,9 @@ import { clampView } from "../model/view-span";
 import { lightPalette, type Palette } from "./palette";
 import { renderScene } from "./render-scene";
 import { stateScene } from "./state-scene";
-import { SvgCtx } from "./svg-ctx";
+import { figureParts, type FigureSpec } from "./figure";
+import { svgDocument, SvgCtx } from "./svg-ctx";
+import { svgNumber } from "./svg-text";
 import { viewportFromView } from "./viewport";
 
 export { escapeXml, svgNumber } from "./svg-text";
@@ -41,4 +43,27 @@ export function exportSvg(state: AppState, spline: QuinticSpline, width: number,
   const ctx = new SvgCtx();
   renderScene(ctx, scene);
   return ctx.document(W, H, options.title ?? "Quintic Hermite curve");
+}
+
+/**
+ * The whole figure (figureParts: the stage, and as asked the legend and the basis plot, stacked)
+ * as a standalone SVG document of the figure's size in px: each part drawn through its own
+ * SvgCtx into a group moved to its place and clipped to its rectangle (clip path ids "stage",
+ * "legend", "basis"; the parts' own drawing uses no clip), as the canvas clips. Text widths are SvgCtx's approximation (legend wrapping).
+ */
+export function exportFigureSvg(spec: FigureSpec, title = "Quintic Hermite curve"): string {
+  const { width, height, parts } = figureParts(spec, new SvgCtx());
+  const body: string[] = [];
+  for (const part of parts) {
+    const ctx = new SvgCtx();
+    part.draw(ctx);
+    const n = svgNumber;
+    body.push(
+      `<clipPath id="${part.name}"><rect x="0" y="0" width="${n(part.width)}" height="${n(part.height)}"/></clipPath>`,
+      `<g transform="translate(${n(part.x)} ${n(part.y)})" clip-path="url(#${part.name})">`,
+      ...ctx.elements(),
+      "</g>",
+    );
+  }
+  return svgDocument(width, height, title, body);
 }

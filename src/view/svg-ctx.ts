@@ -56,6 +56,22 @@ const BASELINE: Partial<Record<CanvasTextBaseline, string>> = {
 
 const finite = (...xs: number[]): boolean => xs.every(Number.isFinite);
 
+/** The font-family every SvgCtx document names on its root (the UI font's). */
+const DOCUMENT_FAMILY = parseFont(uiFont()).family;
+
+/**
+ * A standalone SVG document: XML declaration, `<svg>` root of width × height px (viewBox from 0, 0,
+ * the UI font's family), `<title>`, then `elements` (SvgCtx recordings' elements, or groups of
+ * them), one per line.
+ */
+export function svgDocument(width: number, height: number, title: string, elements: readonly string[]): string {
+  const head =
+    '<?xml version="1.0" encoding="UTF-8"?>\n' +
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${n(width)}" height="${n(height)}" viewBox="0 0 ${n(width)} ${n(height)}" font-family="${escapeXml(DOCUMENT_FAMILY)}">\n` +
+    `<title>${escapeXml(title)}</title>\n`;
+  return head + elements.map((e) => e + "\n").join("") + "</svg>\n";
+}
+
 /**
  * A recording Ctx2D that turns drawing into SVG elements, in CSS px (y down): each fill or stroke
  * of the current path becomes a <path> (arcs as SVG arcs, full circles as two), fillRect a <rect>,
@@ -68,7 +84,7 @@ const finite = (...xs: number[]): boolean => xs.every(Number.isFinite);
  */
 export class SvgCtx implements Ctx2D {
   /** The document's font-family (on the root element; text in it names no family of its own). */
-  private readonly family = parseFont(uiFont()).family;
+  private readonly family = DOCUMENT_FAMILY;
   private s: DrawState = initialState();
   private readonly stack: DrawState[] = [];
   private readonly body: string[] = [];
@@ -238,11 +254,7 @@ export class SvgCtx implements Ctx2D {
    * (viewBox from 0, 0), `<title>`, then the elements in drawing order.
    */
   document(width: number, height: number, title: string): string {
-    const head =
-      '<?xml version="1.0" encoding="UTF-8"?>\n' +
-      `<svg xmlns="http://www.w3.org/2000/svg" width="${n(width)}" height="${n(height)}" viewBox="0 0 ${n(width)} ${n(height)}" font-family="${escapeXml(this.family)}">\n` +
-      `<title>${escapeXml(title)}</title>\n`;
-    return head + this.body.map((e) => e + "\n").join("") + "</svg>\n";
+    return svgDocument(width, height, title, this.body);
   }
 
   private paint(p: Paint): string {

@@ -290,7 +290,7 @@ test("motion limits: a speed limit below the top speed is over, above it within;
   watch.expectClean();
 });
 
-test("Export JSON downloads the state; Export SVG an SVG picture", async ({ page }) => {
+test("Export JSON downloads the state", async ({ page }) => {
   const watch = watchErrors(page);
   await sub(page, "Presets").getByRole("combobox", { name: "Preset" }).selectOption("loop");
   await settle(page);
@@ -304,16 +304,8 @@ test("Export JSON downloads the state; Export SVG an SVG picture", async ({ page
   if (back.ok) expect(back.value.knots).toEqual(state.knots);
   expect(JSON.parse(text).knots).toEqual(state.knots);
 
-  const [svg] = await Promise.all([page.waitForEvent("download"), files.getByRole("button", { name: "Export SVG" }).click()]);
-  expect(svg.suggestedFilename()).toBe("quintic-hermite.svg");
-  const svgText = readFileSync(await svg.path(), "utf8");
-  expect(svgText).toMatch(/<svg[\s>]/);
-  expect(svgText).toContain('width="800"');
-  // Axis numbers as on the canvas: a row of x numbers sharing one y, a column of y numbers sharing one x.
-  const numbers = [...svgText.matchAll(/<text x="([-\d.]+)" y="([-\d.]+)"[^>]* fill="#[0-9a-f]{6}">(-?\d+(?:\.\d+)?)<\/text>/g)].map((m) => ({ x: m[1], y: m[2], n: Number(m[3]) }));
-  const most = (key: "x" | "y") => Math.max(0, ...numbers.map((a) => numbers.filter((b) => b[key] === a[key]).length));
-  expect(most("y"), "x-axis numbers").toBeGreaterThanOrEqual(3);
-  expect(most("x"), "y-axis numbers").toBeGreaterThanOrEqual(3);
+  // Pictures moved to the toolbar's Export (export.spec.ts): Files has none.
+  await expect(files.getByRole("button", { name: "Export SVG" })).toHaveCount(0);
   watch.expectClean();
 });
 

@@ -144,7 +144,7 @@ test("no hidden tools: from 320 px up every toolbar control is in view or behind
       await expect(play).toBeFocused();
     }
     const box = (await el.boundingBox())!;
-    for (const control of [play, el.getByRole("checkbox", { name: "Loop", exact: true }), el.getByRole("spinbutton", { name: "Duration (s)" }), el.getByRole("checkbox", { name: "Curvature comb" }), el.getByRole("button", { name: "Draw obstacle" }), el.getByRole("button", { name: "Export PNG" }), el.getByRole("button", { name: "Fit", exact: true }), el.getByRole("checkbox", { name: "Piecewise" })]) {
+    for (const control of [play, el.getByRole("checkbox", { name: "Loop", exact: true }), el.getByRole("spinbutton", { name: "Duration (s)" }), el.getByRole("checkbox", { name: "Curvature comb" }), el.getByRole("button", { name: "Draw obstacle" }), el.getByRole("button", { name: "Export", exact: true }), el.getByRole("button", { name: "Fit", exact: true }), el.getByRole("checkbox", { name: "Piecewise" })]) {
       await expect(control).toBeVisible();
       const b = (await control.boundingBox())!;
       expect(b.x >= box.x - 1 && b.x + b.width <= box.x + box.width + 1, `in view at ${width}`).toBe(true);
@@ -169,7 +169,7 @@ test("a chain's toolbar on a phone takes at most two rows; More opens the rest (
     const rows = await el.getByRole("toolbar").evaluate((bar) => new Set([...bar.querySelectorAll("button, label, select")].filter((c) => (c as HTMLElement).offsetParent !== null && !c.closest(".motion-tools")).map((c) => Math.round(c.getBoundingClientRect().top / 8))).size);
     if (width <= 560) expect(rows, `rows at ${width}`).toBeLessThanOrEqual(2);
     if (width === 390) await shot(page, "chain-toolbar-390");
-    const controls = [piecewise, el.getByRole("checkbox", { name: "Basis functions" }), el.getByRole("checkbox", { name: "Motion plots" }), el.getByRole("combobox", { name: "Knot spacing" }), el.getByRole("button", { name: "Add segment" }), el.getByRole("button", { name: "Remove segment" }), el.getByRole("button", { name: "Fit", exact: true }), el.getByRole("button", { name: "Undo" }), el.getByRole("button", { name: "Play" }), el.getByRole("spinbutton", { name: "Duration (s)" }), el.getByRole("button", { name: "Export PNG" })];
+    const controls = [piecewise, el.getByRole("checkbox", { name: "Basis functions" }), el.getByRole("checkbox", { name: "Motion plots" }), el.getByRole("combobox", { name: "Knot spacing" }), el.getByRole("button", { name: "Add segment" }), el.getByRole("button", { name: "Remove segment" }), el.getByRole("button", { name: "Fit", exact: true }), el.getByRole("button", { name: "Undo" }), el.getByRole("button", { name: "Play" }), el.getByRole("spinbutton", { name: "Duration (s)" }), el.getByRole("button", { name: "Export", exact: true })];
     const box = (await el.boundingBox())!;
     for (const control of controls) {
       if (!(await control.isVisible())) {
@@ -229,7 +229,7 @@ test("on a phone: one finger on empty canvas scrolls the page, one on a handle m
   expect((await getState(page)).knots[0].v).not.toEqual(before.knots[0].v);
   expect(await page.evaluate(() => window.scrollY)).toBe(y1);
   await el.getByRole("button", { name: "More" }).tap();
-  await expect(el.getByRole("button", { name: "Export PNG" })).toBeVisible();
+  await expect(el.getByRole("button", { name: "Export", exact: true })).toBeVisible();
   await shot(page, "phone-390");
   await context.close();
 });

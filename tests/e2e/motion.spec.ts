@@ -103,14 +103,3 @@ test("curvature comb and motion limits change only what is drawn", async ({ page
   expect((await getState(page)).knots).toEqual(before.knots);
 });
 
-test("Export PNG downloads an image of the canvas", async ({ page }) => {
-  const download = page.waitForEvent("download");
-  await page.getByRole("button", { name: "Export PNG" }).click();
-  const file = await download;
-  expect(file.suggestedFilename()).toBe("quintic-hermite.png");
-  const path = await file.path();
-  const { readFileSync } = await import("node:fs");
-  const bytes = readFileSync(path!);
-  expect([...bytes.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
-  expect(bytes.length).toBeGreaterThan(1000);
-});

@@ -1,5 +1,4 @@
 import { exportJson, importJson, MAX_IMPORT_LENGTH } from "../../model/export-json";
-import { exportSvg } from "../../view/export-svg";
 import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
@@ -8,14 +7,13 @@ import { downloadBlob, downloadMessage } from "./download";
 import { buttonRow, subsection, type ExerciseSection } from "./section";
 
 /**
- * Files: "Export JSON" (quintic-hermite.json, the state), "Export SVG" (quintic-hermite.svg,
- * 800 × 600) and "Import JSON" (a hidden file input): a good file is applied as an undoable
- * change; a bad one shows an alert here and the current state stays.
+ * Files: "Export JSON" (quintic-hermite.json, the state) and "Import JSON" (a hidden file
+ * input): a good file is applied as an undoable change; a bad one shows an alert here and the
+ * current state stays. Pictures are the toolbar's Export (PNG, SVG, TikZ).
  */
 export class FilesSection implements ExerciseSection {
   readonly root: HTMLElement;
   private readonly exportJsonButton = toolButton("Export JSON", "Save the applet's state as quintic-hermite.json");
-  private readonly exportSvgButton = toolButton("Export SVG", "Save the picture as quintic-hermite.svg");
   private readonly importButton = toolButton("Import JSON", "Load a state saved with Export JSON");
   /** Never shown or focused itself: the Import JSON button opens its file chooser. */
   private readonly file = h("input", { type: "file", accept: ".json,application/json", hidden: true, tabindex: "-1" });
@@ -24,12 +22,11 @@ export class FilesSection implements ExerciseSection {
 
   constructor(private readonly host: PanelHost) {
     this.exportJsonButton.addEventListener("click", () => this.offer(exportJson(this.host.state()), "application/json", "quintic-hermite.json"));
-    this.exportSvgButton.addEventListener("click", () => this.offer(exportSvg(this.host.state(), this.host.spline(), 800, 600), "image/svg+xml", "quintic-hermite.svg"));
     this.importButton.addEventListener("click", () => {
       if (!this.host.readonly()) this.file.click();
     });
     this.file.addEventListener("change", () => void this.importFile());
-    this.root = subsection("Files", "ex-files", null, [buttonRow([this.exportJsonButton, this.exportSvgButton, this.importButton]), this.file, this.alert, this.status]);
+    this.root = subsection("Files", "ex-files", null, [buttonRow([this.exportJsonButton, this.importButton]), this.file, this.alert, this.status]);
   }
 
   private async importFile(): Promise<void> {

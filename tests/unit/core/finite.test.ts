@@ -194,6 +194,11 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => core.parabolaAt([c, c, c], t, n + 1), "parabolaAt");
   }, 100);
 
+  prop(["quinticToCubics", "splitBezier"], [fc.array(vec, { minLength: 6, maxLength: 6 }), fc.oneof(fc.double({ min: 0, max: 1e300, noNaN: true }), small.map(Math.abs))], (q, tol) => {
+    finiteOrRange(() => core.quinticToCubics(q, tol, 4), "quinticToCubics");
+    finiteOrRange(() => core.splitBezier(q), "splitBezier");
+  }, 300);
+
   it("covers every runtime export of src/core/index.ts", () => {
     expect(Object.keys(core).filter((k) => !covered.has(k))).toEqual([]);
   });

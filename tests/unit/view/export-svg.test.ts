@@ -1,5 +1,6 @@
 // exportSvg (src/view/export-svg.ts) draws the canvas's scene through SvgCtx: well-formed,
-// with the canvas's grid labels, curve and handles, and finite and quick for extreme states.
+// with the canvas's grid labels, curve and handles, and finite and quick for extreme states;
+// exportFigureSvg stacks it with the legend and the basis plot (view/figure.ts).
 import { describe, expect, test } from "vitest";
 import { QuinticSpline } from "../../../src/core/index";
 import { defaultState } from "../../../src/model/defaults";
@@ -7,7 +8,8 @@ import { PRESETS } from "../../../src/model/presets";
 import type { AppState } from "../../../src/model/state";
 import { clampView } from "../../../src/model/view-span";
 import { drawGrid } from "../../../src/view/draw-grid";
-import { exportSvg } from "../../../src/view/export-svg";
+import { exportFigureSvg, exportSvg } from "../../../src/view/export-svg";
+import { FIGURE_BASIS_HEIGHT, type FigureSpec } from "../../../src/view/figure";
 import { darkPalette, lightPalette } from "../../../src/view/palette";
 import { viewportFromView } from "../../../src/view/viewport";
 import { recordingCtx } from "./fake-ctx";
@@ -114,5 +116,57 @@ describe("exportSvg stays finite and quick far from the origin", () => {
       basis: { ...s.basis, cubic: true },
       obstacles: [{ xmin: -1e9, ymin: -1e9, xmax: 1e9, ymax: 1e9 }],
     });
+  });
+});
+
+describe("exportFigureSvg: the stage, the legend and the basis plot in one document", () => {
+  const spec = (s: AppState, o: Partial<FigureSpec> = {}): FigureSpec => ({ state: s, spline: new QuinticSpline(s.knots), palette: lightPalette, width: 640, height: 400, basis: true, legend: [{ shape: "p", text: "position p0, p1 (q0, q3)" }, { shape: "cubic", text: "cubic Hermite (same p, v)" }], ...o });
+  const groups = (svg: string): string[] => [...svg.matchAll(/<g transform="translate\(([^)]*)\)" clip-path="url\(#(\w+)\)">/g)].map((m) => `${m[2]} ${m[1]}`);
+
+  test("three parts stacked at the stage's width: the stage as exportSvg draws it, the legend's keys and texts, the basis plot of the panel", () => {
+    const s = defaultState();
+    const svg = exportFigureSvg(spec(s));
+    expect(xmlProblem(svg)).toBeNull();
+    const g = groups(svg);
+    expect(g[0]).toBe("stage 0 0");
+    expect(g[1]).toBe("legend 0 400");
+    const legendHeight = Number(g[2].split(" ")[2]) - 400;
+    expect(g).toEqual(["stage 0 0", "legend 0 400", `basis 0 ${400 + legendHeight}`]);
+    expect(legendHeight).toBeGreaterThanOrEqual(30);
+    expect(svg).toContain(`width="640" height="${400 + legendHeight + FIGURE_BASIS_HEIGHT}"`);
+    // the stage part's elements are those of the stage-only export at the same size
+    const stageOnly = exportSvg(s, new QuinticSpline(s.knots), 640, 400);
+    const inner = svg.slice(svg.indexOf('clip-path="url(#stage)">') + 24, svg.indexOf("</g>")).trim();
+    expect(inner).toBe(stageOnly.slice(stageOnly.indexOf("</title>") + 9, stageOnly.lastIndexOf("</svg>")).trim());
+    const t = texts(svg);
+    expect(t).toEqual(expect.arrayContaining(["position p0, p1 (q0, q3)", "cubic Hermite (same p, v)", "H0", "H5", "τ = 0.500"]));
+    // the legend's cubic key is dashed in the cubic's colour
+    expect(svg).toContain(`stroke="${lightPalette.cubic}" stroke-width="2.5" stroke-miterlimit="10" stroke-dasharray="3 2"`);
+  });
+
+  test("without the legend and the plot it is the stage alone; a hidden basis plot is left out even when asked for", () => {
+    const s = defaultState();
+    const alone = exportFigureSvg(spec(s, { basis: false, legend: null }));
+    expect(groups(alone)).toEqual(["stage 0 0"]);
+    expect(alone).toContain('width="640" height="400"');
+    const hidden = exportFigureSvg(spec({ ...s, basis: { ...s.basis, visible: false } }, { legend: [] }));
+    expect(groups(hidden)).toEqual(["stage 0 0"]);
+  });
+
+  test("a narrow figure wraps the legend into more rows; ids stay unique in every preset", () => {
+    const s = defaultState();
+    const entries = Array.from({ length: 6 }, (_, i) => ({ shape: "v" as const, text: `a fairly long legend entry ${i}` }));
+    const rows = (w: number): number => {
+      const g = groups(exportFigureSvg(spec(s, { width: w, legend: entries })));
+      return Number(g[2].split(" ")[2]) - 400;
+    };
+    expect(rows(320)).toBeGreaterThan(rows(1200));
+    for (const p of PRESETS) {
+      const svg = exportFigureSvg(spec(p.state()));
+      expect(xmlProblem(svg), p.id).toBeNull();
+      const ids = [...svg.matchAll(/ id="([^"]+)"/g)].map((m) => m[1]);
+      expect(new Set(ids).size, p.id).toBe(ids.length);
+      for (const ref of svg.matchAll(/url\(#([^)]+)\)/g)) expect(ids, p.id).toContain(ref[1]);
+    }
   });
 });
