@@ -3,6 +3,7 @@ import type { QuinticHermiteApplet } from "./element/applet-element";
 import { h } from "./dom/elements";
 import { CurrentWork } from "./embed/current-work";
 import { DocumentClaim } from "./embed/document-claim";
+import { applyEmbedParams } from "./embed/embed-params";
 import { reportFrameHeight } from "./embed/frame-height";
 import { openDocument, type Opening } from "./embed/open-document";
 import { RecentWorkDialog, workLabel } from "./embed/recent-work";
@@ -19,7 +20,8 @@ import type { AppState } from "./model/state";
 // only by edits made in it, and "Recent work" lists the last 20 to restore. A link that can't
 // be read shows a visible error, the default curve and an offer of the last work.
 // `?embed` hides the page chrome (for iframes) and keeps the frame's work apart (one copy per
-// embed, never the standalone page's); framed, the page reports its height.
+// embed, never the standalone page's); framed, the page reports its height. `controls` and
+// `basis` in the query set the applet's attributes of those names (embed-params.ts).
 const applet = document.getElementById("applet") as QuinticHermiteApplet;
 const errorBox = document.getElementById("page-error") as HTMLElement;
 const byId = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
@@ -173,6 +175,7 @@ function writeHash(state: AppState): void {
 if (embedded) document.body.classList.add("embed");
 openPage();
 opened = true;
+applyEmbedParams(applet, location.search, byId("link-error"));
 applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppState>).detail));
 applet.addEventListener("input", (ev) => {
   if (ev instanceof CustomEvent) writeHashQuiet(ev.detail as AppState);

@@ -8,8 +8,19 @@ import type { AppState } from "../model/state";
 /** The single-file element module an instructor puts next to the course page. */
 export const MODULE_FILE = "quintic-hermite-applet.js";
 
-/** Starting height of an embedded iframe in CSS px; the height message then sizes it exactly. */
+/** Height of an embedded iframe in CSS px when it can't be measured; the height message then sizes it exactly. */
 export const IFRAME_HEIGHT = 640;
+
+/** The iframe snippet's `id`: the README's resize script finds the frame by it. */
+export const IFRAME_ID = "qh-frame";
+
+/** How the iframe snippet frames the applet: its height in CSS px and the `controls` the frame's URL asks for. */
+export interface IframeOptions {
+  /** The frame's height attribute (CSS px; rounded up, at least 1); default IFRAME_HEIGHT. */
+  height?: number;
+  /** `full` (the default: not in the URL), `minimal` or `none`. */
+  controls?: "full" | "minimal" | "none";
+}
 
 /** An HTML attribute value quoted and escaped (single quotes when the value holds double quotes). */
 export function quoteAttr(value: string): string {
@@ -72,10 +83,10 @@ export function elementSnippet(state: AppState, moduleSrc: string = MODULE_FILE)
   return `<script type="module" src=${quoteAttr(moduleSrc)}></script>\n<quintic-hermite-applet${attrs}></quintic-hermite-applet>`;
 }
 
-/** The standalone page's URL for `state` in embed mode: `?embed` (no page chrome) and the state hash. */
-export function embedUrl(pageUrl: string, state: AppState): string {
+/** The standalone page's URL for `state` in embed mode: `?embed` (no page chrome), `&controls=…` unless full, and the state hash. */
+export function embedUrl(pageUrl: string, state: AppState, controls: IframeOptions["controls"] = "full"): string {
   const url = new URL(pageUrl);
-  url.search = "?embed";
+  url.search = controls === "full" ? "?embed" : `?embed&controls=${controls}`;
   url.hash = encodeHash(state);
   return url.href;
 }
@@ -87,8 +98,9 @@ export function shareUrl(pageUrl: string, state: AppState): string {
   return url.href;
 }
 
-/** The copy-paste iframe snippet for `state`. */
-export function iframeSnippet(pageUrl: string, state: AppState): string {
-  const src = quoteAttr(embedUrl(pageUrl, state));
-  return `<iframe src=${src} title="Quintic Hermite applet" width="100%" height="${IFRAME_HEIGHT}" loading="lazy"></iframe>`;
+/** The copy-paste iframe snippet for `state`: `id="qh-frame"` (see IFRAME_ID), the embed URL, full width, the given height. */
+export function iframeSnippet(pageUrl: string, state: AppState, options: IframeOptions = {}): string {
+  const src = quoteAttr(embedUrl(pageUrl, state, options.controls));
+  const height = Number.isFinite(options.height) ? Math.max(1, Math.ceil(options.height!)) : IFRAME_HEIGHT;
+  return `<iframe id="${IFRAME_ID}" src=${src} title="Quintic Hermite applet" width="100%" height="${height}" loading="lazy"></iframe>`;
 }

@@ -118,7 +118,7 @@ test("the iframe snippet, pasted into a fresh page, shows the same state", async
   const state = await editedState(page);
   await page.getByRole("button", { name: "Embed" }).click();
   const snippet = await page.getByRole("textbox", { name: "Iframe snippet" }).inputValue();
-  expect(snippet).toMatch(/^<iframe src="[^"]+\?embed#[^"]+" title="Quintic Hermite applet"/);
+  expect(snippet).toMatch(/^<iframe id="qh-frame" src="[^"]+\?embed#[^"]+" title="Quintic Hermite applet"/);
   await pastePage(page, baseURL!, snippet);
   await expect(page.frameLocator("iframe").locator("quintic-hermite-applet")).toBeVisible();
   const inner = page.frames().find((f) => f.url().includes("?embed"))!;

@@ -1,7 +1,8 @@
 import fc from "fast-check";
 import { describe, expect, test, vi } from "vitest";
 import { knotsFromHandles } from "../../../src/core/index";
-import { elementAttributes, elementSnippet, isPlainCurve } from "../../../src/embed/snippets";
+import { readEmbedParams } from "../../../src/embed/embed-params";
+import { elementAttributes, elementSnippet, embedUrl, IFRAME_HEIGHT, iframeSnippet, isPlainCurve } from "../../../src/embed/snippets";
 import { parseHandlesAttr, parseKnotsAttr, parseStateAttr } from "../../../src/model/attributes";
 import { addObstacle } from "../../../src/model/commands";
 import { defaultState } from "../../../src/model/defaults";
@@ -71,5 +72,45 @@ describe("element snippet", () => {
   test("a bad state attribute names itself", () => {
     expect(parseStateAttr("{not json")).toEqual({ ok: false, error: expect.stringMatching(/^state: not valid JSON/) });
     expect(parseStateAttr('{"version":1,"mode":"segment","knots":[]}')).toEqual({ ok: false, error: expect.stringContaining("knots") });
+  });
+});
+
+describe("iframe snippet", () => {
+  const page = "https://example.edu/applet/index.html";
+
+  test("carries the README's id, the embed URL with the state, full width and the height it is given (rounded up)", () => {
+    const s = defaultState();
+    const snippet = iframeSnippet(page, s, { height: 955.2 });
+    expect(snippet).toMatch(/^<iframe id="qh-frame" src="https:\/\/example\.edu\/applet\/index\.html\?embed#[^"]+" title="Quintic Hermite applet" width="100%" height="956" loading="lazy"><\/iframe>$/);
+    expect(iframeSnippet(page, s)).toContain(`height="${IFRAME_HEIGHT}"`);
+    expect(iframeSnippet(page, s, { height: Number.NaN })).toContain(`height="${IFRAME_HEIGHT}"`);
+  });
+
+  test("controls other than full go into the URL, which the page reads back as the same attribute", () => {
+    const s = defaultState();
+    expect(embedUrl(page, s)).toMatch(/\?embed#/);
+    for (const controls of ["minimal", "none"] as const) {
+      const url = new URL(embedUrl(page, s, controls));
+      expect(url.search).toBe(`?embed&controls=${controls}`);
+      expect(readEmbedParams(url.search)).toEqual({ attributes: [["controls", controls]], errors: [] });
+      expect(iframeSnippet(page, s, { controls })).toContain(`?embed&amp;controls=${controls}#`);
+    }
+  });
+});
+
+describe("readEmbedParams: the iframe URL's controls and basis", () => {
+  test("good values become the attributes of those names, as the element reads them", () => {
+    expect(readEmbedParams("?embed&controls=minimal&basis=0,5")).toEqual({ attributes: [["controls", "minimal"], ["basis", "0,5"]], errors: [] });
+    expect(readEmbedParams("?basis=H1%20H4")).toEqual({ attributes: [["basis", "H1 H4"]], errors: [] });
+    expect(readEmbedParams("?embed")).toEqual({ attributes: [], errors: [] });
+  });
+
+  test("a bad value is left out with a message naming the parameter and what it expected; the other one still applies", () => {
+    const r = readEmbedParams("?embed&controls=tiny&basis=0,5");
+    expect(r.attributes).toEqual([["basis", "0,5"]]);
+    expect(r.errors).toEqual(['Link parameter controls: expected "full", "minimal", "none", got "tiny"; ignored, the default kept.']);
+    expect(readEmbedParams("?basis=7").errors[0]).toMatch(/^Link parameter basis: expected "all", "none" or indices 0–5 like "0 1 5", got "7"; ignored, the default kept\.$/);
+    expect(readEmbedParams("?basis=").errors[0]).toMatch(/^Link parameter basis: /);
+    expect(readEmbedParams("?controls=full&controls=none")).toEqual({ attributes: [], errors: ["Link parameter controls: given 2 times; ignored, the default kept."] });
   });
 });
