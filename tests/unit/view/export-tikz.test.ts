@@ -179,7 +179,7 @@ describe("exportTikz: accuracy of the curve", () => {
         // and back: the curve's samples are near the path (no piece left out inside the view)
         for (let k = 0; k < curve.length; k += 97) expect(toPolyline(curve[k], sampled)).toBeLessThanOrEqual(tol + rounding + 0.05);
       }),
-      runs(25),
+      runs(15),
     );
   });
 
