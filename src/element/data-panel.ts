@@ -5,7 +5,8 @@ import { parseNumberInput } from "../model/number-input";
 import { segmentTime, tFactor } from "../model/interval-time";
 import type { AppState, HandleId } from "../model/state";
 import { h, setFlag } from "../dom/elements";
-import { NumberGrid } from "./number-grid";
+import { err, ok } from "../model/result";
+import { NumberGrid, numberField } from "./number-grid";
 import type { NumberField, NumberRow } from "./number-grid";
 import type { PanelHost } from "./panel-host";
 
@@ -27,7 +28,8 @@ function windowStart(s: AppState, segment: number): number {
 
 /**
  * The numbers behind the picture, editable: in segment mode p0, v0, a0, p1, v1, a1 and q0..q5;
- * in piecewise mode each knot's t, p, v, a. Typing a valid number applies it at once.
+ * in piecewise mode each knot's t, p, v, a. A typed number is applied when the whole text is one
+ * (Enter or leaving the field; see NumberGrid), fractions such as 143/6 exactly rounded.
  */
 export class DataPanel {
   readonly root: HTMLElement;
@@ -116,18 +118,14 @@ export class DataPanel {
   ): NumberField[] {
     return ([0, 1] as const).map((axis) => {
       const label = `${name} ${axis ? "y" : "x"}`;
-      return {
-        name: label,
-        get: () => read(this.host.state(), axis),
-        set: (text: string, final: boolean) => {
-          const blocked = this.blocked(id);
-          if (blocked) return blocked;
-          const parsed = parseNumberInput(text, label);
-          if (!parsed.ok) return parsed.error;
-          this.host.commit(write(this.host.state(), axis, parsed.value), final ? "change" : "input");
-          return null;
-        },
-      };
+      const get = (): number => read(this.host.state(), axis);
+      return numberField(this.host, label, get, (text) => {
+        const blocked = this.blocked(id);
+        if (blocked) return err(blocked);
+        const parsed = parseNumberInput(text, label);
+        if (!parsed.ok) return parsed;
+        return ok(Object.is(parsed.value, get()) ? this.host.state() : write(this.host.state(), axis, parsed.value));
+      });
     });
   }
 
@@ -139,18 +137,12 @@ export class DataPanel {
   }
 
   private timeField(k: number): NumberField {
-    return {
-      name: `knot ${k} t`,
-      get: () => this.host.state().knots[k].t,
-      set: (text: string, final: boolean) => {
-        if (this.host.readonly()) return "The applet is read-only.";
-        const parsed = parseNumberInput(text, `knot ${k} t`);
-        if (!parsed.ok) return parsed.error;
-        const next = setKnotTime(this.host.state(), k, parsed.value);
-        if (!next.ok) return next.error;
-        this.host.commit(next.value, final ? "change" : "input");
-        return null;
-      },
-    };
+    const get = (): number => this.host.state().knots[k].t;
+    return numberField(this.host, `knot ${k} t`, get, (text) => {
+      if (this.host.readonly()) return err("The applet is read-only.");
+      const parsed = parseNumberInput(text, `knot ${k} t`);
+      if (!parsed.ok) return parsed;
+      return Object.is(parsed.value, get()) ? ok(this.host.state()) : setKnotTime(this.host.state(), k, parsed.value);
+    });
   }
 }

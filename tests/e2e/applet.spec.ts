@@ -184,11 +184,15 @@ test("the t slider moves the cursor and shows the weights", async ({ page }) => 
   await expect(applet(page).locator(".weights")).toContainText("H0 = 0.896");
 });
 
-test("a valid typed number applies at once; a bad one is marked and not applied", async ({ page }) => {
+test("a valid typed number applies on Enter (not while typing); a bad one is marked and not applied", async ({ page }) => {
   const v0x = page.getByRole("textbox", { name: "v0 x" });
+  const before = (await getState(page)).knots[0].v[0];
   await v0x.fill("2.5");
+  expect((await getState(page)).knots[0].v[0]).toBe(before);
+  await v0x.press("Enter");
   expect((await getState(page)).knots[0].v[0]).toBe(2.5);
   await v0x.fill("abc");
+  await v0x.press("Enter");
   await expect(v0x).toHaveAttribute("aria-invalid", "true");
   expect((await getState(page)).knots[0].v[0]).toBe(2.5);
   await expect(applet(page).getByRole("region", { name: "Data" }).locator(".field-error")).toContainText("v0 x");
@@ -222,13 +226,16 @@ test("a locked handle cannot be moved by typing either", async ({ page }) => {
   const before = await getState(page);
   const p0x = page.getByRole("textbox", { name: "p0 x" });
   await p0x.fill("2.5");
+  await p0x.press("Enter");
   await expect(p0x).toHaveAttribute("aria-invalid", "true");
   await expect(applet(page).getByRole("region", { name: "Data" }).locator(".field-error")).toContainText("q0 is locked");
   const q0x = page.getByRole("textbox", { name: "q0 x" });
   await q0x.fill("3");
+  await q0x.press("Enter");
   expect((await getState(page)).knots).toEqual(before.knots);
   // An unlocked vector can still be typed.
   await page.getByRole("textbox", { name: "v0 x" }).fill("2");
+  await page.getByRole("textbox", { name: "v0 x" }).press("Enter");
   expect((await getState(page)).knots[0].v[0]).toBe(2);
 });
 
@@ -242,8 +249,12 @@ test("the page is no taller than its content (nothing hidden grows it)", async (
 
 test("a bad typed number is described by its message", async ({ page }) => {
   const p0x = page.getByRole("textbox", { name: "p0 x" });
-  await p0x.fill("1/3");
-  await expect(p0x).toHaveAccessibleDescription(/p0 x: "1\/3" is not a number/);
+  await p0x.fill("1/0");
+  await p0x.press("Enter");
+  await expect(p0x).toHaveAccessibleDescription(/p0 x: "1\/0" divides by zero/);
+  await p0x.fill("1,3");
+  await p0x.press("Enter");
+  await expect(p0x).toHaveAccessibleDescription(/p0 x: "1,3" is not a number \(expected a number such as 2\.5, −1000\/3 or 1e-3\) In use: 0\./);
 });
 
 test("where a zero acceleration puts q5 on q3, a press picks up the position q3", async ({ page }) => {

@@ -185,12 +185,15 @@ test("exercise 1: a bad number or a time out of order is marked and not applied"
   const six = sub(page, "Through six points");
   const y2 = six.getByRole("textbox", { name: "point 2 y", exact: true });
   await y2.fill("abc");
+  expect((await getState(page)).sixPoints).toBeNull(); // nothing while typing
+  await y2.press("Enter");
   await expect(y2).toHaveAttribute("aria-invalid", "true");
   await expect(six).toContainText('point 2 y: "abc" is not a number');
   expect((await getState(page)).sixPoints).toBeNull();
 
   const t3 = six.getByRole("textbox", { name: "time 3", exact: true });
   await t3.fill("0.1");
+  await t3.press("Enter");
   await expect(t3).toHaveAttribute("aria-invalid", "true");
   await expect(six).toContainText("time 3");
   expect((await getState(page)).sixPoints).toBeNull();
@@ -224,6 +227,7 @@ test("exercise 3: a new time interval keeps the knots and shows v/h and a/h²", 
   // t1 ≤ t0 is refused and marked.
   const t1 = sec.getByRole("textbox", { name: "interval t1", exact: true });
   await t1.fill("1");
+  await t1.press("Enter");
   await expect(t1).toHaveAttribute("aria-invalid", "true");
   expect((await getState(page)).interval).toEqual([2, 4]);
   watch.expectClean();
@@ -281,6 +285,7 @@ test("motion limits: a speed limit below the top speed is over, above it within;
   await typeValue(acc, "1");
   await expect(sec.getByText(/^max \|c″\| = /)).toContainText("over the limit");
   await acc.fill("-3");
+  await acc.press("Enter");
   await expect(acc).toHaveAttribute("aria-invalid", "true");
   expect((await getState(page)).limits.acceleration).toBe(1);
 

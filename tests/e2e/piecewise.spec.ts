@@ -152,6 +152,7 @@ test("chord-length spacing and typed times keep the chain C²", async ({ page })
   expect(typed.knots[1].t).toBe(0.5);
   expectC2(typed.knots);
   await t1.fill("-3");
+  await t1.press("Enter");
   await expect(t1).toHaveAttribute("aria-invalid", "true");
   expect((await getState(page)).knots[1].t).toBe(0.5);
 });

@@ -158,7 +158,7 @@ test("Undo is disabled after opening a link or saved work", async ({ page }) => 
   await expect(undoButton(page)).toBeDisabled();
 });
 
-test("a typed value survives a reload (saved as the curve changes, before the field is left)", async ({ page }) => {
+test("a typed value survives a reload (saved once Enter applies it, before the field is left)", async ({ page }) => {
   await page.goto("/");
   await settle(page);
   await openSections(page);
@@ -166,7 +166,9 @@ test("a typed value survives a reload (saved as the curve changes, before the fi
   await v0x.click();
   await page.keyboard.press("ControlOrMeta+A");
   await page.keyboard.type("2.75");
-  await expect(v0x, "still in the field: no change event yet").toBeFocused();
+  expect((await getState(page)).knots[0].v[0], "nothing is applied while typing").not.toBe(2.75);
+  await page.keyboard.press("Enter");
+  await expect(v0x, "still in the field").toBeFocused();
   expect((await getState(page)).knots[0].v[0]).toBe(2.75);
   await written(page);
   await page.reload();

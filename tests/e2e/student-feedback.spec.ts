@@ -74,6 +74,7 @@ for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) 
     const field = data.getByRole("textbox", { name: "a1 y", exact: true });
     await field.scrollIntoViewIfNeeded();
     await field.fill("2..5");
+    await field.press("Enter");
     await expect(field).toHaveAttribute("aria-invalid", "true");
     const message = data.locator(".field-error");
     await expect(message).toContainText("a1 y");

@@ -1,8 +1,11 @@
 import { interpolateSixPoints, type Knot, type Vec2 } from "../../core/index";
+import { equal, formatRational, type Rational } from "../../core/rational";
+import { exactSixPointData, standsFor } from "../../model/exact-six-points";
+import { parseExactInput } from "../../model/number-input";
 import { clearSixPoints, loadSixPoints, setSixPoints } from "../../model/commands";
 import { defaultSixTimes } from "../../model/defaults";
 import { EXERCISE1_POINTS } from "../../model/presets";
-import { err, type Result } from "../../model/result";
+import { err, ok, type Result } from "../../model/result";
 import type { AppState, SixPointsState } from "../../model/state";
 import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
@@ -22,13 +25,23 @@ function notesPoints(): SixPointsState {
 /**
  * Exercise 1: six points and their times in a grid ("point i x", "point i y", "time i"); the
  * Hermite data of the quintic through them (w.r.t. their times); "Load into handles" makes the
- * segment that quintic. A bad entry (not a number, times not increasing) is marked and not applied.
+ * segment that quintic. A bad entry (not a number, times not increasing) is marked and not applied,
+ * and the answer then says it is still the one for the values in use. The data is shown also as
+ * exact fractions: each point and time stands for the rational it was typed as ("1/3"), else the
+ * simplest one its double rounds from (0.2 → 1/5); see exactSixPointData.
  */
 export class SixPointsSection implements ExerciseSection {
   readonly root: HTMLElement;
-  private readonly grid = new NumberGrid("Exercise 1: six points and their times");
+  // a refusal changes whose answer the data is (see showData): update at once, no frame needed
+  private readonly grid = new NumberGrid("Exercise 1: six points and their times", () => queueMicrotask(() => this.update()));
   private readonly rows: NumberRow[];
-  private readonly data = new ReadoutTable("Hermite data of the quintic through the six points", ["w.r.t. t"], DATA_ROWS);
+  private readonly data = new ReadoutTable("Hermite data of the quintic through the six points", ["w.r.t. t", "exact"], DATA_ROWS);
+  /** What was typed into each field as an exact rational ("x2", "t5"), while its double is the one stored. */
+  private readonly typed = new Map<string, Rational>();
+  private typedChanges = 0;
+  /** The fields showing a refused text ("" for none) and the typed rationals (typedChanges), as last shown. */
+  private shownRefused = "";
+  private shownTyped = 0;
   private readonly span = h("p", { class: "readout ex-note" });
   private readonly fit = h("p", { class: "readout" });
   private readonly load = toolButton("Load into handles", "Make the segment the quintic through these six points");
@@ -59,11 +72,12 @@ export class SixPointsSection implements ExerciseSection {
   }
 
   private pointField(i: number, axis: 0 | 1): NumberField {
-    return stateField(this.host, `point ${i} ${axis ? "y" : "x"}`, () => this.six().points[i][axis], (v) => {
+    const name = `point ${i} ${axis ? "y" : "x"}`;
+    return stateField(this.host, name, () => this.six().points[i][axis], (v) => {
       const six = this.six();
       const points = six.points.map((p, j) => (j === i ? (axis ? [p[0], v] : [v, p[1]]) : p) as Vec2);
       return this.named(setSixPoints(this.host.state(), points, six.times));
-    });
+    }, this.exactParser(name, `${axis ? "y" : "x"}${i}`));
   }
 
   private timeField(i: number): NumberField {
@@ -76,7 +90,18 @@ export class SixPointsSection implements ExerciseSection {
       if (i < 5 && !(t < after)) return err(`${name}: must be less than time ${i + 1} (${num(after)}), got ${num(t)}`);
       const times = six.times.map((old, j) => (j === i ? t : old));
       return this.named(setSixPoints(this.host.state(), six.points, times));
-    });
+    }, this.exactParser(name, `t${i}`));
+  }
+
+  /** Reads a typed number and remembers the rational it spells under `key` (see standsFor). */
+  private exactParser(name: string, key: string): (text: string) => Result<number> {
+    return (text) => {
+      const r = parseExactInput(text, name);
+      if (!r.ok) return r;
+      const before = this.typed.get(key);
+      if (!before || !equal(before, r.value.exact)) (this.typed.set(key, r.value.exact), this.typedChanges++);
+      return ok(r.value.value);
+    };
   }
 
   /** A model error (e.g. `times[3]: must be greater …`) with the field named as on screen. */
@@ -102,8 +127,11 @@ export class SixPointsSection implements ExerciseSection {
     this.grid.update(this.rows, "six", ro);
     setFlag(this.load, "disabled", ro);
     setFlag(this.clear, "disabled", ro || s.sixPoints === null);
-    if (s.sixPoints !== this.shownSix) {
+    const refused = this.grid.refused().join(", ");
+    if (s.sixPoints !== this.shownSix || refused !== this.shownRefused || this.typedChanges !== this.shownTyped) {
       this.shownSix = s.sixPoints;
+      this.shownRefused = refused;
+      this.shownTyped = this.typedChanges;
       this.shownKnots = null;
       this.showData();
     }
@@ -113,19 +141,25 @@ export class SixPointsSection implements ExerciseSection {
     }
   }
 
-  /** The Hermite data of the interpolant, w.r.t. the typed times. */
+  /** The Hermite data of the interpolant, w.r.t. the typed times, in decimals and exactly. */
   private showData(): void {
     const six = this.six();
     let ends: [Knot, Knot];
     try {
       ends = interpolateSixPoints(six.points, six.times);
     } catch {
-      DATA_ROWS.forEach((_, i) => this.data.set(i, 0, "–"));
+      DATA_ROWS.forEach((_, i) => (this.data.set(i, 0, "–"), this.data.set(i, 1, "–")));
       return;
     }
-    setText(this.span, `The quintic through them, on t ∈ [${num(six.times[0])}, ${num(six.times[5])}]:`);
+    const times = six.times.map((t) => num(t)).join(", ");
+    const span = `The quintic through them, on t ∈ [${num(six.times[0])}, ${num(six.times[5])}]:`;
+    // a refused entry is not in the answer: say whose answer it is (the values in use)
+    setText(this.span, this.shownRefused ? `Not applied: ${this.shownRefused} (see above). This answer is still for the values in use, times ${times}:` : span);
+    this.span.classList.toggle("ex-stale", this.shownRefused !== "");
     const [k0, k1] = ends;
     [k0.p, k0.v, k0.a, k1.p, k1.v, k1.a].forEach((v, i) => this.data.set(i, 0, vec(v)));
+    const exact = exactSixPointData(six, (kind, i, stored) => standsFor(stored, this.typed.get(`${kind}${i}`)));
+    DATA_ROWS.forEach((_, i) => this.data.set(i, 1, exact ? `(${fraction(exact[i][0])}, ${fraction(exact[i][1])})` : "–"));
   }
 
   /** Whether the curve in the handles passes through the points (segment mode: at τ = (tᵢ − t₀)/(t₅ − t₀)). */
@@ -155,4 +189,10 @@ export class SixPointsSection implements ExerciseSection {
         : `The curve misses point ${at} by ${num(worst)}: press Load into handles.`,
     );
   }
+}
+
+/** A rational for the readout: "143/6", "−1000/3" (typeset minus); "…" past 12 digits a part. */
+function fraction(r: Rational): string {
+  const text = formatRational(r);
+  return text.replace("-", "").split("/").some((part) => part.length > 12) ? "…" : text.replace("-", "−");
 }
