@@ -3,6 +3,7 @@ import { setCursor } from "../model/commands";
 import { fromAppTime, segmentTime, toAppTime } from "../model/interval-time";
 import { weightFactor, weightName } from "../view/basis-weights";
 import { localTau } from "../model/knot-ops";
+import { segmentDataNames } from "../model/handles";
 import { niceStep } from "../view/nice-step";
 import { h, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
@@ -44,12 +45,14 @@ export class CursorPanel {
     const i = spline.segmentIndex(s.t);
     const tau = localTau(s.knots, i, s.t);
     const hs = quinticBasis(tau);
-    const names = ["p0", "v0", "a0", "a1", "v1", "p1"];
+    // named as the canvas labels them (a chain's segment i: its knots' p{i} … p{i+1}), in H0..H5's order
+    const [p0, v0, a0, p1, v1, a1] = segmentDataNames(s, i);
+    const names = [p0, v0, a0, a1, v1, p1];
     // with the basis plot's "Scaled by h", the weights in t it shows: h·H1, h²·H2, …
     const m = segmentTime(s);
     const time = m && { ...m, scaled: s.basis.scaled };
     const weight = (v: number, k: number) => `${weightName("q", k, !!time?.scaled)} = ${(v * weightFactor("q", k, time)).toFixed(3)} (${names[k]})`;
-    setText(this.weights, hs.map(weight).join(" · "));
+    setText(this.weights, `${s.mode === "piecewise" ? `segment ${i}: ` : ""}${hs.map(weight).join(" · ")}`);
   }
 
   /** The slider and its t alone (every frame, even mid-Play: they agree with the basis plot's τ). */

@@ -1,6 +1,6 @@
 import type { Vec2 } from "../core/index";
-import { moveHandle, setKnotTime, setKnotValue } from "../model/commands";
-import { handleIds, handleLabel, handlePosition } from "../model/handles";
+import { moveHandle, setFigure7Value, setKnotTime, setKnotValue } from "../model/commands";
+import { controlPointRole, handleIds, handleKnot, handleLabel, handlePosition, segmentDataNames } from "../model/handles";
 import { parseNumberInput } from "../model/number-input";
 import { segmentTime, tFactor } from "../model/interval-time";
 import type { AppState, HandleId } from "../model/state";
@@ -72,13 +72,18 @@ export class DataPanel {
       ["v1", 1, "v"],
       ["a1", 1, "a"],
     ] as const;
-    for (const [label, knot, field] of names) {
-      vectorRows.push({ label, title: `${FIELD_NAMES[field]} at p${knot}`, fields: this.vectorFields(label, knot, field) });
-    }
+    // Named as the canvas names them: figure 7's segment is p1(t)'s path, p1(0) … p1″(1).
+    const shown = segmentDataNames(s);
+    names.forEach(([, knot, field], i) => {
+      const title = s.figure7 ? controlPointRole({ knot, kind: field }, 1) : `${FIELD_NAMES[field]} at p${knot}`;
+      vectorRows.push({ label: shown[i], title, fields: this.vectorFields(shown[i], knot, field) });
+    });
+    // Figure 7's other paths: their data (p0′(0) is the velocity itself, as the name says), not where the handles sit.
     const handleRows: NumberRow[] = handleIds(s).map((id, i) => ({
       label: handleLabel(s, id),
-      fields: this.handleFields(handleLabel(s, id), id),
-      separator: i === 0,
+      title: id.path === undefined ? undefined : controlPointRole(id, id.path),
+      fields: id.path === undefined ? this.handleFields(handleLabel(s, id), id) : this.pathFields(handleLabel(s, id), id),
+      separator: i === 0 || (id.path !== undefined && id.knot === 0 && id.kind === "p"),
     }));
     return [...vectorRows, ...handleRows];
   }
@@ -104,6 +109,13 @@ export class DataPanel {
 
   private handleFields(name: string, id: HandleId): NumberField[] {
     return this.axisFields(name, id, (s, axis) => handlePosition(s, id)[axis], (s, axis, typed) => moveHandle(s, id, withAxis(handlePosition(s, id), axis, typed)));
+  }
+
+  /** Figure 7: the x and y of a control point's path datum (position, velocity or acceleration at t = 0 or 1). */
+  private pathFields(name: string, id: HandleId): NumberField[] {
+    const datum = (s: AppState): Vec2 => handleKnot(s, id)![id.kind];
+    const path = id.path!;
+    return this.axisFields(name, id, (s, axis) => datum(s)[axis], (s, axis, typed) => setFigure7Value(s, path, id.knot, id.kind, withAxis(datum(s), axis, typed)));
   }
 
   /**

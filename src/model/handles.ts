@@ -55,8 +55,27 @@ export function segmentHandleNumber(id: HandleId): number {
  * derivative at t = 0 or 1: "p0(0)", "p2′(1)", "p0″(0)".
  */
 export function handleLabel(state: AppState, id: HandleId): string {
-  if (id.path !== undefined) return `p${id.path}${id.kind === "v" ? "′" : id.kind === "a" ? "″" : ""}(${id.knot})`;
+  if (id.path !== undefined) return controlPointLabel(id.path, id.knot, id.kind);
   return state.mode === "segment" ? `q${segmentHandleNumber(id)}` : `knot ${id.knot} ${KIND_NAMES[id.kind]}`;
+}
+
+/** Figure 7: control point p`path`(t)'s value, derivative or second derivative at t = `knot`: "p0(0)", "p2′(1)", "p1″(0)". */
+export function controlPointLabel(path: number, knot: number, kind: HandleId["kind"]): string {
+  return `p${path}${kind === "v" ? "′" : kind === "a" ? "″" : ""}(${knot})`;
+}
+
+/**
+ * The Hermite data of segment `segment` named as the canvas labels them, in the notes' order
+ * p0, v0, a0, p1, v1, a1: one segment "p0" … "a1"; a chain's segment i its knots' "p{i}" …
+ * "a{i+1}"; figure 7's segment (control point p1(t)'s path) "p1(0)", "p1′(0)", "p1″(0)",
+ * "p1(1)", "p1′(1)", "p1″(1)", as its other paths' handles are named (see handleLabel).
+ */
+export function segmentDataNames(state: AppState, segment = 0): [string, string, string, string, string, string] {
+  const at = (knot: number, kind: HandleId["kind"]): string => {
+    if (state.mode === "segment" && state.figure7 !== null) return controlPointLabel(1, knot, kind);
+    return `${kind}${state.mode === "segment" ? knot : segment + knot}`;
+  };
+  return [at(0, "p"), at(0, "v"), at(0, "a"), at(1, "p"), at(1, "v"), at(1, "a")];
 }
 
 /** What a segment handle controls: "position p0", "velocity at p0", "acceleration at p1", … (figure 7: "velocity of the parabola's control point p2 at t = 0"). */

@@ -1,5 +1,6 @@
 import type { Vec2 } from "../../core/index";
 import { scaledData, setTimeInterval, type ScaledData } from "../../model/commands";
+import { segmentDataNames } from "../../model/handles";
 import { MIN_INTERVAL } from "../../model/limits";
 import { err } from "../../model/result";
 import type { AppState } from "../../model/state";
@@ -57,7 +58,7 @@ export class IntervalSection implements ExerciseSection {
     setFlag(this.grid.root, "hidden", piecewise);
     if (!piecewise) this.grid.update(this.rows, "interval", this.host.readonly());
     const seg = piecewise ? this.host.spline().segmentIndex(s.t) : 0;
-    const key = `${s.mode}:${seg}:${s.interval[0]}:${s.interval[1]}`;
+    const key = `${s.mode}:${seg}:${s.interval[0]}:${s.interval[1]}:${s.figure7 !== null}`;
     if (key === this.shown && s.knots === this.lastKnots) return;
     this.shown = key;
     this.lastKnots = s.knots;
@@ -82,7 +83,9 @@ export class IntervalSection implements ExerciseSection {
       s.mode === "segment"
         ? [k0.p, k0.v, k0.a, k1.p, k1.v, k1.a] // the stored values themselves, not v/h·h (no rounding drift)
         : [d.p0, times(d.v0, hh), times(d.a0, hh * hh), d.p1, times(d.v1, hh), times(d.a1, hh * hh)];
+    const names = segmentDataNames(s, d.segment); // as the canvas labels them
     ROWS.forEach((_, i) => {
+      this.table.setRowLabel(i, names[i]);
       this.table.set(i, 0, vec(unit[i]));
       this.table.set(i, 1, vec(scaled[i]));
     });

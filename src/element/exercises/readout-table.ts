@@ -7,6 +7,7 @@ import { h, setText } from "../../dom/elements";
 export class ReadoutTable {
   readonly root: HTMLTableElement;
   private readonly cells: HTMLTableCellElement[][] = [];
+  private readonly heads: HTMLTableCellElement[] = [];
 
   constructor(caption: string, columns: readonly string[], rows: readonly string[]) {
     this.root = h("table", { class: "data readout-table" }, [h("caption", { class: "sr-only", text: caption })]);
@@ -14,12 +15,19 @@ export class ReadoutTable {
     for (const label of rows) {
       const cells = columns.map(() => h("td"));
       this.cells.push(cells);
-      this.root.append(h("tr", {}, [h("th", { scope: "row", text: label }), ...cells]));
+      const head = h("th", { scope: "row", text: label });
+      this.heads.push(head);
+      this.root.append(h("tr", {}, [head, ...cells]));
     }
   }
 
   /** Sets the text of row `row`, column `col`. */
   set(row: number, col: number, text: string): void {
     setText(this.cells[row][col], text);
+  }
+
+  /** Renames row `row` (e.g. a chain's segment 2: "p2" for "p0"). */
+  setRowLabel(row: number, text: string): void {
+    setText(this.heads[row], text);
   }
 }

@@ -9,7 +9,9 @@ import {
   handleLabel,
   handlePosition,
   handleRole,
+  segmentDataNames,
 } from "../../../src/model/handles";
+import { presetById } from "../../../src/model/presets";
 
 describe("handles", () => {
   const seg = defaultState();
@@ -44,5 +46,17 @@ describe("handles", () => {
       expect(handleIdFromLabel(bad)).toBeNull();
     }
     for (const id of handleIds(addSegment(seg))) expect(handleIdFromLabel(handleKey(id))).toEqual(id);
+  });
+});
+
+describe("segmentDataNames: the Hermite data named as the canvas names them", () => {
+  test("one segment p0 … a1; a chain's segment 2 its knots' p2 … a3; figure 7's segment p1(t)'s path", () => {
+    const seg = defaultState();
+    expect(segmentDataNames(seg)).toEqual(["p0", "v0", "a0", "p1", "v1", "a1"]);
+    const chain = { ...seg, mode: "piecewise" as const };
+    expect(segmentDataNames(chain, 2)).toEqual(["p2", "v2", "a2", "p3", "v3", "a3"]);
+    const fig7 = presetById("figure-7")!.state();
+    expect(segmentDataNames(fig7)).toEqual(["p1(0)", "p1′(0)", "p1″(0)", "p1(1)", "p1′(1)", "p1″(1)"]);
+    expect(segmentDataNames({ ...fig7, mode: "piecewise" }, 0)).toEqual(["p0", "v0", "a0", "p1", "v1", "a1"]);
   });
 });
