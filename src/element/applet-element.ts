@@ -1,6 +1,6 @@
 import type { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { AppState, HandleId, ViewState } from "../model/state";
-import type { CommitKind } from "../model/commit";
+import { sameEdits, type CommitKind } from "../model/commit";
 import { parseState, serializeState } from "../model/parse-state";
 import { handleKey, handleLabel, handlePosition } from "../model/handles";
 import { openState, setView } from "../model/commands";
@@ -273,7 +273,10 @@ export class QuinticHermiteApplet extends HTMLElement {
     // typing, sliders and plot scrubs keep every readout current.
     if (kind !== "silent") this.midGesture = kind === "input" && !this.gestures.idle;
     if (kind === "input" && this.history.marking) this.history.replace(next);
-    if (kind === "change" && record) this.history.push(next);
+    // The view and the t cursor are no edit: a change of them alone (Fit, the t slider, a pan)
+    // moves the history's present along, so the next undo step starts from the view on screen.
+    else if (!this.history.marking && sameEdits(next, this.history.present)) this.history.replace(next);
+    else if (kind === "change" && record) this.history.push(next);
     this.scheduler.request();
     if (kind !== "silent") this.dispatchEvent(new CustomEvent(kind, { detail: this.getState(), bubbles: true, composed: true }));
   }
