@@ -13,7 +13,7 @@ import { HISTORY_KNOT_BUDGET, stateWeight } from "../model/state-weight";
 import type { Scene } from "../view/render-scene";
 import { stageModel, type StageModel } from "../view/stage-model";
 import { NO_STAGE_UI, sameUi, withDragged, withFocused, withHovered, type StageUi } from "../view/stage-ui";
-import { viewportFromView, type Viewport } from "../view/viewport";
+import { toScreen, viewportFromView, type Viewport } from "../view/viewport";
 import { Player } from "./player";
 import { SceneOverlays } from "./scene-overlays";
 import { FrameScheduler } from "./frame-scheduler";
@@ -111,6 +111,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       {
         ...common,
         pickable: () => stageModel(this.state, this.ui, this.viewport(), this.config, false).pickable,
+        cursorScreen: () => toScreen(this.viewport(), this.spline().point(this.state.t)),
         pointer: (ev) => this.stage.pointer(ev),
         setView: (view) => this.setViewSilently(view),
         mark: (op) => this.mark(op),

@@ -1,8 +1,8 @@
 import type { QuinticSpline, Vec2 } from "../core/index";
-import { IDLE, doubleClickAction, draggedHandle, hitTest, obstacleDraft, shouldZoom, step, wheelZoomFactor } from "../input/index";
+import { CURSOR_HIT_RADIUS, IDLE, doubleClickAction, draggedHandle, hitTest, obstacleDraft, scrubCursorT, shouldZoom, step, wheelZoomFactor } from "../input/index";
 import type { DragState, Effect, InputEvent, PointerKind } from "../input/index";
 import type { CommitKind } from "../model/commit";
-import { addObstacle, appendKnotAt, moveObstacle, obstacleAt, resizeObstacle, splitSegment } from "../model/commands";
+import { addObstacle, appendKnotAt, moveObstacle, obstacleAt, resizeObstacle, setCursor, splitSegment } from "../model/commands";
 import { handleKey } from "../model/handles";
 import { constrainedMove, type MoveRules } from "../model/move-rules";
 import { roundRectToPixel, roundVecToPixel } from "../model/pixel-round";
@@ -19,6 +19,8 @@ export interface GestureHost {
   viewport(): Viewport;
   /** The handles a press can pick up now (the stage model's). */
   pickable(): readonly PickablePoint[];
+  /** Where the t cursor's marker is drawn (CSS px), or null when it is not. */
+  cursorScreen(): Vec2 | null;
   /** Canvas position (CSS px) of a pointer or mouse event, through any CSS transform on the way. */
   pointer(ev: { clientX: number; clientY: number }): Vec2;
   commit(next: AppState, kind: CommitKind): void;
@@ -63,6 +65,8 @@ export class StageGestures {
   readonly obstacles: ObstacleLayer;
   /** The obstacle the pointer is moving, where it would be unrounded (rounding each step would drift from the pointer). */
   private moving: { index: number; exact: ObstacleState } | null = null;
+  /** The t where a drag of the t cursor's marker began (Escape returns there). */
+  private scrubFrom = 0;
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
@@ -166,9 +170,10 @@ export class StageGestures {
   grabs(at: { clientX: number; clientY: number }): boolean {
     // The pointerdown comes first: a press on empty canvas ("pointing" at nothing) still lets the page scroll.
     const m = this.machine;
-    if (this.armed || (m.kind !== "idle" && m.kind !== "panning" && !(m.kind === "pointing" && m.hit === null))) return true;
+    if (this.armed || (m.kind !== "idle" && m.kind !== "panning" && !(m.kind === "pointing" && m.hit === null && !m.cursor))) return true;
     const pos = this.host.pointer(at);
     if (hitTest(this.host.pickable().filter((p) => !p.locked), pos)) return true; // a locked handle doesn't move: the page scrolls
+    if (this.onCursor(pos, null)) return true;
     return !this.host.rules().readonly && obstacleAt(this.host.state(), toWorld(this.host.viewport(), pos)) !== null;
   }
 
@@ -202,9 +207,14 @@ export class StageGestures {
         locked: !!picked?.locked,
         obstacle,
         tool: this.armed && !rules.readonly ? "obstacle" : null,
+        cursor: !this.armed && this.onCursor(pos, picked && !picked.locked ? picked.screen : null),
       };
+      if (input.cursor) input.hit = input.handleScreen = null;
     } else if (type === "hover") {
-      input = { type: "hover", pos, hit: hitTest(host.pickable().filter((p) => !p.locked), pos) };
+      const points = host.pickable().filter((p) => !p.locked);
+      const hit = hitTest(points, pos);
+      const cursor = this.onCursor(pos, hit ? points.find((p) => handleKey(p.id) === handleKey(hit))!.screen : null);
+      input = { type: "hover", pos, hit: cursor ? null : hit, cursor };
       host.pointed("hovered", input.hit);
     } else if (type === "cancel") {
       input = { type: "cancel", pointerId: ev.pointerId };
@@ -216,6 +226,14 @@ export class StageGestures {
     // layer wasn't built during the hover (touch) builds it in this frame, not the first move's.
     if (this.machine.kind === "pointing" && this.machine.hit) host.requestFrame();
     if (type === "up" || type === "cancel") host.gestureEnded();
+  }
+
+  /** Whether `pos` takes the t cursor's marker: within CURSOR_HIT_RADIUS of it and nearer it than the handle at `handle` (if any). */
+  private onCursor(pos: Vec2, handle: Vec2 | null): boolean {
+    const c = this.host.cursorScreen();
+    if (c === null) return false;
+    const d = Math.hypot(c[0] - pos[0], c[1] - pos[1]);
+    return d <= CURSOR_HIT_RADIUS && (handle === null || d < Math.hypot(handle[0] - pos[0], handle[1] - pos[1]));
   }
 
   private onWheel(ev: WheelEvent): void {
@@ -306,6 +324,20 @@ export class StageGestures {
         break;
       case "double-click":
         this.doubleClick(effect.pos, vp, ev);
+        break;
+      case "scrub-start":
+        this.scrubFrom = host.state().t;
+        break;
+      case "scrub": {
+        const s = host.state();
+        host.commit(setCursor(s, scrubCursorT(host.spline(), (p) => toScreen(vp, p), effect.pos, s.t)), "input");
+        break;
+      }
+      case "scrub-end":
+        host.commit(host.state(), "change"); // t alone: no undo step (see sameEdits)
+        break;
+      case "scrub-cancel":
+        host.commit(setCursor(host.state(), this.scrubFrom), "change");
         break;
     }
     return vp;

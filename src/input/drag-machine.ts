@@ -15,8 +15,10 @@ export interface PinchPointer {
 /**
  * The pointer gesture in progress (tldraw-style explicit states):
  * - `idle`: no button down (or the gesture was ended by Escape; its pointer is then ignored).
- * - `pointing`: pressed, not yet moved beyond the click distance; `hit` is the handle or null.
+ * - `pointing`: pressed, not yet moved beyond the click distance; `hit` is the handle or null;
+ *   `cursor`: the press is on the t cursor's marker.
  * - `dragging`: a handle follows the pointer: handleStart + (pointer − start).
+ * - `scrubbing`: the t cursor's marker follows the pointer along the curve (mouse, pen or touch).
  * - `panning`: the view follows the pointer (a mouse or pen on empty space, or the finger left
  *   of a pinch: one finger alone scrolls the page); `last` is where the last pan left off.
  * - `pinching`: two touch pointers that went down on empty space zoom (and pan) the view.
@@ -33,6 +35,7 @@ export type DragState =
       readonly start: Vec2;
       readonly hit: HandleId | null;
       readonly handleStart: Vec2;
+      readonly cursor?: boolean;
     }
   | {
       readonly kind: "dragging";
@@ -42,6 +45,7 @@ export type DragState =
       readonly handleStart: Vec2;
       readonly last: Vec2;
     }
+  | { readonly kind: "scrubbing"; readonly pointerId: number; readonly last: Vec2 }
   | { readonly kind: "panning"; readonly pointerId: number; readonly pointerType: PointerKind; readonly last: Vec2 }
   | { readonly kind: "pinching"; readonly a: PinchPointer; readonly b: PinchPointer }
   | ObstacleGesture;
@@ -75,6 +79,8 @@ export function step(state: DragState, ev: InputEvent): StepResult {
       return stepPointing(state, ev);
     case "dragging":
       return stepDragging(state, ev);
+    case "scrubbing":
+      return stepScrubbing(state, ev);
     case "panning":
       return stepPanning(state, ev);
     case "pinching":
@@ -89,12 +95,12 @@ const same = (state: DragState): StepResult => ({ state, effects: [] });
 
 function stepIdle(ev: InputEvent): StepResult {
   if (ev.type === "hover") {
-    return { state: IDLE, effects: [{ type: "cursor", cursor: ev.hit ? "grab" : "default" }] };
+    return { state: IDLE, effects: [{ type: "cursor", cursor: ev.hit || ev.cursor ? "grab" : "default" }] };
   }
   if (ev.type === "dblclick") return { state: IDLE, effects: ev.hit ? [] : [{ type: "double-click", pos: ev.pos }] };
   // A locked handle holds still: pressing it does nothing, not even a pan.
   if (ev.type !== "down" || ev.button !== 0 || ev.locked) return same(IDLE);
-  const obstacle = ev.hit ? null : startObstacleGesture(ev);
+  const obstacle = ev.hit || ev.cursor ? null : startObstacleGesture(ev);
   if (obstacle) return obstacle;
   const state: DragState = {
     kind: "pointing",
@@ -103,9 +109,10 @@ function stepIdle(ev: InputEvent): StepResult {
     start: ev.pos,
     hit: ev.hit,
     handleStart: ev.handleScreen ?? ev.pos,
+    ...(ev.cursor && !ev.hit ? { cursor: true } : {}),
   };
   const effects: Effect[] = [{ type: "capture", pointerId: ev.pointerId }];
-  if (ev.hit) effects.push({ type: "cursor", cursor: "grabbing" });
+  if (ev.hit || state.cursor) effects.push({ type: "cursor", cursor: "grabbing" });
   // A press on empty canvas outside every obstacle deselects the selected one.
   else if (ev.obstacle === null) effects.push({ type: "obstacle-select", index: null });
   return { state, effects };
@@ -114,17 +121,21 @@ function stepIdle(ev: InputEvent): StepResult {
 type Pointing = Extract<DragState, { kind: "pointing" }>;
 type Dragging = Extract<DragState, { kind: "dragging" }>;
 type Panning = Extract<DragState, { kind: "panning" }>;
+type Scrubbing = Extract<DragState, { kind: "scrubbing" }>;
 type Pinching = Extract<DragState, { kind: "pinching" }>;
 
 function stepPointing(s: Pointing, ev: InputEvent): StepResult {
   if (ev.type === "down") return s.hit === null ? maybePinch(s, s.start, ev) : same(s);
   if (endsGesture(ev, s.pointerId)) return toIdle([s.pointerId]);
   if (!movesOrLifts(ev, s.pointerId)) return same(s);
-  if (ev.type === "up") return toIdle([s.pointerId], s.hit ? "grab" : "default", [{ type: "click", pos: s.start, hit: s.hit }]);
+  if (ev.type === "up") return toIdle([s.pointerId], s.hit || s.cursor ? "grab" : "default", [{ type: "click", pos: s.start, hit: s.hit }]);
   const dx = ev.pos[0] - s.start[0];
   const dy = ev.pos[1] - s.start[1];
   const limit = CLICK_DISTANCE[s.pointerType];
   if (dx * dx + dy * dy <= limit * limit) return same(s);
+  if (s.cursor) {
+    return { state: { kind: "scrubbing", pointerId: s.pointerId, last: ev.pos }, effects: [{ type: "scrub-start" }, { type: "scrub", pos: ev.pos }] };
+  }
   if (s.hit === null) {
     // One finger on empty space leaves the page to scroll (touch-action lets it); two fingers pan.
     if (s.pointerType === "touch") return { state: { ...s, start: ev.pos, handleStart: ev.pos }, effects: [] };
@@ -165,6 +176,15 @@ function stepDragging(s: Dragging, ev: InputEvent): StepResult {
   const effects: Effect[] = moved ? [dragEffect(s, ev.pos)] : [];
   effects.push({ type: "drag-end", id: s.id });
   return toIdle([s.pointerId], "grab", effects);
+}
+
+function stepScrubbing(s: Scrubbing, ev: InputEvent): StepResult {
+  if (endsGesture(ev, s.pointerId)) return toIdle([s.pointerId], "default", [{ type: "scrub-cancel" }]);
+  if (!movesOrLifts(ev, s.pointerId)) return same(s);
+  const moved = ev.pos[0] !== s.last[0] || ev.pos[1] !== s.last[1];
+  const effects: Effect[] = moved ? [{ type: "scrub", pos: ev.pos }] : [];
+  if (ev.type === "move") return { state: { ...s, last: ev.pos }, effects };
+  return toIdle([s.pointerId], "grab", [...effects, { type: "scrub-end" }]);
 }
 
 function stepPanning(s: Panning, ev: InputEvent): StepResult {

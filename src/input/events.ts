@@ -15,7 +15,8 @@ export type Cursor = "grab" | "grabbing" | "default" | "move";
  * - `down`: pointerdown. `locked`: the handle hit is locked (the press holds still: no drag, no
  *   pan). `obstacle`: the obstacle under the pointer (index, or null; none when readonly).
  *   `tool`: "obstacle" while Draw obstacle is armed (a press on empty canvas draws one).
- * - `hover`: pointermove with no button pressed.
+ *   `cursor`: the press is on the t cursor's marker (and on no handle): dragging it moves t.
+ * - `hover`: pointermove with no button pressed; `cursor`: over the t cursor's marker.
  * - `move`/`up`/`cancel`: pointermove with a button, pointerup, pointercancel.
  * - `dblclick`: a double click at `pos`; `hit` is the handle under it, locked or not (a double click on any handle does nothing).
  * - `escape`: the Escape key while the applet has focus.
@@ -32,8 +33,9 @@ export type InputEvent =
       locked?: boolean;
       obstacle?: number | null;
       tool?: "obstacle" | null;
+      cursor?: boolean;
     }
-  | { type: "hover"; pos: Vec2; hit: HandleId | null }
+  | { type: "hover"; pos: Vec2; hit: HandleId | null; cursor?: boolean }
   | { type: "dblclick"; pos: Vec2; hit: HandleId | null }
   | { type: "move"; pointerId: number; pos: Vec2 }
   | { type: "up"; pointerId: number; pos: Vec2 }
@@ -57,6 +59,9 @@ export type InputEvent =
  * - `obstacle-move`: move obstacle `index` by (dx, dy) CSS px since the last move (an `input`).
  * - `obstacle-moved`: the move of obstacle `index` ends (a `change`).
  * - `double-click`: split the segment under `pos`, or append a knot there (piecewise mode).
+ * - `scrub-start`, `scrub`, `scrub-end`, `scrub-cancel`: the t cursor's marker is dragged: t
+ *   follows the curve point nearest `pos` (an `input`); the end commits it (a `change`, no undo
+ *   step); Escape puts t back where the drag began.
  */
 export type Effect =
   | { type: "capture"; pointerId: number }
@@ -74,7 +79,11 @@ export type Effect =
   | { type: "obstacle-drawn"; from: Vec2; to: Vec2 }
   | { type: "obstacle-move"; index: number; dx: number; dy: number }
   | { type: "obstacle-moved"; index: number }
-  | { type: "double-click"; pos: Vec2 };
+  | { type: "double-click"; pos: Vec2 }
+  | { type: "scrub-start" }
+  | { type: "scrub"; pos: Vec2 }
+  | { type: "scrub-end" }
+  | { type: "scrub-cancel" };
 
 /** Whether `ev` ends the gesture of pointer `pointerId` as cancelled: Escape, or a cancel of that pointer. */
 export function endsGesture(ev: InputEvent, pointerId: number): boolean {

@@ -15,5 +15,6 @@ export { keyMove, keyStep, keyStepSize, snapToStep, type StepMods } from "./keyb
 export { WHEEL_ZOOM_MAX, WHEEL_ZOOM_RATE, shouldZoom, wheelZoomFactor } from "./wheel";
 export { nearestT, type NearestT } from "./nearest-t";
 export { obstacleDraft, type ObstacleGesture } from "./obstacle-gestures";
+export { CURSOR_HIT_RADIUS, scrubCursorT } from "./cursor-scrub";
 export { doubleClickAction, type DoubleClickAction, type DoubleClickCurve } from "./double-click";
 export { KEY_PAN_SHARE, KEY_ZOOM, viewKeyAction, type ViewKeyAction } from "./view-keys";

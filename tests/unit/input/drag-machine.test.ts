@@ -295,3 +295,36 @@ describe("hover", () => {
     });
   });
 });
+
+describe("dragging the t cursor's marker", () => {
+  const onCursor = (pos: Vec2, pointerType: PointerKind = "mouse"): InputEvent => ({ type: "down", pointerId: 1, pos, button: 0, pointerType, hit: null, handleScreen: null, cursor: true });
+
+  it("a press on the marker that moves scrubs t (mouse and touch alike), never pans; the release ends it", () => {
+    for (const kind of ["mouse", "touch", "pen"] as const) {
+      const r = run([onCursor([10, 10], kind), move([30, 10]), move([40, 12]), up([40, 12])]);
+      expect(r.state).toEqual(IDLE);
+      expect(r.effects.map((e) => e.type).filter((t) => t.startsWith("scrub") || t === "pan")).toEqual(["scrub-start", "scrub", "scrub", "scrub-end"]);
+      expect(ofType(r.effects, "scrub").map((e) => e.pos)).toEqual([[30, 10], [40, 12]]);
+    }
+  });
+
+  it("within the click distance it is a click, not a scrub; Escape during a scrub cancels it", () => {
+    expect(ofType(run([onCursor([10, 10]), move([11, 11]), up([11, 11])]).effects, "scrub-start")).toEqual([]);
+    const r = run([onCursor([10, 10]), move([30, 10]), { type: "escape" }, move([50, 10])]);
+    expect(r.state).toEqual(IDLE);
+    expect(r.effects.map((e) => e.type).filter((t) => t.startsWith("scrub"))).toEqual(["scrub-start", "scrub", "scrub-cancel"]);
+  });
+
+  it("the marker over an obstacle is the marker's: the press scrubs, the obstacle stays", () => {
+    const r = run([{ ...onCursor([10, 10]), obstacle: 0 } as InputEvent, move([30, 10]), up([30, 10])]);
+    expect(ofType(r.effects, "scrub-start")).toHaveLength(1);
+    expect(r.effects.some((e) => e.type.startsWith("obstacle"))).toBe(false);
+  });
+
+  it("a handle hit wins over the cursor flag; hovering the marker shows the grab cursor", () => {
+    const r = run([{ ...onCursor([10, 10]), hit: P0, handleScreen: [10, 10] } as InputEvent, move([30, 10]), up([30, 10])]);
+    expect(ofType(r.effects, "drag-start")).toHaveLength(1);
+    expect(ofType(r.effects, "scrub-start")).toHaveLength(0);
+    expect(step(IDLE, { type: "hover", pos: [0, 0], hit: null, cursor: true }).effects).toEqual([{ type: "cursor", cursor: "grab" }]);
+  });
+});
