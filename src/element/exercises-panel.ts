@@ -1,5 +1,6 @@
 import type { Vec2 } from "../core/index";
 import { h } from "../dom/elements";
+import { presetById } from "../model/presets";
 import { ChallengesSection } from "./exercises/challenges-section";
 import { FilesSection } from "./exercises/files-section";
 import { IntervalSection } from "./exercises/interval-section";
@@ -17,9 +18,15 @@ import type { PanelHost } from "./panel-host";
  */
 export class ExercisesPanel {
   readonly root = h("section", { class: "panel exercises", "aria-label": "Exercises" });
+  /** Exercise 5's key readouts, for the side column to place beside the canvas (see ShortestSection). */
+  readonly strip: HTMLElement;
   private sections: ExerciseSection[] | null = null;
+  private readonly shortest: ShortestSection;
 
-  constructor(private readonly host: PanelHost) {}
+  constructor(private readonly host: PanelHost) {
+    this.shortest = new ShortestSection(host);
+    this.strip = this.shortest.strip;
+  }
 
   /** The points the started challenges ask for, drawn on the canvas. */
   targets(): Vec2[] {
@@ -45,10 +52,11 @@ export class ExercisesPanel {
       // A preset or an imported file is not the student's work: started challenges start over from it.
       const given: PanelHost = { ...host, commit: (next, kind) => (host.commit(next, kind), challenges.rebase()) };
       this.sections = [
-        new PresetsSection(given),
+        // exercise 5's preset turns its comparison on (a0 free), any other preset off
+        new PresetsSection(given, (id) => (id === "exercise-5" ? this.shortest.setTarget("a0", presetById(id)!.description) : this.shortest.setTarget(null))),
         new SixPointsSection(host),
         new IntervalSection(host),
-        new ShortestSection(host),
+        this.shortest,
         new LimitsSection(host),
         challenges,
         new FilesSection(given),

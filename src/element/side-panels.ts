@@ -52,7 +52,8 @@ export class SidePanels {
     ];
     // The legend (a key to the canvas) heads the column, in no section: it stays when the basis
     // plot is hidden, whose section goes with it (the toolbar's "Basis functions" brings both back).
-    layout.side.append(this.legend.root, ...folds);
+    // Exercise 5's readouts head it while that exercise is on: beside the canvas, right under it on a phone.
+    layout.side.append(this.exercises.strip, this.legend.root, ...folds);
     this.folds = new Folds(folds, layout.side);
     for (const f of folds) f.addEventListener("toggle", () => this.opened(f));
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));

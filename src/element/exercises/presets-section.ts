@@ -1,6 +1,7 @@
 import type { Knot } from "../../core/index";
-import { PRESETS, presetById } from "../../model/presets";
+import { PRESETS, presetById, type Preset } from "../../model/presets";
 import { h, setFlag, setText } from "../../dom/elements";
+import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { subsection, type ExerciseSection } from "./section";
 
@@ -11,17 +12,21 @@ const GENERAL = "The notes' examples and exercise data, and shapes worth seeing.
 
 /**
  * One-click examples: a select of PRESETS; choosing one commits its state as an undoable
- * "change" and shows its description. Once the curve is edited (or undone) away from the
- * preset, the select returns to its prompt, so the same preset can be chosen again.
+ * "change" and shows it as the task at hand — its name as a heading and its description — while
+ * the student works on it, with "Start over" to load it again. Undone back to the curve before
+ * it (or "Choose an example…"), the task goes and the select returns to its prompt.
  */
 export class PresetsSection implements ExerciseSection {
   readonly root: HTMLElement;
   private readonly select: HTMLSelectElement;
   private readonly description = h("p", { class: "readout ex-note" });
-  /** The knots of the preset last applied (the select shows it while the state still has them). */
-  private applied: readonly Knot[] | null = null;
+  private readonly heading = h("h4", { class: "ex-task", hidden: true });
+  private readonly again = toolButton("Start over", "Load this example again, as it began", { hidden: true });
+  /** The preset chosen and the knots before it (undone back to them, it is no longer the task). */
+  private chosen: { preset: Preset; before: readonly Knot[] } | null = null;
 
-  constructor(private readonly host: PanelHost) {
+  /** `onTask`: told the preset id whose task is at hand, or null when none is. */
+  constructor(private readonly host: PanelHost, private readonly onTask: (id: string | null) => void = () => undefined) {
     this.select = h("select", { class: "ex-select", "aria-label": "Preset" }, [
       h("option", { value: "", text: "Choose an example…" }),
       ...PRESETS.map((p) => h("option", { value: p.id, text: p.name })),
@@ -44,25 +49,35 @@ export class PresetsSection implements ExerciseSection {
       if (!browsing) this.choose(this.select.value);
       browsing = false;
     });
-    this.root = subsection("Presets", "ex-presets", null, [this.select, this.description]);
+    this.again.addEventListener("click", () => this.chosen && this.choose(this.chosen.preset.id));
+    this.root = subsection("Presets", "ex-presets", null, [this.select, this.heading, this.description, this.again]);
     this.description.textContent = GENERAL;
   }
 
   private choose(id: string): void {
     const preset = presetById(id);
-    if (!preset || this.host.readonly()) return;
-    const next = preset.state();
-    this.applied = next.knots;
-    this.host.commit(next, "change");
-    setText(this.description, preset.description);
+    if (this.host.readonly()) return;
+    if (!preset) return this.show(null);
+    const before = this.host.state().knots;
+    this.host.commit(preset.state(), "change");
+    this.show({ preset, before: this.chosen?.preset === preset ? this.chosen.before : before });
+  }
+
+  /** Shows the task at hand (or, with null, the general note and the prompt). */
+  private show(chosen: { preset: Preset; before: readonly Knot[] } | null): void {
+    this.chosen = chosen;
+    this.select.value = chosen?.preset.id ?? "";
+    setText(this.heading, chosen?.preset.name ?? "");
+    setFlag(this.heading, "hidden", chosen === null);
+    setFlag(this.again, "hidden", chosen === null);
+    setText(this.description, chosen?.preset.description ?? GENERAL);
+    this.onTask(chosen?.preset.id ?? null);
   }
 
   update(): void {
-    setFlag(this.select, "disabled", this.host.readonly());
-    if (this.applied !== null && this.host.state().knots !== this.applied) {
-      this.applied = null;
-      this.select.value = "";
-      setText(this.description, GENERAL);
-    }
+    const ro = this.host.readonly();
+    setFlag(this.select, "disabled", ro);
+    setFlag(this.again, "disabled", ro);
+    if (this.chosen !== null && this.host.state().knots === this.chosen.before) this.show(null);
   }
 }
