@@ -357,6 +357,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       const vp = this.viewport();
       this.handles.follow(this.state, vp, this.config, this.midGesture ? this.gestures.dragged : null, this.ui.focused);
       this.gestures.obstacles.sync();
+      this.gestures.syncHint();
       this.renderer.draw(ctx, this.scene(vp, this.ui));
     }
     this.panels.draw(!this.gestures.idle || this.player.playing);

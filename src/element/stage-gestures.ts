@@ -9,6 +9,7 @@ import { roundRectToPixel, roundVecToPixel } from "../model/pixel-round";
 import type { AppState, HandleId, ObstacleState, ViewState } from "../model/state";
 import type { PickablePoint } from "../view/stage-model";
 import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
+import { h, setFlag } from "../dom/elements";
 import { ObstacleLayer } from "./obstacle-layer";
 
 /** What the canvas gestures read from and ask of the element. */
@@ -67,9 +68,13 @@ export class StageGestures {
   private moving: { index: number; exact: ObstacleState } | null = null;
   /** The t where a drag of the t cursor's marker began (Escape returns there). */
   private scrubFrom = 0;
+  /** Piecewise mode's hint on the canvas that teaches the double click, until one is made. */
+  private readonly splitHint = h("div", { class: "split-hint", "aria-hidden": "true", hidden: true, text: "Double-click the curve to split a segment there, or empty space to add a knot." });
+  private splitLearnt = false;
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
+    canvas.parentElement?.append(this.splitHint);
     canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
     canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
     canvas.addEventListener("pointerup", (ev) => this.onPointer(ev, "up"));
@@ -91,6 +96,12 @@ export class StageGestures {
       const m = this.machine;
       if (m.kind !== "idle" && m.kind !== "pinching" && m.pointerId === ev.pointerId) this.end();
     });
+  }
+
+  /** Shows the double-click hint while it is news: piecewise mode, editable, not yet split or appended here (call each frame). */
+  syncHint(): void {
+    const s = this.host.state();
+    setFlag(this.splitHint, "hidden", this.splitLearnt || s.mode !== "piecewise" || this.host.rules().readonly || this.armed);
   }
 
   /** Starts ending gestures when the window loses focus or the page is hidden (call on connect). */
@@ -366,6 +377,7 @@ export class StageGestures {
     const action = doubleClickAction(this.host.spline(), (p) => toScreen(vp, p), pos);
     if (action?.kind === "split") this.host.commit(splitSegment(s, action.t), "change");
     else if (action?.kind === "append") this.host.commit(appendKnotAt(s, toWorld(vp, pos)), "change");
+    if (action !== null) this.splitLearnt = true;
   }
 }
 
