@@ -232,7 +232,7 @@ export class NumberGrid {
     const id = `${this.id}-${this.inputs.indexOf(entry)}`;
     const row = entry.error?.row ?? h("tr", { class: "err-row" }, [h("td", { colspan: "3" }, [h("div", { class: "field-error", role: "status", id })])]);
     const inUse = format(entry.field.get());
-    setText(row.querySelector(".field-error")!, `${message} In use: ${inUse === "" ? "none" : inUse}.`);
+    setText(row.querySelector(".field-error")!, `${message}${message.endsWith(".") ? "" : "."} In use: ${inUse === "" ? "none" : inUse}.`);
     // a new refusal is against the value in use now; a message brought up to date keeps its value
     entry.error = { row, text, value: scroll || !entry.error ? entry.field.get() : entry.error.value };
     input.setAttribute("aria-invalid", "true");

@@ -254,7 +254,7 @@ test("a bad typed number is described by its message", async ({ page }) => {
   await expect(p0x).toHaveAccessibleDescription(/p0 x: "1\/0" divides by zero/);
   await p0x.fill("1,3");
   await p0x.press("Enter");
-  await expect(p0x).toHaveAccessibleDescription(/p0 x: "1,3" is not a number \(expected a number such as 2\.5, −1000\/3 or 1e-3\) In use: 0\./);
+  await expect(p0x).toHaveAccessibleDescription(/p0 x: "1,3" is not a number \(expected a number such as 2\.5, −1000\/3 or 1e-3\)\. In use: 0\./);
 });
 
 test("where a zero acceleration puts q5 on q3, a press picks up the position q3", async ({ page }) => {

@@ -25,7 +25,7 @@ test("a refused exercise value is explained beside the field typed in, in the st
   const time2 = p.getByRole("textbox", { name: "time 2", exact: true });
   await time2.fill("0.7");
   await time2.press("Enter");
-  expect(await message("time 2")).toBe("time 2: must be less than time 3 (0.6), got 0.7 In use: 0.4.");
+  expect(await message("time 2")).toBe("time 2: must be less than time 3 (0.6), got 0.7. In use: 0.4.");
   // Exercise 3: t0 typed past t1 is t0's fault.
   const t0 = p.getByRole("textbox", { name: "interval t0", exact: true });
   await t0.fill("5");

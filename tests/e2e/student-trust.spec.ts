@@ -53,7 +53,7 @@ test("a typed number is applied whole or not at all: 143/6 and −1000/3 exactly
   await typeInto(page, v0y, "2.5.1");
   expect((await getState(page)).knots).toEqual(applied.knots);
   await expect(v0y).toHaveAttribute("aria-invalid", "true");
-  expect(await messageOf(v0y)).toBe(`v0 y: "2.5.1" is not a number (expected a number such as 2.5, −1000/3 or 1e-3) In use: ${applied.knots[0].v[1]}.`);
+  expect(await messageOf(v0y)).toBe(`v0 y: "2.5.1" is not a number (expected a number such as 2.5, −1000/3 or 1e-3). In use: ${applied.knots[0].v[1]}.`);
   await typeInto(page, v0y, "1e999", "Tab");
   expect((await getState(page)).knots).toEqual(applied.knots);
   await expect(v0y).toHaveValue("1e999");
@@ -81,7 +81,7 @@ test("the interval's t0/t1 pair: a refused t0 stays marked with a message that f
   const t1 = sec.getByRole("textbox", { name: "interval t1", exact: true });
   await typeInto(page, t0, "2");
   expect((await getState(page)).interval).toEqual([0, 1]);
-  expect(await messageOf(t0)).toBe("interval t0: must be less than t1 (1) by at least 1e-9, got 2 In use: 0.");
+  expect(await messageOf(t0)).toBe("interval t0: must be less than t1 (1) by at least 1e-9, got 2. In use: 0.");
   await typeInto(page, t1, "3.5");
   expect((await getState(page)).interval).toEqual([0, 3.5]);
   // The field still shows what was typed, marked, and says it is not in use; the message no longer names t1 = 1.
@@ -111,7 +111,7 @@ test("exercise 1: the Hermite data as exact fractions; a duplicate time is refus
   const time2 = six.getByRole("textbox", { name: "time 2", exact: true });
   await typeInto(page, time2, "0.2");
   expect((await getState(page)).sixPoints).toBeNull();
-  expect(await messageOf(time2)).toBe("time 2: must be greater than time 1 (0.2), got 0.2 In use: 0.4.");
+  expect(await messageOf(time2)).toBe("time 2: must be greater than time 1 (0.2), got 0.2. In use: 0.4.");
   await expect(six).toContainText("Not applied: time 2 (see above). This answer is still for the values in use, times 0, 0.2, 0.4, 0.6, 0.8, 1:");
   await expect(exact("v0")).toHaveText("(143/6, −269/6)");
   await six.screenshot({ path: test.info().outputPath("six-points-refused.png") });
