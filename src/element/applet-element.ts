@@ -1,6 +1,6 @@
 import type { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { AppState, HandleId, ViewState } from "../model/state";
-import type { CommitKind } from "../model/commit";
+import { sameEdits, type CommitKind } from "../model/commit";
 import { parseState, serializeState } from "../model/parse-state";
 import { handleKey, handleLabel, handlePosition } from "../model/handles";
 import { openState, setView } from "../model/commands";
@@ -13,7 +13,7 @@ import { HISTORY_KNOT_BUDGET, stateWeight } from "../model/state-weight";
 import type { Scene } from "../view/render-scene";
 import { stageModel, type StageModel } from "../view/stage-model";
 import { NO_STAGE_UI, sameUi, withDragged, withFocused, withHovered, type StageUi } from "../view/stage-ui";
-import { viewportFromView, type Viewport } from "../view/viewport";
+import { toScreen, viewportFromView, type Viewport } from "../view/viewport";
 import { Player } from "./player";
 import { SceneOverlays } from "./scene-overlays";
 import { FrameScheduler } from "./frame-scheduler";
@@ -111,6 +111,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       {
         ...common,
         pickable: () => stageModel(this.state, this.ui, this.viewport(), this.config, false).pickable,
+        cursorScreen: () => toScreen(this.viewport(), this.spline().point(this.state.t)),
         pointer: (ev) => this.stage.pointer(ev),
         setView: (view) => this.setViewSilently(view),
         mark: (op) => this.mark(op),
@@ -273,7 +274,10 @@ export class QuinticHermiteApplet extends HTMLElement {
     // typing, sliders and plot scrubs keep every readout current.
     if (kind !== "silent") this.midGesture = kind === "input" && !this.gestures.idle;
     if (kind === "input" && this.history.marking) this.history.replace(next);
-    if (kind === "change" && record) this.history.push(next);
+    // The view and the t cursor are no edit: a change of them alone (Fit, the t slider, a pan)
+    // moves the history's present along, so the next undo step starts from the view on screen.
+    else if (!this.history.marking && sameEdits(next, this.history.present)) this.history.replace(next);
+    else if (kind === "change" && record) this.history.push(next);
     this.scheduler.request();
     if (kind !== "silent") this.dispatchEvent(new CustomEvent(kind, { detail: this.getState(), bubbles: true, composed: true }));
   }
@@ -353,6 +357,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       const vp = this.viewport();
       this.handles.follow(this.state, vp, this.config, this.midGesture ? this.gestures.dragged : null, this.ui.focused);
       this.gestures.obstacles.sync();
+      this.gestures.syncHint();
       this.renderer.draw(ctx, this.scene(vp, this.ui));
     }
     this.panels.draw(!this.gestures.idle || this.player.playing);
