@@ -5,7 +5,8 @@
  * before the element is defined is taken up when it is; a bad value is shown and changes nothing.
  */
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { getState, handleCenter, mouseDrag, settle, watchErrors } from "./helpers";
+import { QuinticSpline } from "../../src/core/index";
+import { getState, handleCenter, mouseDrag, openSections, settle, watchErrors, worldToPage } from "./helpers";
 import { expectDrawn, pastePage } from "./fixtures/pages";
 
 const SCRIPT = '<script src="quintic-hermite-applet.js" defer></script>';
@@ -34,8 +35,23 @@ async function setProp(el: Locator, name: string, value: unknown): Promise<void>
   }, [name, value] as const);
 }
 
+/** The public API beside the attributes' properties: the only other names on the element's prototypes. */
+const API = ["attributeChangedCallback", "connectedCallback", "constructor", "disconnectedCallback", "drawStats", "fit", "flush", "getState", "redo", "setState", "undo"];
+
+/** Every name the element adds to HTMLElement: its own and those on its prototypes up to HTMLElement.prototype, sorted. */
+function addedNames(el: Locator): Promise<string[]> {
+  return el.evaluate((e) => {
+    const names = new Set(Object.getOwnPropertyNames(e));
+    for (let p = Object.getPrototypeOf(e); p && p !== HTMLElement.prototype; p = Object.getPrototypeOf(p)) {
+      for (const n of [...Object.getOwnPropertyNames(p), ...Object.getOwnPropertySymbols(p).map(String)]) names.add(n);
+    }
+    return [...names].sort();
+  });
+}
+
 test("every attribute is a property of the same name; the element has no own property and no public internal", async ({ page }) => {
   const el = await open(page);
+  expect(await addedNames(el), "the attributes' properties and the public API, nothing else").toEqual([...new Set([...NAMES, ...API])].sort());
   const shape = await el.evaluate((e, names) => {
     const proto = Object.getPrototypeOf(e);
     const accessors = names.filter((n) => {
@@ -54,11 +70,42 @@ test("every attribute is a property of the same name; the element has no own pro
   expect(shape.accessors).toEqual(NAMES);
   expect(shape.observed).toEqual(NAMES);
   expect(shape.own, "no instance field but #private ones").toEqual([]);
-  expect(shape.methods).toEqual(["attributeChangedCallback", "connectedCallback", "constructor", "disconnectedCallback", "drawStats", "fit", "flush", "getState", "redo", "setState", "undo"]);
+  expect(shape.methods).toEqual(API);
   // After a drag (gestures, history, panels all at work) still nothing of its own.
   const q1 = await handleCenter(page, "q1", el);
   await mouseDrag(page, q1, { x: q1.x + 30, y: q1.y - 20 });
   expect(await el.evaluate((e) => Object.getOwnPropertyNames(e))).toEqual([]);
+});
+
+test("after every feature has run (t marker scrub, a typed fraction, Undo, the Export dialog, printing) the element still has nothing public but its API", async ({ page }) => {
+  const errors = watchErrors(page);
+  const el = await open(page, `<quintic-hermite-applet id="a" handles="${HANDLES_TEXT}"></quintic-hermite-applet>`);
+  const expected = [...new Set([...NAMES, ...API])].sort();
+  // Scrub the t marker along the curve (issue 26's cursor drag).
+  const s = await getState(page);
+  const spline = new QuinticSpline(s.knots);
+  await mouseDrag(page, await worldToPage(page, spline.point(s.t)), await worldToPage(page, spline.point(s.t + 0.2)));
+  await settle(page);
+  expect((await getState(page)).t).toBeCloseTo(s.t + 0.2, 2);
+  // A typed fraction applied with Enter (exact input), then Undo.
+  await openSections(page);
+  const field = el.getByRole("textbox", { name: "p0 x", exact: true });
+  await field.fill("1/3");
+  await field.press("Enter");
+  expect((await getState(page)).knots[0].p[0]).toBe(1 / 3);
+  await el.getByRole("button", { name: "Undo", exact: true }).click();
+  expect((await getState(page)).knots[0].p[0]).toBe(0);
+  // The Export dialog, built at its first opening.
+  await el.getByRole("button", { name: "Export", exact: true }).click();
+  await expect(el.getByRole("dialog", { name: "Export figure" })).toBeVisible();
+  await page.keyboard.press("Escape");
+  // Printing: the print layout's redraw.
+  await page.emulateMedia({ media: "print" });
+  await el.evaluate((e) => (e as unknown as { flush(): number }).flush());
+  await page.emulateMedia({ media: "screen" });
+  expect(await addedNames(el)).toEqual(expected);
+  expect(await el.evaluate((e) => Object.getOwnPropertyNames(e))).toEqual([]);
+  errors.expectClean();
 });
 
 test("a framework assigning every name as a property (React 19, Vue 3) overwrites nothing: drawn, draggable, no error", async ({ page }) => {
