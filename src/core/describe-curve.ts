@@ -81,6 +81,11 @@ function crossingSamples(segmentCount: number): number {
   return Math.max(16, Math.min(128, Math.floor(8192 / Math.max(1, segmentCount))));
 }
 
+/** Roots in [0, 1] of a segment's polynomial, those within 1e-9 of an end moved onto it (a zero at a knot, found a rounding away). */
+function roots(f: Float64Array): number[] {
+  return polyRoots(f).map((r) => (r < 1e-9 ? 0 : r > 1 - 1e-9 ? 1 : r));
+}
+
 /** The sign changes of a per-segment polynomial along the chain: times and the sign before each change. */
 function signChanges(segs: readonly SegmentData[], poly: (seg: SegmentData) => Float64Array, pair: number): { t: number; before: number }[] {
   const out: { t: number; before: number }[] = [];
@@ -88,7 +93,7 @@ function signChanges(segs: readonly SegmentData[], poly: (seg: SegmentData) => F
   let at = 0;
   for (const seg of segs) {
     const f = poly(seg);
-    const cuts = breakpoints(polyRoots(f));
+    const cuts = breakpoints(roots(f));
     for (let k = 0; k + 1 < cuts.length; k++) {
       const s = Math.sign(polyEval(f, 0.5 * (cuts[k] + cuts[k + 1])));
       if (s === 0) continue;
@@ -184,7 +189,7 @@ export function describeCurve(curve: PiecewiseCurve): CurveDescription {
   const extent = { left: spot(curve.start), right: spot(curve.start), bottom: spot(curve.start), top: spot(curve.start) };
   for (const seg of segs) {
     for (const axis of [0, 1] as const) {
-      for (const tau of breakpoints(polyRoots(polyDerivative(axis === 0 ? seg.sx : seg.sy, 1)))) {
+      for (const tau of breakpoints(roots(polyDerivative(axis === 0 ? seg.sx : seg.sy, 1)))) {
         const s = spot(timeAt(seg, tau));
         const v = s.point[axis];
         if (axis === 0 && v < extent.left.point[0]) extent.left = s;
