@@ -1,3 +1,4 @@
+import { handleNavIndex } from "../input/index";
 import { handleIds, sameHandle } from "../model/handles";
 import type { AppState, HandleId } from "../model/state";
 import { h } from "../dom/elements";
@@ -77,6 +78,16 @@ export class HandleLayer {
     return this.buttons.get(key);
   }
 
+  /** Page Up / Page Down / Home / End on a handle: the focus moves to another handle (see handleNavIndex); true if the key did that. */
+  private navigate(key: string, ev: KeyboardEvent): boolean {
+    if (ev.altKey || ev.ctrlKey || ev.metaKey || ev.shiftKey) return false;
+    const to = handleNavIndex(this.order.length, this.order.indexOf(key), ev.key);
+    if (to === null) return false;
+    ev.preventDefault();
+    this.buttons.get(this.order[to])?.focus({ preventScroll: true });
+    return true;
+  }
+
   private rebuild(views: readonly HandleView[]): void {
     const focusedKey = [...this.buttons].find(([, b]) => b.matches(":focus"))?.[0];
     this.root.replaceChildren();
@@ -89,7 +100,7 @@ export class HandleLayer {
     for (const view of views) {
       const button = h("button", { type: "button", class: "handle", "data-handle": view.key, "aria-roledescription": "draggable point" });
       const id = view.id;
-      button.addEventListener("keydown", (ev) => this.onKey(id, ev));
+      button.addEventListener("keydown", (ev) => this.navigate(view.key, ev) || this.onKey(id, ev));
       button.addEventListener("focus", () => this.onFocus(id));
       button.addEventListener("blur", () => this.onFocus(null));
       this.buttons.set(view.key, button);

@@ -17,3 +17,4 @@ export { nearestT, type NearestT } from "./nearest-t";
 export { obstacleDraft, type ObstacleGesture } from "./obstacle-gestures";
 export { doubleClickAction, type DoubleClickAction, type DoubleClickCurve } from "./double-click";
 export { KEY_PAN_SHARE, KEY_ZOOM, viewKeyAction, type ViewKeyAction } from "./view-keys";
+export { handleNavIndex } from "./handle-nav";
