@@ -10,6 +10,7 @@ import type { AppState, HandleId, ObstacleState, ViewState } from "../model/stat
 import type { PickablePoint } from "../view/stage-model";
 import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
 import { ObstacleLayer } from "./obstacle-layer";
+import { ClickPlace } from "./click-place";
 
 /** What the canvas gestures read from and ask of the element. */
 export interface GestureHost {
@@ -61,11 +62,15 @@ export class StageGestures {
   selectedObstacle: number | null = null;
   /** The obstacles' buttons and the stage's hint (keyboard, touch). */
   readonly obstacles: ObstacleLayer;
+  /** Click a handle, then where it goes: moving without a drag (WCAG 2.5.7). */
+  readonly place: ClickPlace;
   /** The obstacle the pointer is moving, where it would be unrounded (rounding each step would drift from the pointer). */
   private moving: { index: number; exact: ObstacleState } | null = null;
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
+    this.place = new ClickPlace(host);
+    this.obstacles.root.append(this.place.hint);
     canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
     canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
     canvas.addEventListener("pointerup", (ev) => this.onPointer(ev, "up"));
@@ -144,6 +149,7 @@ export class StageGestures {
 
   /** Escape: cancels the gesture under way (a drag goes back to where it started); false when there is none. */
   escape(): boolean {
+    if (this.idle && this.place.drop()) return true;
     if (this.idle && this.armed) this.toggleTool(false);
     else if (this.idle) return false;
     this.run({ type: "escape" });
@@ -246,7 +252,11 @@ export class StageGestures {
       case "release":
         if (this.canvas.hasPointerCapture(effect.pointerId)) this.canvas.releasePointerCapture(effect.pointerId);
         break;
+      case "click":
+        this.place.click(effect.pos, effect.hit);
+        break;
       case "drag-start":
+        this.place.drop(false);
         host.mark("begin");
         host.pointed("dragged", effect.id);
         host.focusHandle(effect.id);
