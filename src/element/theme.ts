@@ -1,4 +1,4 @@
-import { darkPalette, lightPalette, type Palette } from "../view/palette";
+import { darkPalette, forcedPalette, lightPalette, type Palette, type SystemColors } from "../view/palette";
 import type { Theme } from "../model/attributes";
 
 /**
@@ -8,6 +8,9 @@ import type { Theme } from "../model/attributes";
  */
 export class ThemeColors {
   private query: MediaQueryList | null = null;
+  /** Forced colours (Windows High Contrast): the canvases then draw in the user's system colours. */
+  private forcedQuery: MediaQueryList | null = null;
+  private forced: Palette | null = null;
   /** The host page's scheme (pageTheme), read when the colours are applied, not per frame. */
   private page: Theme = "light";
   /** Between connect and disconnect: apply() reads the page's scheme (a style recalc) only then. */
@@ -19,6 +22,8 @@ export class ThemeColors {
   connect(): void {
     this.query = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
     this.query?.addEventListener("change", this.onChange);
+    this.forcedQuery = globalThis.matchMedia?.("(forced-colors: active)") ?? null;
+    this.forcedQuery?.addEventListener("change", this.onChange);
     this.connected = true;
     this.apply();
   }
@@ -27,6 +32,8 @@ export class ThemeColors {
   disconnect(): void {
     this.query?.removeEventListener("change", this.onChange);
     this.query = null;
+    this.forcedQuery?.removeEventListener("change", this.onChange);
+    this.forcedQuery = null;
     this.connected = false;
   }
 
@@ -42,7 +49,7 @@ export class ThemeColors {
 
   /** The canvas palette in use. */
   get palette(): Palette {
-    return this.dark ? darkPalette : lightPalette;
+    return this.forced ?? (this.dark ? darkPalette : lightPalette);
   }
 
   /**
@@ -52,6 +59,7 @@ export class ThemeColors {
   apply(): void {
     if (!this.connected) return;
     this.page = pageTheme(this.root);
+    this.forced = this.forcedQuery?.matches ? forcedPalette(systemColors(this.root)) : null;
     const p = this.palette;
     const dark = this.dark;
     this.root.classList.toggle("dark", dark);
@@ -73,6 +81,20 @@ export class ThemeColors {
     };
     for (const [k, v] of Object.entries(vars)) this.root.style.setProperty(k, v);
   }
+}
+
+/** The system colours as resolved inside `root` (a probe exempt from forced colours, so its own colour is the one asked for). */
+function systemColors(root: HTMLElement): SystemColors {
+  const probe = document.createElement("span");
+  probe.style.cssText = "position:absolute;forced-color-adjust:none";
+  root.append(probe);
+  const read = (name: string): string => {
+    probe.style.color = name;
+    return getComputedStyle(probe).color;
+  };
+  const c = { canvas: read("Canvas"), canvasText: read("CanvasText"), grayText: read("GrayText"), highlight: read("Highlight"), linkText: read("LinkText"), activeText: read("ActiveText") };
+  probe.remove();
+  return c;
 }
 
 /**

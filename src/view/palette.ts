@@ -57,6 +57,41 @@ export const darkPalette: Readonly<Palette> = Object.freeze({
   warning: "#e3b341",
 });
 
+/** The user's system colours (CSS system colours as the browser resolves them) in forced-colours mode. */
+export interface SystemColors {
+  canvas: string;
+  canvasText: string;
+  grayText: string;
+  highlight: string;
+  linkText: string;
+  activeText: string;
+}
+
+/**
+ * The palette in forced-colours mode (Windows High Contrast and the like): only the user's
+ * colours, which they chose to contrast with Canvas. Curve, text and accelerations in
+ * CanvasText, positions, the cursor and focus in Highlight, velocities in LinkText (the shapes
+ * tell the roles apart), the axes in GrayText, no grid (in a high-contrast theme it outshouts the curve).
+ */
+export function forcedPalette(c: SystemColors): Palette {
+  return {
+    background: c.canvas,
+    grid: c.canvas,
+    gridMajor: c.canvas,
+    axis: c.grayText,
+    text: c.canvasText,
+    textMuted: c.canvasText,
+    curve: c.canvasText,
+    cubic: c.grayText,
+    position: c.highlight,
+    velocity: c.linkText,
+    acceleration: c.canvasText,
+    cursor: c.highlight,
+    focus: c.highlight,
+    warning: c.activeText,
+  };
+}
+
 /** A handle role: position, velocity or acceleration. */
 export type Role = "p" | "v" | "a";
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { basisRole, cubicBasisRole, darkPalette, lightPalette, roleColor, type Palette } from "../../../src/view/palette";
+import { basisRole, cubicBasisRole, darkPalette, forcedPalette, lightPalette, roleColor, type Palette } from "../../../src/view/palette";
 
 /** WCAG 2 relative luminance of #rrggbb. */
 function luminance(hex: string): number {
@@ -37,5 +37,18 @@ describe("roles", () => {
     expect(roleColor(lightPalette, "v")).toBe(lightPalette.velocity);
     expect(roleColor(darkPalette, "a")).toBe(darkPalette.acceleration);
     expect(roleColor(darkPalette, "p")).toBe(darkPalette.position);
+  });
+});
+
+describe("forced colours", () => {
+  it("uses only the user's system colours: Canvas behind, CanvasText for curve and text, Highlight for positions and focus, LinkText for velocities", () => {
+    const sys = { canvas: "#000001", canvasText: "#fffff2", grayText: "#333333", highlight: "#00ffff", linkText: "#ffff00", activeText: "#ff00ff" };
+    const p = forcedPalette(sys);
+    expect(p.background).toBe(sys.canvas);
+    expect([p.curve, p.text, p.textMuted, p.acceleration]).toEqual(Array(4).fill(sys.canvasText));
+    expect([p.position, p.cursor, p.focus]).toEqual(Array(3).fill(sys.highlight));
+    expect(p.velocity).toBe(sys.linkText);
+    expect(p.warning).toBe(sys.activeText);
+    for (const c of Object.values(p)) expect(Object.values(sys)).toContain(c);
   });
 });
