@@ -203,3 +203,10 @@ if (!embedded) {
   });
 }
 reportFrameHeight();
+
+// "Skip to the applet" (the first Tab stop): the focus goes onto the applet's canvas, where its
+// single-key shortcuts work ("?" lists them).
+byId("skip-to-applet").addEventListener("click", (ev) => {
+  ev.preventDefault();
+  applet.shadowRoot?.querySelector<HTMLElement>(".stage")?.focus();
+});

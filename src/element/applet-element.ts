@@ -32,6 +32,7 @@ import { initialState, styleSheet } from "./page-shared";
 import { Toolbar } from "./toolbar";
 import { ThemeColors } from "./theme";
 import { CurveCache } from "./curve-cache";
+import { AppletAccess } from "./applet-access";
 /**
  * <quintic-hermite-applet>: drag q0..q5 (or a chain's knot handles) and watch the quintic
  * Hermite curve, its basis functions and its numbers answer. State in, state out:
@@ -134,6 +135,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.addEventListener("keydown", (ev) => this.keys.onAppletKey(ev));
     this.panels = new SidePanels(this.layout, host);
     this.panels.onRedraw(() => this.scheduler.request());
+    new AppletAccess(this.layout, { ...common, flush: () => void this.flush() }, this.panels);
     this.player = new Player(host, () => this.toolbar.syncPlay(), (tick) => this.scheduler.animate(tick));
     this.toolbar = new Toolbar(
       this.layout,

@@ -6,6 +6,7 @@ import { localTau } from "../model/knot-ops";
 import { niceStep } from "../view/nice-step";
 import { h, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
+import { exploreKeys, spokenCursor } from "./explore";
 
 /** About this many slider steps over the curve, each a round 1, 2 or 5 × 10^k. */
 const STEPS = 1000;
@@ -32,6 +33,7 @@ export class CursorPanel {
     const at = (): number => fromAppTime(host.state(), Number(this.slider.value));
     this.slider.addEventListener("input", () => host.commit(setCursor(host.state(), at()), "input"));
     this.slider.addEventListener("change", () => host.commit(setCursor(host.state(), at()), "change"));
+    exploreKeys(this.slider, host);
   }
 
   /** Syncs the slider range and the readouts with the state. */
@@ -66,7 +68,7 @@ export class CursorPanel {
     setAttr(this.slider, "step", String(step));
     if (!this.slider.matches(":active")) this.slider.value = String(t);
     const text = m ? `t = ${t.toFixed(3)} (τ = ${s.t.toFixed(3)})` : `t = ${s.t.toFixed(3)}`;
-    setAttr(this.slider, "aria-valuetext", text);
+    setAttr(this.slider, "aria-valuetext", spokenCursor(text, s, spline, this.host.timeSpline()));
     setText(this.value, text);
   }
 }

@@ -31,6 +31,8 @@ export class SidePanels {
   private readonly motionFold: HTMLDetailsElement;
   private readonly basisFold: HTMLDetailsElement;
   private readonly folds: Folds;
+  /** Sections added by other owners (see addSection): updated each frame, flushed with the closed ones. */
+  private readonly extra: { update(): void; flush(): void }[] = [];
 
   constructor(private readonly layout: Layout, private readonly host: PanelHost) {
     this.basis = new BasisPanel(host, () => this.redraw());
@@ -72,6 +74,15 @@ export class SidePanels {
       layout.spacing.value = "";
       if ((value === "uniform" || value === "chord") && !host.readonly()) host.commit(spaceKnots(host.state(), value), "change");
     });
+  }
+
+  /**
+   * Adds a closed section `name` holding `panel` right below the legend; its update() runs in
+   * every frame (it must be cheap and defer its own costly work), its flush() with updateClosed().
+   */
+  addSection(name: string, panel: { root: HTMLElement; update(): void; flush(): void }): void {
+    this.legend.root.after(fold(name, [panel.root], false));
+    this.extra.push(panel);
   }
 
   private redrawRequest: (() => void) | null = null;
@@ -177,6 +188,7 @@ export class SidePanels {
     LEGEND_TEXT[s.figure7 && s.mode === "segment" ? "figure7" : s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
     this.basis.update();
     this.cursor.follow();
+    for (const panel of this.extra) panel.update();
     const now = performance.now();
     const wait = live ? LIVE_READOUT_MS - (now - this.lastLive) : 0;
     if (live && wait <= 0) this.lastLive = now;
@@ -255,6 +267,7 @@ export class SidePanels {
   /** For flush(): the panels in closed sections brought up to date too (no frame needed: text only). */
   updateClosed(): void {
     this.updateWaiting((p) => this.shut(p));
+    for (const panel of this.extra) panel.flush();
   }
 
   /** Whether some readout waits for a frame (scrolled out of view during a gesture, or below the fold after the first frame); closed sections' don't count (see updateClosed). */

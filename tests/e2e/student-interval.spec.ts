@@ -34,7 +34,8 @@ test("exercise 3: with [t0, t1] = [2, 4] the t slider runs over [2, 4] and the D
   await slider.fill("3");
   await settle(page);
   expect((await getState(page)).t).toBeCloseTo(0.5, 12);
-  await expect(slider).toHaveAttribute("aria-valuetext", "t = 3.000 (τ = 0.500)");
+  // t and τ, then the point the cursor is on (issue 27: the slider speaks c(t))
+  await expect(slider).toHaveAttribute("aria-valuetext", /^t = 3\.000 \(τ = 0\.500\): c\(t\) = \(2, 0\)/);
   // Keyboard: End goes to t1.
   await slider.focus();
   await page.keyboard.press("End");

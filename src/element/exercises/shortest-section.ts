@@ -1,5 +1,6 @@
 import type { Knot } from "../../core/index";
 import { shortestAccelerationCommand } from "../../model/commands";
+import { presetById } from "../../model/presets";
 import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
@@ -17,6 +18,8 @@ export class ShortestSection implements ExerciseSection {
   private readonly result = h("p", { class: "readout ex-result", role: "status" });
   private readonly a0 = toolButton("Shortest a0", "Set a0 to the value that makes the curve shortest, all else fixed");
   private readonly a1 = toolButton("Shortest a1", "Set a1 to the value that makes the curve shortest, all else fixed");
+  /** The exercise's own data, here where it is worked (the Presets list has it too). */
+  private readonly load = toolButton("Load exercise 5", "c(0) = [1,0], c′(0) = [1,1], c(1) = [2,2], c′(1) = [1,−1], c″(1) = 0, a0 = 0 to start from");
   private shownKnots: readonly Knot[] | null = null;
   /** The knots the last result produced; the result line is cleared once the curve changes. */
   private resultKnots: readonly Knot[] | null = null;
@@ -24,9 +27,17 @@ export class ShortestSection implements ExerciseSection {
   constructor(private readonly host: PanelHost) {
     this.a0.addEventListener("click", () => this.run("a0"));
     this.a1.addEventListener("click", () => this.run("a1"));
+    this.load.addEventListener("click", () => {
+      const preset = presetById("exercise-5")!;
+      if (this.host.readonly()) return;
+      const next = preset.state();
+      this.resultKnots = next.knots;
+      this.host.commit(next, "change");
+      setText(this.result, `Exercise 5 loaded: ${preset.description}`);
+    });
     this.root = subsection("Shortest curve", "ex-shortest", "Exercise 5: keep everything but one end acceleration, and choose it to make the curve as short as possible.", [
       this.length,
-      buttonRow([this.a0, this.a1]),
+      buttonRow([this.load, this.a0, this.a1]),
       this.result,
     ]);
   }
@@ -50,6 +61,7 @@ export class ShortestSection implements ExerciseSection {
     const ro = this.host.readonly();
     setFlag(this.a0, "disabled", ro || this.host.isLocked({ knot: 0, kind: "a" }));
     setFlag(this.a1, "disabled", ro || this.host.isLocked({ knot: 1, kind: "a" }));
+    setFlag(this.load, "disabled", ro);
     if (s.knots === this.shownKnots) return;
     this.shownKnots = s.knots;
     const spline = this.host.spline();
