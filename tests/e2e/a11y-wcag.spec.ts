@@ -1,0 +1,187 @@
+/**
+ * WCAG 2.2 AA, criterion by criterion where a browser can check it (docs/accessibility.md names
+ * each test): axe's WCAG 2.0–2.2 A/AA rules find nothing in any state (every section open,
+ * dialogs, piecewise, figure 7, light, dark, forced colours, 320 px); a handle moves with clicks
+ * only (2.5.7); every target is at least 24 × 24 px (2.5.8).
+ */
+import AxeBuilder from "@axe-core/playwright";
+import { expect, test, type Browser, type Page } from "@playwright/test";
+import { applet, getState, handleCenter, settle, watchErrors, worldToPage } from "./helpers";
+
+const WCAG_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
+
+type Look = { colorScheme: "light" | "dark"; forcedColors: "none" | "active" };
+const LOOKS: [string, Look][] = [
+  ["light", { colorScheme: "light", forcedColors: "none" }],
+  ["dark", { colorScheme: "dark", forcedColors: "none" }],
+  ["forced colours", { colorScheme: "dark", forcedColors: "active" }],
+];
+
+async function open(browser: Browser, url: string, look: Look, viewport = { width: 1280, height: 800 }): Promise<{ page: Page; close(): Promise<void> }> {
+  const context = await browser.newContext({ ...look, viewport });
+  const page = await context.newPage();
+  await page.goto(url);
+  await expect(applet(page)).toBeVisible();
+  await settle(page);
+  return { page, close: () => context.close() };
+}
+
+/** Opens every side section of every applet and brings them up to date. */
+async function openAll(page: Page): Promise<void> {
+  await page.locator("quintic-hermite-applet").evaluateAll((els) => {
+    for (const el of els) {
+      for (const d of el.shadowRoot!.querySelectorAll("details.fold")) (d as HTMLDetailsElement).open = true;
+      (el as unknown as { flush(): void }).flush();
+    }
+  });
+  await settle(page);
+}
+
+/** axe with the WCAG 2.0, 2.1 and 2.2 A and AA rules: no violation of any impact. */
+async function expectNoViolations(page: Page, what: string): Promise<void> {
+  const results = await new AxeBuilder({ page }).withTags(WCAG_TAGS).analyze();
+  const report = results.violations
+    .map((v) => `  [${v.impact}] ${v.id}: ${v.help}\n${v.nodes.slice(0, 6).map((n) => `      - ${n.target.map(String).join(" ")}\n        ${(n.failureSummary ?? "").replace(/\n/g, "\n        ")}`).join("\n")}`)
+    .join("\n");
+  expect(results.violations.length, `${what}: axe found:\n${report}`).toBe(0);
+}
+
+for (const [name, look] of LOOKS) {
+  // every state in light; the states that change the canvas and the side column in dark and forced colours too
+  const every = name === "light";
+  test(`axe, WCAG 2.2 AA: the standalone page ${every ? "in every state" : "in segment, figure 7 and piecewise"}, ${name}`, async ({ browser }) => {
+    test.setTimeout(400_000);
+    const { page, close } = await open(browser, "/", look);
+    const watch = watchErrors(page);
+    const a = applet(page);
+    await openAll(page);
+    await expectNoViolations(page, `segment, every section open, ${name}`);
+    await a.getByRole("combobox", { name: "Preset" }).selectOption("figure-7");
+    await openAll(page);
+    await expectNoViolations(page, `figure 7, ${name}`);
+    await a.getByRole("checkbox", { name: "Piecewise" }).check();
+    await a.getByRole("button", { name: "Add segment" }).click();
+    await a.getByRole("checkbox", { name: "Motion plots" }).check();
+    await openAll(page);
+    await expectNoViolations(page, `piecewise with motion plots, ${name}`);
+    if (every) {
+      // a handle picked up (its hint on the stage)
+      const knot1 = await handleCenter(page, /^knot 1 position/);
+      await page.mouse.click(knot1.x, knot1.y);
+      await expect(a.locator(".place-hint")).toBeVisible();
+      await expectNoViolations(page, `a handle picked up, ${name}`);
+      await page.keyboard.press("Escape");
+      await a.getByRole("button", { name: "Fit" }).focus();
+      await page.keyboard.press("?");
+      await expect(a.getByRole("dialog", { name: "Keyboard shortcuts" })).toBeVisible();
+      await expectNoViolations(page, `the Keyboard shortcuts dialog, ${name}`);
+      await page.keyboard.press("Escape");
+      await page.getByRole("button", { name: "Embed" }).click();
+      await expect(page.getByRole("dialog", { name: "Embed this applet" })).toBeVisible();
+      await expectNoViolations(page, `the Embed dialog, ${name}`);
+    }
+    watch.expectClean();
+    await close();
+  });
+}
+
+test("axe, WCAG 2.2 AA: the standalone page at 320 px, every section open, the More menu open", async ({ browser }) => {
+  test.setTimeout(240_000);
+  const { page, close } = await open(browser, "/", LOOKS[0][1], { width: 320, height: 640 });
+  await openAll(page);
+  await expectNoViolations(page, "320 px, every section open");
+  await applet(page).getByRole("button", { name: "More" }).click();
+  await expectNoViolations(page, "320 px, More open");
+  await close();
+});
+
+for (const [name, look] of LOOKS.slice(0, 2)) {
+  test(`axe, WCAG 2.2 AA: the lesson, every applet started with its sections open, and the demo page, ${name}`, async ({ browser }) => {
+    test.setTimeout(400_000);
+    const { page, close } = await open(browser, "/lesson.html", look, { width: 760, height: 1000 });
+    await openAll(page);
+    await expectNoViolations(page, `lesson, ${name}`);
+    await close();
+    const demo = await open(browser, "/demo.html", look);
+    await expectNoViolations(demo.page, `demo, ${name}`);
+    await demo.close();
+  });
+}
+
+test("2.5.7: a handle moves with clicks only (pick it up, click the destination), by mouse and by touch", async ({ browser }) => {
+  for (const hasTouch of [false, true]) {
+    const context = await browser.newContext({ hasTouch, viewport: { width: 1280, height: 800 } });
+    const page = await context.newPage();
+    const watch = watchErrors(page);
+    await page.goto("/");
+    await settle(page);
+    const before = await getState(page);
+    const q1 = await handleCenter(page, "q1");
+    const to = await worldToPage(page, [2.5, 3]);
+    const click = (p: { x: number; y: number }) => (hasTouch ? page.touchscreen.tap(p.x, p.y) : page.mouse.click(p.x, p.y));
+    await click(q1);
+    await expect(applet(page).locator(".place-hint")).toContainText("q1 picked up");
+    await click(to);
+    await settle(page);
+    const after = await getState(page);
+    // q1 = p0 + v0: v0 is now the destination less p0, to a pixel's worth (rounded as a drag is)
+    const px = (before.view.xmax - before.view.xmin) / (await applet(page).locator("canvas.scene").boundingBox())!.width;
+    expect(Math.abs(after.knots[0].v[0] - (2.5 - after.knots[0].p[0]))).toBeLessThan(px);
+    expect(Math.abs(after.knots[0].v[1] - (3 - after.knots[0].p[1]))).toBeLessThan(px);
+    expect(after.knots[0].p).toEqual(before.knots[0].p);
+    await expect(applet(page).locator(".place-hint")).toBeHidden();
+    // one undo step brings it back
+    await applet(page).getByRole("button", { name: "Undo" }).click();
+    expect((await getState(page)).knots).toEqual(before.knots);
+    // picked up and put down (Put down, or a second click on it): a click elsewhere then moves nothing
+    await click(await handleCenter(page, "q4"));
+    await applet(page).getByRole("button", { name: "Put down" }).click();
+    await click(to);
+    await click(await handleCenter(page, "q4"));
+    await click(await handleCenter(page, "q4"));
+    await click(to);
+    await settle(page);
+    expect((await getState(page)).knots).toEqual(before.knots);
+    watch.expectClean();
+    await context.close();
+  }
+});
+
+/** Every visible target (buttons, fields, lists, summaries, links outside text; a checkbox's target is its label) smaller than 24 × 24 CSS px. */
+async function smallTargets(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const out: string[] = [];
+    const roots: (Document | ShadowRoot)[] = [document, ...[...document.querySelectorAll("quintic-hermite-applet")].map((e) => e.shadowRoot!)];
+    for (const root of roots) {
+      for (const el of root.querySelectorAll<HTMLElement>("button, input, select, summary, a[href], textarea, [tabindex]:not([tabindex='-1'])")) {
+        // the handle buttons take no pointer: the canvas picks handles up within HIT_RADIUS (22 px); inline links in text are exempt
+        if (el.matches("button.handle, .sr-only, .sr-only *") || el.closest("[hidden], dialog:not([open])")) continue;
+        if (el.tagName === "A" && getComputedStyle(el).display === "inline" && el.closest("p, li, td")) continue;
+        const target = el.closest("label") ?? el;
+        const r = target.getBoundingClientRect();
+        if (r.width === 0 || r.height === 0 || getComputedStyle(el).visibility === "hidden") continue;
+        if (r.width < 24 || r.height < 24) out.push(`${r.width.toFixed(1)}×${r.height.toFixed(1)} <${target.tagName.toLowerCase()} class="${target.className}"> ${(el.getAttribute("aria-label") ?? target.textContent ?? "").trim().slice(0, 40)}`);
+      }
+    }
+    return out;
+  });
+}
+
+test("2.5.8: every target at least 24 × 24 CSS px, on a phone and a desktop, the lesson too", async ({ browser }) => {
+  test.setTimeout(180_000);
+  for (const [url, viewport] of [["/", { width: 390, height: 844 }], ["/", { width: 1280, height: 800 }], ["/lesson.html", { width: 390, height: 844 }]] as const) {
+    const { page, close } = await open(browser, url, LOOKS[0][1], viewport);
+    await openAll(page);
+    // the exercises' challenges started (their Start buttons were 21 px tall on a phone)
+    const count = await applet(page).getByRole("button", { name: "Start" }).count();
+    if (url === "/") expect(count).toBeGreaterThan(3);
+    expect(await smallTargets(page), `${url} at ${viewport.width} px`).toEqual([]);
+    if (url === "/") {
+      await applet(page).getByRole("button", { name: "Fit" }).focus();
+      await page.keyboard.press("?");
+      await expect(applet(page).getByRole("dialog", { name: "Keyboard shortcuts" })).toBeVisible();
+      expect(await smallTargets(page), `${url} at ${viewport.width} px, dialog`).toEqual([]);
+    }
+    await close();
+  }
+});
