@@ -1,4 +1,5 @@
 import { h } from "../dom/elements";
+import type { ViewState } from "../model/state";
 import type { Viewport } from "../view/viewport";
 import { DescriptionPanel } from "./description-panel";
 import type { Layout } from "./layout";
@@ -6,6 +7,7 @@ import type { PanelHost } from "./panel-host";
 import { Shortcuts } from "./shortcuts";
 import type { SidePanels } from "./side-panels";
 import { SoundTrace } from "./sound-trace";
+import { zoomButtons } from "./zoom-buttons";
 
 /** What the accessibility tools read from and ask of the applet. */
 export interface AccessHost extends PanelHost {
@@ -13,12 +15,15 @@ export interface AccessHost extends PanelHost {
   say(message: string): void;
   /** Brings every readout up to date now (the element's flush). */
   flush(): void;
+  /** Pan/zoom: a view change that is no edit. */
+  setView(view: ViewState): void;
 }
 
 /**
  * The applet's tools for readers who don't see the canvas or don't use a mouse: the
  * "Description and sound" section (the curve in words, announced after a change, and the audio
- * trace), the single-key shortcuts with their list, and the canvas described by the summary.
+ * trace), the single-key shortcuts with their list, the zoom buttons, and the canvas described
+ * by the summary.
  */
 export class AppletAccess {
   readonly sound: SoundTrace;
@@ -31,6 +36,7 @@ export class AppletAccess {
     layout.stage.setAttribute("role", "region");
     layout.stage.setAttribute("aria-label", "Curve and handles");
     layout.stage.prepend(h("h3", { class: "sr-only", text: "Curve and handles" }));
+    layout.stage.append(zoomButtons(host));
     this.sound = new SoundTrace(host, layout.root, () => this.description.syncSound());
     this.description = new DescriptionPanel(host, this.sound);
     panels.addSection("Description and sound", this.description);

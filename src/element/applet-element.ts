@@ -135,7 +135,7 @@ export class QuinticHermiteApplet extends HTMLElement {
     this.addEventListener("keydown", (ev) => this.keys.onAppletKey(ev));
     this.panels = new SidePanels(this.layout, host);
     this.panels.onRedraw(() => this.scheduler.request());
-    new AppletAccess(this.layout, { ...common, flush: () => void this.flush() }, this.panels);
+    new AppletAccess(this.layout, { ...common, flush: () => void this.flush(), setView: (view) => this.setViewSilently(view) }, this.panels);
     this.player = new Player(host, () => this.toolbar.syncPlay(), (tick) => this.scheduler.animate(tick));
     this.toolbar = new Toolbar(
       this.layout,

@@ -20,6 +20,8 @@ export interface ObstacleHost {
 export interface ObstacleSelection {
   selectedObstacle: number | null;
   readonly armed: boolean;
+  /** Drawing by clicks: the first corner is set. */
+  readonly corner: unknown;
 }
 
 const clean = (x: number): number => Number(x.toPrecision(12)) + 0;
@@ -62,7 +64,7 @@ export class ObstacleLayer {
     obstacles.forEach((o, i) => place(this.buttons[i], o, vp, off));
     const i = this.sel.selectedObstacle;
     const picked = i !== null && i < obstacles.length && !off;
-    setText(this.text, this.sel.armed ? "Drag out a rectangle (Esc: cancel)" : picked ? `Obstacle ${i + 1}: drag or arrows move, Shift+arrows resize` : "");
+    setText(this.text, this.sel.armed ? (this.sel.corner ? "Click the opposite corner (Esc: cancel)" : "Drag out a rectangle (Esc: cancel) or click two corners") : picked ? `Obstacle ${i + 1}: drag or arrows move, Shift+arrows resize` : "");
     setFlag(this.remove, "hidden", !picked || this.sel.armed);
     setFlag(this.hint, "hidden", !this.sel.armed && !picked);
   }

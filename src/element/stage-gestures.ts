@@ -58,6 +58,8 @@ export class StageGestures {
   private machine: DragState = IDLE;
   /** Draw obstacle is on: a press on empty canvas draws a rectangle. */
   armed = false;
+  /** Draw obstacle by clicks (WCAG 2.5.7): the first corner clicked, waiting for the opposite one (world units), or null. */
+  corner: Vec2 | null = null;
   /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
   selectedObstacle: number | null = null;
   /** The obstacles' buttons and the stage's hint (keyboard, touch). */
@@ -182,6 +184,7 @@ export class StageGestures {
   toggleTool(allowed: boolean, keyboard = false): void {
     if (keyboard && allowed && !this.armed) return this.obstacles.addCentred();
     this.armed = !this.armed && allowed;
+    this.corner = null;
     this.onToolChange();
     this.host.requestFrame();
   }
@@ -294,10 +297,20 @@ export class StageGestures {
       case "obstacle-draft":
         host.requestFrame();
         break;
-      case "obstacle-drawn":
+      case "obstacle-drawn": {
         // Corners rounded to one pixel's worth, like a dragged handle.
-        this.addDrawn(rectOf(roundVecToPixel(toWorld(vp, effect.from), vp.scale), roundVecToPixel(toWorld(vp, effect.to), vp.scale)));
+        const at = (p: Vec2): Vec2 => roundVecToPixel(toWorld(vp, p), vp.scale);
+        // a click, not a drag: the first corner, or (with one set) the opposite one
+        if (Math.hypot(effect.to[0] - effect.from[0], effect.to[1] - effect.from[1]) <= 3) {
+          if (this.corner === null) {
+            this.corner = at(effect.to);
+            this.host.requestFrame();
+            break;
+          }
+          this.addDrawn(rectOf(this.corner, at(effect.to)));
+        } else this.addDrawn(rectOf(at(effect.from), at(effect.to)));
         break;
+      }
       case "obstacle-move": {
         // Sides rounded to one pixel's worth, like a dragged handle's; a rectangle thinner than that keeps them exact.
         const s = host.state();
@@ -324,6 +337,7 @@ export class StageGestures {
   /** The drawn rectangle becomes an obstacle (and the selected one); the tool turns off either way. */
   private addDrawn(r: ObstacleState): void {
     this.armed = false;
+    this.corner = null;
     this.onToolChange();
     this.host.requestFrame(); // the draft rectangle goes, whether or not an obstacle is added
     if (!(r.xmax > r.xmin && r.ymax > r.ymin)) return;

@@ -260,3 +260,13 @@ for (const [name, look] of [
     await close();
   });
 }
+
+test("1.3.4 orientation: a phone held either way shows the whole applet, nothing sideways", async ({ browser }) => {
+  for (const viewport of [{ width: 390, height: 844 }, { width: 844, height: 390 }]) {
+    const { page, close } = await open(browser, "/", viewport);
+    await openAll(page);
+    expect(await sideways(page), `${viewport.width}×${viewport.height}`).toEqual([]);
+    await expect(applet(page).getByRole("img", { name: "Quintic Hermite curve with its handles" })).toBeVisible();
+    await close();
+  }
+});

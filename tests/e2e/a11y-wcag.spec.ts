@@ -185,3 +185,116 @@ test("2.5.8: every target at least 24 × 24 CSS px, on a phone and a desktop, th
     await close();
   }
 });
+
+test("1.3.1, 2.4.1, 2.4.6: landmarks and headings inside the applet — the tools, the stage, each side section", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  await expect(a.getByRole("toolbar", { name: "Applet controls" }).getByRole("heading", { name: "Tools" })).toBeAttached();
+  await expect(a.getByRole("region", { name: "Curve and handles" }).getByRole("heading", { name: "Curve and handles" })).toBeAttached();
+  await expect(a.getByRole("region", { name: "Curve and handles" }).getByRole("img", { name: "Quintic Hermite curve with its handles" })).toBeVisible();
+  await openAll(page);
+  for (const name of ["Description and sound", "Basis functions", "Cursor", "Data", "Exercises"]) {
+    await expect(a.getByRole("region", { name, exact: true }), name).toBeVisible();
+    await expect(a.getByRole("heading", { name, exact: true, level: 3 }), name).toBeVisible();
+  }
+  await expect(a.getByRole("heading", { name: /^Power form/, level: 3 })).toBeVisible();
+  // the page: a skip link first, then its landmarks
+  await page.keyboard.press("Tab");
+  await expect(page.getByRole("link", { name: /^Skip to the applet/ })).toBeFocused();
+  await expect(page.getByRole("main")).toBeVisible();
+  await expect(page.getByRole("banner")).toBeVisible();
+});
+
+test("2.4.5, 3.2.3, 3.2.6: every page links to the others; the lesson has a table of contents; each full applet has the same tools, in the same order, and its keyboard help in the same place", async ({ page }) => {
+  const toolbarNames = async (): Promise<string[]> =>
+    applet(page, "quintic-hermite-applet:not([controls])").evaluate((el) =>
+      [...el.shadowRoot!.querySelectorAll(".toolbar :is(button, input, select)")].map((c) => c.getAttribute("aria-label") ?? c.closest("label")?.textContent?.trim() ?? c.textContent!.trim()),
+    );
+  const helpPlace = async (): Promise<string[]> =>
+    applet(page, "quintic-hermite-applet:not([controls])").evaluate((el) => [...el.shadowRoot!.querySelectorAll(".side > *")].map((c) => (c as HTMLElement).dataset.name ?? c.className));
+  await page.goto("/");
+  await settle(page);
+  await expect(page.getByRole("link", { name: /The lesson/ })).toHaveAttribute("href", "./lesson.html");
+  const tools = await toolbarNames();
+  const side = await helpPlace();
+  expect(tools).toContain("Fit");
+  expect(side.slice(0, 2)).toEqual(["legend", "Description and sound"]);
+  await page.goto("/lesson.html");
+  await expect(page.getByRole("navigation", { name: "Sections" }).getByRole("link")).toHaveCount(7);
+  await expect(page.getByRole("link", { name: "the full applet" })).toHaveAttribute("href", "./index.html");
+  await page.locator("#exercises-applet").scrollIntoViewIfNeeded();
+  await settle(page, "#exercises-applet");
+  expect(await toolbarNames()).toEqual(tools);
+  expect(await helpPlace()).toEqual(side);
+});
+
+test("2.5.3 label in name: every control's visible words are in its accessible name", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  await openAll(page);
+  const mismatches = await applet(page).evaluate((el) => {
+    const out: string[] = [];
+    for (const c of el.shadowRoot!.querySelectorAll<HTMLElement>("button, summary, label.check")) {
+      if (c.closest("[hidden], .handles:not(.obstacles)") || !c.getClientRects().length) continue;
+      const visible = (c.textContent ?? "").replace(/\s+/g, " ").trim().toLowerCase();
+      const label = (c.getAttribute("aria-label") ?? visible).toLowerCase();
+      // a symbol alone ("+", "−") is not a text label
+      if (/^[^\p{L}\p{N}]*$/u.test(visible)) continue;
+      if (!label.includes(visible)) out.push(`"${visible}" vs "${label}"`);
+    }
+    return out;
+  });
+  expect(mismatches).toEqual([]);
+});
+
+test("1.3.2, 2.4.3, 3.2.1: the reading and focus order follows the layout, and focusing changes nothing", async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto("/");
+  await settle(page);
+  await openAll(page);
+  const before = await getState(page);
+  // the side sections stack in DOM order; the toolbar comes before the stage, the stage before the side
+  const order = await applet(page).evaluate((el) => {
+    const r = el.shadowRoot!;
+    const top = (s: string) => r.querySelector(s)!.getBoundingClientRect().top;
+    const shown = [...r.querySelectorAll(".side > *")].filter((f) => f.getClientRects().length > 0);
+    return { toolbar: top(".toolbar"), stage: top(".stage"), folds: shown.map((f) => f.getBoundingClientRect().top) };
+  });
+  expect(order.toolbar).toBeLessThan(order.stage);
+  expect([...order.folds].sort((x, y) => x - y)).toEqual(order.folds);
+  for (let i = 0; i < 60; i++) await page.keyboard.press("Tab");
+  await settle(page);
+  expect(await getState(page)).toEqual(before);
+});
+
+test("2.5.1, 2.5.7: zooming and drawing an obstacle with single clicks — Zoom in about the t cursor, Zoom out, an obstacle from two corner clicks", async ({ page }) => {
+  const watch = watchErrors(page);
+  await page.goto("/");
+  await settle(page);
+  const a = applet(page);
+  const span = (v: { xmin: number; xmax: number }) => v.xmax - v.xmin;
+  const before = await getState(page);
+  const c = await worldToPage(page, [2, 0]); // c(0.5) of the default curve: the cursor's point
+  await a.getByRole("button", { name: "Zoom in" }).click();
+  const zoomed = await getState(page);
+  expect(span(zoomed.view)).toBeCloseTo(span(before.view) / 1.25, 9);
+  // the cursor's point stays where it was on the screen
+  const c2 = await worldToPage(page, [2, 0]);
+  expect(Math.abs(c2.x - c.x)).toBeLessThan(1);
+  expect(Math.abs(c2.y - c.y)).toBeLessThan(1);
+  await a.getByRole("button", { name: "Zoom out" }).click();
+  expect(span((await getState(page)).view)).toBeCloseTo(span(before.view), 9);
+  expect((await getState(page)).knots).toEqual(before.knots);
+  // Draw obstacle, then two clicks: opposite corners
+  await a.getByRole("button", { name: "Draw obstacle" }).click();
+  const p = await worldToPage(page, [6, 1]), q = await worldToPage(page, [8, 3]);
+  await page.mouse.click(p.x, p.y);
+  await expect(a.locator(".stage-hint").first()).toContainText("Click the opposite corner");
+  await page.mouse.click(q.x, q.y);
+  await settle(page);
+  const [o] = (await getState(page)).obstacles;
+  for (const [got, want] of [[o.xmin, 6], [o.ymin, 1], [o.xmax, 8], [o.ymax, 3]]) expect(Math.abs(got - want)).toBeLessThan(0.05);
+  await expect(a.getByRole("button", { name: "Draw obstacle" })).toHaveAttribute("aria-pressed", "false");
+  watch.expectClean();
+});

@@ -97,8 +97,14 @@ test("a 1000-knot chain's side panel is a few Tab presses from the canvas", asyn
   const skip = page.getByRole("button", { name: /^Skip the 3000 handles$/ });
   await expect(skip).toBeFocused();
   await page.keyboard.press("Enter");
-  await page.keyboard.press("Tab");
-  const inSide = await applet(page).evaluate((el) => !!el.shadowRoot!.activeElement?.closest(".side"));
+  // past the stage's Zoom in and Zoom out buttons
+  let presses = 0;
+  let inSide = false;
+  while (!inSide && presses < 3) {
+    await page.keyboard.press("Tab");
+    presses++;
+    inSide = await applet(page).evaluate((el) => !!el.shadowRoot!.activeElement?.closest(".side"));
+  }
   expect(inSide).toBe(true);
 });
 
