@@ -1,8 +1,9 @@
 import { h } from "../dom/elements";
+import { splitSegment } from "../model/commands";
 import type { ViewState } from "../model/state";
 import type { Viewport } from "../view/viewport";
 import { DescriptionPanel } from "./description-panel";
-import type { Layout } from "./layout";
+import { toolButton, type Layout } from "./layout";
 import type { PanelHost } from "./panel-host";
 import { Shortcuts } from "./shortcuts";
 import type { SidePanels } from "./side-panels";
@@ -42,7 +43,16 @@ export class AppletAccess {
     panels.addSection("Description and sound", this.description);
     layout.root.append(this.description.live);
     layout.canvas.setAttribute("aria-describedby", this.description.summary.id);
-    this.shortcuts = new Shortcuts(layout, { flush: () => host.flush(), hear: (kind) => this.description.toggle(kind) });
+    // splitting a segment without a double click (the keyboard's way, and a single click's)
+    const split = toolButton("Split at t", "Add a knot at the t cursor; the curve keeps its shape (or double-click the curve; key K)");
+    split.addEventListener("click", () => {
+      const s = host.state();
+      const next = host.readonly() ? s : splitSegment(s, s.t);
+      if (next !== s) host.commit(next, "change");
+      else host.say("No knot added: move the t cursor inside a segment first.");
+    });
+    layout.piecewiseTools.append(split);
+    this.shortcuts = new Shortcuts(layout, { flush: () => host.flush(), hear: (kind) => this.description.toggle(kind), split: () => split.click() });
     this.description.shortcuts.addEventListener("click", () => this.shortcuts.open());
     layout.root.addEventListener("keydown", (ev) => ev.key === "Escape" && this.sound.stop());
   }

@@ -78,21 +78,16 @@ export class DescriptionPanel {
     this.timer = null;
     this.pending = null;
     if (this.host.live()) return;
-    const first = this.shown === null;
     this.pending = curve;
-    this.timer = setTimeout(() => this.describe(!first), first ? 0 : DESCRIBE_SETTLE_MS);
+    // the first description (the applet's start: nothing to announce) waits for an idle moment
+    const first = this.shown === null;
+    const idle = globalThis.requestIdleCallback ?? ((f: () => void) => setTimeout(f, 0));
+    this.timer = setTimeout(() => (first ? idle(() => this.pending === curve && this.describe(false)) : this.describe(true)), first ? 0 : DESCRIBE_SETTLE_MS);
   }
 
   /** Describes the curve now if it changed and no gesture is under way (for flush()); says nothing. */
   flush(): void {
     if (this.host.timeSpline() !== this.shown && !this.host.live()) this.describe(false);
-  }
-
-  /** Stops waiting (the applet left the page). */
-  disconnect(): void {
-    if (this.timer !== null) clearTimeout(this.timer);
-    this.timer = null;
-    this.sound.stop();
   }
 
   private describe(speak: boolean): void {

@@ -23,6 +23,7 @@ export const SHORTCUTS: readonly { key: string; label: string; what: string }[] 
   { key: "t", label: "T", what: "the t slider (Page Up / Page Down: the previous / next named point)" },
   { key: "f", label: "F", what: "Fit: frame the curve and its handles" },
   { key: "p", label: "P", what: "Play / Pause" },
+  { key: "k", label: "K", what: "a chain: a new knot at the t cursor (Split at t)" },
   { key: "e", label: "E", what: "Exercises: the presets" },
   { key: "1", label: "1", what: "Exercise 1: through six points" },
   { key: "3", label: "3", what: "Exercise 3: time interval" },
@@ -43,6 +44,8 @@ export interface ShortcutActions {
   flush(): void;
   /** Starts or stops the audio trace. */
   hear(kind: "curve" | "basis"): void;
+  /** Piecewise mode: splits the segment at the t cursor. */
+  split(): void;
 }
 
 /** Whether a key typed at this target is the control's own (text, lists, a dialog): no shortcut then. */
@@ -116,6 +119,7 @@ export class Shortcuts {
     else if (key === "t") this.focusIn("Cursor", 'input[aria-label="t"]');
     else if (key === "e") this.focusIn("Exercises", ".ex-presets select");
     else if (key === "1" || key === "3" || key === "5") this.focusIn("Exercises", `.${{ 1: "ex-six", 3: "ex-interval", 5: "ex-shortest" }[key]} :is(input, button, select):not(:disabled)`);
+    else if (key === "k") this.layout.piecewiseToggle.checked && a.split();
     else if (key === "q") this.press(this.layout.stage.querySelector<HTMLElement>("button.handle:not(.obstacle)"), false);
     else this.press(key === "f" ? this.layout.fit : this.layout.play, true);
   }

@@ -121,9 +121,10 @@ export class SoundTrace {
   playing: "curve" | "basis" | null = null;
   private readonly reduced = globalThis.matchMedia?.("(prefers-reduced-motion: reduce)") ?? null;
 
-  constructor(private readonly host: SoundHost, private readonly root: HTMLElement, private readonly onChange: () => void) {
-    globalThis.document?.addEventListener("visibilitychange", () => document.visibilityState === "hidden" && this.stop());
-  }
+  /** A hidden page (another tab, a minimised window) is silenced. */
+  private readonly onHidden = (): void => void (document.visibilityState === "hidden" && this.stop());
+
+  constructor(private readonly host: SoundHost, private readonly root: HTMLElement, private readonly onChange: () => void) {}
 
   /** Plays the curve over `seconds` (t from start to end, the cursor along) or the shown basis functions (`seconds` each). */
   start(kind: "curve" | "basis", seconds: number, volume: number): void {
@@ -144,6 +145,7 @@ export class SoundTrace {
     this.startedAt = performance.now() + 50;
     this.host.say(kind === "curve" ? `Hearing the curve: ${seconds} s. Escape stops.` : "Hearing the basis functions. Escape stops.");
     this.frame = requestAnimationFrame(this.tick);
+    document.addEventListener("visibilitychange", this.onHidden);
     this.onChange();
   }
 
@@ -151,6 +153,7 @@ export class SoundTrace {
   stop(): void {
     if (this.playing === null) return;
     cancelAnimationFrame(this.frame);
+    document.removeEventListener("visibilitychange", this.onHidden);
     const ctx = this.ctx;
     this.ctx = null;
     // an OfflineAudioContext (tests) has no close()
