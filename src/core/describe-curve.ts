@@ -86,14 +86,27 @@ function roots(f: Float64Array): number[] {
   return polyRoots(f).map((r) => (r < 1e-9 ? 0 : r > 1 - 1e-9 ? 1 : r));
 }
 
+/** A per-segment polynomial and its breakpoints in [0, 1]: 0, its roots, 1. */
+interface Cut {
+  seg: SegmentData;
+  f: Float64Array;
+  cuts: number[];
+}
+
+/** `poly` on every segment, with its roots. */
+function cutAll(segs: readonly SegmentData[], poly: (seg: SegmentData) => Float64Array): Cut[] {
+  return segs.map((seg) => {
+    const f = poly(seg);
+    return { seg, f, cuts: breakpoints(roots(f)) };
+  });
+}
+
 /** The sign changes of a per-segment polynomial along the chain: times and the sign before each change. */
-function signChanges(segs: readonly SegmentData[], poly: (seg: SegmentData) => Float64Array, pair: number): { t: number; before: number }[] {
+function signChanges(all: readonly Cut[], pair: number): { t: number; before: number }[] {
   const out: { t: number; before: number }[] = [];
   let sign = 0;
   let at = 0;
-  for (const seg of segs) {
-    const f = poly(seg);
-    const cuts = breakpoints(roots(f));
+  for (const { seg, f, cuts } of all) {
     for (let k = 0; k + 1 < cuts.length; k++) {
       const s = Math.sign(polyEval(f, 0.5 * (cuts[k] + cuts[k + 1])));
       if (s === 0) continue;
@@ -180,16 +193,16 @@ function refineCrossing(curve: PiecewiseCurve, found: SelfCrossing | null, size:
 export function describeCurve(curve: PiecewiseCurve): CurveDescription {
   const segs = segments(curve);
   const spot = (t: number): CurveSpot => ({ t, point: curve.point(t) });
-  const b = curve.bounds();
-  const size = Math.max(b.xmax - b.xmin, b.ymax - b.ymin);
   const span = curve.end - curve.start;
   const pair = PAIR_TIME_SHARE * span;
+  const dx = cutAll(segs, (seg) => polyDerivative(seg.sx, 1));
+  const dy = cutAll(segs, (seg) => polyDerivative(seg.sy, 1));
 
   // extremes: the ends, knots and roots of x′, y′, evaluated in the curve (the nearer end's expansion)
   const extent = { left: spot(curve.start), right: spot(curve.start), bottom: spot(curve.start), top: spot(curve.start) };
-  for (const seg of segs) {
-    for (const axis of [0, 1] as const) {
-      for (const tau of breakpoints(roots(polyDerivative(axis === 0 ? seg.sx : seg.sy, 1)))) {
+  for (const [axis, all] of [[0, dx], [1, dy]] as const) {
+    for (const { seg, cuts } of all) {
+      for (const tau of cuts) {
         const s = spot(timeAt(seg, tau));
         const v = s.point[axis];
         if (axis === 0 && v < extent.left.point[0]) extent.left = s;
@@ -199,20 +212,19 @@ export function describeCurve(curve: PiecewiseCurve): CurveDescription {
       }
     }
   }
+  const size = Math.max(extent.right.point[0] - extent.left.point[0], extent.top.point[1] - extent.bottom.point[1]);
 
   const turns: Turn[] = [];
-  for (const axis of ["x", "y"] as const) {
-    for (const c of signChanges(segs, (seg) => polyDerivative(axis === "x" ? seg.sx : seg.sy, 1), pair)) {
-      turns.push({ ...spot(c.t), axis, kind: c.before > 0 ? "max" : "min" });
-    }
+  for (const [axis, all] of [["x", dx], ["y", dy]] as const) {
+    for (const c of signChanges(all, pair)) turns.push({ ...spot(c.t), axis, kind: c.before > 0 ? "max" : "min" });
   }
   turns.sort((p, q) => p.t - q.t);
 
-  const cross = (seg: SegmentData): Float64Array => {
-    const dx = polyDerivative(seg.sx, 1), dy = polyDerivative(seg.sy, 1);
-    return polyAdd(polyMul(dx, polyDerivative(seg.sy, 2)), polyMul(dy, polyDerivative(seg.sx, 2)).map((v) => -v));
-  };
-  const inflections = signChanges(segs, cross, pair).map((c) => spot(c.t));
+  const cross = cutAll(segs, (seg) => {
+    const ddx = polyDerivative(seg.sx, 2), ddy = polyDerivative(seg.sy, 2);
+    return polyAdd(polyMul(polyDerivative(seg.sx, 1), ddy), polyMul(polyDerivative(seg.sy, 1), ddx).map((v) => -v));
+  });
+  const inflections = signChanges(cross, pair).map((c) => spot(c.t));
 
   const length = curve.arcLength();
   const mean = span > 0 ? length / span : 0;
@@ -236,23 +248,21 @@ export function describeCurve(curve: PiecewiseCurve): CurveDescription {
   };
   const start = end(curve.start, false), finish = end(curve.end, true);
   const gap = hypot(finish.point[0] - start.point[0], finish.point[1] - start.point[1]);
-  const chord = chordDeviation(curve);
+  // a straight curve bends nowhere: the chord's test (more roots) only when nothing bends
+  const chord = inflections.length === 0 ? chordDeviation(curve) : null;
 
   const briefs: SegmentBrief[] = [];
   if (curve.segmentCount > 1) {
+    // each place counts for the segment it lies in (a knot: the one that starts there; the end: the last)
+    const count = (spots: readonly CurveSpot[], keep: (s: CurveSpot) => boolean = () => true): number[] => {
+      const n = new Array<number>(curve.segmentCount).fill(0);
+      for (const s of spots) if (keep(s)) n[curve.segmentIndex(s.t)]++;
+      return n;
+    };
+    const tx = count(turns, (p) => (p as Turn).axis === "x"), ty = count(turns, (p) => (p as Turn).axis === "y");
+    const ti = count(inflections), tc = count(cusps);
     for (const seg of segs) {
-      const last = seg.i === curve.segmentCount - 1;
-      const inside = (t: number): boolean => t >= seg.t0 && (t < seg.t1 || (last && t <= seg.t1));
-      briefs.push({
-        index: seg.i,
-        from: spot(seg.t0),
-        to: spot(seg.t1),
-        length: curve.arcLength(seg.t0, seg.t1),
-        turnsX: turns.filter((p) => p.axis === "x" && inside(p.t)).length,
-        turnsY: turns.filter((p) => p.axis === "y" && inside(p.t)).length,
-        inflections: inflections.filter((p) => inside(p.t)).length,
-        cusps: cusps.filter((p) => inside(p.t)).length,
-      });
+      briefs.push({ index: seg.i, from: spot(seg.t0), to: spot(seg.t1), length: curve.arcLength(seg.t0, seg.t1), turnsX: tx[seg.i], turnsY: ty[seg.i], inflections: ti[seg.i], cusps: tc[seg.i] });
     }
   }
 
@@ -260,7 +270,7 @@ export function describeCurve(curve: PiecewiseCurve): CurveDescription {
     start,
     end: finish,
     closed: gap <= 1e-9 * size,
-    straight: chord.chord > 0 && chord.maxOffset <= 1e-9 * chord.chord,
+    straight: chord !== null && chord.chord > 0 && chord.maxOffset <= 1e-9 * chord.chord,
     point: size === 0,
     extent,
     turns,

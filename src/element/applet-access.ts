@@ -37,7 +37,7 @@ export class AppletAccess {
     layout.stage.setAttribute("role", "region");
     layout.stage.setAttribute("aria-label", "Curve and handles");
     layout.stage.prepend(h("h3", { class: "sr-only", text: "Curve and handles" }));
-    layout.stage.append(zoomButtons(host));
+    layout.stage.append(zoomButtons(host)); // after the handles (and their skip link): the keys + and − zoom too
     this.sound = new SoundTrace(host, layout.root, () => this.description.syncSound());
     this.description = new DescriptionPanel(host, this.sound);
     panels.addSection("Description and sound", this.description);
