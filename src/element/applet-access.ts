@@ -3,7 +3,7 @@ import { splitSegment } from "../model/commands";
 import type { ViewState } from "../model/state";
 import type { Viewport } from "../view/viewport";
 import { DescriptionPanel } from "./description-panel";
-import { toolButton, type Layout } from "./layout";
+import type { Layout } from "./layout";
 import type { PanelHost } from "./panel-host";
 import { Shortcuts } from "./shortcuts";
 import type { SidePanels } from "./side-panels";
@@ -23,8 +23,8 @@ export interface AccessHost extends PanelHost {
 /**
  * The applet's tools for readers who don't see the canvas or don't use a mouse: the
  * "Description and sound" section (the curve in words, announced after a change, and the audio
- * trace), the single-key shortcuts with their list, the zoom buttons, and the canvas described
- * by the summary.
+ * trace), the single-key shortcuts with their list (K splits a segment at the cursor), the zoom
+ * buttons, and the canvas described by the summary.
  */
 export class AppletAccess {
   readonly sound: SoundTrace;
@@ -43,16 +43,14 @@ export class AppletAccess {
     panels.addSection("Description and sound", this.description);
     layout.root.append(this.description.live);
     layout.canvas.setAttribute("aria-describedby", this.description.summary.id);
-    // splitting a segment without a double click (the keyboard's way, and a single click's)
-    const split = toolButton("Split at t", "Add a knot at the t cursor; the curve keeps its shape (or double-click the curve; key K)");
-    split.addEventListener("click", () => {
+    // K: a new knot at the t cursor, splitting its segment (the double click's keyboard way)
+    const split = (): void => {
       const s = host.state();
       const next = host.readonly() ? s : splitSegment(s, s.t);
       if (next !== s) host.commit(next, "change");
-      else host.say("No knot added: move the t cursor inside a segment first.");
-    });
-    layout.piecewiseTools.append(split);
-    this.shortcuts = new Shortcuts(layout, { flush: () => host.flush(), hear: (kind) => this.description.toggle(kind), split: () => split.click() });
+      host.say(next !== s ? `Knot added at t = ${Number(s.t.toFixed(3))}.` : "No knot added: move the t cursor inside a segment first.");
+    };
+    this.shortcuts = new Shortcuts(layout, { flush: () => host.flush(), hear: (kind) => this.description.toggle(kind), split });
     this.description.shortcuts.addEventListener("click", () => this.shortcuts.open());
     layout.root.addEventListener("keydown", (ev) => ev.key === "Escape" && this.sound.stop());
   }

@@ -23,7 +23,7 @@ export const SHORTCUTS: readonly { key: string; label: string; what: string }[] 
   { key: "t", label: "T", what: "the t slider (Page Up / Page Down: the previous / next named point)" },
   { key: "f", label: "F", what: "Fit: frame the curve and its handles" },
   { key: "p", label: "P", what: "Play / Pause" },
-  { key: "k", label: "K", what: "a chain: a new knot at the t cursor (Split at t)" },
+  { key: "k", label: "K", what: "a chain: a new knot at the t cursor (as a double click on the curve)" },
   { key: "e", label: "E", what: "Exercises: the presets" },
   { key: "1", label: "1", what: "Exercise 1: through six points" },
   { key: "3", label: "3", what: "Exercise 3: time interval" },

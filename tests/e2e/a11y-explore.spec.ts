@@ -191,3 +191,26 @@ test("the Keyboard shortcuts list: ? opens it, Escape closes it and the focus re
   await page.keyboard.press("t");
   await expect(applet(page).getByRole("slider", { name: "t" })).toBeFocused();
 });
+
+test("K splits a chain's segment at the t cursor, as a double click on the curve would: one more knot, the same curve", async ({ page }) => {
+  await page.goto("/");
+  await settle(page);
+  await choosePreset(page, "figure-8");
+  const slider = applet(page).getByRole("slider", { name: "t" });
+  await slider.focus();
+  await page.keyboard.press("Home");
+  for (let i = 0; i < 5; i++) await page.keyboard.press("ArrowRight");
+  await settle(page);
+  const before = await getState(page);
+  expect(before.knots.every((k) => k.t !== before.t)).toBe(true);
+  await page.keyboard.press("k");
+  await settle(page);
+  const after = await getState(page);
+  expect(after.knots).toHaveLength(before.knots.length + 1);
+  const added = after.knots.find((k) => k.t === before.t)!;
+  // the new knot carries the curve's own point there (the figure eight: x = 2 sin θ, y = sin 2θ, θ = πt/4, to the chain's accuracy)
+  const th = (Math.PI * before.t) / 4;
+  expect(Math.abs(added.p[0] - 2 * Math.sin(th))).toBeLessThan(1e-2);
+  expect(Math.abs(added.p[1] - Math.sin(2 * th))).toBeLessThan(1e-2);
+  await expect(applet(page).locator("[aria-live=polite]")).toHaveText(/^Knot added at t = /);
+});
