@@ -5,18 +5,13 @@ import type { AppState } from "../model/state";
 import { spokenNumber } from "../view/describe-text";
 import { curveFacts, knownFacts } from "./curve-facts";
 import type { PanelHost } from "./panel-host";
+import { readerPref, setReaderPref } from "./reader-pref";
 
 /** localStorage key of "speak speed and curvature on the t slider" (a reader's preference, for every applet). */
 const SPEAK_MOTION_KEY = "qh-speak-motion";
 
 /** Whether the t slider also speaks |c′(t)| and κ(t): a reader's preference, for every applet, remembered where storage allows. */
-let speakMotion = ((): boolean => {
-  try {
-    return globalThis.localStorage?.getItem(SPEAK_MOTION_KEY) === "1";
-  } catch {
-    return false; // storage may be off (a sandboxed frame): the choice lasts for the page
-  }
-})();
+let speakMotion = readerPref(SPEAK_MOTION_KEY);
 
 /** Whether the t slider speaks the speed and curvature too. */
 export function speaksMotion(): boolean {
@@ -26,11 +21,7 @@ export function speaksMotion(): boolean {
 /** Sets (and remembers) whether the t slider speaks the speed and curvature too. */
 export function setSpeaksMotion(on: boolean): void {
   speakMotion = on;
-  try {
-    globalThis.localStorage?.setItem(SPEAK_MOTION_KEY, on ? "1" : "0");
-  } catch {
-    /* storage off: the choice lasts for the page */
-  }
+  setReaderPref(SPEAK_MOTION_KEY, on);
 }
 
 /**

@@ -1,17 +1,12 @@
 import { h } from "../dom/elements";
 import { checkbox, toolButton, type Layout } from "./layout";
+import { readerPref, setReaderPref } from "./reader-pref";
 
 /** localStorage key: "1" when the reader turned single-key shortcuts off (WCAG 2.1.4), for every applet. */
 const OFF_KEY = "qh-shortcuts-off";
 
 /** Whether the reader turned the single-key shortcuts off (remembered where storage allows; else for the page). */
-let off = ((): boolean => {
-  try {
-    return globalThis.localStorage?.getItem(OFF_KEY) === "1";
-  } catch {
-    return false;
-  }
-})();
+let off = readerPref(OFF_KEY);
 
 /** The single-key shortcuts, in the order the list shows them: key (as KeyboardEvent.key), how it reads, what it does. */
 export const SHORTCUTS: readonly { key: string; label: string; what: string }[] = [
@@ -91,11 +86,7 @@ export class Shortcuts {
 
   private remember(value: boolean): void {
     off = value;
-    try {
-      globalThis.localStorage?.setItem(OFF_KEY, value ? "1" : "0");
-    } catch {
-      /* storage off: for this page only */
-    }
+    setReaderPref(OFF_KEY, value);
   }
 
   /** Opens the list (focus inside; Escape or Close returns it where it was). */
