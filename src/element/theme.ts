@@ -1,10 +1,11 @@
 import { darkPalette, forcedPalette, lightPalette, type Palette, type SystemColors } from "../view/palette";
 import type { Theme } from "../model/attributes";
+import { isPrinting, onPrintChange } from "./print-media";
 
 /**
  * The applet's colours: the `theme` attribute's choice (light, dark, or auto — the reader's
  * system scheme, followed live while connected), as a palette for the canvas and as CSS custom
- * properties on the shadow root's top element for the controls.
+ * properties on the shadow root's top element for the controls. Printed, it is light (paper).
  */
 export class ThemeColors {
   private query: MediaQueryList | null = null;
@@ -15,6 +16,7 @@ export class ThemeColors {
   private page: Theme = "light";
   /** Between connect and disconnect: apply() reads the page's scheme (a style recalc) only then. */
   private connected = false;
+  private unprint: (() => void) | null = null;
 
   constructor(private readonly root: HTMLElement, private readonly theme: () => Theme | null, private readonly onChange: () => void) {}
 
@@ -25,6 +27,7 @@ export class ThemeColors {
     this.forcedQuery = globalThis.matchMedia?.("(forced-colors: active)") ?? null;
     this.forcedQuery?.addEventListener("change", this.onChange);
     this.connected = true;
+    this.unprint = onPrintChange(this.onChange);
     this.apply();
   }
 
@@ -35,14 +38,17 @@ export class ThemeColors {
     this.forcedQuery?.removeEventListener("change", this.onChange);
     this.forcedQuery = null;
     this.connected = false;
+    this.unprint?.();
+    this.unprint = null;
   }
 
   /**
    * Whether the dark palette is in use. No `theme` attribute: the host page's own colour scheme
    * decides (see pageTheme, as of the last apply), so a light course page gets a light applet
-   * whatever the OS says.
+   * whatever the OS says. Never while printing.
    */
   get dark(): boolean {
+    if (isPrinting()) return false;
     const theme = this.theme() ?? this.page;
     return theme === "dark" || (theme === "auto" && !!this.query?.matches);
   }
