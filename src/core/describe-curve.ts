@@ -76,8 +76,11 @@ export const CUSP_SPEED_SHARE = 1e-2;
 /** Turning points (or inflections) on one axis closer than this share of [start, end] cancel out: rounding near a double root. */
 const PAIR_TIME_SHARE = 1e-9;
 
-/** Samples per segment for the crossing test (as the loop challenge: 128, fewer past 64 segments, about 8192 points in all). */
-function crossingSamples(segmentCount: number): number {
+/**
+ * Samples per segment for the crossing test (the description's and the loop challenge's): 128 up
+ * to 64 segments, then fewer (at least 16), so a long chain's test stays near 8192 points.
+ */
+export function loopSamples(segmentCount: number): number {
   return Math.max(16, Math.min(128, Math.floor(8192 / Math.max(1, segmentCount))));
 }
 
@@ -122,8 +125,11 @@ function signChanges(all: readonly Cut[], pair: number): { t: number; before: nu
   return out;
 }
 
-/** Whether the direction of travel reverses at t: c′(t − δ)·c′(t + δ) < 0 for some δ = span·2^−k, k = 3..40. */
-function reverses(curve: PiecewiseCurve, t: number): boolean {
+/**
+ * Whether the direction of travel really reverses at t (a cusp, not just slowing down on a
+ * smooth path): c′(t − δ)·c′(t + δ) < 0 for some δ = (end − start)·2^−k, k = 3..40 (ends clamped).
+ */
+export function reversesAt(curve: PiecewiseCurve, t: number): boolean {
   const span = curve.end - curve.start;
   for (let k = 3; k <= 40; k++) {
     const d = span * Math.pow(2, -k);
@@ -236,7 +242,7 @@ export function describeCurve(curve: PiecewiseCurve): CurveDescription {
     for (const tau of taus) {
       const t = timeAt(seg, tau);
       const v = curve.derivative(t, 1);
-      if (hypot(v[0], v[1]) < CUSP_SPEED_SHARE * mean && reverses(curve, t)) {
+      if (hypot(v[0], v[1]) < CUSP_SPEED_SHARE * mean && reversesAt(curve, t)) {
         if (cusps.length === 0 || t - cusps[cusps.length - 1].t > pair) cusps.push(spot(t));
       }
     }
@@ -276,7 +282,7 @@ export function describeCurve(curve: PiecewiseCurve): CurveDescription {
     turns,
     inflections,
     cusps,
-    crossing: refineCrossing(curve, selfIntersection(curve, crossingSamples(curve.segmentCount)), size),
+    crossing: refineCrossing(curve, selfIntersection(curve, loopSamples(curve.segmentCount)), size),
     length,
     segments: briefs,
   };

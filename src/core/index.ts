@@ -16,7 +16,7 @@ export { signedCurvature } from "./curvature";
 export { gaussLegendre, type QuadratureRule } from "./quadrature";
 export { interpolateSixPoints, shortestAcceleration } from "./exercises";
 export { uniformTimes } from "./times";
-export { CUSP_SPEED_SHARE, describeCurve, type CurveDescription, type CurveEnd, type CurveSpot, type SegmentBrief, type Turn } from "./describe-curve";
+export { CUSP_SPEED_SHARE, describeCurve, loopSamples, reversesAt, type CurveDescription, type CurveEnd, type CurveSpot, type SegmentBrief, type Turn } from "./describe-curve";
 export {
   chordDeviation,
   closestPoint,

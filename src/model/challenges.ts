@@ -3,12 +3,17 @@ import {
   closestPoint,
   interiorMinSpeed,
   limitViolations,
+  loopSamples,
+  reversesAt,
   obstacleHits,
   selfIntersection,
   type QuinticSpline,
   type Vec2,
 } from "../core/index";
 import type { AppState } from "./state";
+
+/** The loop test's samples per segment and the cusp test's reversal (core/describe-curve.ts: the description counts the same way). */
+export { loopSamples, reversesAt };
 
 /** Whether a challenge is met, and a one-line explanation with the measured numbers. */
 export interface ChallengeResult {
@@ -43,29 +48,6 @@ function fmt(x: number): string {
 function chordOk(spline: QuinticSpline, chord: number): boolean {
   const p = spline.point(spline.start), q = spline.point(spline.end);
   return chord > 1e-9 * (1 + Math.hypot(p[0], p[1]) + Math.hypot(q[0], q[1]));
-}
-
-/**
- * Whether the direction of travel really reverses at t (a cusp, not just slowing down on a
- * smooth path): c′(t − δ)·c′(t + δ) < 0 for some δ = (end − start)·2^−k, k = 3..40 (ends clamped).
- */
-export function reversesAt(spline: QuinticSpline, t: number): boolean {
-  const span = spline.end - spline.start;
-  for (let k = 3; k <= 40; k++) {
-    const d = span * Math.pow(2, -k);
-    const a = spline.derivative(Math.max(spline.start, t - d), 1);
-    const b = spline.derivative(Math.min(spline.end, t + d), 1);
-    if (a[0] * b[0] + a[1] * b[1] < 0) return true;
-  }
-  return false;
-}
-
-/**
- * Samples per segment for the loop test: the test's default 128 up to 64 segments, then fewer
- * (at least 16), so a long chain's test stays near 8192 points — a few ms, not tens.
- */
-export function loopSamples(segments: number): number {
-  return Math.max(16, Math.min(128, Math.floor(8192 / Math.max(1, segments))));
 }
 
 /**
