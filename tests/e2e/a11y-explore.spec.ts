@@ -49,6 +49,8 @@ test("exercise 5 from page load to the Shortest a0 answer in at most 10 keystrok
   expect(s.knots[0].p).toEqual([1, 0]);
   expect(s.knots[1].p).toEqual([2, 2]);
   expect(await focusedName(page)).toBe("Shortest a0");
+  // loaded here as from the Presets list: the task and the comparison beside the canvas
+  await expect(applet(page).getByRole("region", { name: "Exercise 5 readout" })).toBeVisible();
   watch.expectClean();
 });
 

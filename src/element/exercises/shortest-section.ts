@@ -64,6 +64,7 @@ export class ShortestSection implements ExerciseSection {
       const next = preset.state();
       this.resultKnots = next.knots;
       this.host.commit(next, "change");
+      this.setTarget("a0", preset.description); // as the Presets list does: the task and the comparison beside the canvas
       setText(this.result, `Exercise 5 loaded: ${preset.description}`);
     });
     this.root = subsection("Shortest curve", "ex-shortest", "Exercise 5: keep everything but one end acceleration, and choose it to make the curve as short as possible.", [
