@@ -133,7 +133,7 @@ async function focusCovered(page: Page): Promise<{ name: string; covered: string
   });
 }
 
-test("2.4.11 focus not obscured: Tab through every control (More open where it is a menu, the shortcuts dialog too), each focused one in view and on top", async ({ browser }) => {
+test("2.4.11 focus not obscured: Tab through every control (More open where it is a menu, the shortcuts and Export dialogs too), each focused one in view and on top", async ({ browser }) => {
   test.setTimeout(300_000);
   for (const viewport of [{ width: 390, height: 844 }, { width: 1280, height: 800 }]) {
     const { page, close } = await open(browser, "/", viewport);
@@ -154,7 +154,7 @@ test("2.4.11 focus not obscured: Tab through every control (More open where it i
         const inMenu = await focusCovered(page);
         if (inMenu && (!inMenu.inView || inMenu.covered)) problems.push(`${inMenu.name} in the More menu: covered by ${inMenu.covered}`);
       }
-      if (f.name === "Export SVG") break; // the last control of the last section
+      if (f.name === "Import JSON") break; // the last control of the last section (Exercises → Files)
     }
     expect(steps, `${viewport.width} px: controls reached`).toBeGreaterThan(60);
     expect(problems, `${viewport.width} px`).toEqual([]);
@@ -172,6 +172,22 @@ test("2.4.11 focus not obscured: Tab through every control (More open where it i
       await page.keyboard.press("Tab");
     }
     expect(inDialog).toBeGreaterThanOrEqual(2);
+    await page.keyboard.press("Escape");
+    // the toolbar's Export dialog (under More where the toolbar is narrow): each of its controls in view and on top
+    const more = applet(page).getByRole("button", { name: "More" });
+    if (await more.isVisible()) await more.click();
+    await applet(page).getByRole("button", { name: "Export", exact: true }).click();
+    await expect(applet(page).getByRole("dialog", { name: "Export figure" })).toBeVisible();
+    let inExport = 0;
+    for (let i = 0; i < 8; i++) {
+      const f = await focusCovered(page);
+      if (f !== null) {
+        inExport++;
+        expect(f.inView && !f.covered, `Export dialog: ${JSON.stringify(f)}`).toBe(true);
+      }
+      await page.keyboard.press("Tab");
+    }
+    expect(inExport).toBeGreaterThanOrEqual(4);
     await close();
   }
 });

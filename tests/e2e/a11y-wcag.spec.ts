@@ -76,6 +76,10 @@ for (const [name, look] of LOOKS) {
       await expect(a.getByRole("dialog", { name: "Keyboard shortcuts" })).toBeVisible();
       await expectNoViolations(page, `the Keyboard shortcuts dialog, ${name}`);
       await page.keyboard.press("Escape");
+      await a.getByRole("button", { name: "Export", exact: true }).click();
+      await expect(a.getByRole("dialog", { name: "Export figure" })).toBeVisible();
+      await expectNoViolations(page, `the Export dialog, ${name}`);
+      await page.keyboard.press("Escape");
       await page.getByRole("button", { name: "Embed" }).click();
       await expect(page.getByRole("dialog", { name: "Embed this applet" })).toBeVisible();
       await expectNoViolations(page, `the Embed dialog, ${name}`);
