@@ -191,6 +191,8 @@ test("under print media no control of an applet or of the page is rendered, and 
   for (const path of ["/lesson.html", "/", "/demo.html"]) {
     await page.goto(path);
     await settle(page);
+    // the standalone page with its Description and sound section open: its words print, its controls don't
+    if (path === "/") await page.locator("quintic-hermite-applet").evaluate((el) => ((el.shadowRoot!.querySelector('details.fold[data-name="Description and sound"]') as HTMLDetailsElement).open = true));
     await page.emulateMedia({ media: "print" });
     const shown = await page.evaluate(() => {
       const roots: (Document | ShadowRoot)[] = [document, ...[...document.querySelectorAll("quintic-hermite-applet")].map((el) => el.shadowRoot!)];
