@@ -215,8 +215,9 @@ test("2.4.5, 3.2.3, 3.2.6: every page links to the others; the lesson has a tabl
     applet(page, "quintic-hermite-applet:not([controls])").evaluate((el) =>
       [...el.shadowRoot!.querySelectorAll(".toolbar :is(button, input, select)")].map((c) => c.getAttribute("aria-label") ?? c.closest("label")?.textContent?.trim() ?? c.textContent!.trim()),
     );
+  // the side column's sections in order (not exercise 5's readout strip, shown first while that exercise is worked)
   const helpPlace = async (): Promise<string[]> =>
-    applet(page, "quintic-hermite-applet:not([controls])").evaluate((el) => [...el.shadowRoot!.querySelectorAll(".side > *")].map((c) => (c as HTMLElement).dataset.name ?? c.className));
+    applet(page, "quintic-hermite-applet:not([controls])").evaluate((el) => [...el.shadowRoot!.querySelectorAll(".side > :not(.ex-strip)")].map((c) => (c as HTMLElement).dataset.name ?? c.className));
   await page.goto("/");
   await settle(page);
   await expect(page.getByRole("link", { name: /The lesson/ })).toHaveAttribute("href", "./lesson.html");
