@@ -175,11 +175,14 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => core.obstacleHits(c, [rect]), "obstacleHits");
   }, 150);
 
-  prop(["describeCurve", "CUSP_SPEED_SHARE"], [knotList], (ks) => {
+  prop(["describeCurve", "CUSP_SPEED_SHARE", "reversesAt", "loopSamples"], [knotList, num, fc.integer({ min: 0, max: 1e7 })], (ks, t, n) => {
     const c = build("QuinticSpline", ks);
     if (c === undefined) return;
     expect(core.CUSP_SPEED_SHARE).toBe(1e-2);
     finiteOrRange(() => core.describeCurve(c), "describeCurve");
+    expect(typeof finiteOrRange(() => core.reversesAt(c, t), "reversesAt")).toMatch(/boolean|undefined/);
+    const samples = finiteOrRange(() => core.loopSamples(n), "loopSamples");
+    expect(samples !== undefined && samples >= 16 && samples <= 128 && Number.isInteger(samples)).toBe(true);
   }, 100);
 
   prop(["sampleTimes", "selfIntersection", "selfIntersects", "curvatureComb", "motionProfile", "parabolaAt", "parabolaControls"], [knotList, fc.integer({ min: 1, max: 16 }), num, fc.oneof(fc.constant(Infinity), fc.double({ min: 0, max: 1e300, noNaN: true })), num], (ks, n, scale, maxLength, t) => {
