@@ -84,7 +84,7 @@ test("1.4.4 resize text: at 200 % zoom (1280 × 800 seen at 640 × 400 CSS px, d
   const a = applet(page);
   // every tool reachable: the toolbar's own, and those under More
   await a.getByRole("button", { name: "More" }).click();
-  for (const name of ["Play", "Draw obstacle", "Export PNG", "Undo", "Redo", "Fit"]) await expect(a.getByRole("button", { name, exact: true })).toBeVisible();
+  for (const name of ["Play", "Draw obstacle", "Export", "Undo", "Redo", "Fit"]) await expect(a.getByRole("button", { name, exact: true })).toBeVisible();
   for (const name of ["Loop", "Curvature comb", "Basis functions", "Piecewise"]) await expect(a.getByRole("checkbox", { name, exact: true })).toBeVisible();
   expect(await sideways(page)).toEqual([]);
   await close();
