@@ -33,6 +33,7 @@ import { Toolbar } from "./toolbar";
 import { ThemeColors } from "./theme";
 import { CurveCache } from "./curve-cache";
 import { AppletProperties, reportPropertyErrors, upgradeProperties } from "./applet-properties";
+import { AppletAccess } from "./applet-access";
 /**
  * <quintic-hermite-applet>: drag q0..q5 (or a chain's knot handles) and watch the quintic
  * Hermite curve, its basis functions and its numbers answer. State in, state out:
@@ -138,6 +139,7 @@ export class QuinticHermiteApplet extends AppletProperties {
     this.addEventListener("keydown", (ev) => this.#keys.onAppletKey(ev));
     this.#panels = new SidePanels(this.#layout, host);
     this.#panels.onRedraw(() => this.#scheduler.request());
+    new AppletAccess(this.#layout, { ...common, flush: () => void this.flush(), setView: (view) => this.#setViewSilently(view) }, this.#panels);
     this.#player = new Player(host, () => this.#toolbar.syncPlay(), (tick) => this.#scheduler.animate(tick));
     this.#toolbar = new Toolbar(
       this.#layout,

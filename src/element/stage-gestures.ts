@@ -11,6 +11,7 @@ import type { PickablePoint } from "../view/stage-model";
 import { panView, toScreen, toWorld, zoomView, type Viewport } from "../view/viewport";
 import { h, setFlag } from "../dom/elements";
 import { ObstacleLayer } from "./obstacle-layer";
+import { ClickPlace } from "./click-place";
 
 /** What the canvas gestures read from and ask of the element. */
 export interface GestureHost {
@@ -60,10 +61,14 @@ export class StageGestures {
   private machine: DragState = IDLE;
   /** Draw obstacle is on: a press on empty canvas draws a rectangle. */
   armed = false;
+  /** Draw obstacle by clicks (WCAG 2.5.7): the first corner clicked, waiting for the opposite one (world units), or null. */
+  corner: Vec2 | null = null;
   /** Index of the selected obstacle (moved by drag, removed by Delete), or null. */
   selectedObstacle: number | null = null;
   /** The obstacles' buttons and the stage's hint (keyboard, touch). */
   readonly obstacles: ObstacleLayer;
+  /** Click a handle, then where it goes: moving without a drag (WCAG 2.5.7). */
+  readonly place: ClickPlace;
   /** The obstacle the pointer is moving, where it would be unrounded (rounding each step would drift from the pointer). */
   private moving: { index: number; exact: ObstacleState } | null = null;
   /** The t where a drag of the t cursor's marker began (Escape returns there). */
@@ -74,6 +79,8 @@ export class StageGestures {
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
+    this.place = new ClickPlace(host);
+    this.obstacles.root.append(this.place.hint);
     canvas.parentElement?.append(this.splitHint);
     canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
     canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
@@ -159,6 +166,7 @@ export class StageGestures {
 
   /** Escape: cancels the gesture under way (a drag goes back to where it started); false when there is none. */
   escape(): boolean {
+    if (this.idle && this.place.drop()) return true;
     if (this.idle && this.armed) this.toggleTool(false);
     else if (this.idle) return false;
     this.run({ type: "escape" });
@@ -192,6 +200,7 @@ export class StageGestures {
   toggleTool(allowed: boolean, keyboard = false): void {
     if (keyboard && allowed && !this.armed) return this.obstacles.addCentred();
     this.armed = !this.armed && allowed;
+    this.corner = null;
     this.onToolChange();
     this.host.requestFrame();
   }
@@ -275,7 +284,11 @@ export class StageGestures {
       case "release":
         if (this.canvas.hasPointerCapture(effect.pointerId)) this.canvas.releasePointerCapture(effect.pointerId);
         break;
+      case "click":
+        this.place.click(effect.pos, effect.hit);
+        break;
       case "drag-start":
+        this.place.drop(false);
         host.mark("begin");
         host.pointed("dragged", effect.id);
         host.focusHandle(effect.id);
@@ -313,10 +326,20 @@ export class StageGestures {
       case "obstacle-draft":
         host.requestFrame();
         break;
-      case "obstacle-drawn":
+      case "obstacle-drawn": {
         // Corners rounded to one pixel's worth, like a dragged handle.
-        this.addDrawn(rectOf(roundVecToPixel(toWorld(vp, effect.from), vp.scale), roundVecToPixel(toWorld(vp, effect.to), vp.scale)));
+        const at = (p: Vec2): Vec2 => roundVecToPixel(toWorld(vp, p), vp.scale);
+        // a click, not a drag: the first corner, or (with one set) the opposite one
+        if (Math.hypot(effect.to[0] - effect.from[0], effect.to[1] - effect.from[1]) <= 3) {
+          if (this.corner === null) {
+            this.corner = at(effect.to);
+            this.host.requestFrame();
+            break;
+          }
+          this.addDrawn(rectOf(this.corner, at(effect.to)));
+        } else this.addDrawn(rectOf(at(effect.from), at(effect.to)));
         break;
+      }
       case "obstacle-move": {
         // Sides rounded to one pixel's worth, like a dragged handle's; a rectangle thinner than that keeps them exact.
         const s = host.state();
@@ -357,6 +380,7 @@ export class StageGestures {
   /** The drawn rectangle becomes an obstacle (and the selected one); the tool turns off either way. */
   private addDrawn(r: ObstacleState): void {
     this.armed = false;
+    this.corner = null;
     this.onToolChange();
     this.host.requestFrame(); // the draft rectangle goes, whether or not an obstacle is added
     if (!(r.xmax > r.xmin && r.ymax > r.ymin)) return;

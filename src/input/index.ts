@@ -18,3 +18,4 @@ export { obstacleDraft, type ObstacleGesture } from "./obstacle-gestures";
 export { CURSOR_HIT_RADIUS, scrubCursorT } from "./cursor-scrub";
 export { doubleClickAction, type DoubleClickAction, type DoubleClickCurve } from "./double-click";
 export { KEY_PAN_SHARE, KEY_ZOOM, viewKeyAction, type ViewKeyAction } from "./view-keys";
+export { handleNavIndex } from "./handle-nav";

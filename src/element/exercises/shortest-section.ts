@@ -3,6 +3,7 @@ import { shortestAccelerationCommand } from "../../model/commands";
 import { viewIncluding } from "../../model/fit-view";
 import { segmentDataNames } from "../../model/handles";
 import type { AppState } from "../../model/state";
+import { presetById } from "../../model/presets";
 import { h, setFlag, setText } from "../../dom/elements";
 import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
@@ -42,6 +43,8 @@ export class ShortestSection implements ExerciseSection {
   private readonly task = h("span", { class: "ex-note", hidden: true });
   private readonly a0 = toolButton("Shortest a0", "Set a0 to the value that makes the curve shortest, all else fixed");
   private readonly a1 = toolButton("Shortest a1", "Set a1 to the value that makes the curve shortest, all else fixed");
+  /** The exercise's own data, here where it is worked (the Presets list has it too). */
+  private readonly load = toolButton("Load exercise 5", "c(0) = [1,0], c′(0) = [1,1], c(1) = [2,2], c′(1) = [1,−1], c″(1) = 0, a0 = 0 to start from");
   private shownKnots: readonly Knot[] | null = null;
   /** Whether the readouts shown were a drag's (the comparison waits for its end). */
   private shownLive = false;
@@ -55,10 +58,19 @@ export class ShortestSection implements ExerciseSection {
   constructor(private readonly host: PanelHost) {
     this.a0.addEventListener("click", () => this.run("a0"));
     this.a1.addEventListener("click", () => this.run("a1"));
+    this.load.addEventListener("click", () => {
+      const preset = presetById("exercise-5")!;
+      if (this.host.readonly()) return;
+      const next = preset.state();
+      this.resultKnots = next.knots;
+      this.host.commit(next, "change");
+      this.setTarget("a0", preset.description); // as the Presets list does: the task and the comparison beside the canvas
+      setText(this.result, `Exercise 5 loaded: ${preset.description}`);
+    });
     this.root = subsection("Shortest curve", "ex-shortest", "Exercise 5: keep everything but one end acceleration, and choose it to make the curve as short as possible.", [
       this.length,
       this.compare,
-      buttonRow([this.a0, this.a1]),
+      buttonRow([this.load, this.a0, this.a1]),
       this.result,
     ]);
     this.strip = h("section", { class: "panel ex-strip", "aria-label": "Exercise 5 readout", hidden: true }, [h("h3", { text: "Exercise 5: shortest curve" }), this.task, ...this.stripLines]);
@@ -100,6 +112,7 @@ export class ShortestSection implements ExerciseSection {
     const ro = this.host.readonly();
     setFlag(this.a0, "disabled", ro || this.host.isLocked({ knot: 0, kind: "a" }));
     setFlag(this.a1, "disabled", ro || this.host.isLocked({ knot: 1, kind: "a" }));
+    setFlag(this.load, "disabled", ro);
     setFlag(this.strip, "hidden", this.target === null);
     const live = this.host.live();
     if (s.knots === this.shownKnots && live === this.shownLive) return;
