@@ -1,8 +1,10 @@
 import "./element/register";
 import type { QuinticHermiteApplet } from "./element/applet-element";
 import { h } from "./dom/elements";
+import { WorkNote } from "./dom/work-note";
 import { CurrentWork } from "./embed/current-work";
 import { DocumentClaim } from "./embed/document-claim";
+import { FrameOriginal } from "./embed/frame-original";
 import { reportFrameHeight } from "./embed/frame-height";
 import { openDocument, type Opening } from "./embed/open-document";
 import { RecentWorkDialog, workLabel } from "./embed/recent-work";
@@ -10,8 +12,10 @@ import { migrateLegacyWork } from "./embed/saved-work";
 import { wireShareBar } from "./embed/share-bar";
 import { frameDocumentId, localStore, readTabDoc, sessionStore, writeTabDoc } from "./embed/storage-access";
 import { newDocumentId, WorkStore } from "./embed/work-store";
+import { workMeta } from "./embed/work-summary";
 import { decodeHash, encodeHash } from "./model/hash";
 import type { AppState } from "./model/state";
+import { decodeCopy, PAGE_LOAD } from "./store/saved-copy";
 
 // The standalone page: the element plus URL-hash sync, so a reload or a shared link gives
 // the same applet, and saved work kept the way a document app keeps it: each piece of work
@@ -19,22 +23,39 @@ import type { AppState } from "./model/state";
 // only by edits made in it, and "Recent work" lists the last 20 to restore. A link that can't
 // be read shows a visible error, the default curve and an offer of the last work.
 // `?embed` hides the page chrome (for iframes) and keeps the frame's work apart (one copy per
-// embed, never the standalone page's); framed, the page reports its height.
+// embed, never the standalone page's), with "Reset to the original" (the link's own state);
+// framed, the page reports its height. Every copy carries a revision: a tab never writes over a
+// copy another tab saved since it last saw it (the standalone page forks a new document, a frame
+// holds the edit and offers both); a `storage` event says so as soon as it happens.
 const applet = document.getElementById("applet") as QuinticHermiteApplet;
 const errorBox = document.getElementById("page-error") as HTMLElement;
 const byId = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
 const embedded = new URLSearchParams(location.search).has("embed");
 const local = localStore();
 const session = sessionStore();
-const works = new WorkStore(local, embedded ? "quintic-hermite-applet:embed:" : "quintic-hermite-applet:");
+const describe = (hash: string): ReturnType<typeof workMeta> | null => {
+  const parsed = decodeHash(hash);
+  return parsed.ok ? workMeta(parsed.value) : null;
+};
+const works = new WorkStore(local, embedded ? "quintic-hermite-applet:embed:" : "quintic-hermite-applet:", describe);
 const frameDoc = embedded ? frameDocumentId(location.href, document.referrer) : "";
 // A duplicated tab starts on its original's document; the claim gives it one of its own.
 const claim = new DocumentClaim(() => current.switchTo(newDocumentId(), encodeHash(applet.getState())));
-const current = new CurrentWork(works, frameDoc, byId("page-notice"), (id) => {
-  if (embedded) return;
-  writeTabDoc(session, id);
-  claim.claim(id);
+const current = new CurrentWork(works, frameDoc, new WorkNote(byId("page-notice"), "page-button"), {
+  by: PAGE_LOAD,
+  policy: embedded ? "defer" : "fork",
+  newId: () => newDocumentId(),
+  onSwitch: (id) => {
+    if (embedded) return;
+    writeTabDoc(session, id);
+    claim.claim(id);
+  },
+  showNewer: () => restore(current.docId),
 });
+/** A frame's link as first loaded: what "Reset to the original" returns to. */
+const original = embedded ? new FrameOriginal(byId("frame-note"), location.hash.replace(/^#/, ""), applet, (s) => writeHash(s)) : null;
+/** Reloaded, or reached by back/forward: the tab returns to its own document. */
+const returning = ["reload", "back_forward"].includes((performance.getEntriesByType?.("navigation")[0] as PerformanceNavigationTiming | undefined)?.type ?? "");
 
 const urlHash = (): string => location.hash.replace(/^#/, "");
 
@@ -52,6 +73,7 @@ function show(state: AppState, id: string): void {
   errorBox.hidden = true;
   applet.setState(state, { history: "reset" });
   current.switchTo(id, encodeHash(applet.getState()));
+  original?.follow(applet.getState());
 }
 
 function apply(o: Opening): void {
@@ -73,7 +95,7 @@ function apply(o: Opening): void {
 function openPage(): void {
   if (!embedded) {
     migrateLegacyWork(local, works, newDocumentId(), Date.now());
-    apply(openDocument(urlHash(), readTabDoc(session), works, () => newDocumentId()));
+    apply(openDocument(urlHash(), readTabDoc(session), works, () => newDocumentId(), returning));
     return;
   }
   // A frame: its own saved copy if it has one, else its link.
@@ -97,6 +119,7 @@ function loadLink(): void {
     showError(`This link could not be read (${parsed.error}). ${embedded && !opened ? "Showing the default curve instead." : "The curve shown is unchanged."}`);
     return;
   }
+  original?.setLink(hash);
   show(parsed.value, embedded ? frameDoc : newDocumentId());
   lastWritten = hash;
 }
@@ -168,6 +191,7 @@ function writeHash(state: AppState): void {
   const hash = encodeHash(state);
   writeUrl(hash);
   current.save(state, hash);
+  original?.follow(state);
 }
 
 if (embedded) document.body.classList.add("embed");
@@ -177,10 +201,16 @@ applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppSt
 applet.addEventListener("input", (ev) => {
   if (ev instanceof CustomEvent) writeHashQuiet(ev.detail as AppState);
 });
+// Pending work is written at once (synchronously) whenever the page may go: a reload right
+// after an edit keeps it. A phone may discard a tab in the background without a pagehide.
 window.addEventListener("pagehide", writePending);
-// A phone may discard a tab in the background without a pagehide: write when it is hidden.
+window.addEventListener("beforeunload", writePending);
 document.addEventListener("visibilitychange", () => {
   if (document.visibilityState === "hidden") writePending();
+});
+// Another tab saved the copy this one shows: say so at once (a stale tab never writes over it).
+window.addEventListener("storage", (ev) => {
+  if (ev.storageArea === local && ev.key === works.copyKey(current.docId)) current.otherTabWrote(decodeCopy(ev.newValue));
 });
 window.addEventListener("hashchange", () => {
   if (urlHash() === lastWritten) return;

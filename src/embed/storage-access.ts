@@ -1,13 +1,7 @@
-import type { KeyValueStore } from "./work-store";
+import { digest } from "../store/digest";
+import type { KeyValueStore } from "../store/key-value";
 
-/** The page's localStorage, or null where reading it throws (blocked) or it is missing. */
-export function localStore(): KeyValueStore | null {
-  try {
-    return globalThis.localStorage ?? null;
-  } catch {
-    return null;
-  }
-}
+export { localStore } from "../store/key-value";
 
 /** The tab's sessionStorage, or null where it is blocked or missing. */
 export function sessionStore(): KeyValueStore | null {
@@ -51,12 +45,5 @@ export function frameDocumentId(frameUrl: string, referrer: string): string {
   } catch {
     /* no usable referrer */
   }
-  const text = `${origin}\n${frameUrl}`;
-  let a = 0x811c9dc5, b = 0x01000193 ^ 0x5bd1e995;
-  for (let i = 0; i < text.length; i++) {
-    const c = text.charCodeAt(i);
-    a = Math.imul(a ^ c, 0x01000193);
-    b = Math.imul(b ^ c, 0x5bd1e995) ^ (b >>> 15);
-  }
-  return `f${(a >>> 0).toString(16).padStart(8, "0")}${(b >>> 0).toString(16).padStart(8, "0")}`;
+  return `f${digest(`${origin}\n${frameUrl}`)}`;
 }

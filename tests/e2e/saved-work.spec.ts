@@ -1,6 +1,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { encodeHash } from "../../src/model/hash";
 import type { AppState } from "../../src/model/state";
+import { decodeCopy } from "../../src/store/saved-copy";
 import { applet, getState, handleCenter, mouseDrag, settle, watchErrors, openSections } from "./helpers";
 
 // Saved work kept like a document app keeps it: each tab or opened link is its own piece of
@@ -10,6 +11,12 @@ import { applet, getState, handleCenter, mouseDrag, settle, watchErrors, openSec
 /** The index of saved documents the page keeps in local storage (newest first). */
 async function savedIndex(page: Page): Promise<{ id: string; summary: string }[]> {
   return page.evaluate(() => JSON.parse(localStorage.getItem("quintic-hermite-applet:docs") ?? "[]"));
+}
+
+/** The URL-hash text of document `id`'s saved copy (without its revision), or null. */
+async function savedCopy(page: Page, id: string): Promise<string | null> {
+  const raw = await page.evaluate((key) => localStorage.getItem(key), `quintic-hermite-applet:doc:${id}`);
+  return decodeCopy(raw)?.body ?? null;
 }
 
 /** Waits until the URL hash holds the applet's current state (the idle write has happened). */
@@ -119,7 +126,7 @@ test("a duplicated tab (same URL, sessionStorage copied) edits a document of its
   expect((await getState(b)).knots, "the duplicate shows the same curve").toEqual(workA.knots);
   await expect.poll(() => b.evaluate(() => sessionStorage.getItem("quintic-hermite-applet:tab-doc")), { message: "and edits another document" }).not.toBe(tabDoc);
   const workB = await dragQ0(b, -60, 50);
-  const saved = await a.evaluate((id) => localStorage.getItem(`quintic-hermite-applet:doc:${id}`), tabDoc!);
+  const saved = await savedCopy(a, tabDoc!);
   expect(saved, "the original tab's saved copy is untouched").toBe(encodeHash(workA));
   expect((await savedIndex(a)).length).toBe(2);
   await a.reload();
@@ -138,7 +145,7 @@ test("a shared link opened and edited keeps the student's own work", async ({ pa
   await expect(undoButton(page)).toBeEnabled();
   const index = await savedIndex(page);
   expect(index.map((e) => e.summary)).toEqual(["segment, 2 knots", "chain, 7 knots"]);
-  const kept = await page.evaluate((id) => localStorage.getItem(`quintic-hermite-applet:doc:${id}`), index[1].id);
+  const kept = await savedCopy(page, index[1].id);
   expect(kept).toBe(encodeHash(chain));
 });
 

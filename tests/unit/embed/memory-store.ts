@@ -16,6 +16,12 @@ export class MemoryStore implements KeyValueStore {
   removeItem(key: string): void {
     this.data.delete(key);
   }
+  get length(): number {
+    return this.data.size;
+  }
+  key(index: number): string | null {
+    return [...this.data.keys()][index] ?? null;
+  }
 }
 
 /** A store whose every call throws (storage blocked, e.g. cookies disabled). */

@@ -36,6 +36,17 @@ describe("openDocument", () => {
     expect(o.docId).toBe("mine");
   });
 
+  test("a reload (or back/forward) of the tab's own document opens its saved copy, even where the URL is older or unreadable", () => {
+    const { works, hash } = withSaved();
+    const older = encodeHash(chain(2));
+    expect(openDocument(older, "mine", works, ids(), true)).toMatchObject({ kind: "saved", docId: "mine", hash });
+    expect(openDocument(hash.slice(0, 100), "mine", works, ids(), true)).toMatchObject({ kind: "saved", docId: "mine", hash });
+    // Not a reload: the older URL is a link of its own (a new document), as before.
+    expect(openDocument(older, "mine", works, ids(), false)).toMatchObject({ kind: "link", docId: "new1" });
+    // A reload of a tab whose document has no copy yet opens its URL.
+    expect(openDocument(older, "unsaved", works, ids(), true)).toMatchObject({ kind: "link", docId: "new1" });
+  });
+
   test("a shared link, or the same link in another tab, starts a new document", () => {
     const { works, hash } = withSaved();
     const shared = encodeHash(defaultState());
