@@ -28,7 +28,8 @@ import { StageGestures } from "./stage-gestures";
 import { StageKeys } from "./stage-keys";
 import { StageScroll } from "./stage-scroll";
 import { whenNear } from "./near-viewport";
-import { initialState, styleSheet } from "./page-shared";
+import { adoptStyles, initialState } from "./page-shared";
+import { AppletMemory } from "./applet-memory";
 import { Toolbar } from "./toolbar";
 import { ThemeColors } from "./theme";
 import { CurveCache } from "./curve-cache";
@@ -66,13 +67,16 @@ export class QuinticHermiteApplet extends HTMLElement {
   private readonly colors: ThemeColors;
   private fitPending = true;
   private start = { cancel: (): void => undefined, now: (): void => undefined };
+  /** The reader's work kept across reloads (see applet-memory.ts). */
+  readonly #memory: AppletMemory;
 
   constructor() {
     super();
     const root = this.attachShadow({ mode: "open", delegatesFocus: false });
-    root.adoptedStyleSheets = [styleSheet()];
+    adoptStyles(root);
     this.layout = buildLayout();
     root.append(this.layout.root);
+    this.#memory = new AppletMemory({ el: this, canvas: this.layout.canvas, noteParent: this.layout.root });
     // Native `input` events are composed and would escape the shadow root looking like ours.
     root.addEventListener("input", (ev) => ev.stopPropagation());
     this.stage = new SizedCanvas(this.layout.canvas, () => {
@@ -91,6 +95,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       readonly: () => this.config.readonly,
       isLocked: (id) => this.config.isLocked(id),
       live: () => this.midGesture,
+      progress: this.#memory.progress,
     };
     const common = {
       ...host,
@@ -154,7 +159,9 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   connectedCallback(): void {
+    adoptStyles(this.shadowRoot!); // moved into another document (an iframe) and back: its sheet
     this.scheduler.pause();
+    this.#memory.connect();
     // Waiting, its DOM shows the state (so its height is the started one's); the rest waits.
     this.start = whenNear(this, () => (this.panels.prepare(), this.toolbar.sync()), () => {
       this.colors.connect();
@@ -168,6 +175,7 @@ export class QuinticHermiteApplet extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    this.#memory.disconnect();
     this.start.cancel();
     this.stage.disconnect();
     this.gestures.disconnect();

@@ -9,6 +9,7 @@ import {
   parseLockedAttr,
   parseModeAttr,
   parseReadonlyAttr,
+  parseRememberAttr,
   parseStateAttr,
   parseThemeAttr,
   parseViewAttr,
@@ -48,6 +49,7 @@ const PARSERS: Record<string, (value: string) => Result<unknown>> = {
   view: parseViewAttr,
   theme: parseThemeAttr,
   state: parseStateAttr,
+  remember: parseRememberAttr,
 };
 
 /** The attributes the element reads; all optional and live. */

@@ -1,5 +1,6 @@
 import type { Vec2 } from "../core/index";
 import { h } from "../dom/elements";
+import { CHALLENGE_TARGET } from "../model/challenges";
 import { ChallengesSection } from "./exercises/challenges-section";
 import { FilesSection } from "./exercises/files-section";
 import { IntervalSection } from "./exercises/interval-section";
@@ -21,9 +22,9 @@ export class ExercisesPanel {
 
   constructor(private readonly host: PanelHost) {}
 
-  /** The points the started challenges ask for, drawn on the canvas. */
+  /** The points the started challenges ask for, drawn on the canvas (restored ones too, before the section is built). */
   targets(): Vec2[] {
-    return this.challenges?.targets() ?? [];
+    return this.challenges?.targets() ?? (this.host.progress?.started("target") ? [CHALLENGE_TARGET] : []);
   }
 
   private challenges: ChallengesSection | null = null;

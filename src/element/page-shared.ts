@@ -8,16 +8,30 @@ import exercisesCss from "./exercises/exercises.css?inline";
  * style sheet (adopted by each shadow root) and the starting state. Nine applets on the lesson
  * used to build nine of each; the state is immutable, so one copy serves them all.
  */
-let sheet: CSSStyleSheet | null = null;
+const sheets = new WeakMap<Document, CSSStyleSheet>();
 let initial: AppState | null = null;
 
-/** The applet's styles (styles.css and the exercises'), one CSSStyleSheet per page. */
-export function styleSheet(): CSSStyleSheet {
+/**
+ * The applet's styles (styles.css and the exercises'), one CSSStyleSheet per document, built in
+ * that document's realm (a shadow root can only adopt a sheet of its own document: an applet
+ * moved into an iframe needs the iframe's). null for a document with no window.
+ */
+export function styleSheet(doc: Document = document): CSSStyleSheet | null {
+  let sheet = sheets.get(doc);
   if (!sheet) {
-    sheet = new CSSStyleSheet();
+    const Sheet = doc.defaultView?.CSSStyleSheet;
+    if (!Sheet) return null;
+    sheet = new Sheet();
     sheet.replaceSync(`${stylesText}\n${exercisesCss}`);
+    sheets.set(doc, sheet);
   }
   return sheet;
+}
+
+/** Gives `root` the style sheet of the document it is in now (on creation, and after a move to another document). */
+export function adoptStyles(root: ShadowRoot): void {
+  const sheet = styleSheet(root.ownerDocument);
+  if (sheet && root.adoptedStyleSheets[0] !== sheet) root.adoptedStyleSheets = [sheet];
 }
 
 /**

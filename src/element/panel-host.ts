@@ -2,6 +2,7 @@ import type { QuinticSpline } from "../core/index";
 import type { AppState, HandleId } from "../model/state";
 import type { CommitKind } from "../model/commit";
 import type { Palette } from "../view/palette";
+import type { ChallengeProgress } from "./challenge-progress";
 
 
 /** What a panel may read from and ask of the applet; panels never hold state of their own. */
@@ -17,4 +18,6 @@ export interface PanelHost {
   isLocked(id: HandleId): boolean;
   /** Whether a drag, scrub or playback is in progress (costly readouts wait for its end). */
   live(): boolean;
+  /** Challenge progress as the applet's memory keeps it (absent: not kept). */
+  progress?: ChallengeProgress;
 }

@@ -60,7 +60,9 @@ export interface QuinticHermiteAppletEventMap extends HTMLElementEventMap {
 
 /**
  * <quintic-hermite-applet>. Attributes (all optional, live): handles, knots, mode, basis, cubic,
- * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON). A bad attribute value shows a message inside the
+ * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON),
+ * remember ("on", the default: the reader's work is kept in the browser per page and applet;
+ * "off"). A bad attribute value shows a message inside the
  * element (role="alert") and the value is ignored: the applet stays as it was.
  */
 export declare class QuinticHermiteApplet extends HTMLElement {

@@ -16,6 +16,9 @@ export type ControlsMode = "full" | "minimal" | "none";
 /** Colour theme; "auto" follows prefers-color-scheme. */
 export type Theme = "light" | "dark" | "auto";
 
+/** Whether the applet keeps the reader's work in the browser across reloads ("on", the default) or not. */
+export type Remember = "on" | "off";
+
 /** Longest value read for the short attributes (handles, view): six pairs of long numbers fit easily. */
 export const MAX_SHORT_ATTRIBUTE = 2000;
 
@@ -161,6 +164,11 @@ export function parseViewAttr(value: string): Result<ViewState> {
 /** `theme`: "light", "dark" or "auto". */
 export function parseThemeAttr(value: string): Result<Theme> {
   return oneOf("theme", ["light", "dark", "auto"], value);
+}
+
+/** `remember`: "on" (the default: the reader's work is kept across reloads) or "off". */
+export function parseRememberAttr(value: string): Result<Remember> {
+  return oneOf("remember", ["on", "off"], value);
 }
 
 /** `state`: a whole state as getState gives it (JSON, or a share link's hash text); messages say `state: …`. */

@@ -22,7 +22,7 @@ async function typeValue(field: Locator, text: string): Promise<void> {
   await field.press("Enter");
 }
 
-test("challenges: a preset that happens to be straight doesn't tick the straight-line challenge; straightening it after Start does, and the count follows", async ({ page }) => {
+test("challenges: a preset that happens to be straight doesn't tick the straight-line challenge before Start; at Start it counts (a short note says it was already met); straightening it again after a bend does, and the count follows", async ({ page }) => {
   const watch = watchErrors(page);
   const sec = sub(page, "Challenges");
   const straight = sec.getByRole("checkbox", { name: "Make a straight line" });
@@ -36,8 +36,10 @@ test("challenges: a preset that happens to be straight doesn't tick the straight
   await expect(item).toContainText("not started");
   await expect(straight).not.toBeChecked();
   await sec.getByRole("button", { name: "Start: Make a straight line" }).click();
-  await expect(item).toContainText("already met: change the curve");
-  await expect(straight).not.toBeChecked();
+  // Already met when started: done, without asking the student to break the curve first.
+  await expect(item).toContainText("✓ done: already met at Start");
+  await expect(straight).toBeChecked();
+  await expect(sec).toContainText(`1 of ${CHALLENGES.length} done`);
 
   // Bend it, then straighten it again by hand: now it counts.
   const v0y = applet(page).getByRole("textbox", { name: "v0 y", exact: true });

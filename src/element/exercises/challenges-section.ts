@@ -1,7 +1,8 @@
 import type { Vec2 } from "../../core/index";
-import { CHALLENGE_TARGET, CHALLENGES, type Challenge } from "../../model/challenges";
+import { CHALLENGE_TARGET, CHALLENGES, type Challenge, type ChallengeResult } from "../../model/challenges";
 import type { AppState } from "../../model/state";
 import { h, setText } from "../../dom/elements";
+import type { ChallengeMarks } from "../challenge-progress";
 import type { PanelHost } from "../panel-host";
 import { subsection, type ExerciseSection } from "./section";
 
@@ -14,6 +15,10 @@ interface Item {
   start: HTMLButtonElement;
   /** The curve, limits and obstacles when the student pressed Start (null: not started). */
   from: Snapshot | null;
+  /** The curve at `from` counts as the student's (it met the challenge at Start, or a restored copy said so). */
+  counts: boolean;
+  /** Met at Start: said in a short note while the curve is as it was then. */
+  metAtStart: boolean;
 }
 
 type Snapshot = Pick<AppState, "knots" | "limits" | "obstacles" | "interval">;
@@ -31,10 +36,12 @@ const SETTLE_MS = 200;
 /**
  * The notes' interactive challenges: title, hint, a Start button, a tick (a disabled checkbox,
  * checked when done, plus "✓ done" text) and the check's one-line detail; a count "2 of 6 done".
- * A challenge counts only once started and only for a curve the student changed since (a preset
- * that happens to satisfy it does not tick it, chosen before or after Start: see `rebase`). The
- * checks run only when the knots, limits, obstacles or interval changed, on the curve in the
- * applet's time (exercise 3's interval: times and limits in t).
+ * A challenge counts only once started, for a curve the student changed since or one that
+ * already met it at Start (done at once, with a short note); a preset chosen after Start that
+ * happens to satisfy it does not tick it (see `rebase`). The checks run only when the knots,
+ * limits, obstacles or interval changed, on the curve in the applet's time (exercise 3's
+ * interval: times and limits in t). The progress (started, and whether the curve counts) is kept
+ * with the applet's saved work through `host.progress`.
  */
 export class ChallengesSection implements ExerciseSection {
   readonly root: HTMLElement;
@@ -57,28 +64,65 @@ export class ChallengesSection implements ExerciseSection {
         h("p", { class: "ex-note", id: `ex-ch-${challenge.id}-hint`, text: challenge.hint }),
         detail,
       ]);
-      const item: Item = { challenge, box, tick, detail, li, start, from: null };
+      const item: Item = { challenge, box, tick, detail, li, start, from: null, counts: false, metAtStart: false };
       start.addEventListener("click", () => this.begin(item));
       return item;
     });
     this.root = subsection("Challenges", "ex-challenges", null, [this.count, h("ul", { class: "ex-list" }, this.items.map((i) => i.li))]);
+    host.progress?.attach({ read: () => this.marks(), apply: (m) => this.applyMarks(m), rebase: () => this.rebase() });
   }
 
-  /** Starts (or restarts) a challenge from the curve as it is now; its target appears on the canvas. */
+  /**
+   * Starts (or restarts) a challenge from the curve as it is now; its target appears on the
+   * canvas. A curve that already meets it counts: the student needn't break it to start over.
+   */
   private begin(item: Item): void {
     const s = this.host.state();
     item.from = snapshot(s);
+    item.counts = item.metAtStart = this.result(item, s, this.host.timeSpline()).done;
     setText(item.start, "Restart");
     this.shown = null;
     // A new state object (same data, no history, no event) asks for a frame: the target is drawn.
     this.host.commit({ ...s }, "silent");
+    this.host.progress?.changed();
   }
 
-  /** The curve was replaced for the student (a preset, an imported file): each started challenge starts over from it. */
+  /** The curve was replaced for the student (a preset, an imported file, Reset): each started challenge starts over from it. */
   rebase(): void {
     const s = this.host.state();
-    for (const item of this.items) if (item.from) item.from = snapshot(s);
+    for (const item of this.items) {
+      if (item.from) item.from = snapshot(s);
+      item.counts = item.metAtStart = false;
+    }
     this.given.add(s.knots);
+    this.shown = null;
+  }
+
+  /** Whether the curve `s` counts as the student's for a started challenge (changed since Start, or counted at Start). */
+  private counts(item: Item, s: AppState): boolean {
+    const f = item.from;
+    if (!f) return false;
+    return differs(f, s) ? !this.given.has(s.knots) : item.counts;
+  }
+
+  /** The progress to keep: the started challenges and whether the curve counts for each. */
+  private marks(): ChallengeMarks {
+    const s = this.host.state();
+    const marks: ChallengeMarks = {};
+    for (const item of this.items) if (item.from) marks[item.challenge.id] = { own: this.counts(item, s) };
+    return marks;
+  }
+
+  /** Shows kept progress: those challenges started from the curve as it is now, the others not. */
+  private applyMarks(marks: ChallengeMarks): void {
+    const s = this.host.state();
+    for (const item of this.items) {
+      const m = marks[item.challenge.id];
+      item.from = m ? snapshot(s) : null;
+      item.counts = m?.own ?? false;
+      item.metAtStart = false;
+      setText(item.start, m ? "Restart" : "Start");
+    }
     this.shown = null;
   }
 
@@ -151,19 +195,24 @@ export class ChallengesSection implements ExerciseSection {
     next();
   }
 
+  /** One challenge's check on `s` (never throws). */
+  private result(item: Item, s: AppState, spline: ReturnType<PanelHost["timeSpline"]>): ChallengeResult {
+    try {
+      return item.challenge.check(s, spline);
+    } catch {
+      return { done: false, detail: "Could not be checked for this curve." };
+    }
+  }
+
   /** Runs one challenge's check and shows its result; true when it is done. */
   private show(item: Item, s: AppState, spline: ReturnType<PanelHost["timeSpline"]>): boolean {
-    let result;
-    try {
-      result = item.challenge.check(s, spline);
-    } catch {
-      result = { done: false, detail: "Could not be checked for this curve." };
-    }
+    const result = this.result(item, s, spline);
     const f = item.from;
-    const changed = !!f && differs(f, s) && !this.given.has(s.knots);
-    const done = result.done && changed;
+    const counts = this.counts(item, s);
+    const done = result.done && counts;
+    const note = done && item.metAtStart && !differs(f!, s) ? "✓ done: already met at Start" : "✓ done";
     if (item.box.checked !== done) item.box.checked = done;
-    setText(item.tick, done ? "✓ done" : !f ? "not started" : result.done && !changed ? "already met: change the curve" : "not yet");
+    setText(item.tick, done ? note : !f ? "not started" : result.done && !counts ? "already met: change the curve" : "not yet");
     item.li.classList.toggle("ex-done", done);
     setText(item.detail, result.detail);
     return done;

@@ -9,6 +9,7 @@ import {
   parseLockedAttr,
   parseModeAttr,
   parseReadonlyAttr,
+  parseRememberAttr,
   parseStateAttr,
   parseThemeAttr,
   parseViewAttr,
@@ -68,6 +69,11 @@ describe("enumerated attributes", () => {
   test("theme", () => {
     for (const v of ["light", "dark", "auto"]) expect(parseThemeAttr(v)).toEqual({ ok: true, value: v });
     fails(parseThemeAttr("blue"), 'theme: expected "light", "dark", "auto", got "blue"');
+  });
+  test("remember", () => {
+    expect(parseRememberAttr(" off ")).toEqual({ ok: true, value: "off" });
+    expect(parseRememberAttr("on")).toEqual({ ok: true, value: "on" });
+    fails(parseRememberAttr("no"), 'remember: expected "on", "off", got "no"');
   });
 });
 
