@@ -95,8 +95,9 @@ export class DataPanel {
 
   private vectorFields(name: string, knot: number, field: "p" | "v" | "a"): NumberField[] {
     // Segment mode with exercise 3's interval: values with respect to t (v/h, a/h²).
-    return this.axisFields(name, { knot, kind: field }, (s, axis) => s.knots[knot][field][axis] * tFactor(s, field), (s, axis, typed) =>
-      setKnotValue(s, knot, field, withAxis(s.knots[knot][field], axis, typed / tFactor(s, field))),
+    // A knot gone since the rows were built (a host's setState shrank the chain) reads as NaN (shown empty).
+    return this.axisFields(name, { knot, kind: field }, (s, axis) => (s.knots[knot]?.[field][axis] ?? NaN) * tFactor(s, field), (s, axis, typed) =>
+      s.knots[knot] ? setKnotValue(s, knot, field, withAxis(s.knots[knot][field], axis, typed / tFactor(s, field))) : s,
     );
   }
 
@@ -141,7 +142,7 @@ export class DataPanel {
   private timeField(k: number): NumberField {
     return {
       name: `knot ${k} t`,
-      get: () => this.host.state().knots[k].t,
+      get: () => this.host.state().knots[k]?.t ?? NaN,
       set: (text: string, final: boolean) => {
         if (this.host.readonly()) return "The applet is read-only.";
         const parsed = parseNumberInput(text, `knot ${k} t`);

@@ -57,6 +57,8 @@ export interface NumberRow {
 interface Entry {
   input: HTMLInputElement;
   field: NumberField;
+  /** Its row was rebuilt away (its field may name a knot that is gone): its events are ignored. */
+  closed?: boolean;
   /** The refusal shown, and the stored value it was refused against (a change elsewhere ends it). */
   error: { row: HTMLElement; message: string; value: number } | null;
 }
@@ -135,6 +137,9 @@ export class NumberGrid {
 
   private rebuildRows(rows: readonly NumberRow[], key: string): void {
     this.structure = key;
+    // Removing a focused input fires its blur (and, in some engines, change): a field bound to a
+    // knot that no longer exists must never be read or applied.
+    for (const e of this.inputs) e.closed = true;
     const caption = this.table.querySelector("caption");
     this.table.replaceChildren(...(caption ? [caption] : []));
     this.inputs = [];
@@ -144,13 +149,13 @@ export class NumberGrid {
       for (const field of row.fields) {
         const input = h("input", { type: "text", inputmode: "decimal", autocomplete: "off", spellcheck: "false", "aria-label": field.name });
         const entry: Entry = { input, field, error: null };
-        input.addEventListener("input", () => this.apply(entry, false));
-        input.addEventListener("change", () => this.apply(entry, true));
+        input.addEventListener("input", () => !entry.closed && this.apply(entry, false));
+        input.addEventListener("change", () => !entry.closed && this.apply(entry, true));
         input.addEventListener("blur", () => {
-          if (!entry.error) setValue(input, format(entry.field.get()));
+          if (!entry.error && !entry.closed) setValue(input, format(entry.field.get()));
         });
         input.addEventListener("keydown", (ev) => {
-          if (ev.key === "Escape") {
+          if (ev.key === "Escape" && !entry.closed) {
             setValue(input, format(entry.field.get()));
             this.mark(entry, null);
           }

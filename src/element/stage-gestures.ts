@@ -332,7 +332,11 @@ export class StageGestures {
     if (s.mode !== "piecewise" || this.host.rules().readonly) return;
     ev?.preventDefault();
     const action = doubleClickAction(this.host.spline(), (p) => toScreen(vp, p), pos);
-    if (action?.kind === "split") this.host.commit(splitSegment(s, action.t), "change");
+    if (action?.kind === "split") {
+      const split = splitSegment(s, action.t);
+      if (split.ok) this.host.commit(split.value, "change");
+      else this.host.say(split.error);
+    }
     else if (action?.kind === "append") this.host.commit(appendKnotAt(s, toWorld(vp, pos)), "change");
   }
 }

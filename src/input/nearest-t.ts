@@ -18,19 +18,21 @@ export function nearestT(pointAt: (t: number) => Vec2, t0: number, t1: number, p
     return Number.isFinite(d) ? d : Infinity;
   };
   const n = Math.max(2, Math.floor(samples));
-  const dt = (t1 - t0) / n;
+  // The i-th sample as t0 + (t1 − t0)·i/n, not t0 + i·dt: on a span a few denormals wide dt is 0,
+  // and the samples would all be t0 (the span's inside never seen).
+  const at = (i: number): number => t0 + ((t1 - t0) * i) / n;
   let best = 0;
   let bestD = Infinity;
   for (let i = 0; i <= n; i++) {
-    const d = dist(t0 + i * dt);
+    const d = dist(at(i));
     if (d < bestD) {
       bestD = d;
       best = i;
     }
   }
   if (bestD === Infinity) return null;
-  let a = t0 + Math.max(0, best - 1) * dt;
-  let b = t0 + Math.min(n, best + 1) * dt;
+  let a = at(Math.max(0, best - 1));
+  let b = at(Math.min(n, best + 1));
   const g = (Math.sqrt(5) - 1) / 2;
   let c = b - g * (b - a);
   let d = a + g * (b - a);
@@ -53,5 +55,5 @@ export function nearestT(pointAt: (t: number) => Vec2, t0: number, t1: number, p
   }
   const t = (a + b) / 2;
   const dm = dist(t);
-  return dm <= bestD ? { t, distance: dm } : { t: t0 + best * dt, distance: bestD };
+  return dm <= bestD ? { t, distance: dm } : { t: at(best), distance: bestD };
 }

@@ -69,26 +69,33 @@ function segmentStrictlyContaining(knots: readonly Knot[], t: number): number {
  * Inserts a knot at time `t` (the state's own time: τ in segment mode, which then switches to
  * piecewise) carrying the curve's p, c′, c″ there. A quintic restricted to a sub-interval is
  * the quintic Hermite interpolant of its own end data, so the curve is unchanged (up to
- * rounding). Returns `state` itself unless t lies strictly inside a segment and a knot can be added.
+ * rounding). `ok(state)` itself unless t lies strictly inside a segment and a knot can be added;
+ * refused with a message when the knot's data can't be held exactly — a segment a few denormals
+ * wide has a velocity there beyond the double range, or beyond ±MAX_COORD (clamping it would
+ * change the curve) — so the curve never changes shape and nothing throws.
  */
-export function splitSegment(state: AppState, t: number): AppState {
-  if (segmentStrictlyContaining(state.knots, t) < 0 || state.knots.length >= MAX_KNOTS) return state;
+export function splitSegment(state: AppState, t: number): Result<AppState> {
+  if (segmentStrictlyContaining(state.knots, t) < 0 || state.knots.length >= MAX_KNOTS) return ok(state);
   const s = toPiecewise(state);
   let tg = t;
   if (state.mode === "segment" && state.chain !== null) {
     tg = state.chain[0].t + t * (state.chain[1].t - state.chain[0].t);
   }
   const i = segmentStrictlyContaining(s.knots, tg);
-  if (i < 0) return state;
-  const spline = new QuinticSpline(s.knots);
-  const knot: Knot = {
-    t: tg,
-    p: clampVec(spline.point(tg)),
-    v: clampVec(spline.derivative(tg, 1)),
-    a: clampVec(spline.derivative(tg, 2)),
-  };
+  if (i < 0) return ok(state);
+  const refused = err(`split: the segment from t = ${s.knots[i].t} to ${s.knots[i + 1].t} is too short to split (its velocity or acceleration there would exceed ±${MAX_COORD}); nothing changed`);
+  let knot: Knot;
+  try {
+    const spline = new QuinticSpline(s.knots);
+    knot = { t: tg, p: spline.point(tg), v: spline.derivative(tg, 1), a: spline.derivative(tg, 2) };
+  } catch (e) {
+    if (e instanceof RangeError) return refused;
+    throw e;
+  }
+  if (![...knot.p, ...knot.v, ...knot.a].every((x) => Math.abs(x) <= MAX_COORD)) return refused;
+  knot = { t: tg, p: clampVec(knot.p), v: clampVec(knot.v), a: clampVec(knot.a) }; // in range: only −0 becomes 0
   const knots = [...s.knots.slice(0, i + 1), knot, ...s.knots.slice(i + 1)];
-  return { ...s, knots };
+  return ok({ ...s, knots });
 }
 
 /**

@@ -26,6 +26,13 @@ describe("nearestT", () => {
     expect(nearestT((t) => [t, 0], 0, 1, [4, 1])!.t).toBeCloseTo(1, 7);
   });
 
+  it("sees inside a span a few denormals wide (its sample step underflows to 0)", () => {
+    // A segment from t = 0 to 1e-323 (two denormal steps) drawn from (0, 0) to (4, 0): its middle is t = 5e-324.
+    const point = (t: number): [number, number] => [(t / 1e-323) * 4, 0];
+    const r = nearestT(point, 0, 1e-323, [2, 0], 48);
+    expect(r).toEqual({ t: 5e-324, distance: 0 });
+  });
+
   it("returns null when no point is finite", () => {
     expect(nearestT(() => [NaN, 0], 0, 1, [0, 0])).toBeNull();
   });

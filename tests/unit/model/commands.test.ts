@@ -20,7 +20,10 @@ const stepArb: fc.Arbitrary<Step> = fc.oneof(
   fc.constant<Step>(cmd.removeSegment),
   fc.nat().map((i): Step => (s) => cmd.removeKnot(s, i % s.knots.length)),
   vec2Arb.map((p): Step => (s) => cmd.appendKnotAt(s, p)),
-  fc.double({ min: 0, max: 1, noNaN: true }).map((f): Step => (s) => cmd.splitSegment(s, s.knots[0].t + f * (s.knots[s.knots.length - 1].t - s.knots[0].t))),
+  fc.double({ min: 0, max: 1, noNaN: true }).map((f): Step => (s) => {
+    const r = cmd.splitSegment(s, s.knots[0].t + f * (s.knots[s.knots.length - 1].t - s.knots[0].t));
+    return r.ok ? r.value : s;
+  }),
   fc.tuple(fc.nat(), num).map(([i, t]): Step => (s) => { const r = cmd.setKnotTime(s, i % s.knots.length, t); return r.ok ? r.value : s; }),
   fc.constantFrom("uniform" as const, "chord" as const).map((h): Step => (s) => cmd.spaceKnots(s, h)),
   num.map((t): Step => (s) => cmd.setCursor(s, t)),

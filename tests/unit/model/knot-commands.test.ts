@@ -14,6 +14,7 @@ import {
 import { setMode } from "../../../src/model/mode";
 import { parseState } from "../../../src/model/parse-state";
 import type { AppState } from "../../../src/model/state";
+import { runs } from "../runs";
 import { PROPERTY_TIMEOUT, chainArb, deepFreeze, expectClose, expectValidState, stateArb, vec2Arb } from "./helpers";
 
 vi.setConfig({ testTimeout: PROPERTY_TIMEOUT });
@@ -115,7 +116,9 @@ describe("splitSegment", () => {
         const s = deepFreeze(piecewise(knots));
         const i = pick % (knots.length - 1);
         const t = knots[i].t + frac * (knots[i + 1].t - knots[i].t);
-        const split = splitSegment(s, t);
+        const r = splitSegment(s, t);
+        expect(r.ok).toBe(true);
+        const split = r.ok ? r.value : s;
         expect(split.knots).toHaveLength(knots.length + 1);
         expect(split.knots[i + 1].t).toBe(t);
         const before = new QuinticSpline(knots);
@@ -133,7 +136,7 @@ describe("splitSegment", () => {
 
   test("in segment mode splits at τ and switches to piecewise, same curve", () => {
     const s = deepFreeze(defaultState());
-    const split = splitSegment(s, 0.3);
+    const split = ok(splitSegment(s, 0.3));
     expect(split.mode).toBe("piecewise");
     expect(split.knots.map((k) => k.t)).toEqual([0, 0.3, 1]);
     const before = new QuinticSpline(s.knots);
@@ -148,7 +151,7 @@ describe("splitSegment", () => {
       { t: 4, p: [3, 0] as const, v: [0, -1] as const, a: [1, 0] as const },
     ];
     const s = deepFreeze(setMode(piecewise(chain), "segment"));
-    const split = splitSegment(s, 0.25);
+    const split = ok(splitSegment(s, 0.25));
     expect(split.knots.map((k) => k.t)).toEqual([1, 1.5, 3, 4]);
     const before = new QuinticSpline(chain);
     const after = new QuinticSpline(split.knots);
@@ -157,12 +160,66 @@ describe("splitSegment", () => {
 
   test("at a knot or outside the range nothing happens", () => {
     const s = addSegment(defaultState());
-    for (const t of [0, 1, 2, -1, 3, NaN]) expect(splitSegment(s, t)).toBe(s);
+    for (const t of [0, 1, 2, -1, 3, NaN]) expect(ok(splitSegment(s, t))).toBe(s);
     const seg = defaultState();
-    expect(splitSegment(seg, 0)).toBe(seg);
-    expect(splitSegment(seg, 1)).toBe(seg);
+    expect(ok(splitSegment(seg, 0))).toBe(seg);
+    expect(ok(splitSegment(seg, 1))).toBe(seg);
+  });
+
+  test("a segment a few denormals wide (1e-323, as the Data panel accepts) is refused with a message, not a RangeError", () => {
+    const base = defaultState();
+    const knots = [
+      { t: 0, p: [0, 0] as const, v: [1, 1] as const, a: [0, 0] as const },
+      { t: 1e-323, p: [1, 0] as const, v: [1, -1] as const, a: [0, 0] as const },
+      { t: 1, p: [3, 3] as const, v: [1, 0] as const, a: [0, 0] as const },
+    ];
+    const s = deepFreeze({ ...base, mode: "piecewise" as const, knots, t: 0 }) as AppState;
+    for (const t of [5e-324, 1e-323 / 2]) {
+      const r = splitSegment(s, t);
+      expect(r).toEqual({ ok: false, error: "split: the segment from t = 0 to 1e-323 is too short to split (its velocity or acceleration there would exceed ±1000000000); nothing changed" });
+    }
+    // The wide neighbour still splits, exactly as before.
+    expect(ok(splitSegment(s, 0.5)).knots.map((k) => k.t)).toEqual([0, 1e-323, 0.5, 1]);
+  });
+
+  test("property: on any chain, short segments included, a split keeps the curve or is refused; it never throws", () => {
+    const tiny = fc.oneof(fc.constantFrom(5e-324, 1e-323, 2e-323, 1e-310, 1e-300), fc.double({ min: 5e-324, max: 1e-6, noNaN: true }));
+    const chains = fc.record({ knots: chainArb(5), at: fc.nat(), width: fc.oneof(tiny, fc.double({ min: 0.25, max: 4, noNaN: true })), frac: fc.double({ min: 0, max: 1, noNaN: true }) });
+    fc.assert(
+      fc.property(chains, ({ knots, at, width, frac }) => {
+        // Segment i runs from 0 to `width` (denormal widths exist only near 0); the others keep their lengths.
+        const i = at % (knots.length - 1);
+        const times = knots.map((k) => k.t);
+        const chain = knots.map((k) => ({ ...k }));
+        chain[i].t = 0;
+        chain[i + 1].t = width;
+        for (let j = i - 1; j >= 0; j--) chain[j].t = chain[j + 1].t - (times[j + 1] - times[j]);
+        for (let j = i + 2; j < chain.length; j++) chain[j].t = chain[j - 1].t + (times[j] - times[j - 1]);
+        const s = deepFreeze(piecewise(chain));
+        const t = frac * width;
+        const r = splitSegment(s, t);
+        if (!r.ok) {
+          expect(r.error).toMatch(/^split: the segment from t = .* is too short to split/);
+          return;
+        }
+        expectValidState(r.value);
+        if (r.value === s) return; // t not strictly inside (rounded onto a knot)
+        expect(r.value.knots).toHaveLength(chain.length + 1);
+        expect(r.value.knots[i + 1].t).toBe(t);
+        const before = new QuinticSpline(chain);
+        const after = new QuinticSpline(r.value.knots);
+        for (const u of [chain[0].t, chain[chain.length - 1].t]) expectClose(after.point(u), before.point(u), 1e-9);
+      }),
+      runs(300),
+    );
   });
 });
+
+/** A Result's value (the test fails on an error). */
+function ok<T>(r: { ok: true; value: T } | { ok: false; error: string }): T {
+  if (!r.ok) throw new Error(r.error);
+  return r.value;
+}
 
 describe("setKnotTime", () => {
   const s = deepFreeze(addSegment(defaultState()));
