@@ -40,7 +40,7 @@ const describe = (hash: string): ReturnType<typeof workMeta> | null => {
 const works = new WorkStore(local, embedded ? "quintic-hermite-applet:embed:" : "quintic-hermite-applet:", describe);
 const frameDoc = embedded ? frameDocumentId(location.href, document.referrer) : "";
 // A duplicated tab starts on its original's document; the claim gives it one of its own.
-const claim = new DocumentClaim(() => current.switchTo(newDocumentId(), encodeHash(applet.getState())));
+const claim = new DocumentClaim(() => current.switchTo(newDocumentId(), encodeHash(applet.getState())), PAGE_LOAD, local);
 const current = new CurrentWork(works, frameDoc, new WorkNote(byId("page-notice"), "page-button"), {
   by: PAGE_LOAD,
   policy: embedded ? "defer" : "fork",

@@ -95,7 +95,10 @@ export class CurrentWork {
     const r = this.works.save(this.id, hash, meta, Date.now(), { by: this.options.by, seen });
     if (!r.ok && r.stale) return this.stale(state, hash);
     this.held = null;
-    if (!r.ok) return this.say("failed", SAVE_FAILED_MESSAGE);
+    if (!r.ok) {
+      if (r.head) this.seen = r.head; // the copy was written (an orphan until the index has room)
+      return this.say("failed", SAVE_FAILED_MESSAGE);
+    }
     this.seen = r.head;
     if (r.dropped.length > 0) this.say("news", trimmedMessage(r.dropped));
     else if (this.showing === "failed" || this.showing === "offer") this.say(null);

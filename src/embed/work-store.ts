@@ -25,7 +25,7 @@ export type WorkMeta = Pick<WorkEntry, "summary" | "thumb">;
  * nothing (or not everything) was written — `stale`: another tab wrote the copy since this one
  * last saw it, and nothing was written.
  */
-export type SaveResult = { ok: true; head: CopyHead; dropped: WorkEntry[] } | { ok: false; stale: boolean; error: string };
+export type SaveResult = { ok: true; head: CopyHead; dropped: WorkEntry[] } | { ok: false; stale: boolean; error: string; head?: CopyHead };
 
 /** Who writes and what it last saw: a save that would overwrite another tab's newer copy is refused. */
 export interface WriteGuard {
@@ -128,24 +128,27 @@ export class WorkStore {
    * Saves document `id`'s hash text (`at`: the wall-clock time, shown only) and lists it first;
    * other documents' copies are left alone, except the oldest beyond MAX_WORKS, which are dropped
    * (and returned, so the page can say so). With a `guard`, a copy another tab wrote since
-   * `guard.seen` is not overwritten: nothing is written and the result is `stale`.
+   * `guard.seen` is not overwritten: nothing is written and the result is `stale`. A failure
+   * after the copy was written (no room for the index) still gives the copy's `head`.
    */
   save(id: string, hash: string, meta: WorkMeta, at: number, guard?: WriteGuard): SaveResult {
     const store = this.store;
     if (!store) return { ok: false, stale: false, error: "no storage in this browser" };
+    let written: CopyHead | undefined;
     try {
       const stored = headOf(this.readCopy(id));
       if (guard && overwrites(stored, guard.seen)) return { ok: false, stale: true, error: "changed in another tab" };
       const entries = this.list();
       const head = { rev: nextRevision(stored, entries.reduce((m, e) => Math.max(m, e.seq), 0)), by: guard?.by ?? "" };
       store.setItem(this.copyKey(id), encodeCopy({ ...head, at, body: hash }));
+      written = head;
       const next: WorkEntry[] = [{ id, updated: at, seq: head.rev, ...meta }, ...entries.filter((e) => e.id !== id)];
       const dropped = next.splice(MAX_WORKS);
       store.setItem(`${this.prefix}docs`, JSON.stringify(next));
       for (const d of dropped) store.removeItem(this.copyKey(d.id));
       return { ok: true, head, dropped };
     } catch (e) {
-      return { ok: false, stale: false, error: e instanceof Error ? `${e.name}: ${e.message}` : String(e) };
+      return { ok: false, stale: false, error: e instanceof Error ? `${e.name}: ${e.message}` : String(e), head: written };
     }
   }
 }

@@ -139,6 +139,21 @@ describe("CurrentWork", () => {
     expect(new WorkStore(store, "p:").read("doc")).toBe(encodeHash(moved(2)));
   });
 
+  test("room for the copy but not the index: the tab's next saves stay in its document (no fork against its own copy)", () => {
+    const store = new MemoryStore();
+    const realSet = store.setItem.bind(store);
+    store.setItem = (k: string, v: string) => {
+      if (k === "p:docs") throw new Error("QuotaExceededError");
+      realSet(k, v);
+    };
+    const notice = fakeNotice();
+    const cw = new CurrentWork(new WorkStore(store, "p:"), "doc1", notice, options("t"));
+    for (let x = 1; x <= 3; x++) save(cw, x);
+    expect(cw.docId).toBe("doc1");
+    expect([...store.data.keys()]).toEqual(["p:doc:doc1"]);
+    expect(notice.message).toBe(SAVE_FAILED_MESSAGE);
+  });
+
   test("a save that trims Recent work says what went", () => {
     const store = new MemoryStore();
     const works = new WorkStore(store, "p:");
