@@ -233,6 +233,95 @@ export const checks = [
     },
   },
   {
+    name: "a reload right after a keyboard or mouse edit keeps it, in the same document",
+    async run(t) {
+      await t.open("/");
+      const docs = () => t.page(() => JSON.parse(localStorage.getItem("quintic-hermite-applet:docs") ?? "[]").length);
+      await t.page((qh) => qh.handle("q1").focus());
+      await t.press("ArrowRight");
+      await t.press("ArrowUp");
+      const keyed = await t.page((qh) => qh.state());
+      await t.reload(); // at once: the page writes as it goes
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, keyed.knots, "the keyboard edit survives");
+      const { after } = await dragHandle(t, "q4", 22, 14);
+      await t.reload();
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, after.knots, "the drag survives");
+      assert.equal(await docs(), 1, "one document in Recent work, whatever the reloads");
+      await t.noErrors();
+    },
+  },
+  {
+    name: "a course page's applet keeps the reader's work over a reload; Reset to the original brings the page's back",
+    async run(t) {
+      await t.open("/__engines/memory.html");
+      const original = await t.page((qh) => qh.state());
+      const { after } = await dragHandle(t, "q1", 25, -20);
+      assert.notDeepEqual(after.knots, original.knots);
+      await t.reload();
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, after.knots, "kept over the reload");
+      await t.click(await t.page((qh) => qh.point(qh.button("Reset to the original"))));
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, original.knots, "Reset: the page's curve");
+      await t.reload();
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, original.knots, "and so after a reload");
+      await t.screenshot("memory-reset");
+      await t.noErrors();
+    },
+  },
+  {
+    name: "two tabs of one course page: the stale tab's edit is held, not written over the newer work",
+    async run(t) {
+      const note = () => t.page((qh) => qh.root().querySelector(".memory-note")?.textContent ?? "");
+      const saved = () => t.page(() => {
+        const raw = Object.entries(localStorage).find(([k]) => k.startsWith("quintic-hermite-applet:applet:"))?.[1];
+        return raw ? JSON.parse(decodeURIComponent(JSON.parse(raw).body)).knots : null;
+      });
+      await t.open("/__engines/memory.html");
+      await t.newTab("/__engines/memory.html");
+      await t.useTab(0);
+      await t.page((qh) => qh.handle("q1").focus());
+      for (let i = 0; i < 3; i++) await t.press("ArrowRight");
+      const newer = await t.page((qh) => qh.state());
+      await t.waitFor("tab 1's copy to be written", () => Object.keys(localStorage).some((k) => k.startsWith("quintic-hermite-applet:applet:")));
+      await t.useTab(1);
+      await t.waitFor("tab 2 to hear of it", (qh) => (qh.root().querySelector(".memory-note")?.textContent ?? "").startsWith("This applet was changed in another tab."));
+      await t.page((qh) => qh.handle("q4").focus());
+      await t.press("ArrowLeft");
+      await t.waitFor("tab 2 to hold its edit", (qh) => (qh.root().querySelector(".memory-note")?.textContent ?? "").includes("your latest change here is not saved"));
+      assert.match(await note(), /Show the newer work.*Keep mine/);
+      assert.deepEqual(await saved(), newer.knots, "the newer work is what is kept");
+      await t.useTab(0);
+      await t.reload({ focus: false });
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, newer.knots, "tab 1 reloads to its work");
+      await t.closeOtherTabs();
+      await t.noErrors();
+    },
+  },
+  {
+    name: "two tabs of an ?embed frame's page: the stale tab's edit is held, the newer work survives a reload",
+    async run(t) {
+      const notice = () => t.page(() => document.getElementById("page-notice")?.textContent ?? "");
+      await t.open("/?embed");
+      await t.newTab("/?embed");
+      await t.useTab(0);
+      await t.page((qh) => qh.handle("q1").focus());
+      for (let i = 0; i < 10; i++) await t.press("ArrowRight");
+      const newer = await t.page((qh) => qh.state());
+      await t.reload({ focus: false }); // written as the page goes
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, newer.knots, "tab 1's ten edits after its reload");
+      await t.useTab(1);
+      await t.waitFor("tab 2 to hear of it", () => (document.getElementById("page-notice")?.textContent ?? "").startsWith("This work was changed in another tab."));
+      await t.page((qh) => qh.handle("q4").focus());
+      await t.press("ArrowLeft");
+      await t.waitFor("tab 2 to hold its edit", () => (document.getElementById("page-notice")?.textContent ?? "").includes("your latest change here is not saved"));
+      assert.match(await notice(), /Show the newer work.*Keep mine/);
+      await t.useTab(0);
+      await t.reload({ focus: false });
+      assert.deepEqual((await t.page((qh) => qh.state())).knots, newer.knots, "the newer work survives the reload");
+      await t.closeOtherTabs();
+      await t.noErrors();
+    },
+  },
+  {
     name: "the embed module works on a host page under a strict CSP",
     async run(t) {
       await t.open("/__engines/csp-host.html");

@@ -8,6 +8,10 @@
 //   click(point)           a left click at a viewport point
 //   press(key)             one key, DOM key names, optionally with modifiers: "ArrowRight", "Shift+ArrowUp"
 //   screenshot(path)       a PNG of the viewport
+//   newTab(url)            open another tab (or window) of the same browser profile at url, wait
+//                          for its load event, and make it the current one; returns its index
+//   useTab(index)          make tab `index` (0: the first) the current one
+//   closeOtherTabs()       close every tab but the first, which becomes the current one
 //   close()                quit the browser (and anything started for it)
 //
 // Points are viewport CSS pixels { x, y }; the harness rounds them, so every engine gets the

@@ -14,6 +14,8 @@ export class Session {
     this.base = base;
     this.errors = [];
     this.onPage = false;
+    this.tabs = 1;
+    this.tab = 0;
   }
 
   /** Runs fn(lib, ...args) in the page; lib is pageLib()'s helpers. */
@@ -58,13 +60,38 @@ export class Session {
     if (applet) await this.upgraded();
   }
 
-  async reload() {
+  /** Opens `path` in another tab of the same browser (its storage shared, not cleared) and makes it current. */
+  async newTab(path, { applet = true } = {}) {
     await this.collectErrors();
-    await this.driver.reload();
-    await this.upgraded();
+    this.tab = await this.driver.newTab(`${this.base}${path}`);
+    this.tabs++;
+    if (applet) await this.upgraded({ focus: false });
+    return this.tab;
   }
 
-  upgraded() {
+  /** Makes tab `i` current (0: the first). */
+  async useTab(i) {
+    await this.collectErrors();
+    await this.driver.useTab(i);
+    this.tab = i;
+  }
+
+  /** Back to the first tab alone (each tab's recorded errors collected first). */
+  async closeOtherTabs() {
+    for (let i = this.tabs - 1; i >= 1; i--) await this.useTab(i);
+    await this.collectErrors();
+    await this.driver.closeOtherTabs();
+    this.tabs = 1;
+    this.tab = 0;
+  }
+
+  async reload({ focus = true } = {}) {
+    await this.collectErrors();
+    await this.driver.reload();
+    await this.upgraded({ focus });
+  }
+
+  upgraded({ focus = true } = {}) {
     return this.waitFor("the applet to upgrade and draw", (qh) => {
       const el = qh.el();
       if (!el || !customElements.get(qh.TAG) || !(el instanceof customElements.get(qh.TAG)) || !el.shadowRoot) return false;
@@ -72,7 +99,7 @@ export class Session {
       return qh.canvas().width > 0;
     }).then(async () => {
       // Focus events and :focus need a focused window, as a student's is.
-      if (!(await this.driver.evaluate(() => document.hasFocus()))) throw new Error("the page does not have the focus (document.hasFocus() is false)");
+      if (focus && !(await this.driver.evaluate(() => document.hasFocus()))) throw new Error("the page does not have the focus (document.hasFocus() is false)");
     });
   }
 

@@ -53,6 +53,7 @@ for (const engine of engines.length ? engines : ENGINES) {
       if (!driver) await start();
       t = new Session(driver, engine, server.url);
       await within(CHECK_TIMEOUT, check.run(t), "the check");
+      if (t.tabs > 1) throw new Error("the check left tabs open (closeOtherTabs)");
       passed++;
       console.log(`  ok    ${engine} › ${check.name} (${((Date.now() - c0) / 1000).toFixed(1)} s)`);
     } catch (e) {
@@ -62,6 +63,8 @@ for (const engine of engines.length ? engines : ENGINES) {
       // What the page recorded before the failure often says why.
       const errs = await within(10_000, t?.collectErrors().then(() => t.errors) ?? Promise.resolve([]), "reading errors").catch(() => []);
       if (errs.length) console.log(`        the page recorded:\n          ${errs.slice(0, 5).join("\n          ")}`);
+      // A check that failed with tabs open leaves only the first for the next.
+      await within(30_000, driver?.closeOtherTabs() ?? Promise.resolve(), "closing tabs").catch(() => {});
       // A timed-out check may have left the browser busy: start the next check on a fresh one.
       if (/took over/.test(String(e.message))) {
         await driver?.close().catch(() => {});

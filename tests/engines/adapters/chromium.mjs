@@ -9,7 +9,9 @@ export async function launch({ viewport }) {
     executablePath,
     args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"],
   });
-  const page = await browser.newPage({ viewport });
+  const context = await browser.newContext({ viewport });
+  const tabs = [await context.newPage()];
+  let page = tabs[0];
   return {
     name: `Chromium ${browser.version()}`,
     async open(url) {
@@ -23,6 +25,21 @@ export async function launch({ viewport }) {
     click: (p) => page.mouse.click(p.x, p.y),
     press: (key) => page.keyboard.press(key),
     screenshot: (path) => page.screenshot({ path }),
+    async newTab(url) {
+      page = await context.newPage();
+      tabs.push(page);
+      await page.goto(url, { waitUntil: "load" });
+      return tabs.length - 1;
+    },
+    async useTab(i) {
+      page = tabs[i];
+      await page.bringToFront();
+    },
+    async closeOtherTabs() {
+      for (const tab of tabs.splice(1)) await tab.close();
+      page = tabs[0];
+      await page.bringToFront();
+    },
     close: () => browser.close(),
   };
 }

@@ -9,9 +9,10 @@ export async function launch({ viewport }) {
   // (document.hasFocus() stays false and focus events never fire); a new one has it, as a
   // student's window does.
   const first = await browser.pages();
-  const page = await browser.newPage();
+  let page = await browser.newPage();
   for (const p of first) await p.close();
   await page.setViewport(viewport);
+  const tabs = [page];
   return {
     name: `Gecko (${await browser.version()})`,
     async open(url) {
@@ -30,6 +31,22 @@ export async function launch({ viewport }) {
       for (const m of modifiers.reverse()) await page.keyboard.up(m);
     },
     screenshot: (path) => page.screenshot({ path }),
+    async newTab(url) {
+      page = await browser.newPage();
+      await page.setViewport(viewport);
+      tabs.push(page);
+      await page.goto(url, { waitUntil: "load", timeout: 60_000 });
+      return tabs.length - 1;
+    },
+    async useTab(i) {
+      page = tabs[i];
+      await page.bringToFront();
+    },
+    async closeOtherTabs() {
+      for (const tab of tabs.splice(1)) await tab.close();
+      page = tabs[0];
+      await page.bringToFront();
+    },
     close: () => browser.close(),
   };
 }

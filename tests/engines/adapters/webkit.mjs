@@ -74,6 +74,7 @@ export async function launch({ viewport }) {
     throw new Error(`${e.message}\n${stderr}`);
   }
   const caps = await driver.getCapabilities();
+  const tabs = [await driver.getWindowHandle()];
   return {
     name: `WebKit (${caps.get("browserName")} ${caps.get("browserVersion")})`,
     open: (u) => driver.get(u),
@@ -96,6 +97,20 @@ export async function launch({ viewport }) {
     },
     async screenshot(path) {
       await writeFile(path, Buffer.from(await driver.takeScreenshot(), "base64"));
+    },
+    async newTab(url) {
+      await driver.switchTo().newWindow("tab");
+      tabs.push(await driver.getWindowHandle());
+      await driver.get(url);
+      return tabs.length - 1;
+    },
+    useTab: (i) => driver.switchTo().window(tabs[i]),
+    async closeOtherTabs() {
+      for (const handle of tabs.splice(1)) {
+        await driver.switchTo().window(handle);
+        await driver.close();
+      }
+      await driver.switchTo().window(tabs[0]);
     },
     async close() {
       try {
