@@ -18,24 +18,28 @@ export interface Notice {
  * screen reader announces it once.
  */
 export class WorkNote implements Notice {
-  private shown = "";
+  #shown = "";
   /** The message and button texts shown, to skip rewriting the same note. */
-  private key = "";
+  #key = "";
 
-  constructor(readonly root: HTMLElement, private readonly buttonClass: string) {}
+  readonly #buttonClass: string;
+
+  constructor(readonly root: HTMLElement, buttonClass: string) {
+    this.#buttonClass = buttonClass;
+  }
 
   /** The message shown ("" when hidden). */
   get message(): string {
-    return this.shown;
+    return this.#shown;
   }
 
   show(message: string, actions: NoteAction[] = []): void {
     const key = [message, ...actions.map((a) => a.text)].join("\n");
-    if (!this.root.hidden && key === this.key) return;
-    this.shown = message;
-    this.key = key;
+    if (!this.root.hidden && key === this.#key) return;
+    this.#shown = message;
+    this.#key = key;
     const buttons = actions.map((a) => {
-      const b = h("button", { type: "button", class: this.buttonClass, text: a.text });
+      const b = h("button", { type: "button", class: this.#buttonClass, text: a.text });
       b.addEventListener("click", () => a.run());
       return b;
     });
@@ -44,9 +48,9 @@ export class WorkNote implements Notice {
   }
 
   hide(): void {
-    if (this.root.hidden && this.shown === "") return;
-    this.shown = "";
-    this.key = "";
+    if (this.root.hidden && this.#shown === "") return;
+    this.#shown = "";
+    this.#key = "";
     this.root.hidden = true;
     this.root.replaceChildren();
   }

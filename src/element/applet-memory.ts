@@ -52,184 +52,187 @@ function placeKey(el: HTMLElement): string {
  * other than the page's, the note says it is kept and offers "Reset to the original".
  */
 export class AppletMemory {
-  readonly progress = new ChallengeProgress(() => this.soon());
-  private readonly note: WorkNote;
-  private readonly store: KeyValueStore | null = localStore();
+  readonly progress = new ChallengeProgress(() => this.#soon());
+  readonly #note: WorkNote;
+  readonly #store: KeyValueStore | null = localStore();
   /** The copy's key (set on the first connect). */
-  private key: string | null = null;
+  #key: string | null = null;
   /** The write of the copy this tab opened or last saved. */
-  private seen: CopyHead | null = null;
-  private dirty = false;
-  private idleQueued = false;
-  private quietTimer: ReturnType<typeof setTimeout> | undefined;
+  #seen: CopyHead | null = null;
+  #dirty = false;
+  #idleQueued = false;
+  #quietTimer: ReturnType<typeof setTimeout> | undefined;
   /** Another tab's copy is newer: this tab's edits wait for the reader's choice. */
-  private held = false;
-  private original: { fp: string; key: string } | null = null;
-  private win: Window | null = null;
+  #held = false;
+  #original: { fp: string; key: string } | null = null;
+  #win: Window | null = null;
 
-  constructor(private readonly host: MemoryHost) {
+  readonly #host: MemoryHost;
+
+  constructor(host: MemoryHost) {
+    this.#host = host;
     const root = h("div", { class: "memory-note", role: "status", hidden: true });
     host.noteParent.append(root);
-    this.note = new WorkNote(root, "tool");
-    host.el.addEventListener("change", (ev) => ev instanceof CustomEvent && this.soon());
+    this.#note = new WorkNote(root, "tool");
+    host.el.addEventListener("change", (ev) => ev instanceof CustomEvent && this.#soon());
     // An input (a drag, a typed value, playback) is written once the inputs pause.
     host.el.addEventListener("input", (ev) => {
       if (!(ev instanceof CustomEvent)) return;
-      this.dirty = true;
-      clearTimeout(this.quietTimer);
-      this.quietTimer = setTimeout(() => this.soon(), 300);
+      this.#dirty = true;
+      clearTimeout(this.#quietTimer);
+      this.#quietTimer = setTimeout(() => this.#soon(), 300);
     });
   }
 
   /** The element was connected: the first time, its copy is read (and shown); the page's leaving is watched. */
   connect(): void {
-    if (this.key === null) this.open();
-    const win = this.host.el.ownerDocument.defaultView;
-    if (win === this.win) return;
-    this.unwatch();
-    this.win = win;
-    win?.addEventListener("pagehide", this.flush);
-    win?.addEventListener("beforeunload", this.flush);
-    win?.addEventListener("storage", this.onStorage);
-    win?.document.addEventListener("visibilitychange", this.onVisibility);
+    if (this.#key === null) this.#open();
+    const win = this.#host.el.ownerDocument.defaultView;
+    if (win === this.#win) return;
+    this.#unwatch();
+    this.#win = win;
+    win?.addEventListener("pagehide", this.#flush);
+    win?.addEventListener("beforeunload", this.#flush);
+    win?.addEventListener("storage", this.#onStorage);
+    win?.document.addEventListener("visibilitychange", this.#onVisibility);
   }
 
   /** The element was removed: pending work is written now. */
   disconnect(): void {
-    this.flush();
-    this.unwatch();
+    this.#flush();
+    this.#unwatch();
   }
 
-  private unwatch(): void {
-    const win = this.win;
-    this.win = null;
-    win?.removeEventListener("pagehide", this.flush);
-    win?.removeEventListener("beforeunload", this.flush);
-    win?.removeEventListener("storage", this.onStorage);
-    win?.document.removeEventListener("visibilitychange", this.onVisibility);
+  #unwatch(): void {
+    const win = this.#win;
+    this.#win = null;
+    win?.removeEventListener("pagehide", this.#flush);
+    win?.removeEventListener("beforeunload", this.#flush);
+    win?.removeEventListener("storage", this.#onStorage);
+    win?.document.removeEventListener("visibilitychange", this.#onVisibility);
   }
 
-  private enabled(): boolean {
-    return this.key !== null && this.store !== null && this.host.el.getAttribute("remember")?.trim() !== "off";
+  #enabled(): boolean {
+    return this.#key !== null && this.#store !== null && this.#host.el.getAttribute("remember")?.trim() !== "off";
   }
 
-  private read(): SavedCopy | null {
+  #read(): SavedCopy | null {
     try {
-      return this.key === null ? null : decodeCopy(this.store?.getItem(this.key) ?? null);
+      return this.#key === null ? null : decodeCopy(this.#store?.getItem(this.#key) ?? null);
     } catch {
       return null;
     }
   }
 
   /** The first connect: finds the copy, and shows it when it belongs to this page as it is now. */
-  private open(): void {
-    const el = this.host.el;
-    this.key = placeKey(el);
-    if (!this.enabled()) {
+  #open(): void {
+    const el = this.#host.el;
+    this.#key = placeKey(el);
+    if (!this.#enabled()) {
       // Switched off: nothing of this applet stays in the browser.
-      if (el.getAttribute("remember")?.trim() === "off") this.remove();
+      if (el.getAttribute("remember")?.trim() === "off") this.#remove();
       return;
     }
-    const copy = this.read();
-    this.seen = headOf(copy);
+    const copy = this.#read();
+    this.#seen = headOf(copy);
     const fp = attributeFingerprint(el);
-    if (copy === null || copy.fp !== fp || workKey(el.getState()) !== this.originalKey(fp)) return;
-    this.show(copy);
+    if (copy === null || copy.fp !== fp || workKey(el.getState()) !== this.#originalKey(fp)) return;
+    this.#show(copy);
   }
 
   /** Shows a copy (its state as the start of the history, its challenge progress); false when it can't be read. */
-  private show(copy: SavedCopy, history: "reset" | "push" = "reset"): void {
+  #show(copy: SavedCopy, history: "reset" | "push" = "reset"): void {
     const parsed = decodeHash(copy.body);
     if (!parsed.ok) return;
     try {
-      this.host.el.setState(parsed.value, { history });
+      this.#host.el.setState(parsed.value, { history });
     } catch {
       return;
     }
     this.progress.restore(readMarks(copy.marks));
-    this.seen = headOf(copy);
-    this.held = false;
-    this.dirty = false;
-    this.follow(this.host.el.getState());
+    this.#seen = headOf(copy);
+    this.#held = false;
+    this.#dirty = false;
+    this.#follow(this.#host.el.getState());
   }
 
-  private remove(): void {
+  #remove(): void {
     try {
-      if (this.key !== null) this.store?.removeItem(this.key);
+      if (this.#key !== null) this.#store?.removeItem(this.#key);
     } catch {
       /* blocked: nothing could have been kept either */
     }
   }
 
   /** The work key of what the page's attributes describe (cached per fingerprint). */
-  private originalKey(fp: string): string {
-    if (this.original?.fp !== fp) this.original = { fp, key: workKey(attributeState(this.host.el).state) };
-    return this.original.key;
+  #originalKey(fp: string): string {
+    if (this.#original?.fp !== fp) this.#original = { fp, key: workKey(attributeState(this.#host.el).state) };
+    return this.#original.key;
   }
 
   /** Writes when the page is next idle (several changes before then write once). */
-  private soon(): void {
-    this.dirty = true;
-    if (this.idleQueued) return;
-    this.idleQueued = true;
+  #soon(): void {
+    this.#dirty = true;
+    if (this.#idleQueued) return;
+    this.#idleQueued = true;
     whenIdle(() => {
-      this.idleQueued = false;
-      this.flush();
+      this.#idleQueued = false;
+      this.#flush();
     });
   }
 
   /** Writes pending work now (synchronously: the page may be going). */
-  private readonly flush = (): void => {
-    clearTimeout(this.quietTimer);
-    if (!this.dirty) return;
-    this.dirty = false;
-    this.write(false);
+  readonly #flush = (): void => {
+    clearTimeout(this.#quietTimer);
+    if (!this.#dirty) return;
+    this.#dirty = false;
+    this.#write(false);
   };
 
-  private readonly onVisibility = (): void => {
-    if (this.win?.document.visibilityState === "hidden") this.flush();
+  readonly #onVisibility = (): void => {
+    if (this.#win?.document.visibilityState === "hidden") this.#flush();
   };
 
   /** Another tab wrote this applet's copy: say so (this tab's next edit will wait for the reader). */
-  private readonly onStorage = (ev: StorageEvent): void => {
-    if (ev.key === null || ev.key !== this.key || this.held) return;
+  readonly #onStorage = (ev: StorageEvent): void => {
+    if (ev.key === null || ev.key !== this.#key || this.#held) return;
     const copy = decodeCopy(ev.newValue);
-    if (copy !== null && !sameHead(headOf(copy), this.seen)) this.say(NEWER_MESSAGE, [this.newerAction()]);
+    if (copy !== null && !sameHead(headOf(copy), this.#seen)) this.#say(NEWER_MESSAGE, [this.#newerAction()]);
   };
 
   /** Writes the state now; `force` (Keep mine) writes over another tab's newer copy. */
-  private write(force: boolean): void {
-    if (!this.enabled()) return;
-    const el = this.host.el;
-    const stored = headOf(this.read());
-    if (!force && overwrites(stored, this.seen)) {
-      this.held = true;
-      return this.say(HELD_MESSAGE, [this.newerAction(), { text: "Keep mine", run: () => this.write(true) }]);
+  #write(force: boolean): void {
+    if (!this.#enabled()) return;
+    const el = this.#host.el;
+    const stored = headOf(this.#read());
+    if (!force && overwrites(stored, this.#seen)) {
+      this.#held = true;
+      return this.#say(HELD_MESSAGE, [this.#newerAction(), { text: "Keep mine", run: () => this.#write(true) }]);
     }
     const state = el.getState();
     const copy: SavedCopy = { rev: nextRevision(stored), by: PAGE_LOAD, at: Date.now(), body: encodeHash(state), fp: attributeFingerprint(el), marks: this.progress.marks() };
     try {
-      this.store!.setItem(this.key!, encodeCopy(copy));
+      this.#store!.setItem(this.#key!, encodeCopy(copy));
     } catch {
-      return this.say(UNSAVED_MESSAGE);
+      return this.#say(UNSAVED_MESSAGE);
     }
-    this.seen = headOf(copy);
-    this.held = false;
-    this.follow(state);
+    this.#seen = headOf(copy);
+    this.#held = false;
+    this.#follow(state);
   }
 
   /** The note for the state shown: kept changes (with Reset), or nothing when it is the page's own. */
-  private follow(state: AppState): void {
-    if (workKey(state) === this.originalKey(attributeFingerprint(this.host.el))) this.note.hide();
-    else this.say(KEPT_MESSAGE, [{ text: "Reset to the original", run: () => this.reset() }]);
+  #follow(state: AppState): void {
+    if (workKey(state) === this.#originalKey(attributeFingerprint(this.#host.el))) this.#note.hide();
+    else this.#say(KEPT_MESSAGE, [{ text: "Reset to the original", run: () => this.#reset() }]);
   }
 
-  private newerAction(): NoteAction {
+  #newerAction(): NoteAction {
     return {
       text: "Show the newer work",
       run: () => {
-        const copy = this.read();
-        if (copy !== null) this.show(copy, "push");
+        const copy = this.#read();
+        if (copy !== null) this.#show(copy, "push");
       },
     };
   }
@@ -238,17 +241,17 @@ export class AppletMemory {
    * "Reset to the original": the state the page's attributes describe (framed as at start-up),
    * as one undo step and a `change` event, saved at once; started challenges start over from it.
    */
-  private reset(): void {
-    const el = this.host.el;
+  #reset(): void {
+    const el = this.#host.el;
     const { state, fit } = attributeState(el);
-    const { clientWidth: w, clientHeight: h } = this.host.canvas;
+    const { clientWidth: w, clientHeight: h } = this.#host.canvas;
     el.setState(fit && w > 0 && h > 0 ? fitStage(state, w, h) : state);
     this.progress.rebase();
     el.dispatchEvent(new CustomEvent("change", { detail: el.getState(), bubbles: true, composed: true }));
-    this.flush();
+    this.#flush();
   }
 
-  private say(message: string, actions: NoteAction[] = []): void {
-    this.note.show(message, actions);
+  #say(message: string, actions: NoteAction[] = []): void {
+    this.#note.show(message, actions);
   }
 }

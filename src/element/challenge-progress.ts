@@ -31,14 +31,14 @@ export function readMarks(raw: unknown): ChallengeMarks {
  * marks wait here and are what is saved. `changed` asks the memory to save (Start is no edit).
  */
 export class ChallengeProgress {
-  private waiting: ChallengeMarks = {};
-  private source: ChallengeSource | null = null;
+  #waiting: ChallengeMarks = {};
+  #source: ChallengeSource | null = null;
 
   constructor(readonly changed: () => void) {}
 
   /** The marks to save. */
   marks(): ChallengeMarks {
-    return this.source?.read() ?? this.waiting;
+    return this.#source?.read() ?? this.#waiting;
   }
 
   /** Whether a challenge is started (for the canvas's target before the section exists). */
@@ -48,19 +48,19 @@ export class ChallengeProgress {
 
   /** Shows saved marks (a restore). */
   restore(marks: ChallengeMarks): void {
-    this.waiting = marks;
-    this.source?.apply(marks);
+    this.#waiting = marks;
+    this.#source?.apply(marks);
   }
 
   /** The curve was replaced for the reader: started challenges start over from it. */
   rebase(): void {
-    if (this.source) return this.source.rebase();
-    this.waiting = Object.fromEntries(Object.keys(this.waiting).map((id) => [id, { own: false }]));
+    if (this.#source) return this.#source.rebase();
+    this.#waiting = Object.fromEntries(Object.keys(this.#waiting).map((id) => [id, { own: false }]));
   }
 
   /** The section, once built, takes over; it shows the marks waiting here. */
   attach(source: ChallengeSource): void {
-    this.source = source;
-    source.apply(this.waiting);
+    this.#source = source;
+    source.apply(this.#waiting);
   }
 }
