@@ -180,8 +180,13 @@ function writePending(): void {
   if (state) writeHash(state);
 }
 
+/**
+ * The URL follows the work on the standalone page (Copy link, a reload). A frame's URL stays the
+ * link it was given: its work is in its saved copy, found again by that URL after a reload of the
+ * frame alone, which can then still offer Reset to the original.
+ */
 function writeUrl(hash: string): void {
-  if (hash === lastWritten) return;
+  if (embedded || hash === lastWritten) return;
   lastWritten = hash;
   history.replaceState(null, "", `#${hash}`);
 }

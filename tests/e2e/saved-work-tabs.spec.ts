@@ -107,6 +107,10 @@ test("?embed offers Reset to the original (the link's own state) while it shows 
   await keyEdit(page, "q1", "ArrowUp", 3);
   const edited = await getState(page);
   await expect(note).toHaveText(/^Your changes to this applet are kept in this browser\./);
+  await page.reload(); // the frame alone reloaded: its URL is still the link
+  await settle(page);
+  expect(work(await getState(page)), "the student's edits kept").toEqual(work(edited));
+  await expect(note).toHaveText(/^Your changes to this applet are kept in this browser\./);
   await page.goto("about:blank");
   await page.goto(`/?embed#${encodeHash(link)}`); // the host page loads the frame again
   await settle(page);
