@@ -31,6 +31,7 @@ async function copies(page: Page): Promise<Record<string, number>> {
 }
 
 test("applets without an id are kept by position; remember=\"off\" keeps nothing", async ({ page, baseURL }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const watch = watchErrors(page);
   const body = `<quintic-hermite-applet controls="minimal"></quintic-hermite-applet>
     <quintic-hermite-applet controls="minimal" handles="0,0 1,1 0,1 3,0 4,1 3,1"></quintic-hermite-applet>
@@ -54,6 +55,7 @@ test("applets without an id are kept by position; remember=\"off\" keeps nothing
 });
 
 test("a host's own setState before the applet starts wins over the kept work", async ({ page, baseURL }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   await open(page, baseURL!, `<quintic-hermite-applet id="a"></quintic-hermite-applet>`);
   const moved = await drag(page, "#a", "q1", 30, -10);
   await expect.poll(() => copies(page)).not.toEqual({});
@@ -76,6 +78,7 @@ async function twoTabs(context: BrowserContext, base: string): Promise<[Page, Pa
 }
 
 test("two tabs of a course page: the stale tab's edit is not written over the newer work; it says so and offers both", async ({ context, baseURL }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const [tab1, tab2] = await twoTabs(context, baseURL!);
   const key = "quintic-hermite-applet:applet:/course/day09.html|id:a";
   await tab1.bringToFront();

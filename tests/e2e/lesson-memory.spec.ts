@@ -69,6 +69,7 @@ test("lesson.html: a handle dragged in every section is there after a reload, an
 });
 
 test("challenge progress survives a reload: started and done as they were, and the count", async ({ page }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const watch = watchErrors(page);
   await page.goto("/lesson.html");
   await reach(page, "exercises-applet");
@@ -111,6 +112,7 @@ test("challenge progress survives a reload: started and done as they were, and t
 });
 
 test("an instructor's edit of the page starts that applet fresh; the others keep the reader's work", async ({ page, baseURL }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const watch = watchErrors(page);
   await page.goto("/lesson.html");
   await reach(page, "handles-applet");

@@ -18,6 +18,7 @@ async function chain(page: Page, n: number): Promise<void> {
 }
 
 test("double-clicking a segment 1e-323 wide is refused with a message, and nothing throws", async ({ page }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const watch = watchErrors(page);
   await chain(page, 3);
   const time = applet(page).getByRole("textbox", { name: "knot 1 t", exact: true });
@@ -36,6 +37,7 @@ test("double-clicking a segment 1e-323 wide is refused with a message, and nothi
 });
 
 test("the focused time field of a knot that a host's setState removed is never read: no error, the field goes", async ({ page }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const watch = watchErrors(page);
   await chain(page, 5);
   const last = applet(page).getByRole("textbox", { name: "knot 4 t", exact: true });
@@ -55,6 +57,7 @@ test("the focused time field of a knot that a host's setState removed is never r
 });
 
 test("an applet moved into a same-origin iframe and back stays styled, drawn and draggable", async ({ page, baseURL }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const watch = watchErrors(page);
   const frameUrl = await serveHtml(page, baseURL!, "/move-frame.html", `<!doctype html><html><head><meta charset="utf-8"><title>Frame</title></head><body style="margin:0"></body></html>`);
   const host = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Host</title><script type="module" src="/quintic-hermite-applet.js"></script></head>

@@ -97,6 +97,7 @@ test("the same course page in two tabs: the stale tab's edit of its ?embed frame
 });
 
 test("?embed offers Reset to the original (the link's own state) while it shows the student's kept changes", async ({ page }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const watch = watchErrors(page);
   await page.goto("/");
   const link = await getState(page);
@@ -127,6 +128,7 @@ test("?embed offers Reset to the original (the link's own state) while it shows 
 });
 
 test("on a plain-http origin (no Web Locks), a duplicated tab edits a document of its own", async ({ context, baseURL }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   // http://school.test/ is served by the test server through a route: an origin that is not a secure context.
   const origin = "http://school.test";
   await context.route(`${origin}/**`, async (route) => route.fulfill({ response: await route.fetch({ url: route.request().url().replace(origin, baseURL!) }) }));
@@ -201,6 +203,7 @@ test("a clock three years ahead for twenty saves, then corrected: today's work i
 });
 
 test("a copy saved without its index entry (room for the copy, not the list) is listed in Recent work and restores", async ({ context }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   const full = await context.newPage();
   const watch = watchErrors(full);
   await full.addInitScript(() => {
@@ -235,6 +238,7 @@ test("a copy saved without its index entry (room for the copy, not the list) is 
 });
 
 test("Recent work seeded with 1000 entries is trimmed to 20 at the next edit, and the page says so", async ({ page }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
   await page.goto("/");
   await page.evaluate(() => {
     const seeded = Array.from({ length: 1000 }, (_, i) => ({ id: `old${i}`, updated: Date.now() - i * 1000, summary: "segment, 2 knots", thumb: "" }));

@@ -219,7 +219,15 @@ test("an ?embed frame never shows the standalone page's work, and keeps its own 
   await page.goto("/?embed");
   await settle(page);
   expect((await getState(page)).knots, "a bare frame shows the default curve").toEqual(defaults.knots);
-  const framed = await dragQ0(page, -40, -20);
+  // A frame's URL stays its link: its work is in its own saved copy.
+  const from = await handleCenter(page, "q0");
+  await mouseDrag(page, from, { x: from.x - 40, y: from.y - 20 });
+  await settle(page);
+  const framed = await getState(page);
+  const frameCopies = () =>
+    page.evaluate(() => Object.entries(localStorage).filter(([k]) => k.startsWith("quintic-hermite-applet:embed:doc:")).map(([, v]) => v));
+  await expect.poll(async () => (await frameCopies()).map((v) => decodeCopy(v)?.body)).toEqual([encodeHash(framed)]);
+  expect(page.url(), "the frame's URL is still its link").toMatch(/\?embed$/);
   await page.goto("about:blank");
   await page.goto("/?embed");
   await settle(page);
