@@ -4,6 +4,7 @@ import { h } from "./dom/elements";
 import { WorkNote } from "./dom/work-note";
 import { CurrentWork } from "./embed/current-work";
 import { DocumentClaim } from "./embed/document-claim";
+import { applyEmbedParams } from "./embed/embed-params";
 import { FrameOriginal } from "./embed/frame-original";
 import { reportFrameHeight } from "./embed/frame-height";
 import { openDocument, type Opening } from "./embed/open-document";
@@ -24,9 +25,10 @@ import { decodeCopy, PAGE_LOAD } from "./store/saved-copy";
 // be read shows a visible error, the default curve and an offer of the last work.
 // `?embed` hides the page chrome (for iframes) and keeps the frame's work apart (one copy per
 // embed, never the standalone page's), with "Reset to the original" (the link's own state);
-// framed, the page reports its height. Every copy carries a revision: a tab never writes over a
-// copy another tab saved since it last saw it (the standalone page forks a new document, a frame
-// holds the edit and offers both); a `storage` event says so as soon as it happens.
+// framed, the page reports its height. `controls` and `basis` in the query set the applet's
+// attributes of those names (embed-params.ts). Every copy carries a revision: a tab never writes
+// over a copy another tab saved since it last saw it (the standalone page forks a new document, a
+// frame holds the edit and offers both); a `storage` event says so as soon as it happens.
 const applet = document.getElementById("applet") as QuinticHermiteApplet;
 const errorBox = document.getElementById("page-error") as HTMLElement;
 const byId = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
@@ -202,6 +204,7 @@ function writeHash(state: AppState): void {
 if (embedded) document.body.classList.add("embed");
 openPage();
 opened = true;
+applyEmbedParams(applet, location.search, byId("link-error"));
 applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppState>).detail));
 applet.addEventListener("input", (ev) => {
   if (ev instanceof CustomEvent) writeHashQuiet(ev.detail as AppState);

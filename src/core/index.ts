@@ -10,6 +10,7 @@ export { hornerDerivative, quinticBezier, writeQuinticCoefficients } from "./seg
 export { PiecewiseCurve, type Bounds, type SegmentCoefficients } from "./piecewise";
 export { QuinticSpline } from "./spline";
 export { CubicHermiteSpline, writeCubicCoefficients } from "./cubic";
+export { quinticToCubics, splitBezier, type CubicPieces } from "./cubic-pieces";
 export { ARC_LENGTH_TOLERANCE, polynomialRoots } from "./measure";
 export { signedCurvature } from "./curvature";
 export { gaussLegendre, type QuadratureRule } from "./quadrature";
@@ -45,3 +46,28 @@ export {
   type MotionProfile,
   type PlaybackPosition,
 } from "./motion";
+export {
+  ZERO,
+  add as addRational,
+  div as divRational,
+  equal as equalRational,
+  formatRational,
+  fromDouble as rationalFromDouble,
+  integer as rationalInteger,
+  mul as mulRational,
+  parseRational,
+  rational,
+  simplestRational,
+  sub as subRational,
+  toNumber as rationalToNumber,
+  type Rational,
+} from "./rational";
+export {
+  exactPowerForm,
+  exactSixPoints,
+  hermiteBasisMatrix,
+  hermiteConditions,
+  invert as invertRational,
+  type ExactEnd,
+  type RationalMatrix,
+} from "./exact-hermite";

@@ -1,11 +1,12 @@
 import type { Vec2 } from "../core/index";
-import { moveHandle, setKnotTime, setKnotValue } from "../model/commands";
-import { handleIds, handleLabel, handlePosition } from "../model/handles";
+import { moveHandle, setFigure7Value, setKnotTime, setKnotValue } from "../model/commands";
+import { controlPointRole, handleIds, handleKnot, handleLabel, handlePosition, segmentDataNames } from "../model/handles";
 import { parseNumberInput } from "../model/number-input";
 import { segmentTime, tFactor } from "../model/interval-time";
 import type { AppState, HandleId } from "../model/state";
 import { h, setFlag } from "../dom/elements";
-import { NumberGrid } from "./number-grid";
+import { err, ok } from "../model/result";
+import { NumberGrid, numberField } from "./number-grid";
 import type { NumberField, NumberRow } from "./number-grid";
 import type { PanelHost } from "./panel-host";
 
@@ -27,7 +28,8 @@ function windowStart(s: AppState, segment: number): number {
 
 /**
  * The numbers behind the picture, editable: in segment mode p0, v0, a0, p1, v1, a1 and q0..q5;
- * in piecewise mode each knot's t, p, v, a. Typing a valid number applies it at once.
+ * in piecewise mode each knot's t, p, v, a. A typed number is applied when the whole text is one
+ * (Enter or leaving the field; see NumberGrid), fractions such as 143/6 exactly rounded.
  */
 export class DataPanel {
   readonly root: HTMLElement;
@@ -70,13 +72,18 @@ export class DataPanel {
       ["v1", 1, "v"],
       ["a1", 1, "a"],
     ] as const;
-    for (const [label, knot, field] of names) {
-      vectorRows.push({ label, title: `${FIELD_NAMES[field]} at p${knot}`, fields: this.vectorFields(label, knot, field) });
-    }
+    // Named as the canvas names them: figure 7's segment is p1(t)'s path, p1(0) … p1″(1).
+    const shown = segmentDataNames(s);
+    names.forEach(([, knot, field], i) => {
+      const title = s.figure7 ? controlPointRole({ knot, kind: field }, 1) : `${FIELD_NAMES[field]} at p${knot}`;
+      vectorRows.push({ label: shown[i], title, fields: this.vectorFields(shown[i], knot, field) });
+    });
+    // Figure 7's other paths: their data (p0′(0) is the velocity itself, as the name says), not where the handles sit.
     const handleRows: NumberRow[] = handleIds(s).map((id, i) => ({
       label: handleLabel(s, id),
-      fields: this.handleFields(handleLabel(s, id), id),
-      separator: i === 0,
+      title: id.path === undefined ? undefined : controlPointRole(id, id.path),
+      fields: id.path === undefined ? this.handleFields(handleLabel(s, id), id) : this.pathFields(handleLabel(s, id), id),
+      separator: i === 0 || (id.path !== undefined && id.knot === 0 && id.kind === "p"),
     }));
     return [...vectorRows, ...handleRows];
   }
@@ -105,6 +112,13 @@ export class DataPanel {
     return this.axisFields(name, id, (s, axis) => handlePosition(s, id)[axis], (s, axis, typed) => moveHandle(s, id, withAxis(handlePosition(s, id), axis, typed)));
   }
 
+  /** Figure 7: the x and y of a control point's path datum (position, velocity or acceleration at t = 0 or 1). */
+  private pathFields(name: string, id: HandleId): NumberField[] {
+    const datum = (s: AppState): Vec2 => handleKnot(s, id)![id.kind];
+    const path = id.path!;
+    return this.axisFields(name, id, (s, axis) => datum(s)[axis], (s, axis, typed) => setFigure7Value(s, path, id.knot, id.kind, withAxis(datum(s), axis, typed)));
+  }
+
   /**
    * The x and y fields of handle `id`'s vector: `read` gives a coordinate as shown, `write` the
    * state with one typed (the other coordinate kept exactly). Refused while read-only or locked.
@@ -117,18 +131,14 @@ export class DataPanel {
   ): NumberField[] {
     return ([0, 1] as const).map((axis) => {
       const label = `${name} ${axis ? "y" : "x"}`;
-      return {
-        name: label,
-        get: () => read(this.host.state(), axis),
-        set: (text: string, final: boolean) => {
-          const blocked = this.blocked(id);
-          if (blocked) return blocked;
-          const parsed = parseNumberInput(text, label);
-          if (!parsed.ok) return parsed.error;
-          this.host.commit(write(this.host.state(), axis, parsed.value), final ? "change" : "input");
-          return null;
-        },
-      };
+      const get = (): number => read(this.host.state(), axis);
+      return numberField(this.host, label, get, (text) => {
+        const blocked = this.blocked(id);
+        if (blocked) return err(blocked);
+        const parsed = parseNumberInput(text, label);
+        if (!parsed.ok) return parsed;
+        return ok(Object.is(parsed.value, get()) ? this.host.state() : write(this.host.state(), axis, parsed.value));
+      });
     });
   }
 
@@ -140,18 +150,12 @@ export class DataPanel {
   }
 
   private timeField(k: number): NumberField {
-    return {
-      name: `knot ${k} t`,
-      get: () => this.host.state().knots[k]?.t ?? NaN,
-      set: (text: string, final: boolean) => {
-        if (this.host.readonly()) return "The applet is read-only.";
-        const parsed = parseNumberInput(text, `knot ${k} t`);
-        if (!parsed.ok) return parsed.error;
-        const next = setKnotTime(this.host.state(), k, parsed.value);
-        if (!next.ok) return next.error;
-        this.host.commit(next.value, final ? "change" : "input");
-        return null;
-      },
-    };
+    const get = (): number => this.host.state().knots[k]?.t ?? NaN;
+    return numberField(this.host, `knot ${k} t`, get, (text) => {
+      if (this.host.readonly()) return err("The applet is read-only.");
+      const parsed = parseNumberInput(text, `knot ${k} t`);
+      if (!parsed.ok) return parsed;
+      return Object.is(parsed.value, get()) ? ok(this.host.state()) : setKnotTime(this.host.state(), k, parsed.value);
+    });
   }
 }

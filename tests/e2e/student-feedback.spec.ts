@@ -74,6 +74,7 @@ for (const size of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) 
     const field = data.getByRole("textbox", { name: "a1 y", exact: true });
     await field.scrollIntoViewIfNeeded();
     await field.fill("2..5");
+    await field.press("Enter");
     await expect(field).toHaveAttribute("aria-invalid", "true");
     const message = data.locator(".field-error");
     await expect(message).toContainText("a1 y");
@@ -176,7 +177,8 @@ test("during Play the t slider keeps up with the cursor the basis plot draws (wi
   expect(await setState(page, { ...s0, play: { duration: 30, loop: true } })).toBeNull();
   await a.getByRole("button", { name: "Play" }).click();
   const seen: number[] = [];
-  for (let k = 0; k < 12; k++) {
+  // sampled until it has moved through four values (a slow machine just takes more samples)
+  for (let k = 0; k < 200 && (k < 12 || new Set(seen).size <= 3); k++) {
     const { slider, step, t } = await a.evaluate((el) => {
       const input = el.shadowRoot!.querySelector('input[type="range"][aria-label="t"]') as HTMLInputElement;
       return { slider: Number(input.value), step: Number(input.step), t: (el as unknown as { getState(): { t: number } }).getState().t };
