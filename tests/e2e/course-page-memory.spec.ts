@@ -107,3 +107,35 @@ test("two tabs of a course page: the stale tab's edit is not written over the ne
   await tab1.locator("#a").getByRole("button", { name: "Show the newer work" }).click();
   expect((await getState(tab1, "#a")).knots).toEqual(work2.knots);
 });
+
+test("moving t and Fit keep no changes of the reader's; Reset to the original is one undo step, and Undo's work is kept", async ({ page, baseURL }) => {
+  test.setTimeout(180_000); // generous: the machine is shared (tests assert behaviour, never speed)
+  const watch = watchErrors(page);
+  await open(page, baseURL!, `<quintic-hermite-applet id="a"></quintic-hermite-applet>`);
+  const a = page.locator("#a");
+  const note = a.getByRole("status").filter({ hasText: KEPT });
+  const original = await getState(page, "#a");
+  // Looking around is not work (issue 26: no undo step either): no note, nothing to reset.
+  const slider = a.getByRole("slider", { name: "t" });
+  await slider.focus();
+  for (let i = 0; i < 3; i++) await slider.press("ArrowRight");
+  await a.getByRole("button", { name: "Fit", exact: true }).click();
+  expect((await getState(page, "#a")).t).not.toBe(original.t);
+  await expect(note).toBeHidden();
+  await expect(a.getByRole("button", { name: "Reset to the original" })).toHaveCount(0);
+  // An edit is: the note offers Reset; Reset is one undo step; Undo brings the edit back, kept.
+  const moved = await drag(page, "#a", "q1", 30, -20);
+  expect(moved.knots).not.toEqual(original.knots);
+  await expect(note).toBeVisible();
+  await a.getByRole("button", { name: "Reset to the original" }).click();
+  expect((await getState(page, "#a")).knots, "Reset: the page's curve").toEqual(original.knots);
+  await expect(note).toBeHidden();
+  await a.getByRole("button", { name: "Undo", exact: true }).click();
+  expect((await getState(page, "#a")).knots, "Undo: the reader's edit back").toEqual(moved.knots);
+  await expect(note).toBeVisible();
+  await page.reload();
+  await expect(a.getByRole("button", { name: /^q1[:,]/ })).toBeAttached();
+  await settle(page);
+  expect((await getState(page, "#a")).knots, "what Undo brought back is what is kept").toEqual(moved.knots);
+  watch.expectClean();
+});
