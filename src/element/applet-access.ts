@@ -46,7 +46,9 @@ export class AppletAccess {
     // K: a new knot at the t cursor, splitting its segment (the double click's keyboard way)
     const split = (): void => {
       const s = host.state();
-      const next = host.readonly() ? s : splitSegment(s, s.t);
+      const split = host.readonly() ? null : splitSegment(s, s.t);
+      if (split && !split.ok) return host.say(split.error);
+      const next = split ? split.value : s;
       if (next !== s) host.commit(next, "change");
       host.say(next !== s ? `Knot added at t = ${Number(s.t.toFixed(3))}.` : "No knot added: move the t cursor inside a segment first.");
     };

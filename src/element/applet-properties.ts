@@ -102,6 +102,8 @@ export interface AppletProperties {
   set theme(value: Theme | null | undefined);
   get state(): string | null;
   set state(value: string | AppState | null | undefined);
+  get remember(): string | null;
+  set remember(value: "on" | "off" | null | undefined);
 }
 // eslint-disable-next-line @typescript-eslint/no-unsafe-declaration-merging -- the interface types the accessors defined below
 export class AppletProperties extends ElementBase {}

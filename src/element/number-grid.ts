@@ -67,6 +67,8 @@ export interface NumberRow {
 interface Entry {
   input: HTMLInputElement;
   field: NumberField;
+  /** Its row was rebuilt away (its field may name a knot that is gone): its events are ignored. */
+  closed?: boolean;
   /** The text the grid last wrote (the value in use): Enter on it unchanged applies nothing. */
   shown: string;
   /** The refused text, its message, and the stored value it was refused against (a change elsewhere ends it). */
@@ -163,6 +165,9 @@ export class NumberGrid {
 
   private rebuildRows(rows: readonly NumberRow[], key: string): void {
     this.structure = key;
+    // Removing a focused input fires its blur (and, in some engines, change): a field bound to a
+    // knot that no longer exists must never be read or applied.
+    for (const e of this.inputs) e.closed = true;
     const caption = this.table.querySelector("caption");
     this.table.replaceChildren(...(caption ? [caption] : []));
     this.inputs = [];
@@ -173,16 +178,17 @@ export class NumberGrid {
         const input = h("input", { type: "text", inputmode: "decimal", autocomplete: "off", spellcheck: "false", "aria-label": field.name });
         const entry: Entry = { input, field, shown: "", error: null };
         // New typing ends the refusal of the old text; nothing is applied until the edit is committed.
-        input.addEventListener("input", () => entry.error && this.mark(entry, "", null));
-        input.addEventListener("change", () => this.apply(entry));
+        input.addEventListener("input", () => entry.error && !entry.closed && this.mark(entry, "", null));
+        input.addEventListener("change", () => !entry.closed && this.apply(entry));
         input.addEventListener("keydown", (ev) => {
+          if (entry.closed) return;
           if (ev.key === "Enter") this.apply(entry);
           else if (ev.key === "Escape") {
             this.mark(entry, "", null);
             this.show(entry);
           }
         });
-        input.addEventListener("blur", () => !entry.error && this.show(entry));
+        input.addEventListener("blur", () => !entry.error && !entry.closed && this.show(entry));
         this.inputs.push(entry);
         tr.append(h("td", {}, [input]));
       }

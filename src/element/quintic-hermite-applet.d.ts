@@ -90,11 +90,15 @@ export interface QuinticHermiteAppletProperties {
   theme?: "light" | "dark" | "auto" | null;
   /** A whole state as getState() gives it: JSON text or the object. */
   state?: string | QuinticHermiteState | null;
+  /** "on" (the default: the reader's work is kept in this browser per page and applet) or "off". */
+  remember?: "on" | "off" | null;
 }
 
 /**
  * <quintic-hermite-applet>. Attributes (all optional, live): handles, knots, mode, basis, cubic,
- * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON). A bad attribute value shows a message inside the
+ * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON),
+ * remember ("on", the default: the reader's work is kept in the browser per page and applet;
+ * "off"). A bad attribute value shows a message inside the
  * element (role="alert") and the value is ignored: the applet stays as it was.
  * Each attribute is also a property of the same name: reading gives the attribute's text (null
  * when absent; cubic and readonly true or false), writing sets the attribute (null removes it;
@@ -127,6 +131,8 @@ declare class QuinticHermiteApplet extends HTMLElement {
   set theme(value: QuinticHermiteAppletProperties["theme"]);
   get state(): string | null;
   set state(value: QuinticHermiteAppletProperties["state"]);
+  get remember(): string | null;
+  set remember(value: QuinticHermiteAppletProperties["remember"]);
   /** A deep copy of the current state. */
   getState(): QuinticHermiteState;
   /** Replaces the state; throws an Error naming the bad field and changes nothing when invalid. */
