@@ -4,6 +4,7 @@
  * Rows are basis functions, columns the coefficients of 1, τ, τ², …: `H(τ) = Σ_j row[j] τ^j`.
  */
 
+import { hermiteBasisTable } from "./hermite";
 import { FALLING, hornerDerivative, MAX_DEGREE } from "./segment";
 import { describe, requireFinite, requireOrder } from "./validate";
 
@@ -85,4 +86,14 @@ export function quinticBasis(t: number, derivative = 0): number[] {
  */
 export function cubicBasis(t: number, derivative = 0): number[] {
   return evaluate(CUBIC_BASIS, t, derivative, "cubicBasis");
+}
+
+/**
+ * The 2k + 2 Hermite basis functions of degree 2k + 1 (k = 1..4), or a derivative, at `t`: the
+ * weights of the data in `hermiteConditions(k)`'s order (k = 3, the septic: p0, v0, a0, j0, j1,
+ * a1, v1, p1). Defined on t ∈ [0, 1]; extrapolates while the values stay finite (RangeError
+ * beyond). Horner on `hermiteBasisTable(k)`: error a few ulp of the largest term.
+ */
+export function hermiteBasis(k: number, t: number, derivative = 0): number[] {
+  return evaluate(hermiteBasisTable(k), t, derivative, "hermiteBasis");
 }

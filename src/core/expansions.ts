@@ -1,7 +1,7 @@
 /**
  * A segment's two power-basis expansions: about its start (τ ∈ [0, 1]) and about its end
  * (u = τ − 1 ∈ [−1, 0]). The second comes from the same coefficient writer applied to the
- * mirrored segment c(1 − τ) — data p1, −v1, a1 → p0, −v0, a0 over the same h — whose
+ * mirrored segment c(1 − τ) — data p1, −v1, a1 (−j1, s1) → p0, −v0, a0 (−j0, s0) over the same h — whose
  * coefficients in s = 1 − τ = −u are those about the end with odd powers negated. So the
  * rounding of both is the same, mirrored, and each end's data enters its own expansion exactly
  * as the start's does: c0 = p, c1 = v·h, c2 = a·h²/2.
@@ -28,8 +28,10 @@ export function writeExpansions(
   } catch (e) {
     throw new RangeError(`${name}: segment ${i} (knots[${i}]..knots[${i + 1}]) overflows: ${(e as Error).message}`);
   }
-  const mirror0: Knot = { t: k0.t, p: k1.p, v: [-k1.v[0], -k1.v[1]], a: k1.a };
-  const mirror1: Knot = { t: k1.t, p: k0.p, v: [-k0.v[0], -k0.v[1]], a: k0.a };
+  // odd derivatives change sign under τ → 1 − τ (v and the jerk j), even ones don't (a, the snap s)
+  const mirror = (t: number, k: Knot): Knot => ({ t, p: k.p, v: [-k.v[0], -k.v[1]], a: k.a, j: k.j && [-k.j[0], -k.j[1]], s: k.s });
+  const mirror0 = mirror(k0.t, k1);
+  const mirror1 = mirror(k1.t, k0);
   write(mirror0, mirror1, out, o + 2 * n); // the same sums mirrored: finite if the first were
   for (let j = 1; j < n; j += 2) {
     out[o + 2 * n + j] = -out[o + 2 * n + j];

@@ -4,7 +4,8 @@
 
 export { add, cross, distance, dot, length, lerp, scale, sub, vec2, type Vec2 } from "./vec";
 export { checkKnot, checkKnots, knot, sameKnot, type Knot } from "./knot";
-export { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, quinticBasis } from "./basis";
+export { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, hermiteBasis, quinticBasis } from "./basis";
+export { HermiteSpline, hermiteBasisTable, hermiteWriter } from "./hermite";
 export { handlesFromKnots, knotsFromHandles } from "./handles";
 export { hornerDerivative, quinticBezier, writeQuinticCoefficients } from "./segment";
 export { PiecewiseCurve, type Bounds, type SegmentCoefficients } from "./piecewise";

@@ -15,6 +15,10 @@ export interface Knot {
   p: Vec2;
   v: Vec2;
   a: Vec2;
+  /** Jerk c‴ (per unit t³), for the degree-7 and 9 Hermite segments (`HermiteSpline`); absent = [0, 0]; the quintic and cubic ignore it. */
+  j?: Vec2;
+  /** Snap c⁗ (per unit t⁴), for the degree-9 segments; absent = [0, 0]. */
+  s?: Vec2;
 }
 
 /** A knot at time `t`; velocity and acceleration default to zero. No validation (see `checkKnot`). */
@@ -22,14 +26,20 @@ export function knot(t: number, p: Vec2, v: Vec2 = [0, 0], a: Vec2 = [0, 0]): Kn
   return { t, p, v, a };
 }
 
-/** Whether two knots hold the same numbers (t, p, v, a compared exactly, by value). */
+/** Whether two knots hold the same numbers (t, p, v, a, and j, s with absent as [0, 0], compared exactly, by value). */
 export function sameKnot(a: Knot, b: Knot): boolean {
-  return a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1];
+  return a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1] && sameHigher(a.j, b.j) && sameHigher(a.s, b.s);
+}
+
+/** Two optional higher derivatives equal by value, absent counting as [0, 0]. */
+function sameHigher(a: Vec2 | undefined, b: Vec2 | undefined): boolean {
+  return a === b || ((a?.[0] ?? 0) === (b?.[0] ?? 0) && (a?.[1] ?? 0) === (b?.[1] ?? 0));
 }
 
 /**
- * Checks that `value` is a knot with finite `t` and finite `[x, y]` pairs `p`, `v`, `a`, and
- * returns a frozen copy. `field` names it in messages (e.g. `knots[2]`), `where` names the caller.
+ * Checks that `value` is a knot with finite `t` and finite `[x, y]` pairs `p`, `v`, `a` (and `j`,
+ * `s` when present), and returns a frozen copy (with `j`, `s` only when given). `field` names it
+ * in messages (e.g. `knots[2]`), `where` names the caller.
  */
 export function checkKnot(value: unknown, field: string, where: string): Readonly<Knot> {
   if (typeof value !== "object" || value === null) {
@@ -40,7 +50,10 @@ export function checkKnot(value: unknown, field: string, where: string): Readonl
   const p = requireVec2(k.p, `${field}.p`, where);
   const v = requireVec2(k.v, `${field}.v`, where);
   const a = requireVec2(k.a, `${field}.a`, where);
-  return Object.freeze({ t, p, v, a });
+  const out: Knot = { t, p, v, a };
+  if (k.j !== undefined) out.j = requireVec2(k.j, `${field}.j`, where);
+  if (k.s !== undefined) out.s = requireVec2(k.s, `${field}.s`, where);
+  return Object.freeze(out);
 }
 
 /**

@@ -6,7 +6,7 @@
 
 import { hypot, ldexp, maxExponent } from "./float";
 import { gaussLegendre } from "./quadrature";
-import { horner, hornerDerivative } from "./segment";
+import { horner, hornerDerivative, MAX_DEGREE } from "./segment";
 import { describe, requireFinite } from "./validate";
 
 /**
@@ -29,23 +29,24 @@ let splitsLeft = 0;
 
 const RULE = gaussLegendre(8);
 
-/** Scratch for the derivative coefficients x′ (0..4) and y′ (6..10) of the segment being measured. */
-const D = new Float64Array(12);
+/** Scratch for the derivative coefficients x′ (0..MAX_DEGREE − 1) and y′ (from Y) of the segment being measured. */
+const Y = MAX_DEGREE + 1;
+const D = new Float64Array(2 * Y);
 
 function loadDerivative(c: ArrayLike<number>, ox: number, oy: number, degree: number): void {
   D.fill(0);
   for (let j = 1; j <= degree; j++) {
     D[j - 1] = j * c[ox + j];
-    D[6 + j - 1] = j * c[oy + j];
+    D[Y + j - 1] = j * c[oy + j];
   }
 }
 
 /** |(x′, y′)| at τ from the loaded derivative coefficients: sqrt of squares, hypot if that over/underflows. */
 function loadedSpeed(tau: number, n: number): number {
-  let x = D[n], y = D[6 + n];
+  let x = D[n], y = D[Y + n];
   for (let j = n - 1; j >= 0; j--) {
     x = x * tau + D[j];
-    y = y * tau + D[6 + j];
+    y = y * tau + D[Y + j];
   }
   const s = Math.sqrt(x * x + y * y);
   return s === Infinity || (s < 1e-150 && s !== 0) || (s === 0 && (x !== 0 || y !== 0)) ? hypot(x, y) : s;

@@ -55,7 +55,7 @@ export abstract class PiecewiseCurve {
   readonly end: number;
   /** Number of polynomial segments, knots.length − 1. */
   readonly segmentCount: number;
-  /** Polynomial degree of every segment (5 quintic, 3 cubic). */
+  /** Polynomial degree of every segment (5 quintic, 3 cubic; 2k + 1 for a `HermiteSpline`). */
   readonly degree: number;
 
   private readonly name: string;
@@ -218,9 +218,9 @@ export abstract class PiecewiseCurve {
       dx /= s;
       dy /= s;
     } else if (x === 0 && 2 * order < this.degree) {
-      // at a knot with h^k subnormal, v·h or a·h² lost bits: the knot's own data are the answer
+      // at a knot with h^k subnormal, v·h, a·h² (j·h³, s·h⁴) lost bits: the knot's own data are the answer
       const k = this.knots[ox === i * this.stride ? i : i + 1];
-      const w = order === 1 ? k.v : k.a;
+      const w = [k.v, k.a, k.j, k.s][order - 1] ?? [0, 0];
       return [w[0], w[1]];
     } else {
       for (let k = 0; k < order; k++) {

@@ -10,10 +10,10 @@
 import type { Knot } from "./knot";
 import type { Vec2 } from "./vec";
 
-/** Highest polynomial degree the evaluators support. */
-export const MAX_DEGREE = 5;
+/** Highest polynomial degree the evaluators support (9: the Hermite segments of degree 2k + 1, k ≤ 4). */
+export const MAX_DEGREE = 9;
 
-/** `FALLING[k * 6 + j] = j·(j−1)···(j−k+1)`: the factor of c_j τ^(j−k) in the k-th derivative. */
+/** `FALLING[k * (MAX_DEGREE + 1) + j] = j·(j−1)···(j−k+1)`: the factor of c_j τ^(j−k) in the k-th derivative. */
 export const FALLING: Float64Array = (() => {
   const f = new Float64Array((MAX_DEGREE + 1) * (MAX_DEGREE + 1));
   for (let k = 0; k <= MAX_DEGREE; k++) {
@@ -35,7 +35,7 @@ export function horner(c: ArrayLike<number>, offset: number, degree: number, x: 
 
 /**
  * The `order`-th derivative at `x` of `Σ_{j=0..degree} c[offset + j] x^j`, by Horner's rule on the
- * differentiated coefficients (degree ≤ 5). Orders above the degree give 0. No validation of
+ * differentiated coefficients (degree ≤ MAX_DEGREE = 9). Orders above the degree give 0. No validation of
  * the arguments; RangeError if the value overflows (|x| or the coefficients too large).
  */
 export function hornerDerivative(

@@ -164,6 +164,23 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => (c as core.QuinticSpline).bezier(), "bezier");
   }, 200);
 
+  prop(["HermiteSpline", "hermiteWriter", "hermiteBasisTable", "hermiteBasis"], [knotList, fc.integer({ min: 1, max: 4 }), fc.array(fc.tuple(vec, vec), { minLength: 4, maxLength: 4 }), num, fc.integer({ min: 0, max: 10 })], (ks, k, higher, t, order) => {
+    const withHigher = ks.map((kn, i) => ({ ...kn, j: higher[i][0], s: higher[i][1] }));
+    expect(allFinite(core.hermiteBasisTable(k))).toBe(true);
+    finiteOrRange(() => core.hermiteBasis(k, t, order), "hermiteBasis");
+    finiteOrRange(() => { const out = new Float64Array(4 * k + 4); core.hermiteWriter(k)(withHigher[0], withHigher[1], out, 0); return out; }, "hermiteWriter");
+    const c = finiteOrRange(() => new core.HermiteSpline(withHigher, k), "HermiteSpline");
+    if (c === undefined) return;
+    for (const u of [t, c.start + 0.37 * (c.end - c.start), c.start, c.end]) {
+      finiteOrRange(() => c.point(u), "point");
+      finiteOrRange(() => c.derivative(u, order), "derivative");
+      finiteOrRange(() => { const v = c.curvature(u); return v === Infinity ? 0 : v; }, "curvature");
+    }
+    finiteOrRange(() => c.sample([t, c.end], new Float64Array(4), order), "sample");
+    finiteOrRange(() => c.arcLength(), "arcLength()");
+    finiteOrRange(() => c.bounds(), "bounds");
+  }, 150);
+
   prop(["chordDeviation", "closestPoint", "interiorMinSpeed", "limitViolations", "obstacleHits"], [knotList, vec, fc.tuple(fc.option(fc.double({ min: 1e-300, max: 1e300, noNaN: true })), fc.option(fc.double({ min: 1e-300, max: 1e300, noNaN: true }))), fc.tuple(num, num, num, num)], (ks, p, [ls, la], [x0, x1, y0, y1]) => {
     const c = build("QuinticSpline", ks);
     if (c === undefined) return;
