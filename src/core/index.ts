@@ -15,6 +15,7 @@ export { ARC_LENGTH_TOLERANCE, polynomialRoots } from "./measure";
 export { signedCurvature } from "./curvature";
 export { gaussLegendre, type QuadratureRule } from "./quadrature";
 export { interpolateSixPoints, shortestAcceleration } from "./exercises";
+export { AccelerationLength } from "./length-landscape";
 export { uniformTimes } from "./times";
 export {
   chordDeviation,

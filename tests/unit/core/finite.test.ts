@@ -134,6 +134,11 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => core.shortestAcceleration(ks[0], ks[1], which), "shortestAcceleration");
   }, 40);
 
+  prop(["AccelerationLength"], [knotList, fc.constantFrom("a0" as const, "a1" as const), vec], (ks, which, a) => {
+    const f = finiteOrRange(() => new core.AccelerationLength(ks[0], ks[1], which), "AccelerationLength");
+    if (f) finiteOrRange(() => f.length(a[0], a[1]), "AccelerationLength.length");
+  }, 100);
+
   prop(["QuinticSpline", "CubicHermiteSpline", "PiecewiseCurve"], [knotList, fc.constantFrom("QuinticSpline" as const, "CubicHermiteSpline" as const), num, num, fc.integer({ min: 0, max: 6 })], (ks, Kind, t, t2, order) => {
     const c = build(Kind, ks);
     if (c === undefined) return;

@@ -1,0 +1,63 @@
+/**
+ * Exercise 5's landscape: a quintic segment's arc length as a function of one end acceleration,
+ * all other data fixed — a convex bowl (the length is a convex function of that acceleration)
+ * whose bottom `shortestAcceleration` finds.
+ */
+
+import { QUINTIC_BASIS } from "./basis";
+import { checkKnot, type Knot } from "./knot";
+import { gaussSpeed, segmentArcLength } from "./measure";
+import { writeQuinticCoefficients } from "./segment";
+import { describe, requireFinite } from "./validate";
+
+/**
+ * The length L(a) of the segment k0 → k1 with the acceleration at one end (`which` = "a0" at k0,
+ * "a1" at k1) replaced by a (per unit global t²). The segment is linear in that acceleration:
+ * c = c_rest + H2 (or H3) · a·h², so the coefficients without it are written once and each
+ * evaluation adds the basis row and runs the core's adaptive arc length (`segmentArcLength`).
+ */
+export class AccelerationLength {
+  /** Which end's acceleration varies. */
+  readonly which: "a0" | "a1";
+  private readonly rest = new Float64Array(12);
+  private readonly trial = new Float64Array(12);
+  private readonly row: readonly number[];
+  private readonly h2: number;
+
+  /**
+   * k0, k1: valid knots (see `checkKnot`) with k1.t > k0.t and h² finite and normal; `which`:
+   * "a0" or "a1". RangeError/TypeError otherwise, naming the field.
+   */
+  constructor(k0: Knot, k1: Knot, which: "a0" | "a1") {
+    const where = "AccelerationLength";
+    const a = checkKnot(k0, "k0", where), b = checkKnot(k1, "k1", where);
+    if (!(b.t > a.t)) throw new RangeError(`${where}: k1.t must be greater than k0.t (got ${describe(b.t)} after ${describe(a.t)})`);
+    if (which !== "a0" && which !== "a1") throw new RangeError(`${where}: which must be "a0" or "a1" (got ${describe(which)})`);
+    const h = b.t - a.t;
+    this.h2 = h * h;
+    if (!Number.isFinite(this.h2) || this.h2 === 0) throw new RangeError(`${where}: (k1.t − k0.t)² must be finite and non-zero (got h = ${describe(h)})`);
+    this.which = which;
+    this.row = QUINTIC_BASIS[which === "a0" ? 2 : 3];
+    const zero: [number, number] = [0, 0];
+    writeQuinticCoefficients(which === "a0" ? { ...a, a: zero } : a, which === "a1" ? { ...b, a: zero } : b, this.rest, 0);
+  }
+
+  /**
+   * L(a) for a = (ax, ay): ∫₀¹ |dc/dτ| dτ to relative accuracy ~`relative` (default 1e-9; a
+   * coarse map may ask for 1e-6, several times cheaper). RangeError if a coefficient overflows.
+   */
+  length(ax: number, ay: number, relative = 1e-9): number {
+    const x = requireFinite(ax, "ax", "AccelerationLength.length") * this.h2;
+    const y = requireFinite(ay, "ay", "AccelerationLength.length") * this.h2;
+    const c = this.trial;
+    for (let j = 0; j < 6; j++) {
+      c[j] = this.rest[j] + this.row[j] * x;
+      c[6 + j] = this.rest[6 + j] + this.row[j] * y;
+      if (!Number.isFinite(c[j]) || !Number.isFinite(c[6 + j])) {
+        throw new RangeError(`AccelerationLength.length: a·h² = (${describe(x)}, ${describe(y)}) overflows the segment's coefficients`);
+      }
+    }
+    const estimate = gaussSpeed(c, 0, 6, 5, 0, 1);
+    return segmentArcLength(c, 0, 6, 5, 0, 1, relative * estimate + Number.MIN_VALUE);
+  }
+}

@@ -1,0 +1,102 @@
+// Exercise 5's landscape (src/core/length-landscape.ts, src/model/length-map.ts): the map's lengths
+// against an independent integral, and its minimum against the core's shortest acceleration.
+import { describe, expect, test } from "vitest";
+import { AccelerationLength, QuinticSpline, shortestAcceleration, type Knot, type Vec2 } from "../../../src/core/index";
+import { accelerationScale, fillRows, gridMinimum, gridPoint, mapFrame, type MapFrame } from "../../../src/model/length-map";
+
+// The notes' exercise 5: c(0) = [1, 0], c′(0) = [1, 1], c(1) = [2, 2], c′(1) = [1, −1], c″(1) = 0.
+const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] };
+const k1: Knot = { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] };
+
+/** ∫|c′| by composite Simpson on 4000 panels of the quintic with a0 = a (independent of the core's adaptive rule). */
+function simpsonLength(a: Vec2, b: Knot = k1): number {
+  const c = new QuinticSpline([{ ...k0, a }, b]);
+  const m = 4000, h = 1 / m;
+  const speed = (t: number): number => Math.hypot(...c.derivative(t, 1));
+  let s = 0;
+  for (let j = 0; j < m; j += 2) s += (h / 3) * (speed(j * h) + 4 * speed((j + 1) * h) + speed((j + 2) * h));
+  return s;
+}
+
+function grid(f: MapFrame, n: number, relative = 1e-9): Float64Array {
+  const out = new Float64Array(n * n);
+  fillRows(new AccelerationLength(k0, k1, "a0"), f, n, 0, n, out, relative);
+  return out;
+}
+
+describe("the length over a0", () => {
+  test("AccelerationLength equals the arc length of the curve with that a0 (composite Simpson, 1e-9 relative)", () => {
+    const L = new AccelerationLength(k0, k1, "a0");
+    for (const a of [[0, 0], [-11, -20], [40, -3], [-80, 60]] as Vec2[]) {
+      const want = simpsonLength(a);
+      expect(Math.abs(L.length(a[0], a[1]) - want) / want, `a0 = ${a}`).toBeLessThan(1e-9);
+    }
+    // "a1" varies the other end
+    const L1 = new AccelerationLength(k0, k1, "a1");
+    const c = new QuinticSpline([k0, { ...k1, a: [5, -7] }]);
+    expect(Math.abs(L1.length(5, -7) - c.arcLength())).toBeLessThan(1e-9 * c.arcLength());
+  });
+
+  test("the map's minimum is exercise 5's optimum (shortestAcceleration): within one cell, and no grid point shorter", () => {
+    const opt = shortestAcceleration(k0, k1, "a0");
+    const best = new AccelerationLength(k0, k1, "a0").length(opt[0], opt[1]);
+    const scale = accelerationScale(best, 1);
+    // centred on the current a0 = (0, 0), the optimum somewhere inside; and centred on the optimum
+    for (const f of [mapFrame([0, 0], opt, scale), mapFrame(opt, [0, 0], scale)]) {
+      const n = 21;
+      const values = grid(f, n);
+      const m = gridMinimum(values, n, f);
+      const cell = (2 * f.half) / (n - 1);
+      expect(Math.abs(m.a[0] - opt[0]), "x within a cell").toBeLessThan(cell);
+      expect(Math.abs(m.a[1] - opt[1]), "y within a cell").toBeLessThan(cell);
+      for (const v of values) expect(v).toBeGreaterThanOrEqual(best * (1 - 1e-9));
+      // a bowl with one bottom: exactly one grid point lower than its eight neighbours
+      let minima = 0;
+      for (let j = 0; j < n; j++) {
+        for (let i = 0; i < n; i++) {
+          const v = values[j * n + i];
+          let lowest = true;
+          for (let dj = -1; dj <= 1; dj++) for (let di = -1; di <= 1; di++) {
+            const ii = i + di, jj = j + dj;
+            if ((di || dj) && ii >= 0 && jj >= 0 && ii < n && jj < n && values[jj * n + ii] <= v) lowest = false;
+          }
+          if (lowest) minima++;
+        }
+      }
+      expect(minima).toBe(1);
+    }
+  });
+
+  test("the map shows its own walls: the rim is longer than the bottom by a visible share", () => {
+    const opt = shortestAcceleration(k0, k1, "a0");
+    const best = simpsonLength(opt);
+    const f = mapFrame(opt, opt, accelerationScale(best, 1));
+    const n = 9, values = grid(f, n, 1e-6);
+    const rim = Math.min(...[0, n - 1].flatMap((j) => Array.from({ length: n }, (_, i) => values[j * n + i])));
+    expect(rim / best).toBeGreaterThan(1.05);
+  });
+
+  test("frame and grid: centred, wide enough for the current a0 with a fifth to spare; corners are the grid's ends", () => {
+    const f = mapFrame([1, 2], [11, -2], 3);
+    expect(f).toEqual({ cx: 1, cy: 2, half: 12 });
+    expect(mapFrame([1, 2], [1.5, 2], 3).half).toBe(3);
+    expect(gridPoint(f, 5, 0, 0)).toEqual([-11, -10]);
+    expect(gridPoint(f, 5, 4, 4)).toEqual([13, 14]);
+    expect(accelerationScale(Number.NaN, 1)).toBe(1);
+  });
+
+  test("gridMinimum refines inside the cell by a parabola, and stays on the grid point at an edge", () => {
+    const f: MapFrame = { cx: 0, cy: 0, half: 2 };
+    const n = 5; // points −2, −1, 0, 1, 2
+    const values = new Float64Array(n * n);
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+      const [x, y] = gridPoint(f, n, i, j);
+      values[j * n + i] = (x - 0.3) ** 2 + (y + 0.2) ** 2;
+    }
+    const m = gridMinimum(values, n, f);
+    expect(m.a[0]).toBeCloseTo(0.3, 12);
+    expect(m.a[1]).toBeCloseTo(-0.2, 12);
+    const edge = new Float64Array(n * n).map((_, k) => k % n); // lowest along the left edge
+    expect(gridMinimum(edge, n, f).a[0]).toBe(-2);
+  });
+});
