@@ -9,6 +9,7 @@ import {
   parseLockedAttr,
   parseModeAttr,
   parseReadonlyAttr,
+  parseSepticAttr,
   parseStateAttr,
   parseThemeAttr,
   parseViewAttr,
@@ -42,6 +43,7 @@ const PARSERS: Record<string, (value: string) => Result<unknown>> = {
   mode: parseModeAttr,
   basis: parseBasisAttr,
   cubic: parseCubicAttr,
+  septic: parseSepticAttr,
   readonly: parseReadonlyAttr,
   locked: parseLockedAttr,
   controls: parseControlsAttr,
@@ -107,6 +109,11 @@ export class AttributeConfig {
         this.host.replace(setBasis(setCubic(s, cubic), cubic ? { visible: true } : {}));
         break;
       }
+      case "septic": {
+        const septic = this.read(name, value, parseSepticAttr) ?? false;
+        this.host.replace(setBasis(s, septic ? { septic, visible: true } : { septic }));
+        break;
+      }
       case "view": {
         const view = this.read(name, value, parseViewAttr);
         // The view the page asks for is the view shown: no fit at start-up either.
@@ -146,12 +153,12 @@ export class AttributeConfig {
 
   /**
    * `state` removed: the applet becomes what its other attributes describe, as if it had been
-   * written without `state` (the default state, then the curve, basis, cubic and view attributes).
+   * written without `state` (the default state, then the curve, basis, cubic, septic and view attributes).
    */
   private applyWithoutState(): void {
     this.host.replace(defaultState(), { fit: true });
     this.applyCurve("handles", this.host.attribute("handles"));
-    for (const name of ["basis", "cubic", "view"]) {
+    for (const name of ["basis", "cubic", "septic", "view"]) {
       const value = this.host.attribute(name);
       if (value !== null) this.apply(name, value);
     }

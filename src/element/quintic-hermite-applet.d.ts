@@ -4,12 +4,15 @@
 /** A point or vector [x, y]. */
 export type QuinticHermiteVec2 = readonly [x: number, y: number];
 
-/** One knot of the curve: time t, position p, velocity v, acceleration a. */
+/** One knot of the curve: time t, position p, velocity v, acceleration a; optionally the jerk j (the septic comparison's, absent = [0, 0]). */
 export interface QuinticHermiteKnot {
   t: number;
   p: QuinticHermiteVec2;
   v: QuinticHermiteVec2;
   a: QuinticHermiteVec2;
+  j?: QuinticHermiteVec2;
+  /** Not read by the applet (the degree-9 core's snap); never in getState. */
+  s?: QuinticHermiteVec2;
 }
 
 /** The applet's whole state as plain JSON (version 1); what getState returns and setState takes. */
@@ -23,9 +26,11 @@ export interface QuinticHermiteState {
   chain: QuinticHermiteKnot[] | null;
   /**
    * Basis panel shown; H0..H5 each shown (the notes' order p0, v0, a0, a1, v1, p1); cubic overlay;
-   * scaled: with an interval ≠ [0, 1], plot the weights in t (h·H1, h²·H2, …; optional in setState).
+   * scaled: with an interval ≠ [0, 1], plot the weights in t (h·H1, h²·H2, …); derivative: the plot
+   * shows H (0), H′ (1) or H″ (2); septic: the degree-7 (C³) comparison overlay. scaled, derivative
+   * and septic are optional in setState.
    */
-  basis: { visible: boolean; quintic: boolean[]; cubic: boolean; scaled: boolean };
+  basis: { visible: boolean; quintic: boolean[]; cubic: boolean; scaled: boolean; derivative: 0 | 1 | 2; septic: boolean };
   /** The world rectangle shown (equal scale on both axes, centred). */
   view: { xmin: number; xmax: number; ymin: number; ymax: number };
   /** The t cursor, within [knots[0].t, knots[last].t]. */
@@ -36,6 +41,8 @@ export interface QuinticHermiteState {
   play: { duration: number; loop: boolean };
   /** Show the curvature comb on the curve. */
   comb: boolean;
+  /** Draw c′(t) and c″(t) as arrows at the cursor (optional in setState). */
+  arrows: boolean;
   /**
    * Figure 7: three quintic paths (t = 0 → 1) whose points control a moving parabola, or null.
    * In segment mode paths[1] is the curve itself (it follows q0..q5); paths[0] and paths[2] have
@@ -60,7 +67,7 @@ export interface QuinticHermiteAppletEventMap extends HTMLElementEventMap {
 
 /**
  * <quintic-hermite-applet>. Attributes (all optional, live): handles, knots, mode, basis, cubic,
- * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON). A bad attribute value shows a message inside the
+ * septic, readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON). A bad attribute value shows a message inside the
  * element (role="alert") and the value is ignored: the applet stays as it was.
  */
 export declare class QuinticHermiteApplet extends HTMLElement {

@@ -111,6 +111,11 @@ export function parseCubicAttr(value: string): Result<boolean> {
   return parseBooleanAttr("cubic", value);
 }
 
+/** `septic`: boolean attribute: overlay the septic (degree 7, C³) comparison (see parseBooleanAttr). */
+export function parseSepticAttr(value: string): Result<boolean> {
+  return parseBooleanAttr("septic", value);
+}
+
 /** `readonly`: boolean attribute (see parseBooleanAttr). */
 export function parseReadonlyAttr(value: string): Result<boolean> {
   return parseBooleanAttr("readonly", value);

@@ -12,7 +12,7 @@ export {
   splitSegment,
   type Spacing,
 } from "./knot-commands";
-export { setBasis, setCubic, setCursor, setMotion, setView, toggleBasisFunction } from "./display-commands";
+export { setArrows, setBasis, setCubic, setCursor, setMotion, setView, toggleBasisFunction } from "./display-commands";
 export { fitView, fittedView } from "./fit-view";
 export {
   addObstacle,

@@ -10,9 +10,9 @@ import type { AppState, BasisState, LimitsState, PlayState } from "./state";
  */
 export const DEFAULT_HANDLES: readonly Vec2[] = [[0, 0], [1, 5], [3, -3], [4, 0], [5, 5], [1, 3]];
 
-/** Basis panel shown, all six quintic functions visible, cubic comparison off, H_i unscaled. */
+/** Basis panel shown, all six quintic functions visible, cubic and septic comparisons off, H_i unscaled, the functions themselves (not a derivative). */
 export function defaultBasis(): BasisState {
-  return { visible: true, quintic: [true, true, true, true, true, true], cubic: false, scaled: false };
+  return { visible: true, quintic: [true, true, true, true, true, true], cubic: false, scaled: false, derivative: 0, septic: false };
 }
 
 /** Evenly spaced knot times 0, 1, …, n − 1. */
@@ -42,7 +42,7 @@ export function defaultKnots(): Knot[] {
 
 /**
  * The applet's starting state: the default segment, view fitted with margin, cursor t = 0.5;
- * play 4 s without loop, no comb, no figure 7, no six points, interval [0, 1], no limits, no obstacles.
+ * play 4 s without loop, no comb, no cursor arrows, no figure 7, no six points, interval [0, 1], no limits, no obstacles.
  */
 export function defaultState(): AppState {
   const knots = defaultKnots();
@@ -57,6 +57,7 @@ export function defaultState(): AppState {
     motion: false,
     play: defaultPlay(),
     comb: false,
+    arrows: false,
     figure7: null,
     sixPoints: null,
     interval: [0, 1],

@@ -5,7 +5,8 @@ import { clampView } from "./view-span";
 
 /**
  * Changes the basis panel: any of visible, quintic (six booleans; other lengths are ignored),
- * cubic and scaled. Display only — the curve is unchanged.
+ * cubic, scaled, derivative (0, 1 or 2; anything else is ignored) and septic. Display only — the
+ * curve is unchanged.
  */
 export function setBasis(state: AppState, partial: Partial<BasisState>): AppState {
   const quintic =
@@ -17,6 +18,8 @@ export function setBasis(state: AppState, partial: Partial<BasisState>): AppStat
       quintic,
       cubic: partial.cubic ?? state.basis.cubic,
       scaled: partial.scaled ?? state.basis.scaled,
+      derivative: partial.derivative === 0 || partial.derivative === 1 || partial.derivative === 2 ? partial.derivative : state.basis.derivative,
+      septic: partial.septic ?? state.basis.septic,
     },
   };
 }
@@ -52,6 +55,11 @@ export function setView(state: AppState, view: ViewState): AppState {
 export function setCursor(state: AppState, t: number): AppState {
   if (Number.isNaN(t)) return state;
   return { ...state, t: clampToRange(state.knots, t) + 0 };
+}
+
+/** Shows or hides the c′(t), c″(t) arrows at the cursor. */
+export function setArrows(state: AppState, arrows: boolean): AppState {
+  return { ...state, arrows };
 }
 
 /** Shows or hides the |c′|, |c″|, |c‴| motion plots. */

@@ -5,15 +5,15 @@ import { setFigure7Value, syncFigure7 } from "./motion-commands";
 import type { AppState, HandleId } from "./state";
 
 /**
- * Sets one of knot `index`'s vectors: "p" its position, "v" its velocity, "a" its acceleration
- * (v, a w.r.t. global t). Coordinates are clamped to ±MAX_COORD; a NaN coordinate keeps the old
+ * Sets one of knot `index`'s vectors: "p" its position, "v" its velocity, "a" its acceleration,
+ * "j" its jerk (the septic comparison's; v, a, j w.r.t. global t). Coordinates are clamped to ±MAX_COORD; a NaN coordinate keeps the old
  * value. An index outside the knots returns `state` itself. The chain (segment mode) is untouched;
  * figure 7's middle path follows the segment (syncFigure7).
  */
-export function setKnotValue(state: AppState, index: number, field: "p" | "v" | "a", value: Vec2): AppState {
+export function setKnotValue(state: AppState, index: number, field: "p" | "v" | "a" | "j", value: Vec2): AppState {
   const old = state.knots[index];
   if (!Number.isInteger(index) || old === undefined) return state;
-  const knot: Knot = { ...old, [field]: clampVec(value, old[field]) };
+  const knot: Knot = { ...old, [field]: clampVec(value, old[field] ?? [0, 0]) };
   const knots = state.knots.slice();
   knots[index] = knot;
   return syncFigure7({ ...state, knots });

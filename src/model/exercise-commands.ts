@@ -1,4 +1,15 @@
-import { QuinticSpline, interpolateSixPoints, shortestAcceleration, type Knot, type Vec2 } from "../core/index";
+import {
+  QuinticSpline,
+  exactSixPoints,
+  interpolateSixPoints,
+  mulRational,
+  rationalToNumber,
+  shortestAcceleration,
+  simplestRational,
+  subRational,
+  type Knot,
+  type Vec2,
+} from "../core/index";
 import { curveView } from "./fit-view";
 import { clampCoord, clampToRange, clampVec, toUnit } from "./knot-ops";
 import { MAX_COORD, MIN_INTERVAL } from "./limits";
@@ -41,16 +52,41 @@ export function clearSixPoints(state: AppState): AppState {
 export function loadSixPoints(state: AppState): AppState {
   const six = state.sixPoints;
   if (six === null) return state;
-  let ends: [Knot, Knot];
-  try {
-    ends = interpolateSixPoints(six.points, six.times);
-  } catch {
-    return state; // only reachable with data parseState would refuse
+  let knots: Knot[] | null = exactUnitKnots(six.points, six.times);
+  if (knots === null) {
+    let ends: [Knot, Knot];
+    try {
+      ends = interpolateSixPoints(six.points, six.times);
+    } catch {
+      return state; // only reachable with data parseState would refuse
+    }
+    const h = six.times[5] - six.times[0];
+    knots = [toUnit(ends[0], 0, h), toUnit(ends[1], 1, h)].map((k) => ({ ...k, p: clampVec(k.p) }));
   }
-  const h = six.times[5] - six.times[0];
-  const knots = [toUnit(ends[0], 0, h), toUnit(ends[1], 1, h)].map((k) => ({ ...k, p: clampVec(k.p) }));
   const s = setMode(state, "segment");
   return syncFigure7({ ...s, knots, t: clampToRange(knots, s.t), interval: [six.times[0], six.times[5]], view: curveView(knots, six.points) });
+}
+
+/**
+ * Exercise 1 exactly: the unit knots (p, v·h, a·h², h = times[5] − times[0]) of the quintic through
+ * the six points, each number of `points` and `times` read as the simplest fraction its double
+ * stands for (0.2 → 1/5; see simplestRational), solved in rationals (exactSixPoints) and rounded
+ * once, so a stored v0 = 143/6 is the double nearest 143/6 and reads back as 143/6 (the power form's
+ * fractions). Clamped to ±MAX_COORD; null when a value is beyond the double range.
+ */
+export function exactUnitKnots(points: readonly Vec2[], times: readonly number[]): [Knot, Knot] | null {
+  try {
+    const ts = times.map(simplestRational);
+    const h = subRational(ts[5], ts[0]), h2 = mulRational(h, h);
+    const axes = [0, 1].map((d) => exactSixPoints(points.map((p) => simplestRational(p[d])), ts));
+    const end = (e: 0 | 1): Knot => {
+      const at = (f: (x: (typeof axes)[0][0]) => number): Vec2 => clampVec([f(axes[0][e]), f(axes[1][e])]);
+      return { t: e, p: at((x) => rationalToNumber(x.p)), v: at((x) => rationalToNumber(mulRational(x.v, h))), a: at((x) => rationalToNumber(mulRational(x.a, h2))) };
+    };
+    return [end(0), end(1)];
+  } catch {
+    return null;
+  }
 }
 
 /**

@@ -4,7 +4,7 @@ import { MAX_COORD, MAX_KNOTS } from "./limits";
 import { err, ok, type Result } from "./result";
 import type { Mode } from "./state";
 
-/** One knot {t, p, v, a} at `path`; `defaultT` is used when t is missing (segment mode), else t is required. */
+/** One knot {t, p, v, a} (and optionally j, the jerk) at `path`; `defaultT` is used when t is missing (segment mode), else t is required. */
 function parseKnot(value: unknown, path: string, defaultT: number | null): Result<Knot> {
   const rec = asRecord(value);
   if (rec === null) return err(`${path}: expected a knot {t, p, v, a}, got ${describe(value)}`);
@@ -22,7 +22,14 @@ function parseKnot(value: unknown, path: string, defaultT: number | null): Resul
   if (!v.ok) return v;
   const a = readVec2(rec.a, `${path}.a`, MAX_COORD);
   if (!a.ok) return a;
-  return ok({ t, p: p.value, v: v.value, a: a.value });
+  const knot: Knot = { t, p: p.value, v: v.value, a: a.value };
+  // the jerk, for the septic comparison: optional (absent = [0, 0]), as strict as the rest
+  if (rec.j !== undefined) {
+    const j = readVec2(rec.j, `${path}.j`, MAX_COORD);
+    if (!j.ok) return j;
+    knot.j = j.value;
+  }
+  return ok(knot);
 }
 
 /**

@@ -15,14 +15,20 @@ function parseMode(value: unknown): Result<Mode> {
     : err(`mode: expected "segment" or "piecewise", got ${describe(value)}`);
 }
 
-/** basis: every field optional (filled from defaultBasis); quintic is exactly six booleans. */
+/** basis: every field optional (filled from defaultBasis); quintic is exactly six booleans, derivative 0, 1 or 2. */
 function parseBasis(value: unknown): Result<BasisState> {
   const def = defaultBasis();
   if (value === undefined) return ok(def);
   const rec = asRecord(value);
-  if (rec === null) return err(`basis: expected an object {visible, quintic, cubic, scaled}, got ${describe(value)}`);
-  const flags = { visible: def.visible, cubic: def.cubic, scaled: def.scaled };
-  for (const key of ["visible", "cubic", "scaled"] as const) {
+  if (rec === null) return err(`basis: expected an object {visible, quintic, cubic, scaled, derivative, septic}, got ${describe(value)}`);
+  const flags = { visible: def.visible, cubic: def.cubic, scaled: def.scaled, septic: def.septic };
+  let derivative = def.derivative;
+  if (rec.derivative !== undefined) {
+    const d = rec.derivative;
+    if (d !== 0 && d !== 1 && d !== 2) return err(`basis.derivative: expected 0 (H), 1 (H′) or 2 (H″), got ${describe(d)}`);
+    derivative = d;
+  }
+  for (const key of ["visible", "cubic", "scaled", "septic"] as const) {
     if (rec[key] === undefined) continue;
     const r = readBoolean(rec[key], `basis.${key}`);
     if (!r.ok) return r;
@@ -41,7 +47,7 @@ function parseBasis(value: unknown): Result<BasisState> {
       quintic.push(r.value);
     }
   }
-  return ok({ visible: flags.visible, quintic, cubic: flags.cubic, scaled: flags.scaled });
+  return ok({ visible: flags.visible, quintic, cubic: flags.cubic, scaled: flags.scaled, derivative, septic: flags.septic });
 }
 
 /**
@@ -120,6 +126,12 @@ function parseUnchecked(input: unknown): Result<AppState> {
     if (!r.ok) return r;
     comb = r.value;
   }
+  let arrows = false;
+  if (rec.arrows !== undefined) {
+    const r = readBoolean(rec.arrows, "arrows");
+    if (!r.ok) return r;
+    arrows = r.value;
+  }
   const figure7 = parseFigure7(rec.figure7);
   if (!figure7.ok) return figure7;
   const sixPoints = parseSixPoints(rec.sixPoints);
@@ -142,6 +154,7 @@ function parseUnchecked(input: unknown): Result<AppState> {
     motion,
     play: play.value,
     comb,
+    arrows,
     figure7: figure7.value,
     sixPoints: sixPoints.value,
     interval: interval.value,
@@ -157,7 +170,7 @@ function parseUnchecked(input: unknown): Result<AppState> {
  * `knots[1].v[0]: expected a finite number, got "abc"`.
  * Lenient where it is harmless: `basis` (or any of its fields), `view` (fitted to the curve),
  * `t` (middle of the range), `motion` (false) and `chain` (null) may be missing, and so may the
- * motion-and-exercises fields (defaults: play {duration 4, loop false}, comb false, figure7 null,
+ * motion-and-exercises fields (defaults: play {duration 4, loop false}, comb false, arrows false, figure7 null,
  * sixPoints null (its times default to 0, 0.2, …, 1), interval [0, 1], limits {speed null,
  * acceleration null}, obstacles []; play and limits may be partial); segment-mode
  * knots may omit t; `t` is clamped into the knots' range; `chain` is dropped in piecewise mode;
@@ -173,7 +186,11 @@ export function parseState(input: unknown): Result<AppState> {
 }
 
 function copyKnots(knots: readonly Knot[]): Knot[] {
-  return knots.map((k) => ({ t: k.t, p: [k.p[0], k.p[1]], v: [k.v[0], k.v[1]], a: [k.a[0], k.a[1]] }));
+  return knots.map((k) => {
+    const out: Knot = { t: k.t, p: [k.p[0], k.p[1]], v: [k.v[0], k.v[1]], a: [k.a[0], k.a[1]] };
+    if (k.j) out.j = [k.j[0], k.j[1]];
+    return out;
+  });
 }
 
 /** A plain-JSON deep copy of `state` (fresh arrays and objects, no shared references, no extra fields). */
@@ -183,12 +200,20 @@ export function serializeState(state: AppState): AppState {
     mode: state.mode,
     knots: copyKnots(state.knots),
     chain: state.chain === null ? null : copyKnots(state.chain),
-    basis: { visible: state.basis.visible, quintic: [...state.basis.quintic], cubic: state.basis.cubic, scaled: state.basis.scaled },
+    basis: {
+      visible: state.basis.visible,
+      quintic: [...state.basis.quintic],
+      cubic: state.basis.cubic,
+      scaled: state.basis.scaled,
+      derivative: state.basis.derivative,
+      septic: state.basis.septic,
+    },
     view: { xmin: state.view.xmin, xmax: state.view.xmax, ymin: state.view.ymin, ymax: state.view.ymax },
     t: state.t,
     motion: state.motion,
     play: { duration: state.play.duration, loop: state.play.loop },
     comb: state.comb,
+    arrows: state.arrows,
     figure7: state.figure7 === null ? null : { paths: state.figure7.paths.map((p) => copyKnots(p) as [Knot, Knot]) },
     sixPoints:
       state.sixPoints === null

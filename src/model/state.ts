@@ -16,7 +16,18 @@ export interface BasisState {
    * h²·H2, h²·H3, h·H4 (h = t1 − t0; H0, H5 as they are), instead of H_i(τ). Display only.
    */
   scaled: boolean;
+  /** Which derivative of the basis functions the plot shows: 0 H_i, 1 H_i′, 2 H_i″ (optional in a state read; default 0). */
+  derivative: BasisDerivative;
+  /**
+   * Overlay the septic Hermite comparison (degree 7, C³: the quintic's six conditions plus the jerk
+   * at both ends, knots' `j`, default 0): its basis H0⁷..H7⁷ in the plot, its curve on the canvas,
+   * its |c′|, |c″|, |c‴| in the motion plots (optional in a state read; default false).
+   */
+  septic: boolean;
 }
+
+/** The basis plot's derivative order: H, H′ or H″. */
+export type BasisDerivative = 0 | 1 | 2;
 
 /** The world rectangle to show; the canvas fits it with equal scale on both axes, centred. */
 export interface ViewState {
@@ -48,6 +59,8 @@ export interface AppState {
   play: PlayState;
   /** Draw the curvature comb on the curve. Display only. */
   comb: boolean;
+  /** Draw c′(t) and c″(t) as arrows at the cursor (also shown while playing or with the motion plots). Display only; optional in a state read (default false). */
+  arrows: boolean;
   /** Figure 7's moving parabola: three control-point paths, or null when not shown. */
   figure7: Figure7State | null;
   /** Exercise 1's six points and times, or null. The curve is set from them by `loadSixPoints`. */

@@ -4,6 +4,7 @@ import {
   parseBooleanAttr,
   parseControlsAttr,
   parseCubicAttr,
+  parseSepticAttr,
   parseHandlesAttr,
   parseKnotsAttr,
   parseLockedAttr,
@@ -93,6 +94,9 @@ describe("boolean attributes", () => {
     expect(parseReadonlyAttr("false")).toEqual({ ok: true, value: false });
     fails(parseReadonlyAttr("no"), 'readonly: expected no value, "true" or "false", got "no"');
     fails(parseCubicAttr("1"), 'cubic: expected no value, "true" or "false", got "1"');
+    expect(parseSepticAttr("")).toEqual({ ok: true, value: true });
+    expect(parseSepticAttr("septic")).toEqual({ ok: true, value: true });
+    fails(parseSepticAttr("yes"), 'septic: expected no value, "true" or "false", got "yes"');
     fails(parseBooleanAttr("x", "TRUE"), "x: expected");
   });
 });

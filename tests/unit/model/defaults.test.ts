@@ -9,7 +9,7 @@ describe("defaultState", () => {
     const s = defaultState();
     expectValidState(s);
     expect(s.mode).toBe("segment");
-    expect(s.basis).toEqual({ visible: true, quintic: [true, true, true, true, true, true], cubic: false, scaled: false });
+    expect(s.basis).toEqual({ visible: true, quintic: [true, true, true, true, true, true], cubic: false, scaled: false, derivative: 0, septic: false });
     expect(s.t).toBe(0.5);
     expect(s.motion).toBe(false);
     expect(s.chain).toBeNull();

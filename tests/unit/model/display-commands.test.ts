@@ -1,6 +1,7 @@
 import { describe, expect, test } from "vitest";
 import { defaultState } from "../../../src/model/defaults";
 import {
+  setArrows,
   setBasis,
   setCubic,
   setCursor,
@@ -16,7 +17,7 @@ describe("display commands", () => {
   test("setBasis changes only the given fields and copies quintic", () => {
     const q = [true, false, true, false, true, false];
     const b = setBasis(s, { quintic: q, visible: false });
-    expect(b.basis).toEqual({ visible: false, quintic: q, cubic: false, scaled: false });
+    expect(b.basis).toEqual({ visible: false, quintic: q, cubic: false, scaled: false, derivative: 0, septic: false });
     expect(b.basis.quintic).not.toBe(q);
     expect(b.knots).toBe(s.knots);
     expect(setBasis(s, { quintic: [true] }).basis.quintic).toEqual(s.basis.quintic);
@@ -33,6 +34,15 @@ describe("display commands", () => {
     expect(setCubic(s, true).basis.cubic).toBe(true);
     expect(setCubic(s, true).basis.quintic).toBe(s.basis.quintic);
     expect(setMotion(s, true).motion).toBe(true);
+  });
+
+  test("setBasis: the derivative shown (0, 1, 2; anything else ignored) and the septic overlay; setArrows", () => {
+    expect(setBasis(s, { derivative: 2 }).basis).toEqual({ ...s.basis, derivative: 2 });
+    expect(setBasis(setBasis(s, { derivative: 1 }), { derivative: 3 as never }).basis.derivative).toBe(1);
+    expect(setBasis(s, { septic: true }).basis).toEqual({ ...s.basis, septic: true });
+    expect(setBasis(s, { septic: true }).knots).toBe(s.knots);
+    expect(setArrows(s, true).arrows).toBe(true);
+    expect(setArrows(setArrows(s, true), false)).toEqual(s);
   });
 
   test("setView accepts proper rectangles only", () => {

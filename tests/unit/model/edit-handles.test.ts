@@ -69,4 +69,13 @@ describe("setKnotValue", () => {
     expect(setKnotValue(s, 1, "v", [NaN, 2]).knots[1].v).toEqual([1, 2]);
     expect(Object.is(setKnotValue(s, 0, "p", [-0, 0]).knots[0].p[0], -0)).toBe(false);
   });
+
+  test("the septic's jerk j: set on one knot (absent counts as [0, 0], so a NaN coordinate keeps 0), the rest untouched", () => {
+    const s = deepFreeze(defaultState());
+    const j = setKnotValue(s, 1, "j", [4, NaN]);
+    expect(j.knots[1].j).toEqual([4, 0]);
+    expect(j.knots[1].a).toBe(s.knots[1].a);
+    expect(j.knots[0]).toBe(s.knots[0]);
+    expect(setKnotValue(j, 1, "j", [1e20, 1]).knots[1].j).toEqual([1e9, 1]);
+  });
 });

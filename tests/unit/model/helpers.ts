@@ -119,6 +119,7 @@ export const extrasArb = fc
     duration: fc.double({ min: 0.5, max: 120, noNaN: true }),
     loop: fc.boolean(),
     comb: fc.boolean(),
+    arrows: fc.boolean(),
     t0: fc.double({ min: -100, max: 100, noNaN: true }).map(clean0),
     span: fc.double({ min: 0.01, max: 100, noNaN: true }),
     speed: limitArb,
@@ -130,6 +131,7 @@ export const extrasArb = fc
   .map((r) => ({
     play: { duration: r.duration, loop: r.loop },
     comb: r.comb,
+    arrows: r.arrows,
     figure7:
       r.figure7 === null
         ? null
@@ -155,6 +157,9 @@ export const stateArb: fc.Arbitrary<AppState> = fc
     visible: fc.boolean(),
     cubic: fc.boolean(),
     scaled: fc.boolean(),
+    derivative: fc.constantFrom(0 as const, 1 as const, 2 as const),
+    septic: fc.boolean(),
+    jerk: fc.option(vec2Arb, { nil: null }),
     motion: fc.boolean(),
     tau: fc.double({ min: 0, max: 1, noNaN: true }),
     extras: extrasArb,
@@ -171,12 +176,15 @@ export const stateArb: fc.Arbitrary<AppState> = fc
     const clean = (x: number): number => (x === 0 ? 0 : x);
     const fix = (ks: Knot[]): Knot[] =>
       ks.map((k) => ({ t: clean(k.t), p: [clean(k.p[0]), clean(k.p[1])], v: [clean(k.v[0]), clean(k.v[1])], a: [clean(k.a[0]), clean(k.a[1])] }));
+    const fixed = fix(knots);
+    // the septic's jerk, on the first knot (the other knots leave it out: absent = [0, 0])
+    if (r.jerk) fixed[0].j = [clean(r.jerk[0]), clean(r.jerk[1])];
     return {
       version: 1,
       mode: r.mode,
-      knots: fix(knots),
+      knots: fixed,
       chain: r.mode === "segment" && r.hasChain ? fix(r.chain) : null,
-      basis: { visible: r.visible, quintic: r.quintic, cubic: r.cubic, scaled: r.scaled },
+      basis: { visible: r.visible, quintic: r.quintic, cubic: r.cubic, scaled: r.scaled, derivative: r.derivative, septic: r.septic },
       view: { xmin: -500, xmax: 500, ymin: -400, ymax: 400 },
       t: clean(Math.min(t1, Math.max(t0, t0 + r.tau * (t1 - t0)))),
       motion: r.motion,

@@ -192,6 +192,19 @@ describe("exercise 1: setSixPoints, loadSixPoints", () => {
     expect(loadSixPoints(defaultState())).toEqual(defaultState());
   });
 
+  test("exercise 1 loads exactly: each stored v, a is the double nearest the hand-computed fraction (v0 = (143/6, −269/6), …)", () => {
+    const l = loadSixPoints(unwrap(setSixPoints(defaultState(), SIX)));
+    const [k0, k1] = l.knots;
+    // by hand (the notes' exercise 1; see tests/unit/core/exact.test.ts): h = 1, so unit data = data in t
+    const want = [k0.p, k0.v, k0.a, k1.p, k1.v, k1.a];
+    const fractions = [[1, 0], [143 / 6, -269 / 6], [-1000 / 3, 800], [4, 1], [143 / 6, -563 / 12], [1000 / 3, -9025 / 12]];
+    want.forEach((w, i) => expect(w, `datum ${i}`).toEqual(fractions[i]));
+    // with times in another unit (h = 5): v·h and a·h² exactly rounded too
+    const slow = loadSixPoints(unwrap(setSixPoints(defaultState(), SIX, [0, 1, 2, 3, 4, 5])));
+    expect(slow.knots[0].v).toEqual([143 / 6, -269 / 6]);
+    expect(slow.knots[1].a).toEqual([1000 / 3, -9025 / 12]);
+  });
+
   test("with other times: the same geometric curve on t = 0..1; scaledData gives interpolateSixPoints' data", () => {
     const times = [2, 2.5, 3.5, 4, 5, 6];
     const l = loadSixPoints(unwrap(setSixPoints(defaultState(), SIX, times)));

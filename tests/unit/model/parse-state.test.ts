@@ -42,8 +42,9 @@ describe("parseState accepts", () => {
 
   test("a valid piecewise state as given (the motion-and-exercises fields, missing, get their defaults)", () => {
     const r = parseState(base());
-    const extras = { play: { duration: 4, loop: false }, comb: false, figure7: null, sixPoints: null, interval: [0, 1], limits: { speed: null, acceleration: null }, obstacles: [] };
-    expect(r.ok && r.value).toEqual({ ...base(), ...extras });
+    const extras = { play: { duration: 4, loop: false }, comb: false, arrows: false, figure7: null, sixPoints: null, interval: [0, 1], limits: { speed: null, acceleration: null }, obstacles: [] };
+    // issue 28's fields, missing from this older state, get theirs too (H itself, no septic, no arrows)
+    expect(r.ok && r.value).toEqual({ ...base(), basis: { ...base().basis, derivative: 0, septic: false }, ...extras });
   });
 
   test("a hand-written partial segment state, filling defaults and fitting the view", () => {
@@ -69,7 +70,7 @@ describe("parseState accepts", () => {
 
   test("partial basis keeps the given fields", () => {
     const r = parseState({ ...base(), basis: { cubic: true } });
-    expect(r.ok && r.value.basis).toEqual({ visible: true, quintic: [true, true, true, true, true, true], cubic: true, scaled: false });
+    expect(r.ok && r.value.basis).toEqual({ visible: true, quintic: [true, true, true, true, true, true], cubic: true, scaled: false, derivative: 0, septic: false });
   });
 
   test("basis.scaled (exercise 3's weights in t) round-trips; a non-boolean is refused by name", () => {
@@ -79,6 +80,41 @@ describe("parseState accepts", () => {
     const bad = parseState({ ...base(), basis: { scaled: "yes" } });
     expect(bad.ok).toBe(false);
     expect(!bad.ok && bad.error).toMatch(/^basis\.scaled: expected true or false/);
+  });
+
+  test("issue 28's fields round-trip: basis.derivative (H, H′, H″), basis.septic, arrows, a knot's jerk j", () => {
+    const input = base();
+    input.basis = { ...input.basis, derivative: 2, septic: true };
+    input.arrows = true;
+    input.knots[1].j = [3, -0];
+    const r = parseState(input);
+    expect(r.ok).toBe(true);
+    if (!r.ok) return;
+    expect(r.value.basis.derivative).toBe(2);
+    expect(r.value.basis.septic).toBe(true);
+    expect(r.value.arrows).toBe(true);
+    expect(r.value.knots[1].j).toEqual([3, 0]);
+    expect(Object.is(r.value.knots[1].j![1], -0)).toBe(false);
+    expect("j" in r.value.knots[0]).toBe(false); // absent stays absent (= [0, 0])
+    expect(parseState(JSON.parse(JSON.stringify(serializeState(r.value))))).toEqual(r);
+  });
+
+  test("issue 28's fields are checked strictly, each refusal naming its field", () => {
+    const withBasis = (b: Record<string, unknown>) => ({ ...base(), basis: { ...base().basis, ...b } });
+    expect(errorOf(withBasis({ derivative: 3 }))).toBe("basis.derivative: expected 0 (H), 1 (H′) or 2 (H″), got 3");
+    expect(errorOf(withBasis({ derivative: "2" }))).toMatch(/^basis\.derivative: expected 0 \(H\)/);
+    expect(errorOf(withBasis({ derivative: 1.5 }))).toMatch(/^basis\.derivative/);
+    expect(errorOf(withBasis({ septic: "yes" }))).toMatch(/^basis\.septic: expected true or false/);
+    expect(errorOf({ ...base(), arrows: 1 })).toMatch(/^arrows: expected true or false, got 1/);
+    const jerk = (j: unknown) => {
+      const s = base();
+      s.knots[2].j = j;
+      return s;
+    };
+    expect(errorOf(jerk([1]))).toMatch(/^knots\[2\]\.j: expected \[x, y\]/);
+    expect(errorOf(jerk([1, Number.NaN]))).toMatch(/^knots\[2\]\.j\[1\]: expected a finite number/);
+    expect(errorOf(jerk([1e300, 0]))).toMatch(/^knots\[2\]\.j\[0\]: too large/);
+    expect(errorOf(jerk(null))).toMatch(/^knots\[2\]\.j/);
   });
 
   test("t is clamped into the knots' range", () => {
