@@ -44,6 +44,19 @@ export function hermiteBasisMatrix(k: number): RationalMatrix {
   return Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => inverse[j][i]));
 }
 
+/**
+ * The end-condition table of the degree-(2k+1) basis, exactly: entry [r][i] is condition r of
+ * `hermiteConditions(k)` (a derivative at τ = 0 or 1) applied to H_i — the notes' table of 1s and
+ * 0s (§9.1–9.2), the identity matrix in this order. Computed from `hermiteBasisMatrix(k)`'s
+ * coefficients, not assumed.
+ */
+export function hermiteEndValues(k: number): RationalMatrix {
+  const basis = hermiteBasisMatrix(k);
+  return hermiteConditions(k).map(({ end, order }) =>
+    basis.map((row) => row.reduce((s, c, j) => add(s, mul(c, monomialDerivative(j, order, end))), ZERO)),
+  );
+}
+
 /** The inverse of a square matrix of rationals (Gauss–Jordan, exact); RangeError if singular. */
 export function invert(m: RationalMatrix): Rational[][] {
   const n = m.length;

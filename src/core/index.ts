@@ -68,6 +68,7 @@ export {
   exactSixPoints,
   hermiteBasisMatrix,
   hermiteConditions,
+  hermiteEndValues,
   invert as invertRational,
   type ExactEnd,
   type RationalMatrix,

@@ -7,15 +7,20 @@ import { localTau } from "../model/knot-ops";
 import type { BasisTime } from "../view/basis-weights";
 import { h, setFlag } from "../dom/elements";
 import { checkbox } from "./layout";
+import { ConditionsTable } from "./conditions-table";
+import { DerivativeChoice } from "./derivative-choice";
+import { openByDefault } from "./explain-open";
 import type { PanelHost } from "./panel-host";
 import { scrubbable } from "./plot-drag";
 import { SizedCanvas } from "./sized-canvas";
 
 /**
- * The basis-function panel: a plot of H0..H5 on τ ∈ [0, 1] for the segment under the cursor,
- * one checkbox per function (names "H0" … "H5"), and a cursor that can be dragged along the plot.
- * With exercise 3's interval [t0, t1] the axis is t, and "Scaled by h (weights in t)" plots
- * h·H1, h²·H2, … (the canvas's accessible name lists what is drawn and the cursor's values).
+ * The basis-function panel: a plot of H0..H5 on τ ∈ [0, 1] for the segment under the cursor —
+ * or their derivatives H′, H″ (the three-way choice above it, radios "H", "H′", "H″"), with the
+ * cubic and septic comparisons when on — one checkbox per function (names "H0" … "H5"), and a
+ * cursor that can be dragged along the plot. With exercise 3's interval [t0, t1] the axis is t,
+ * and "Scaled by h (weights in t)" plots h·H1, h²·H2, … (the canvas's accessible name lists what
+ * is drawn and the cursor's values). Below, the collapsible table of end conditions.
  */
 export class BasisPanel {
   readonly root: HTMLElement;
@@ -28,6 +33,8 @@ export class BasisPanel {
   private readonly empty = h("p", { class: "readout", text: "None shown: tick H0–H5 below to plot them.", hidden: true });
   /** What the canvas shows now (a key of every input of the drawing); "" = must draw. */
   private drawn = "";
+  private readonly choice: DerivativeChoice;
+  private readonly conditions = new ConditionsTable();
 
   constructor(private readonly host: PanelHost, private readonly requestDraw: () => void) {
     const canvas = (this.canvas = h("canvas", { class: "plot", role: "img", "aria-label": "Basis functions on τ ∈ [0, 1]" }));
@@ -44,7 +51,8 @@ export class BasisPanel {
       toggleRow.append(label);
     }
     this.scaled.input.addEventListener("change", () => host.commit(setBasis(host.state(), { scaled: this.scaled.input.checked }), "change"));
-    this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, canvas, this.empty, toggleRow, this.scaled.label]);
+    this.choice = new DerivativeChoice((derivative) => host.commit(setBasis(host.state(), { derivative }), "change"));
+    this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, this.choice.root, canvas, this.empty, toggleRow, this.scaled.label, this.conditions.root]);
     this.wireCursorDrag(canvas);
   }
 
@@ -61,7 +69,9 @@ export class BasisPanel {
     const s = this.host.state();
     setFlag(this.root, "hidden", !s.basis.visible);
     s.basis.quintic.forEach((on, i) => (this.toggles[i].checked = on));
-    const none = !s.basis.cubic && !s.basis.quintic.includes(true);
+    this.choice.sync(s.basis.derivative);
+    openByDefault(this.conditions.root);
+    const none = !s.basis.cubic && !s.basis.septic && !s.basis.quintic.includes(true);
     setFlag(this.canvas, "hidden", none);
     setFlag(this.empty, "hidden", !none);
     setFlag(this.scaled.label, "hidden", segmentTime(s) === null);
@@ -82,12 +92,14 @@ export class BasisPanel {
     const palette = this.host.palette();
     const m = segmentTime(s);
     const time: BasisTime | null = m && { ...m, scaled: s.basis.scaled };
-    const key = `${sizeKey(this.plot.width, this.plot.height, this.plot.dpr)}|${palette.background}|${s.basis.quintic}|${s.basis.cubic}|${tau}|${label}|${s.interval}|${s.basis.scaled}`;
+    const b = s.basis;
+    const key = `${sizeKey(this.plot.width, this.plot.height, this.plot.dpr)}|${palette.background}|${b.quintic}|${b.cubic}|${b.septic}|${b.derivative}|${tau}|${label}|${s.interval}|${b.scaled}`;
     if (key === this.drawn) return;
     const ctx = this.plot.context();
     if (!ctx) return;
-    const lines = drawBasisPlot(ctx, { width: this.plot.width, height: this.plot.height, palette, quintic: s.basis.quintic, cubic: s.basis.cubic, t: tau, segmentLabel: label, time });
-    const what = time ? `${time.scaled ? "Weights in t" : "Basis functions of τ = (t − t0)/h"} on t ∈ [${s.interval[0]}, ${s.interval[1]}]` : "Basis functions on τ ∈ [0, 1]";
+    const lines = drawBasisPlot(ctx, { width: this.plot.width, height: this.plot.height, palette, quintic: b.quintic, cubic: b.cubic, septic: b.septic, derivative: b.derivative, t: tau, segmentLabel: label, time });
+    const kind = ["Basis functions", "First derivatives H′ of the basis functions", "Second derivatives H″ of the basis functions"][b.derivative];
+    const what = time ? `${time.scaled ? `Weights in t${b.derivative ? `, ${["", "first", "second"][b.derivative]} derivatives in τ` : ""}` : `${kind} of τ = (t − t0)/h`} on t ∈ [${s.interval[0]}, ${s.interval[1]}]` : `${kind} on τ ∈ [0, 1]`;
     this.canvas.setAttribute("aria-label", lines.length ? `${what}: ${lines.join(", ")}` : what);
     this.drawn = key;
   }

@@ -2,6 +2,7 @@ import { defaultState } from "../model/defaults";
 import type { AppState } from "../model/state";
 import stylesText from "./styles.css?inline";
 import exercisesCss from "./exercises/exercises.css?inline";
+import explainCss from "./explain.css?inline";
 
 /**
  * What every applet on a page shares, built once by the first that needs it: the constructed
@@ -11,11 +12,11 @@ import exercisesCss from "./exercises/exercises.css?inline";
 let sheet: CSSStyleSheet | null = null;
 let initial: AppState | null = null;
 
-/** The applet's styles (styles.css and the exercises'), one CSSStyleSheet per page. */
+/** The applet's styles (styles.css, the exercises' and the explaining views'), one CSSStyleSheet per page. */
 export function styleSheet(): CSSStyleSheet {
   if (!sheet) {
     sheet = new CSSStyleSheet();
-    sheet.replaceSync(`${stylesText}\n${exercisesCss}`);
+    sheet.replaceSync(`${stylesText}\n${exercisesCss}\n${explainCss}`);
   }
   return sheet;
 }

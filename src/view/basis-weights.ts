@@ -11,28 +11,34 @@ export interface BasisTime {
   scaled: boolean;
 }
 
-/** Power of h in each weight: quintic H0..H5 (p0, v0, a0, a1, v1, p1), cubic H0³..H3³ (p0, v0, v1, p1). */
-const POWER = { q: [0, 1, 2, 2, 1, 0], c: [0, 1, 1, 0] } as const;
+/**
+ * Power of h in each weight: quintic H0..H5 (p0, v0, a0, a1, v1, p1), cubic H0³..H3³ (p0, v0, v1,
+ * p1), septic H0⁷..H7⁷ (p0, v0, a0, j0, j1, a1, v1, p1).
+ */
+const POWER = { q: [0, 1, 2, 2, 1, 0], c: [0, 1, 1, 0], s: [0, 1, 2, 3, 3, 2, 1, 0] } as const;
 
 /** The factor h^k of function i (1 unless `time.scaled`). */
-export function weightFactor(kind: "q" | "c", i: number, time: BasisTime | null | undefined): number {
+export function weightFactor(kind: "q" | "c" | "s", i: number, time: BasisTime | null | undefined): number {
   return time?.scaled ? time.h ** POWER[kind][i] : 1;
 }
 
-/** The plotted function's name: "H1", "H2³", or scaled "h·H1", "h²·H2", "h·H1³". */
-export function weightName(kind: "q" | "c", i: number, scaled: boolean): string {
+/** Marks of the derivative shown: H, H′, H″. */
+const PRIMES = ["", "′", "″"];
+
+/** The plotted function's name: "H1", "H2³", "H3⁷", scaled "h·H1", "h²·H2", "h·H1³", and with `order` 1 or 2 a prime: "H2″". */
+export function weightName(kind: "q" | "c" | "s", i: number, scaled: boolean, order = 0): string {
   const k = scaled ? POWER[kind][i] : 0;
-  return `${k === 2 ? "h²·" : k === 1 ? "h·" : ""}H${i}${kind === "c" ? "³" : ""}`;
+  return `${k === 3 ? "h³·" : k === 2 ? "h²·" : k === 1 ? "h·" : ""}H${i}${kind === "c" ? "³" : kind === "s" ? "⁷" : ""}${PRIMES[order] ?? ""}`;
 }
 
-/** The plot's function f (0–5 quintic H0..H5, 6–9 cubic H0³..H3³): its factor h^k (see weightFactor). */
+/** The plot's function f (0–5 quintic H0..H5, 6–9 cubic H0³..H3³, 10–17 septic H0⁷..H7⁷): its factor h^k (see weightFactor). */
 export function plotFactor(f: number, time: BasisTime | null | undefined): number {
-  return f < 6 ? weightFactor("q", f, time) : weightFactor("c", f - 6, time);
+  return f < 6 ? weightFactor("q", f, time) : f < 10 ? weightFactor("c", f - 6, time) : weightFactor("s", f - 10, time);
 }
 
-/** The plot's function f (0–5 quintic, 6–9 cubic): its name (see weightName). */
-export function plotName(f: number, scaled: boolean): string {
-  return f < 6 ? weightName("q", f, scaled) : weightName("c", f - 6, scaled);
+/** The plot's function f (see plotFactor): its name, with the derivative's prime (see weightName). */
+export function plotName(f: number, scaled: boolean, order = 0): string {
+  return f < 6 ? weightName("q", f, scaled, order) : f < 10 ? weightName("c", f - 6, scaled, order) : weightName("s", f - 10, scaled, order);
 }
 
 /** The time t = t0 + h·τ of a curve parameter τ on the plot's axis. */

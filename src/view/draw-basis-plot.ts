@@ -1,8 +1,8 @@
-import { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, hornerDerivative, quinticBasis } from "../core/index";
 import { plotFactor, plotName, timeAt, timeCaption, timeLabel, type BasisTime } from "./basis-weights";
+import { FUNCTION_COUNT, SEPTIC_FIRST, functionColor, functionExtrema, functionValue, labelSpots } from "./basis-set";
 import type { Ctx2D } from "./ctx";
 import { drawLabel, uiFont } from "./label";
-import { basisRole, cubicBasisRole, roleColor, type Palette } from "./palette";
+import type { Palette } from "./palette";
 import { clearPanel, drawPlotGrid, linearMap, type LinearMap, type PlotRect } from "./plot-frame";
 import { strokePolyline } from "./polyline";
 import { clampPx } from "./safe";
@@ -18,6 +18,10 @@ export interface BasisPlotOptions {
   quintic: readonly boolean[];
   /** Also show the cubic basis H0³..H3³ (dotted, thinner). */
   cubic: boolean;
+  /** Also show the septic basis H0⁷..H7⁷ (dash-dotted, thinner). */
+  septic?: boolean;
+  /** Plot the functions (0, default), their first (1) or second (2) derivatives in τ. */
+  derivative?: number;
   /** The cursor's local τ in [0, 1] (clamped; non-finite hides the cursor). */
   t: number;
   /** E.g. "segment 2 of 3", printed at the top left. */
@@ -49,35 +53,25 @@ export interface BasisPlotLayout {
   tauToX(tau: number): number;
 }
 
-/** Evaluates quintic H_i (i < 6) or cubic H_j³ at τ ∈ [0, 1], by Horner on its row of the power-form table. */
-function basisAt(kind: "q" | "c", i: number, tau: number): number {
-  const row = (kind === "q" ? QUINTIC_BASIS : CUBIC_BASIS)[i];
-  return hornerDerivative(row, 0, row.length - 1, tau, 0);
+/** Which plot functions (see basis-set.ts) are shown: the quintic toggles, the cubic's four, the septic's eight. */
+function shownFunctions(quintic: readonly boolean[], cubic: boolean, septic: boolean): number[] {
+  return Array.from({ length: FUNCTION_COUNT }, (_, f) => f).filter((f) => (f < 6 ? quintic[f] : f < SEPTIC_FIRST ? cubic : septic));
 }
 
-/** Each function's [min, max] on τ ∈ [0, 1] (201 samples): quintic H0..H5, then cubic H0³..H3³. */
-const EXTREMA: readonly [number, number][] = Array.from({ length: 10 }, (_, f) => {
-  let lo = Infinity, hi = -Infinity;
-  for (let k = 0; k <= 200; k++) {
-    const v = f < 6 ? basisAt("q", f, k / 200) : basisAt("c", f - 6, k / 200);
-    (lo = Math.min(lo, v)), (hi = Math.max(hi, v));
-  }
-  return [lo, hi];
-});
-
 /**
- * The vertical range that shows the chosen functions: from min(0, their minimum) to their
- * maximum on τ ∈ [0, 1] (H4's minimum ≈ −0.2; H2 and H3 alone peak near 0.017, so they get an
- * axis of their own), each times its factor when `time.scaled` (h·H1, h²·H2, …), plus 6 %
- * padding; [0, 1] when none is shown.
+ * The vertical range that shows the chosen functions (or their `derivative`-th derivatives):
+ * from min(0, their minimum) to their maximum on τ ∈ [0, 1] (H4's minimum ≈ −0.2; H2 and H3
+ * alone peak near 0.017, so they get an axis of their own; H0″ reaches ±5.8), each times its
+ * factor when `time.scaled` (h·H1, h²·H2, …), plus 6 % padding; [0, 1] when none is shown.
  */
-export function basisValueRange(quintic: readonly boolean[], cubic: boolean, time?: BasisTime | null): ValueRange {
+export function basisValueRange(quintic: readonly boolean[], cubic: boolean, time?: BasisTime | null, derivative = 0, septic = false): ValueRange {
+  const fns = shownFunctions(quintic, cubic, septic);
+  const extrema = functionExtrema(derivative);
   let lo = 0;
-  let hi = quintic.slice(0, 6).some(Boolean) || cubic ? 0 : 1;
-  for (let f = 0; f < 10; f++) {
-    if (!(f < 6 ? quintic[f] : cubic)) continue;
+  let hi = fns.length ? 0 : 1;
+  for (const f of fns) {
     const w = plotFactor(f, time);
-    (lo = Math.min(lo, w * EXTREMA[f][0])), (hi = Math.max(hi, w * EXTREMA[f][1]));
+    (lo = Math.min(lo, w * extrema[f][0])), (hi = Math.max(hi, w * extrema[f][1]));
   }
   const pad = (hi - lo) * 0.06;
   return { min: lo - pad, max: hi + pad };
@@ -111,23 +105,6 @@ export function basisPlotLayout(width: number, height: number, range: ValueRange
   };
 }
 
-/**
- * Where to put the label of each function (quintic H0..H5, then cubic H0³..H3³) and on which
- * side: a quintic one at its largest |value| on its side, τ ∈ [0.1, 0.38] for H0–H2 and [0.62, 0.9]
- * for their mirror partners H3–H5 (so H2's and H3's stay apart), above a peak, below a trough; a
- * cubic one beside its quintic partner, on the side away from it and clear of the quintic labels.
- */
-const LABEL_SPOTS: readonly { tau: number; v: number; up: boolean }[] = [
-  ...[0, 1, 2, 3, 4, 5].map((i) => {
-    const [from, to] = i < 3 ? [10, 38] : [62, 90];
-    let best = from / 100;
-    for (let k = from; k <= to; k++) if (Math.abs(basisAt("q", i, k / 100)) > Math.abs(basisAt("q", i, best)) + 1e-12) best = k / 100;
-    const v = basisAt("q", i, best);
-    return { tau: best, v, up: v >= 0 };
-  }),
-  ...([[0.28, false], [0.2, false], [0.8, true], [0.72, false]] as const).map(([tau, up], j) => ({ tau, v: basisAt("c", j, tau), up })),
-];
-
 /** A cursor value for the list: 3 or 4 decimals on an axis of ordinary steps, else 4 significant digits. */
 function valueText(v: number, step: number): string {
   if (step < 1e-3 || Math.abs(v) >= 1e5) return String(Number(v.toPrecision(4)));
@@ -143,18 +120,24 @@ export function quinticDash(i: number): number[] {
 /** Dash of the cubic basis functions (dotted and thinner than any quintic line). */
 export const CUBIC_BASIS_DASH: readonly number[] = [2, 3];
 
+/** Dash of the septic basis functions (dash-dotted, as thin as the cubic's). */
+export const SEPTIC_BASIS_DASH: readonly number[] = [9, 3, 2, 3];
+
 /**
  * Draws the basis-function panel: frame and gridlines (τ = 0, ½, 1, numbered in t with `time`;
  * values at nice steps), the shown quintic H_i in their role colours (H0–H2 solid, H3–H5 dashed),
- * the cubic H_i³ dotted when `cubic`, each labelled ("h·H1" when scaled), and the cursor as a
- * vertical line with a dot on each shown function and a list of values ("τ = 0.250" or
- * "t = 2.500", "H0 = 0.500", …) in a column beside the plot — over a plot too narrow for the
- * column, only its first line, in the header. Returns every line of that list (empty without a cursor).
+ * the cubic H_i³ dotted when `cubic`, the septic H_i⁷ dash-dotted when `septic` — or, with
+ * `derivative` 1 or 2, their derivatives H_i′, H_i″ in τ on a range of their own — each labelled
+ * ("h·H1" when scaled, "H2″"), and the cursor as a vertical line with a dot on each shown function
+ * and a list of values ("τ = 0.250" or "t = 2.500", "H0 = 0.500", …) in a column beside the plot
+ * — over a plot too narrow for the column, only its first line, in the header. Returns every line
+ * of that list (empty without a cursor).
  */
 export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): string[] {
   const { palette } = o;
   const time = o.time ?? null;
-  const range = basisValueRange(o.quintic, o.cubic, time);
+  const order = o.derivative === 1 || o.derivative === 2 ? o.derivative : 0;
+  const range = basisValueRange(o.quintic, o.cubic, time, order, !!o.septic);
   const L = basisPlotLayout(o.width, o.height, range);
   const { rect, tau, value } = L;
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
@@ -167,24 +150,23 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): string[] {
   drawLabel(ctx, header, rect.left, 4, { color: palette.textMuted, halo: palette.background, font: uiFont(11), baseline: "top" });
 
   const n = Math.max(32, Math.min(400, Math.ceil((rect.right - rect.left) / 2)));
-  // One basis evaluation per τ, shared by all curves: pts[f] holds x, y px of function f.
-  const fns = [...[0, 1, 2, 3, 4, 5].filter((i) => o.quintic[i]), ...(o.cubic ? [6, 7, 8, 9] : [])];
+  // pts[f] holds x, y px of function f, by Horner on its row at each τ.
+  const fns = shownFunctions(o.quintic, o.cubic, !!o.septic);
   const pts: Float64Array[] = [];
-  for (const f of fns) pts[f] = new Float64Array(2 * (n + 1));
   const w = (f: number): number => plotFactor(f, time);
-  for (let k = 0; k <= n; k++) {
-    const q = quinticBasis(k / n);
-    const c = o.cubic ? cubicBasis(k / n) : q;
-    for (const f of fns) (pts[f][2 * k] = tau.toPx(k / n)), (pts[f][2 * k + 1] = value.toPx(w(f) * (f < 6 ? q[f] : c[f - 6])));
+  for (const f of fns) {
+    const line = (pts[f] = new Float64Array(2 * (n + 1)));
+    for (let k = 0; k <= n; k++) (line[2 * k] = tau.toPx(k / n)), (line[2 * k + 1] = value.toPx(w(f) * functionValue(f, order, k / n)));
   }
-  const name = (f: number): string => plotName(f, !!time?.scaled);
-  const color = (f: number): string => roleColor(palette, f < 6 ? basisRole(f) : cubicBasisRole(f - 6));
-  // Cubic first (under the quintic lines), then every label over all the lines.
-  for (const f of fns) if (f >= 6) strokePolyline(ctx, pts[f], { color: color(f), width: 1.5, dash: [...CUBIC_BASIS_DASH], alpha: 0.9 });
+  const name = (f: number): string => plotName(f, !!time?.scaled, order);
+  const color = (f: number): string => functionColor(palette, f);
+  // The comparisons first (under the quintic lines), then every label over all the lines.
+  for (const f of fns) if (f >= 6) strokePolyline(ctx, pts[f], { color: color(f), width: 1.5, dash: [...(f < SEPTIC_FIRST ? CUBIC_BASIS_DASH : SEPTIC_BASIS_DASH)], alpha: 0.9 });
   for (const f of fns) if (f < 6) strokePolyline(ctx, pts[f], { color: color(f), width: 2.25, dash: quinticDash(f) });
-  // The cubic labels only where the plot has room for ten (not on a phone's short plot).
+  // The comparisons' labels only where the plot has room for ten (not on a phone's short plot).
+  const spots = labelSpots(order);
   for (const f of fns.filter((f) => f < 6 || rect.bottom - rect.top >= 100)) {
-    const spot = LABEL_SPOTS[f];
+    const spot = spots[f];
     drawLabel(ctx, name(f), tau.toPx(spot.tau), value.toPx(w(f) * spot.v) + (spot.up ? -6 : 6), {
       color: color(f),
       halo: palette.background,
@@ -196,8 +178,7 @@ export function drawBasisPlot(ctx: Ctx2D, o: BasisPlotOptions): string[] {
   const cursor = Number.isFinite(o.t) ? Math.min(1, Math.max(0, o.t)) : null;
   if (cursor === null) return [];
 
-  const q = quinticBasis(cursor), c = cubicBasis(cursor);
-  const shown = fns.map((f) => ({ name: name(f), color: color(f), v: w(f) * (f < 6 ? q[f] : c[f - 6]) }));
+  const shown = fns.map((f) => ({ name: name(f), color: color(f), v: w(f) * functionValue(f, order, cursor) }));
   const cx = clampPx(tau.toPx(cursor));
   ctx.save();
   ctx.setLineDash([]);

@@ -8,6 +8,7 @@ import {
   exactSixPoints,
   hermiteBasisMatrix,
   hermiteConditions,
+  hermiteEndValues,
   invert,
 } from "../../../src/core/exact-hermite";
 import {
@@ -148,6 +149,35 @@ describe("the Hermite basis from its end conditions, exactly", () => {
       expect(at(1, tau)).toEqual(T.reduce(T.neg(at(4, mirror))));
       expect(at(2, tau)).toEqual(at(3, mirror));
     }
+  });
+
+  test("the end-condition table (the applet's 6×6): every entry from the notes' basis by hand, the identity in the data's order", () => {
+    // H0..H5 as printed in §9.2, test-side rationals; rows of the table: H(0), H′(0), H″(0), H″(1), H′(1), H(1)
+    const Q = (n: number, d = 1): T.Q => T.q(BigInt(n), BigInt(d));
+    const notes = [
+      [Q(1), Q(0), Q(0), Q(-10), Q(15), Q(-6)],
+      [Q(0), Q(1), Q(0), Q(-6), Q(8), Q(-3)],
+      [Q(0), Q(0), Q(1, 2), Q(-3, 2), Q(3, 2), Q(-1, 2)],
+      [Q(0), Q(0), Q(0), Q(1, 2), Q(-1), Q(1, 2)],
+      [Q(0), Q(0), Q(0), Q(-4), Q(7), Q(-3)],
+      [Q(0), Q(0), Q(0), Q(10), Q(-15), Q(6)],
+    ];
+    const rows: [number, number][] = [[0, 0], [1, 0], [2, 0], [2, 1], [1, 1], [0, 1]]; // (order, end)
+    const table = hermiteEndValues(2);
+    expect(table).toHaveLength(6);
+    rows.forEach(([order, end], r) => {
+      expect(hermiteConditions(2)[r]).toEqual({ order, end });
+      for (let i = 0; i < 6; i++) {
+        const byHand = T.reduce(T.polyAt(T.polyDiff(notes[i], order), Q(end)));
+        const entry = table[r][i];
+        expect([entry.n, entry.d], `H${i}^(${order})(${end})`).toEqual([byHand.n, byHand.d]);
+        expect(formatRational(entry)).toBe(r === i ? "1" : "0");
+      }
+    });
+    // the one the issue names: H2″(0) = 1 (row H″(0), column H2)
+    expect(formatRational(table[2][2])).toBe("1");
+    // the cubic's 4×4 and the septic's 8×8 are identities too
+    for (const k of [1, 3]) hermiteEndValues(k).forEach((row, r) => row.forEach((x, i) => expect(formatRational(x)).toBe(r === i ? "1" : "0")));
   });
 
   test("invert refuses a singular matrix", () => {

@@ -230,10 +230,11 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => { const p = core.parseRational(text); return p === null ? 0 : core.rationalToNumber(p); }, "parseRational");
   }, 100);
 
-  prop(["hermiteConditions", "hermiteBasisMatrix", "exactPowerForm", "invertRational", "exactSixPoints"], [fc.integer({ min: 0, max: 5 }), fc.array(fc.integer({ min: -1000, max: 1000 }), { minLength: 6, maxLength: 6 }), fc.uniqueArray(fc.integer({ min: -50, max: 50 }), { minLength: 6, maxLength: 6 })], (k, data, times) => {
+  prop(["hermiteConditions", "hermiteEndValues", "hermiteBasisMatrix", "exactPowerForm", "invertRational", "exactSixPoints"], [fc.integer({ min: 0, max: 5 }), fc.array(fc.integer({ min: -1000, max: 1000 }), { minLength: 6, maxLength: 6 }), fc.uniqueArray(fc.integer({ min: -50, max: 50 }), { minLength: 6, maxLength: 6 })], (k, data, times) => {
     const toNum = (m: readonly (readonly core.Rational[])[]): number[][] => m.map((row) => row.map(core.rationalToNumber));
     finiteOrRange(() => core.hermiteConditions(k), "hermiteConditions");
     finiteOrRange(() => toNum(core.hermiteBasisMatrix(k)), "hermiteBasisMatrix");
+    finiteOrRange(() => toNum(core.hermiteEndValues(k)), "hermiteEndValues");
     finiteOrRange(() => core.exactPowerForm(data.slice(0, 2 * k + 2).map(core.rationalInteger), k).map(core.rationalToNumber), "exactPowerForm");
     finiteOrRange(() => toNum(core.invertRational([[core.rationalInteger(data[0]), core.rationalInteger(data[1])], [core.rationalInteger(data[2]), core.rationalInteger(data[3])]])), "invertRational");
     finiteOrRange(() => core.exactSixPoints(data.map(core.rationalInteger), times.map((t) => core.rational(BigInt(t), 7n))).map((e) => [e.p, e.v, e.a].map(core.rationalToNumber)), "exactSixPoints");

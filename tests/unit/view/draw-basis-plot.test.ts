@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
 import { runs } from "../runs";
-import { quinticBasis } from "../../../src/core/index";
+import { hermiteBasis, quinticBasis } from "../../../src/core/index";
 import { basisPlotLayout, basisValueRange, drawBasisPlot } from "../../../src/view/draw-basis-plot";
 import { darkPalette, lightPalette, type Palette } from "../../../src/view/palette";
 import { numbersIn, recordingCtx } from "./fake-ctx";
@@ -165,5 +165,48 @@ describe("the basis plot's header (segment name, and τ over a narrow plot)", ()
         for (const x of texts.filter((x) => /^H\d$/.test(x.s))) expect(x.y - 12).toBeGreaterThanOrEqual(16);
       }
     }
+  });
+});
+
+describe("the derivatives H′, H″ and the septic basis (issue 28)", () => {
+  const all = [true, true, true, true, true, true];
+  const texts = (ops: ReturnType<typeof draw>): string[] => ops.filter((o) => o.name === "fillText").map((o) => String(o.args[0]));
+
+  it("with derivative 2 plots H_i″ on their own range: H2″(0) = 1 is listed, each dot sits at quinticBasis(τ, 2)", () => {
+    for (const tau of [0, 0.25, 0.7]) {
+      const { ctx, ops } = recordingCtx();
+      const lines = drawBasisPlot(ctx, { width: 480, height: 220, palette: lightPalette, quintic: all, cubic: false, t: tau, derivative: 2 });
+      const want = quinticBasis(tau, 2);
+      const L = basisPlotLayout(480, 220, basisValueRange(all, false, null, 2));
+      const dots = ops.filter((o) => o.name === "arc" && o.args[2] === 3.5);
+      expect(dots.map((d) => d.args[1] as number)).toEqual(want.map((v) => expect.closeTo(L.value.toPx(v), 9)));
+      for (let i = 0; i < 6; i++) expect(lines).toContain(`H${i}″ = ${want[i].toFixed(3)}`);
+      expect(texts(ops)).toContain("H2″");
+    }
+    const r = basisValueRange(all, false, null, 2);
+    expect(r.max).toBeGreaterThan(5.77); // H0″ = −60τ + 180τ² − 120τ³ peaks at ±10/√3 ≈ 5.77
+    expect(r.min).toBeLessThan(-5.77);
+    const { ctx } = recordingCtx();
+    expect(drawBasisPlot(ctx, { width: 480, height: 220, palette: lightPalette, quintic: all, cubic: false, t: 0, derivative: 2 })).toContain("H2″ = 1.000");
+  });
+
+  it("with derivative 1, H1′(0) = 1 and H4′(1) = 1, every other value 0", () => {
+    const { ctx } = recordingCtx();
+    const at0 = drawBasisPlot(ctx, { width: 480, height: 220, palette: lightPalette, quintic: all, cubic: false, t: 0, derivative: 1 });
+    expect(at0.slice(1)).toEqual(["H0′ = 0.000", "H1′ = 1.000", "H2′ = 0.000", "H3′ = 0.000", "H4′ = 0.000", "H5′ = 0.000"]);
+    const at1 = drawBasisPlot(ctx, { width: 480, height: 220, palette: lightPalette, quintic: all, cubic: false, t: 1, derivative: 1 });
+    expect(at1.slice(1)).toEqual(["H0′ = 0.000", "H1′ = 0.000", "H2′ = 0.000", "H3′ = 0.000", "H4′ = 1.000", "H5′ = 0.000"]);
+  });
+
+  it("adds the eight septic functions dash-dotted in their roles' colours (the jerk's muted), valued by hermiteBasis(3, τ)", () => {
+    const p = lightPalette;
+    const { ctx, ops } = recordingCtx();
+    const lines = drawBasisPlot(ctx, { width: 480, height: 220, palette: p, quintic: [false, false, false, false, false, false], cubic: false, septic: true, t: 0.3 });
+    expect(curveStrokes(ops).sort()).toEqual(
+      [p.position, p.velocity, p.acceleration, p.textMuted, p.textMuted, p.acceleration, p.velocity, p.position].map((c) => `${c}|9,3,2,3`).sort(),
+    );
+    const want = hermiteBasis(3, 0.3);
+    expect(lines.slice(1).map((l) => l.split(" = ")[0])).toEqual(want.map((_, i) => `H${i}⁷`));
+    lines.slice(1).forEach((l, i) => expect(Math.abs(Number(l.split(" = ")[1]) - want[i])).toBeLessThan(5e-4));
   });
 });
