@@ -100,8 +100,8 @@ export class AttributeConfig {
         break;
       case "basis": {
         const quintic = this.read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
-        // "none": no plot, unless the cubic basis is shown there
-        this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) || s.basis.cubic }));
+        // "none": no plot, unless the cubic or septic basis is shown there
+        this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) || s.basis.cubic || s.basis.septic }));
         break;
       }
       case "cubic": {

@@ -9,7 +9,7 @@ import { NumberGrid } from "./number-grid";
 import type { NumberField, NumberRow } from "./number-grid";
 import type { PanelHost } from "./panel-host";
 
-const FIELD_NAMES = { p: "position", v: "velocity", a: "acceleration" } as const;
+const FIELD_NAMES = { p: "position", v: "velocity", a: "acceleration", j: "jerk (the septic's)" } as const;
 
 /** `v` with coordinate `axis` (0 x, 1 y) replaced by `value`. */
 function withAxis(v: Vec2, axis: 0 | 1, value: number): Vec2 {
@@ -27,7 +27,8 @@ function windowStart(s: AppState, segment: number): number {
 
 /**
  * The numbers behind the picture, editable: in segment mode p0, v0, a0, p1, v1, a1 and q0..q5;
- * in piecewise mode each knot's t, p, v, a. Typing a valid number applies it at once.
+ * in piecewise mode each knot's t, p, v, a; with the septic comparison on, the jerk j at each end
+ * or knot too (rows j0, j1 / jk; absent = 0). Typing a valid number applies it at once.
  */
 export class DataPanel {
   readonly root: HTMLElement;
@@ -45,7 +46,7 @@ export class DataPanel {
     const first = s.mode === "segment" ? 0 : windowStart(s, this.host.spline().segmentIndex(s.t));
     const rows = s.mode === "segment" ? this.segmentRows(s) : this.chainRows(s, first);
     const m = segmentTime(s);
-    const structure = `${s.mode}:${s.knots.length}:${first}:${s.figure7 ? 7 : 0}:${m ? `${m.t0}:${m.h}` : ""}`;
+    const structure = `${s.mode}:${s.knots.length}:${first}:${s.figure7 ? 7 : 0}:${m ? `${m.t0}:${m.h}` : ""}:${s.basis.septic ? "j" : ""}`;
     this.grid.update(rows, `${structure}:${this.host.readonly()}`);
     const shown = Math.min(s.knots.length, first + MAX_KNOT_ROWS) - first;
     setFlag(this.note, "hidden", m === null && (s.mode === "segment" || shown === s.knots.length));
@@ -73,6 +74,7 @@ export class DataPanel {
     for (const [label, knot, field] of names) {
       vectorRows.push({ label, title: `${FIELD_NAMES[field]} at p${knot}`, fields: this.vectorFields(label, knot, field) });
     }
+    if (s.basis.septic) for (const knot of [0, 1]) vectorRows.push({ label: `j${knot}`, title: `${FIELD_NAMES.j} at p${knot}`, fields: this.vectorFields(`j${knot}`, knot, "j") });
     const handleRows: NumberRow[] = handleIds(s).map((id, i) => ({
       label: handleLabel(s, id),
       fields: this.handleFields(handleLabel(s, id), id),
@@ -86,17 +88,19 @@ export class DataPanel {
     const last = Math.min(s.knots.length, first + MAX_KNOT_ROWS);
     for (let k = first; k < last; k++) {
       rows.push({ label: `knot ${k}`, fields: [this.timeField(k)], separator: k > 0 });
-      for (const field of ["p", "v", "a"] as const) {
+      for (const field of s.basis.septic ? (["p", "v", "a", "j"] as const) : (["p", "v", "a"] as const)) {
         rows.push({ label: `${field}${k}`, title: `knot ${k} ${FIELD_NAMES[field]}`, fields: this.vectorFields(`knot ${k} ${field}`, k, field) });
       }
     }
     return rows;
   }
 
-  private vectorFields(name: string, knot: number, field: "p" | "v" | "a"): NumberField[] {
-    // Segment mode with exercise 3's interval: values with respect to t (v/h, a/h²).
-    return this.axisFields(name, { knot, kind: field }, (s, axis) => s.knots[knot][field][axis] * tFactor(s, field), (s, axis, typed) =>
-      setKnotValue(s, knot, field, withAxis(s.knots[knot][field], axis, typed / tFactor(s, field))),
+  private vectorFields(name: string, knot: number, field: "p" | "v" | "a" | "j"): NumberField[] {
+    // Segment mode with exercise 3's interval: values with respect to t (v/h, a/h², j/h³).
+    // The jerk has no handle (nothing to lock): it is checked against read-only alone.
+    const vec = (s: AppState): Vec2 => s.knots[knot][field] ?? [0, 0];
+    return this.axisFields(name, field === "j" ? null : { knot, kind: field }, (s, axis) => vec(s)[axis] * tFactor(s, field), (s, axis, typed) =>
+      setKnotValue(s, knot, field, withAxis(vec(s), axis, typed / tFactor(s, field))),
     );
   }
 
@@ -110,7 +114,7 @@ export class DataPanel {
    */
   private axisFields(
     name: string,
-    id: HandleId,
+    id: HandleId | null,
     read: (s: AppState, axis: 0 | 1) => number,
     write: (s: AppState, axis: 0 | 1, typed: number) => AppState,
   ): NumberField[] {
@@ -132,9 +136,9 @@ export class DataPanel {
   }
 
   /** Why a handle's numbers can't be edited (read-only applet, locked handle), or null. */
-  private blocked(id: HandleId): string | null {
+  private blocked(id: HandleId | null): string | null {
     if (this.host.readonly()) return "The applet is read-only.";
-    if (this.host.isLocked(id)) return `${handleLabel(this.host.state(), id)} is locked.`;
+    if (id && this.host.isLocked(id)) return `${handleLabel(this.host.state(), id)} is locked.`;
     return null;
   }
 

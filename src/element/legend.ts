@@ -9,6 +9,7 @@ const SHAPES = {
   a: ["polygon", { points: "7,1.5 12.5,12 1.5,12", fill: "currentColor" }],
   curve: ["line", { x1: "1", y1: "7", x2: "13", y2: "7", "stroke-width": "2.5", stroke: "currentColor" }],
   cubic: ["line", { x1: "1", y1: "7", x2: "13", y2: "7", "stroke-width": "2.5", "stroke-dasharray": "3 2", stroke: "currentColor" }],
+  septic: ["line", { x1: "0", y1: "7", x2: "14", y2: "7", "stroke-width": "2.5", "stroke-dasharray": "6 2 1.5 2", stroke: "currentColor" }],
 } as const;
 
 /** Each key's SVG, built once per page: the legends clone it (cloning is several times cheaper than building). */
@@ -39,9 +40,10 @@ export const LEGEND_TEXT = {
 } as const;
 
 /** The legend: which shape and colour is a position, a velocity and an acceleration handle. */
-export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; parabola: HTMLElement; segmentNames: HTMLElement[] } {
+export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; septic: HTMLElement; parabola: HTMLElement; segmentNames: HTMLElement[] } {
   const names = LEGEND_TEXT.segment.map((text) => h("span", { text }));
   const cubic = h("span", { class: "key cubic-key", hidden: true }, [shape("cubic"), names[3]]);
+  const septic = h("span", { class: "key septic-key", role: "listitem", hidden: true }, [shape("septic"), "septic Hermite, C³ (same p, v, a; jerk j)"]);
   const parabola = h("span", { class: "key", role: "listitem", hidden: true }, [shape("curve"), "figure 7's parabola; rings: its control points p0(t), p1(t), p2(t)"]);
   const root = h("div", { class: "legend", role: "list", "aria-label": "Legend" }, [
     h("span", { class: "key", role: "listitem" }, [shape("p"), names[0]]),
@@ -49,8 +51,9 @@ export function buildLegend(): { root: HTMLElement; cubic: HTMLElement; parabola
     h("span", { class: "key", role: "listitem" }, [shape("a"), names[2]]),
     h("span", { class: "key curve-key", role: "listitem" }, [shape("curve"), "quintic curve"]),
     cubic,
+    septic,
     parabola,
   ]);
   cubic.setAttribute("role", "listitem");
-  return { root, cubic, parabola, segmentNames: names };
+  return { root, cubic, septic, parabola, segmentNames: names };
 }

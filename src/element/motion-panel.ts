@@ -1,7 +1,8 @@
+import { CubicHermiteSpline, HermiteSpline, type Knot, type QuinticSpline } from "../core/index";
 import { knotJumps } from "../core/jumps";
 import { setCursor } from "../model/commands";
-import { fromAppTime, toAppTime } from "../model/interval-time";
-import { QuantileMemo, drawMotionPlot, motionPlotLayout, motionPlotModel } from "../view/draw-motion-plot";
+import { fromAppTime, segmentTime, toAppTime } from "../model/interval-time";
+import { QuantileMemo, drawMotionPlot, motionPlotLayout, motionPlotModel, type MotionComparison } from "../view/draw-motion-plot";
 import { h, setFlag, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
 import { scrubbable } from "./plot-drag";
@@ -26,11 +27,14 @@ export class MotionPanel {
   private readonly still = new MotionStill();
   private readonly memo = new QuantileMemo();
   private liveScales: { vmax: number; step: number }[] | null = null;
+  /** Which comparison curves are drawn (the key line under the plot says so). */
+  private readonly key = h("p", { class: "readout motion-key", hidden: true });
+  private compared: { quintic: QuinticSpline; cubic: CubicHermiteSpline | null; septic: HermiteSpline | null } | null = null;
 
   constructor(private readonly host: PanelHost, requestDraw: () => void) {
     const canvas = h("canvas", { class: "plot motion", role: "img", "aria-label": "Speed |c′(t)|, acceleration |c″(t)|, jerk |c‴(t)| and curvature |κ(t)| along the curve" });
     this.plot = new SizedCanvas(canvas, requestDraw);
-    this.root = h("section", { class: "panel motion-panel", "aria-label": "Motion" }, [h("h3", { text: "Motion |c′|, |c″|, |c‴|, |κ|" }), canvas, this.note, this.table]);
+    this.root = h("section", { class: "panel motion-panel", "aria-label": "Motion" }, [h("h3", { text: "Motion |c′|, |c″|, |c‴|, |κ|" }), canvas, this.key, this.note, this.table]);
     this.wireCursor(canvas);
   }
 
@@ -47,6 +51,9 @@ export class MotionPanel {
     const s = this.host.state();
     setFlag(this.root, "hidden", !s.motion);
     if (!s.motion) return;
+    const { cubic, septic } = s.basis;
+    setFlag(this.key, "hidden", !cubic && !septic);
+    setText(this.key, [cubic && "dashed: the cubic (C¹: its c″ jumps at the knots)", septic && "dash-dotted: the septic (C³: its c‴ is continuous)"].filter(Boolean).join("; "));
     const jumps = knotJumps(this.host.spline());
     if (jumps.length === 0) {
       setText(this.note, "One segment: no interior knots, so no jumps.");
@@ -78,12 +85,43 @@ export class MotionPanel {
     const floor = live ? this.liveScales : null;
     // in the applet's time: with exercise 3's interval, over [t0, t1] with dc/dt = (dc/dτ)/h
     const s = this.host.state();
-    const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline: this.host.timeSpline(), t: toAppTime(s, s.t), floor: floor ?? undefined };
+    const spline = this.host.timeSpline();
+    const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline, t: toAppTime(s, s.t), floor: floor ?? undefined, compare: this.comparisons(spline) };
     const m = motionPlotModel(o, this.memo);
     this.liveScales = live ? m.panels.map(({ vmax, step }) => ({ vmax, step })) : null;
     if (this.still.draw(ctx, o, m, this.plot.dpr, !live)) return;
     this.still.drop();
     drawMotionPlot(ctx, o, m);
+  }
+
+  /**
+   * The comparison curves in the applet's time, for the plot: the cubic (same p, v) and the
+   * septic (same p, v, a, and each knot's jerk j, divided by h³ with exercise 3's interval), as
+   * the toggles ask; built once per curve.
+   */
+  private comparisons(quintic: QuinticSpline): MotionComparison[] {
+    const { cubic, septic } = this.host.state().basis;
+    let c = this.compared;
+    if (!c || c.quintic !== quintic || !!c.cubic !== cubic || !!c.septic !== septic) {
+      const knots = quintic.knots;
+      const unit = this.host.state().knots;
+      // the jerk in the applet's time: with an interval (segment mode), j·h³ stored per unit τ
+      const h = segmentTime(this.host.state())?.h ?? 1;
+      const timed: Knot[] = knots.map((k, i) => ({ ...k, j: unit[i]?.j && [unit[i].j![0] / h / h / h, unit[i].j![1] / h / h / h] }));
+      const make = <T>(f: () => T): T | null => {
+        try {
+          return f();
+        } catch {
+          return null;
+        }
+      };
+      c = this.compared = { quintic, cubic: cubic ? make(() => new CubicHermiteSpline(knots)) : null, septic: septic ? make(() => new HermiteSpline(timed, 3)) : null };
+    }
+    const p = this.host.palette();
+    const out: MotionComparison[] = [];
+    if (c.cubic) out.push({ curve: c.cubic, color: p.cubic, dash: [5, 3] });
+    if (c.septic) out.push({ curve: c.septic, color: p.septic, dash: [8, 3, 2, 3] });
+    return out;
   }
 
   /** @internal Layers built and panels repainted by the still layer so far (for tests). */

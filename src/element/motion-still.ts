@@ -137,6 +137,8 @@ export function rescaledPanels(a: MotionPlotModel, b: MotionPlotModel): number[]
   if (a.layout.time.d0 !== b.layout.time.d0 || a.layout.time.d1 !== b.layout.time.d1) return null;
   if (a.per !== b.per || a.pxPerSegment !== b.pxPerSegment || a.panels.length !== b.panels.length) return null;
   if (a.panels.some((p, k) => p.pieces.length !== b.panels[k].pieces.length || p.rect.top !== b.panels[k].rect.top || p.rect.bottom !== b.panels[k].rect.bottom)) return null;
+  // a comparison curve turned on or off, or recoloured (the theme): a new layer
+  if (a.panels.some((p, k) => p.extra.length !== b.panels[k].extra.length || p.extra.some((e, j) => e.color !== b.panels[k].extra[j].color))) return null;
   const out: number[] = [];
   a.panels.forEach((p, k) => {
     if (p.vmax !== b.panels[k].vmax || p.step !== b.panels[k].step) out.push(k);
@@ -148,7 +150,7 @@ export function rescaledPanels(a: MotionPlotModel, b: MotionPlotModel): number[]
 export function changedSegments(still: MotionPlotModel, m: MotionPlotModel): number[] {
   const out: number[] = [];
   for (let i = 0; i < m.panels[0].pieces.length; i++) {
-    if (m.panels.some((p, k) => p.pieces[i] !== still.panels[k]?.pieces[i])) out.push(i);
+    if (m.panels.some((p, k) => p.pieces[i] !== still.panels[k]?.pieces[i] || p.extra.some((e, j) => e.pieces[i] !== still.panels[k]?.extra[j]?.pieces[i]))) out.push(i);
   }
   return out;
 }

@@ -1,9 +1,10 @@
-import type { QuinticSpline, Vec2 } from "../core/index";
+import { HermiteSpline, type Knot, type QuinticSpline, type Vec2 } from "../core/index";
 import type { AppState, ObstacleState } from "../model/state";
 import type { Ctx2D } from "../view/ctx";
 import { drawObstacles } from "../view/draw-overlays";
 import { analyseOverlays, overlayLayers, type OverlayAnalysis } from "../view/overlay-layers";
 import type { Palette } from "../view/palette";
+import { SegmentSampler, type Piece } from "../view/segment-pieces";
 import type { Viewport } from "../view/viewport";
 
 /** No obstacle is hit (the draft rectangle's preview). */
@@ -21,6 +22,24 @@ export class SceneOverlays {
   selectedObstacle: number | null = null;
   /** Points the started challenges ask for (drawn as targets). */
   targets: readonly Vec2[] = [];
+  private septicOf: { knots: readonly Knot[]; spline: HermiteSpline | null } | null = null;
+  private readonly septicPieces = new SegmentSampler();
+
+  /** The septic comparison's pieces on `vp` (its chain built once per knots array, its segments kept by value), or undefined when not shown. */
+  private septic(state: AppState, vp: Viewport): readonly Piece[] | undefined {
+    if (!state.basis.septic) return undefined;
+    if (this.septicOf?.knots !== state.knots) {
+      let spline: HermiteSpline | null = null;
+      try {
+        spline = new HermiteSpline(state.knots, 3);
+      } catch {
+        spline = null; // data the quintic holds but the septic's j·h³ overflows: nothing drawn
+      }
+      this.septicOf = { knots: state.knots, spline };
+    }
+    const spline = this.septicOf.spline;
+    return spline ? this.septicPieces.pieces(spline, vp) : [];
+  }
 
   /** Limit violations and obstacle hits for `state` (cached). */
   analyse(state: AppState, spline: QuinticSpline): OverlayAnalysis {
@@ -34,7 +53,7 @@ export class SceneOverlays {
 
   /** The overlay draw calls for renderScene, in order; `draft` is the obstacle being drawn (drawn last, just the rectangle). */
   layers(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette, draft: ObstacleState | null = null): ((ctx: Ctx2D) => void)[] {
-    const out = overlayLayers(state, spline, vp, palette, { analysis: this.analyse(state, spline), selectedObstacle: this.selectedObstacle, targets: this.targets });
+    const out = overlayLayers(state, spline, vp, palette, { analysis: this.analyse(state, spline), selectedObstacle: this.selectedObstacle, targets: this.targets, septic: this.septic(state, vp) });
     // The rectangle being drawn: no re-analysis of a preview state.
     if (draft) out.push((ctx) => drawObstacles(ctx, [draft], vp, palette, NO_HITS, 0, state.obstacles.length));
     return out;

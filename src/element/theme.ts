@@ -65,6 +65,7 @@ export class ThemeColors {
       "--qh-acceleration": p.acceleration,
       "--qh-focus": p.focus,
       "--qh-warning": p.warning,
+      "--qh-septic": p.septic,
       "--qh-accent": p.focus,
       "--qh-border": dark ? "#3a4350" : "#d5dae1",
       "--qh-border-strong": dark ? "#5b6675" : "#9aa4b1",

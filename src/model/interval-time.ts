@@ -11,10 +11,10 @@ export function segmentTime(state: AppState): { t0: number; h: number } | null {
   return state.mode === "segment" && (t0 !== 0 || t1 !== 1) ? { t0, h: t1 - t0 } : null;
 }
 
-/** The chain rule's factor for a field's values with respect to t: 1 for p, 1/h for v, 1/h² for a. */
-export function tFactor(state: AppState, field: "p" | "v" | "a"): number {
+/** The chain rule's factor for a field's values with respect to t: 1 for p, 1/h for v, 1/h² for a, 1/h³ for the jerk j. */
+export function tFactor(state: AppState, field: "p" | "v" | "a" | "j"): number {
   const m = segmentTime(state);
-  return m === null || field === "p" ? 1 : field === "v" ? 1 / m.h : 1 / (m.h * m.h);
+  return m === null || field === "p" ? 1 : field === "v" ? 1 / m.h : field === "a" ? 1 / (m.h * m.h) : 1 / (m.h * m.h * m.h);
 }
 
 /** The applet's time t of a curve parameter (state.t's units): t0 + h·τ with an interval, else itself. */

@@ -31,6 +31,14 @@ export function drawCubicPieces(ctx: Ctx2D, pieces: readonly Piece[], palette: P
   strokePolylines(ctx, pieces.filter((_, i) => keep(i)).map((p) => p.pts), { color: palette.cubic, width: 1.75, dash: [7, 5] });
 }
 
+/** The septic comparison's dash: dash-dotted, so it reads apart from the cubic's dashes. */
+export const SEPTIC_DASH: readonly number[] = [10, 3, 2, 3];
+
+/** Draws the septic comparison curve from its pieces: dash-dotted, 1.75 px, palette.septic, each piece its own subpath (as the cubic). */
+export function drawSepticPieces(ctx: Ctx2D, pieces: readonly Piece[], palette: Palette): void {
+  strokePolylines(ctx, pieces.map((p) => p.pts), { color: palette.septic, width: 1.75, dash: [...SEPTIC_DASH] });
+}
+
 /**
  * Marks the interior knots of a chain (piecewise mode) with short ticks across the curve
  * (perpendicular to the screen tangent; a small ring where the tangent vanishes).

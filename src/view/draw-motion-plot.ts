@@ -23,6 +23,19 @@ export interface MotionPlotOptions {
    * shrinking, see MotionPanel); a panel that outgrows its floor gets 1.5× headroom.
    */
   floor?: readonly { vmax: number; step: number }[];
+  /**
+   * Comparison curves (the cubic, the septic) over the same knots, drawn thin and dashed in the
+   * |c′|, |c″|, |c‴| panels and counted in their scales: the cubic's |c″| jumps at the knots where
+   * the quintic's doesn't, the septic's |c‴| is continuous where the quintic's jumps.
+   */
+  compare?: readonly MotionComparison[];
+}
+
+/** A comparison curve in the motion plot: the curve, its colour and dash. */
+export interface MotionComparison {
+  readonly curve: MotionCurve;
+  readonly color: string;
+  readonly dash: readonly number[];
 }
 
 /** Layout of the motion plot: stacked panels (|c′|, |c″|, |c‴|, |κ|) sharing one t axis. */
@@ -74,6 +87,8 @@ const NAMES = ["|c′(t)|", "|c″(t)|", "|c‴(t)|", "|κ(t)|"];
 export interface MotionPanelModel {
   readonly rect: PlotRect;
   readonly pieces: readonly MotionPiece[];
+  /** The comparison curves' pieces in this panel (none in |κ|'s). */
+  readonly extra: readonly { readonly pieces: readonly MotionPiece[]; readonly color: string; readonly dash: readonly number[] }[];
   readonly vmax: number;
   readonly step: number;
   readonly y: LinearMap;
@@ -107,8 +122,9 @@ export function motionPlotModel(o: MotionPlotOptions, memo: QuantileMemo = new Q
   const cursor = Number.isFinite(o.t) ? Math.min(spline.end, Math.max(spline.start, o.t)) : null;
   const panels = layout.panels.map((rect, k): MotionPanelModel => {
     const pieces = k < 3 ? motionSeries(spline, k + 1, per) : curvatureSeries(spline, per);
+    const extra = k < 3 ? (o.compare ?? []).map((c) => ({ pieces: motionSeries(c.curve, k + 1, per), color: c.color, dash: c.dash })) : [];
     let max = 0;
-    for (const p of pieces) for (const v of p.v) if (Number.isFinite(v) && v > max) max = v;
+    for (const set of [pieces, ...extra.map((e) => e.pieces)]) for (const p of set) for (const v of p.v) if (Number.isFinite(v) && v > max) max = v;
     if (k === 3) max = Math.min(max, memo.quantile(pieces, 0.95) * 1.5 || max);
     let step = niceStep(max > 0 ? max : 1, 2);
     let vmax = max > 0 ? Math.ceil((max * 1.02) / step) * step : 1;
@@ -118,7 +134,7 @@ export function motionPlotModel(o: MotionPlotOptions, memo: QuantileMemo = new Q
       // Outgrown while live: half as much again as needed, so a growing drag rescales rarely.
       else vmax = Math.ceil((max * 1.5) / step) * step;
     }
-    return { rect, pieces, vmax, step, y: linearMap(0, vmax, rect.bottom, rect.top), color: colors[k] };
+    return { rect, pieces, extra, vmax, step, y: linearMap(0, vmax, rect.bottom, rect.top), color: colors[k] };
   });
   return { layout, per, pxPerSegment, panels, cursor, cx: cursor === null ? 0 : clampPx(layout.tToX(cursor)) };
 }
@@ -143,7 +159,7 @@ export function drawMotionBase(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMo
   const L = m.layout;
   clearPanel(ctx, Math.max(1, o.width), Math.max(1, o.height), palette);
   const small = uiFont(11);
-  m.panels.forEach(({ rect, pieces, vmax, step, y, color }, k) => {
+  m.panels.forEach(({ rect, pieces, extra, vmax, step, y, color }, k) => {
     if (panels && !panels(k)) return;
     ctx.save();
     ctx.setLineDash([]);
@@ -166,6 +182,10 @@ export function drawMotionBase(ctx: Ctx2D, o: MotionPlotOptions, m: MotionPlotMo
     drawLabel(ctx, formatTick(vmax, step), rect.left - 4, rect.top + 1, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "top" });
     drawLabel(ctx, "0", rect.left - 4, rect.bottom, { color: palette.textMuted, halo: palette.background, font: small, align: "right", baseline: "bottom" });
     const drawn = keep ? pieces.filter((_, i) => keep(i)) : pieces;
+    // the comparisons under the quintic's line, where segments are wide enough to tell apart
+    if (m.pxPerSegment >= DENSE_PX) {
+      for (const e of extra) strokePolyline(ctx, brokenAtKnots(keep ? e.pieces.filter((_, i) => keep(i)) : e.pieces, L, y, vmax), { color: e.color, width: 1.5, dash: [...e.dash] });
+    }
     if (m.pxPerSegment < DENSE_PX) fillEnvelope(ctx, drawn, L, y, vmax, rect, color);
     else strokePolyline(ctx, brokenAtKnots(drawn, L, y, vmax), { color, width: 2 });
   });

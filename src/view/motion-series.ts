@@ -26,7 +26,8 @@ export function motionSeries(spline: MotionCurve, order: number, perSegment = 64
   const knots = spline.knots;
   const d = spline.degree;
   const n = Math.max(1, Math.floor(perSegment));
-  return seriesCache(order).values(`${n}`, knots, (i) => {
+  // one cache per series and degree: a comparison curve (cubic, septic) has the quintic's knots
+  return seriesCache(order + 8 * d).values(`${n}`, knots, (i) => {
     const t0 = knots[i].t;
     const h = knots[i + 1].t - t0;
     const c = spline.coefficients(i);
@@ -45,7 +46,7 @@ export function motionSeries(spline: MotionCurve, order: number, perSegment = 64
 }
 
 /**
- * Samples computed in earlier frames, per series (orders 1–3, curvature as 4) and segment: a
+ * Samples computed in earlier frames, per series (orders 1–3, curvature as 4, plus 8 × the degree) and segment: a
  * drag changes two segments of a chain, so the other pieces are reused — kept while the
  * segment's knots and the sample count are the same by value, so never stale (a segment's
  * polynomial is a function of its two knots).
@@ -67,7 +68,7 @@ export function curvatureSeries(spline: MotionCurve, perSegment = 64): MotionPie
   const knots = spline.knots;
   const d = spline.degree;
   const n = Math.max(1, Math.floor(perSegment));
-  return seriesCache(CURVATURE).values(`${n}`, knots, (i) => {
+  return seriesCache(CURVATURE + 8 * d).values(`${n}`, knots, (i) => {
     const piece = v[i];
     const t0 = knots[i].t;
     const h = knots[i + 1].t - t0;

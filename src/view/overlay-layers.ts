@@ -1,9 +1,11 @@
-import { QuinticSpline, curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls, type Vec2 } from "../core/index";
+import { HermiteSpline, QuinticSpline, curvatureComb, limitViolations, obstacleHits, parabolaAt, parabolaControls, type Vec2 } from "../core/index";
 import { fromAppTime, segmentTime, timeKnots } from "../model/interval-time";
 import { figure7Splines } from "../model/motion-commands";
 import type { AppState } from "../model/state";
 import type { Ctx2D } from "./ctx";
+import { drawSepticPieces } from "./draw-curve";
 import { drawComb, drawCurveIntervals, drawMovingParabola, drawObstacles, drawPointMarks } from "./draw-overlays";
+import { SegmentSampler, type Piece } from "./segment-pieces";
 import type { Palette } from "./palette";
 import { visibleView, type Viewport } from "./viewport";
 
@@ -37,10 +39,14 @@ export interface OverlayOptions {
   selectedObstacle?: number | null;
   /** Points a started challenge asks the curve to pass through (drawn as labelled targets). */
   targets?: readonly Vec2[];
+  /** The septic comparison's screen pieces (state.basis.septic; a SegmentSampler's, kept between frames); sampled here when absent. */
+  septic?: readonly Piece[];
 }
 
 /**
- * The scene's overlay layers for `state` (Scene.overlays), in drawing order: obstacles (hit ones
+ * The scene's overlay layers for `state` (Scene.overlays), in drawing order: the septic comparison
+ * curve (state.basis.septic: the C³ degree-7 Hermite chain of the knots' p, v, a and jerk j,
+ * dash-dotted), obstacles (hit ones
  * in the warning colour), the curve redrawn thick where a limit is broken or an obstacle hit,
  * the curvature comb (if state.comb; teeth up to 0.12 × the visible span), exercise 1's six
  * points, figure 7's paths with the parabola at state.t (while t ∈ [0, 1]). Pure: the canvas
@@ -49,6 +55,10 @@ export interface OverlayOptions {
 export function overlayLayers(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette, o: OverlayOptions = {}): ((ctx: Ctx2D) => void)[] {
   const out: ((ctx: Ctx2D) => void)[] = [];
   const a = o.analysis ?? analyseOverlays(state, spline);
+  if (state.basis.septic) {
+    const pieces = o.septic ?? new SegmentSampler().pieces(new HermiteSpline(state.knots, 3), vp);
+    out.push((ctx) => drawSepticPieces(ctx, pieces, palette));
+  }
   if (state.obstacles.length) {
     const hit = new Set(a.hits.map((h) => h.index));
     out.push((ctx) => drawObstacles(ctx, state.obstacles, vp, palette, hit, o.selectedObstacle ?? null));

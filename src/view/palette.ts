@@ -13,6 +13,8 @@ export interface Palette {
   textMuted: string;
   curve: string;
   cubic: string;
+  /** The septic (degree 7, C³) comparison curve. */
+  septic: string;
   position: string;
   velocity: string;
   acceleration: string;
@@ -31,6 +33,7 @@ export const lightPalette: Readonly<Palette> = Object.freeze({
   textMuted: "#59636e",
   curve: "#1f2328",
   cubic: "#6e7781",
+  septic: "#1f6f8b",
   position: "#0b63b6",
   velocity: "#b84a00",
   acceleration: "#00775a",
@@ -49,6 +52,7 @@ export const darkPalette: Readonly<Palette> = Object.freeze({
   textMuted: "#9aa4ae",
   curve: "#e6edf3",
   cubic: "#9aa4ae",
+  septic: "#5cc8e6",
   position: "#58a6ff",
   velocity: "#ff8c4a",
   acceleration: "#2fc79b",

@@ -22,7 +22,7 @@ describe.each([
     }
   });
   it("has graphics (axis, cubic, focus ring) at ≥ 3:1", () => {
-    for (const c of [p.axis, p.cubic, p.focus]) expect(contrast(c, p.background)).toBeGreaterThanOrEqual(3);
+    for (const c of [p.axis, p.cubic, p.septic, p.focus]) expect(contrast(c, p.background)).toBeGreaterThanOrEqual(3);
   });
   it("uses #rrggbb colours and distinct role hues", () => {
     for (const c of Object.values(p)) expect(c).toMatch(/^#[0-9a-f]{6}$/);
