@@ -37,3 +37,21 @@ export function knotJumps(curve: PiecewiseCurve): KnotJump[] {
   }
   return out;
 }
+
+/**
+ * The left and right limits of c^(order) at interior knot k (1 … knots.length − 2), in units of
+ * t^−order: the left from segment k − 1's expansion about its end (u = 0), the right from segment
+ * k's about its start (τ = 0), each divided by its own h^order, so each reads the knot's own data
+ * to a few ulps (quintic: equal for orders 0–2; c‴ generally differs). RangeError for another k.
+ */
+export function knotLimits(curve: PiecewiseCurve, k: number, order: number): { left: [number, number]; right: [number, number] } {
+  const knots = curve.knots;
+  if (!Number.isInteger(k) || k < 1 || k > knots.length - 2) throw new RangeError(`knotLimits: k must be an interior knot, 1..${knots.length - 2} (got ${k})`);
+  const left = curve.endCoefficients(k - 1), right = curve.coefficients(k);
+  const hl = knots[k].t - knots[k - 1].t, hr = knots[k + 1].t - knots[k].t;
+  const side = (c: { x: ArrayLike<number>; y: ArrayLike<number> }, h: number): [number, number] => [
+    divPow(hornerDerivative(c.x, 0, curve.degree, 0, order), h, order),
+    divPow(hornerDerivative(c.y, 0, curve.degree, 0, order), h, order),
+  ];
+  return { left: side(left, hl), right: side(right, hr) };
+}

@@ -372,7 +372,7 @@ export class QuinticHermiteApplet extends HTMLElement {
       cubic: this.cubic(),
       handles: this.model(vp, ui).sprites,
       cursorT: this.state.t,
-      cursorVectors: this.player.playing || this.state.motion,
+      cursorVectors: this.player.playing || this.state.motion || this.state.arrows,
       overlays,
       piecewise: this.state.mode === "piecewise",
     });

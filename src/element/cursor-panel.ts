@@ -6,6 +6,7 @@ import { localTau } from "../model/knot-ops";
 import { niceStep } from "../view/nice-step";
 import { h, setText } from "../dom/elements";
 import type { PanelHost } from "./panel-host";
+import { CursorDerivatives } from "./cursor-derivatives";
 
 /** About this many slider steps over the curve, each a round 1, 2 or 5 × 10^k. */
 const STEPS = 1000;
@@ -21,6 +22,7 @@ export class CursorPanel {
   private readonly value = h("output", { "aria-hidden": "true" });
   private readonly point = h("div", { class: "readout" });
   private readonly weights = h("div", { class: "readout weights" });
+  private readonly derivatives: CursorDerivatives;
 
   constructor(private readonly host: PanelHost) {
     this.root = h("section", { class: "panel cursor", "aria-label": "Cursor" }, [
@@ -29,6 +31,8 @@ export class CursorPanel {
       this.point,
       this.weights,
     ]);
+    this.derivatives = new CursorDerivatives(host);
+    this.root.append(this.derivatives.root);
     const at = (): number => fromAppTime(host.state(), Number(this.slider.value));
     this.slider.addEventListener("input", () => host.commit(setCursor(host.state(), at()), "input"));
     this.slider.addEventListener("change", () => host.commit(setCursor(host.state(), at()), "change"));
@@ -50,6 +54,7 @@ export class CursorPanel {
     const time = m && { ...m, scaled: s.basis.scaled };
     const weight = (v: number, k: number) => `${weightName("q", k, !!time?.scaled)} = ${(v * weightFactor("q", k, time)).toFixed(3)} (${names[k]})`;
     setText(this.weights, hs.map(weight).join(" · "));
+    this.derivatives.update();
   }
 
   /** The slider and its t alone (every frame, even mid-Play: they agree with the basis plot's τ). */

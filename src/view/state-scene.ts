@@ -23,7 +23,7 @@ export interface StateSceneOptions {
  * drawn): the quintic curve `spline` (= new QuinticSpline(state.knots)), the dashed cubic when
  * state.basis.cubic, the overlays (overlayLayers), the handles as the canvas draws them at rest
  * (stageModel, nothing hovered, focused or dragged), the cursor at
- * state.t with its c′, c″ arrows when state.motion, knot ticks in piecewise mode.
+ * state.t with its c′, c″ arrows when state.motion or state.arrows, knot ticks in piecewise mode.
  */
 export function stateScene(state: AppState, spline: QuinticSpline, vp: Viewport, palette: Palette, o: StateSceneOptions = {}): Scene {
   return {
@@ -34,7 +34,7 @@ export function stateScene(state: AppState, spline: QuinticSpline, vp: Viewport,
     cubic: state.basis.cubic ? new CubicHermiteSpline(state.knots) : null,
     handles: stageModel(state, NO_STAGE_UI, vp, AT_REST).sprites.map((sp) => (o.labels ?? true ? sp : { ...sp, label: "" })),
     cursorT: state.t,
-    cursorVectors: state.motion,
+    cursorVectors: state.motion || state.arrows,
     overlays: overlayLayers(state, spline, vp, palette),
     piecewise: state.mode === "piecewise",
   };

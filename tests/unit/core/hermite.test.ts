@@ -17,6 +17,7 @@ import {
   type Knot,
   type Rational,
 } from "../../../src/core/index";
+import { knotJumps, knotLimits } from "../../../src/core/jumps";
 import * as T from "./rational";
 
 const q = (n: number, d = 1): T.Q => T.q(BigInt(n), BigInt(d));
@@ -198,3 +199,39 @@ function leftLimit(c: HermiteSpline | QuinticSpline, i: number, r: number): [num
   for (let s = 2; s <= r; s++) f *= s;
   return [(e.x[r] * f) / h ** r, (e.y[r] * f) / h ** r];
 }
+
+describe("knotLimits (the cursor's left and right derivatives at a knot)", () => {
+  const chain: Knot[] = [
+    { t: 0, p: [0, 0], v: [1, 2], a: [0, 0] },
+    { t: 1, p: [2, 1], v: [1, -1], a: [-2, 1] },
+    { t: 2.5, p: [4, 0], v: [1, 1], a: [0, 0] },
+  ];
+  test("the quintic's c″ from both sides is the knot's a; its c‴ sides differ by the jump table's Δc‴", () => {
+    const c = new QuinticSpline(chain);
+    const two = knotLimits(c, 1, 2);
+    for (const side of [two.left, two.right]) for (const d of [0, 1]) expect(Math.abs(side[d] - chain[1].a[d])).toBeLessThan(1e-12);
+    const three = knotLimits(c, 1, 3);
+    const jump = Math.hypot(three.right[0] - three.left[0], three.right[1] - three.left[1]);
+    expect(jump).toBeGreaterThan(1);
+    expect(Math.abs(jump - knotJumps(c)[0].magnitude[3])).toBeLessThan(1e-12 * jump);
+    // against central differences of c″ just inside each segment
+    const e = 1e-6;
+    const fd = (t: number): [number, number] => {
+      const a = c.derivative(t + e, 2), b = c.derivative(t - e, 2);
+      return [(a[0] - b[0]) / (2 * e), (a[1] - b[1]) / (2 * e)];
+    };
+    const [l, r] = [fd(1 - 2 * e), fd(1 + 2 * e)];
+    for (const d of [0, 1]) {
+      expect(Math.abs(three.left[d] - l[d])).toBeLessThan(1e-3 * (1 + Math.abs(l[d])));
+      expect(Math.abs(three.right[d] - r[d])).toBeLessThan(1e-3 * (1 + Math.abs(r[d])));
+    }
+    expect(() => knotLimits(c, 0, 2)).toThrow(RangeError);
+    expect(() => knotLimits(c, 2, 2)).toThrow(RangeError);
+  });
+
+  test("the septic's c‴ from both sides is the knot's jerk (absent: 0)", () => {
+    const s = new HermiteSpline(chain.map((k, i) => (i === 1 ? { ...k, j: [3, -4] as [number, number] } : k)), 3);
+    const { left, right } = knotLimits(s, 1, 3);
+    for (const side of [left, right]) expect(Math.abs(side[0] - 3) + Math.abs(side[1] + 4)).toBeLessThan(1e-10);
+  });
+});
