@@ -1,6 +1,8 @@
 import { h, setText } from "../dom/elements";
 import { segmentTime } from "../model/interval-time";
 import type { PanelHost } from "./panel-host";
+import { ExactPowerFormView } from "./exact-power-form-view";
+import { openByDefault } from "./explain-open";
 
 const SUPERSCRIPTS = ["", "", "²", "³", "⁴", "⁵"];
 
@@ -14,9 +16,10 @@ export class FormulaPanel {
   private readonly x = h("p", { class: "formula" });
   private readonly y = h("p", { class: "formula" });
   private readonly length = h("p", { class: "readout arc-length" });
+  private readonly exact = new ExactPowerFormView();
 
   constructor(private readonly host: PanelHost) {
-    this.root = h("section", { class: "panel formula-panel", "aria-label": "Power form and arc length" }, [this.caption, this.x, this.y, this.length]);
+    this.root = h("section", { class: "panel formula-panel", "aria-label": "Power form and arc length" }, [this.caption, this.x, this.y, this.length, this.exact.root]);
   }
 
   /** Recomputes the coefficients and the arc length. */
@@ -33,6 +36,8 @@ export class FormulaPanel {
     setText(this.x, `x(${v}) = ${polynomial(c.x, v)}`);
     setText(this.y, `y(${v}) = ${polynomial(c.y, v)}`);
     setText(this.length, `Arc length: ${fmt(spline.arcLength(), 6)}`);
+    openByDefault(this.exact.root);
+    this.exact.update(s.knots[i], s.knots[i + 1], c);
   }
 }
 
