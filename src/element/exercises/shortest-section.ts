@@ -5,6 +5,7 @@ import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";
 import { buttonRow, subsection, type ExerciseSection } from "./section";
+import { LengthLandscape } from "./length-landscape";
 
 /**
  * Exercise 5: the arc length, live; "Shortest a0" / "Shortest a1" set that end acceleration to
@@ -20,6 +21,8 @@ export class ShortestSection implements ExerciseSection {
   private shownKnots: readonly Knot[] | null = null;
   /** The knots the last result produced; the result line is cleared once the curve changes. */
   private resultKnots: readonly Knot[] | null = null;
+  /** Exercise 5's landscape: the length over a0 (issue 28). */
+  private readonly map: LengthLandscape;
 
   constructor(private readonly host: PanelHost) {
     this.a0.addEventListener("click", () => this.run("a0"));
@@ -29,6 +32,8 @@ export class ShortestSection implements ExerciseSection {
       buttonRow([this.a0, this.a1]),
       this.result,
     ]);
+    this.map = new LengthLandscape(host);
+    this.root.append(this.map.root);
   }
 
   private run(which: "a0" | "a1"): void {
@@ -50,6 +55,7 @@ export class ShortestSection implements ExerciseSection {
     const ro = this.host.readonly();
     setFlag(this.a0, "disabled", ro || this.host.isLocked({ knot: 0, kind: "a" }));
     setFlag(this.a1, "disabled", ro || this.host.isLocked({ knot: 1, kind: "a" }));
+    this.map.update();
     if (s.knots === this.shownKnots) return;
     this.shownKnots = s.knots;
     const spline = this.host.spline();

@@ -1,0 +1,326 @@
+import { AccelerationLength, shortestAcceleration, type Knot, type Vec2 } from "../../core/index";
+import { setKnotValue } from "../../model/commands";
+import { accelerationScale, fillRows, gridMinimum, mapFrame, shortestSegment, type MapFrame } from "../../model/length-map";
+import { drawLengthMap, lengthMapLayout, shadeLengths } from "../../view/draw-length-map";
+import { h, setText } from "../../dom/elements";
+import { openByDefault } from "../explain-open";
+import type { PanelHost } from "../panel-host";
+import { SizedCanvas } from "../sized-canvas";
+import { num, vec } from "./format";
+
+/** Grid sides: coarse while a drag changes the landscape, fine at rest. */
+const COARSE = 9;
+const FINE = 25;
+/** Relative accuracy of the lengths: coarse, fine (the core's adaptive arc length either way). */
+const COARSE_ACCURACY = 1e-6;
+const FINE_ACCURACY = 1e-9;
+/** While a drag changes the landscape, a coarse map at most this often (ms). */
+const COARSE_EVERY_MS = 150;
+/** Work per idle slice at most (ms): the map is computed between frames, never in one. */
+const SLICE_MS = 6;
+
+/** The idle callback, or a timer where there is none (Safari): `(remaining ms) → work`. */
+function idle(work: (remaining: () => number) => void): () => void {
+  if (typeof requestIdleCallback === "function") {
+    const id = requestIdleCallback((d) => work(() => d.timeRemaining()), { timeout: 250 });
+    return () => cancelIdleCallback(id);
+  }
+  const id = setTimeout(() => {
+    const end = performance.now() + SLICE_MS;
+    work(() => end - performance.now());
+  }, 0);
+  return () => clearTimeout(id);
+}
+
+/** The map being computed or shown: its data's key, frame, grid, rows done and the bottom found. */
+interface MapJob {
+  key: string;
+  frame: MapFrame;
+  n: number;
+  values: Float64Array;
+  rows: number;
+  fine: boolean;
+  length: AccelerationLength;
+  /** The core's shortest a0 (fine maps), else the grid's estimate once complete. */
+  minimum: Vec2 | null;
+  minLength: number;
+}
+
+/** The segment's data except a0, as a key: the landscape depends on these alone. */
+function dataKey(segment: number, k0: Knot, k1: Knot): string {
+  return [segment, k0.t, k0.p, k0.v, k1.t, k1.p, k1.v, k1.a].join(",");
+}
+
+/**
+ * Exercise 5's landscape: the segment's arc length over a0 as a shaded map (a bowl with one
+ * bottom), the bottom (the core's shortestAcceleration at rest) and the current a0 marked.
+ * Computed off the frame, in idle slices: a coarse 9 × 9 map at most every 150 ms while a drag
+ * changes the landscape, a fine 25 × 25 one at rest; dragging a0 itself only moves its marker.
+ * Press or drag on the map to set a0; the map is a focusable slider for the keyboard (arrows move
+ * a0 by a grid step, Shift by five, Home to the bottom). Collapsible (see openByDefault).
+ */
+export class LengthLandscape {
+  readonly root: HTMLDetailsElement;
+  private readonly canvas = h("canvas", { class: "plot length-map", role: "slider", tabindex: "0", "aria-label": "Arc length over a0 (arrow keys move a0, Home goes to the bottom)", "aria-valuetext": "" });
+  private readonly plot: SizedCanvas;
+  private readonly readout = h("p", { class: "readout map-readout" });
+  private readonly shading = document.createElement("canvas");
+  private job: MapJob | null = null;
+  private cancel: (() => void) | null = null;
+  private lastCoarse = -Infinity;
+  private later: ReturnType<typeof setTimeout> | null = null;
+  private drawPending = false;
+  private connected = false;
+
+  constructor(private readonly host: PanelHost) {
+    this.plot = new SizedCanvas(this.canvas, () => this.requestDraw());
+    this.root = h("details", { class: "explain landscape" }, [
+      h("summary", { text: "Length over a0: the landscape" }),
+      h("p", { class: "ex-note", text: "Each point of the map is an a0; its shade, the curve's length with it (darker: shorter). The bowl has one bottom: the shortest curve." }),
+      this.canvas,
+      this.readout,
+    ]);
+    this.root.addEventListener("toggle", () => this.update());
+    this.wirePointer();
+    this.canvas.addEventListener("keydown", (ev) => this.onKey(ev));
+  }
+
+  /** Keeps the map in step with the state (call every frame the section updates; cheap when nothing changed). */
+  update(): void {
+    openByDefault(this.root);
+    if (!this.visible()) return;
+    if (!this.connected) {
+      this.connected = true;
+      this.plot.connect();
+    }
+    const s = this.host.state();
+    let seg: ReturnType<typeof shortestSegment>;
+    try {
+      seg = shortestSegment(s);
+    } catch {
+      return;
+    }
+    const key = dataKey(seg.segment, seg.k0, seg.k1);
+    const live = this.host.live();
+    const target = this.pending ?? this.job;
+    if (!target || target.key !== key) {
+      if (live) this.startCoarse(key, seg.k0, seg.k1);
+      else this.start(key, seg.k0, seg.k1, true);
+    } else if (!live && (!target.fine || (target === this.job && !this.within(target.frame, seg.k0.a)))) {
+      // at rest: the fine map after a drag's coarse ones, or a new frame when a0 left the map
+      this.start(key, seg.k0, seg.k1, true);
+    }
+    this.requestDraw();
+  }
+
+  /** Open, and its Exercises section open: else the map waits (and costs nothing). */
+  private visible(): boolean {
+    const fold = this.root.closest<HTMLDetailsElement>("details.fold");
+    if (fold && !fold.open) {
+      if (!fold.dataset.mapWatch) {
+        fold.dataset.mapWatch = "1";
+        fold.addEventListener("toggle", () => this.update());
+      }
+      return false;
+    }
+    return this.root.open && this.root.isConnected;
+  }
+
+  private within(f: MapFrame, a: Vec2): boolean {
+    return Math.abs(a[0] - f.cx) <= f.half && Math.abs(a[1] - f.cy) <= f.half;
+  }
+
+  /** A coarse map now, or in COARSE_EVERY_MS when one was started less than that ago (the map being computed is dropped). */
+  private startCoarse(key: string, k0: Knot, k1: Knot): void {
+    const wait = this.lastCoarse + COARSE_EVERY_MS - performance.now();
+    if (wait > 0) {
+      this.drop();
+      this.later ??= setTimeout(() => ((this.later = null), this.update()), wait);
+      return;
+    }
+    this.lastCoarse = performance.now();
+    this.start(key, k0, k1, false);
+  }
+
+  /** Stops computing the pending map, if any (the one shown stays). */
+  private drop(): void {
+    this.cancel?.();
+    this.cancel = null;
+    this.pending = null;
+  }
+
+  /**
+   * Starts computing a map, shown once complete (the last one stays until then): fine, around the
+   * core's optimum (found first, in an idle task of its own); coarse, around the last bottom.
+   */
+  private start(key: string, k0: Knot, k1: Knot, fine: boolean): void {
+    this.drop();
+    let length: AccelerationLength;
+    try {
+      length = new AccelerationLength(k0, k1, "a0");
+    } catch {
+      this.job = null;
+      return;
+    }
+    const n = fine ? FINE : COARSE;
+    const last = this.job;
+    const centre = last?.minimum ?? k0.a;
+    const scale = accelerationScale(length.length(centre[0], centre[1], COARSE_ACCURACY), k1.t - k0.t);
+    const job: MapJob = { key, frame: mapFrame(centre, k0.a, scale), n, values: new Float64Array(n * n), rows: 0, fine, length, minimum: null, minLength: NaN };
+    const step = (remaining: () => number): void => {
+      this.cancel = null;
+      if (this.pending !== job) return;
+      if (fine && job.minimum === null) {
+        // first the bottom, exactly (one idle task of its own), then the frame around it
+        try {
+          job.minimum = shortestAcceleration(k0, k1, "a0");
+          job.minLength = length.length(job.minimum[0], job.minimum[1], FINE_ACCURACY);
+          job.frame = mapFrame(job.minimum, k0.a, accelerationScale(job.minLength, k1.t - k0.t));
+        } catch {
+          return;
+        }
+        this.cancel = idle(step);
+        return;
+      }
+      while (job.rows < n && remaining() > 1) {
+        fillRows(length, job.frame, n, job.rows, job.rows + 1, job.values, fine ? FINE_ACCURACY : COARSE_ACCURACY);
+        job.rows++;
+      }
+      if (job.rows < n) {
+        this.cancel = idle(step);
+        return;
+      }
+      if (!fine) {
+        const m = gridMinimum(job.values, n, job.frame);
+        job.minimum = m.a;
+        job.minLength = length.length(m.a[0], m.a[1], COARSE_ACCURACY);
+      }
+      this.pending = null;
+      this.job = job;
+      this.paintShading(job);
+      this.requestDraw();
+    };
+    this.pending = job;
+    this.cancel = idle(step);
+  }
+
+  /** The map being computed, shown once complete. */
+  private pending: MapJob | null = null;
+
+  private paintShading(job: MapJob): void {
+    const L = lengthMapLayout(this.plot.width, this.plot.height, job.frame);
+    const side = Math.max(8, Math.round((L.rect.right - L.rect.left) / 2));
+    this.shading.width = side;
+    this.shading.height = side;
+    const ctx = this.shading.getContext("2d");
+    if (!ctx) return;
+    const image = ctx.createImageData(side, side);
+    image.data.set(shadeLengths(job.values, job.n, side, side, this.host.palette()));
+    ctx.putImageData(image, 0, 0);
+  }
+
+  /** Redraws the map in the next idle moment (marker moves, a finished map, a resize). */
+  private requestDraw(): void {
+    if (this.drawPending) return;
+    this.drawPending = true;
+    idle(() => {
+      this.drawPending = false;
+      this.draw();
+    });
+  }
+
+  private palette = "";
+
+  private draw(): void {
+    const job = this.job;
+    const ctx = this.plot.context();
+    if (!ctx) return;
+    const s = this.host.state();
+    let seg: ReturnType<typeof shortestSegment>;
+    try {
+      seg = shortestSegment(s);
+    } catch {
+      return;
+    }
+    const palette = this.host.palette();
+    if (job && palette.background !== this.palette) this.paintShading(job);
+    this.palette = palette.background;
+    const current = seg.k0.a;
+    const frame = job?.frame ?? { cx: current[0], cy: current[1], half: 1 };
+    drawLengthMap(ctx, { width: this.plot.width, height: this.plot.height, palette, frame, shading: job ? this.shading : null, current, minimum: job?.minimum ?? null, exact: !!job?.fine });
+    this.say(job, seg.k0, seg.k1);
+  }
+
+  private say(job: MapJob | null, k0: Knot, k1: Knot): void {
+    if (!job || !job.minimum) {
+      setText(this.readout, "Computing the map…");
+      return;
+    }
+    let mine = NaN;
+    try {
+      mine = job.length.length(k0.a[0], k0.a[1], FINE_ACCURACY);
+    } catch {
+      mine = NaN;
+    }
+    const more = 100 * (mine / job.minLength - 1);
+    const bottom = `${job.fine ? "Bottom of the bowl" : "≈ Bottom (coarse, while you drag)"}: a0 = ${vec(job.minimum)}, length ${num(job.minLength, 6)}.`;
+    const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, 6)}${Number.isFinite(more) ? `, ${more < 5e-5 ? "the shortest" : `${num(Math.max(0, more), 3)} % longer`}` : ""}.`;
+    setText(this.readout, `${bottom} ${yours}`);
+    this.canvas.setAttribute("aria-valuetext", `${yours} ${bottom}`);
+    void k1;
+  }
+
+  /** Sets a0 (the segment's start acceleration) to `a`; "input" while scrubbing, "change" at the end. */
+  private setA0(a: Vec2, kind: "input" | "change"): void {
+    if (this.host.readonly()) return;
+    const s = this.host.state();
+    const { segment } = shortestSegment(s);
+    if (this.host.isLocked({ knot: segment, kind: "a" })) return;
+    this.host.commit(setKnotValue(s, segment, "a", a), kind);
+  }
+
+  private wirePointer(): void {
+    let active = -1;
+    const at = (ev: PointerEvent): Vec2 | null => {
+      const job = this.job;
+      if (!job) return null;
+      const [x, y] = this.plot.pointer(ev);
+      const L = lengthMapLayout(this.plot.width, this.plot.height, job.frame);
+      const r = L.rect;
+      return L.fromPx(Math.min(r.right, Math.max(r.left, x)), Math.min(r.bottom, Math.max(r.top, y)));
+    };
+    this.canvas.addEventListener("pointerdown", (ev) => {
+      const a = ev.button === 0 ? at(ev) : null;
+      if (!a) return;
+      active = ev.pointerId;
+      this.canvas.setPointerCapture(ev.pointerId);
+      this.setA0(a, "input");
+    });
+    this.canvas.addEventListener("pointermove", (ev) => {
+      const a = ev.pointerId === active ? at(ev) : null;
+      if (a) this.setA0(a, "input");
+    });
+    const end = (ev: PointerEvent): void => {
+      if (ev.pointerId !== active) return;
+      active = -1;
+      this.setA0(shortestSegment(this.host.state()).k0.a, "change");
+    };
+    this.canvas.addEventListener("pointerup", end);
+    this.canvas.addEventListener("pointercancel", end);
+  }
+
+  private onKey(ev: KeyboardEvent): void {
+    const job = this.job;
+    if (!job) return;
+    const a = shortestSegment(this.host.state()).k0.a;
+    const step = ((2 * job.frame.half) / (job.n - 1)) * (ev.shiftKey ? 5 : 1);
+    const moves: Record<string, Vec2> = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
+    if (ev.key === "Home" && job.minimum) {
+      ev.preventDefault();
+      this.setA0(job.minimum, "change");
+    } else if (moves[ev.key]) {
+      ev.preventDefault();
+      this.setA0([a[0] + moves[ev.key][0], a[1] + moves[ev.key][1]], "change");
+    }
+  }
+}
