@@ -73,3 +73,82 @@ export function fillRows(length: AccelerationLength, f: MapFrame, n: number, fro
     }
   }
 }
+
+/** One step of refining a bowl's bottom: the point and the spacing of its 3 × 3 probe. */
+export interface Probe {
+  a: Vec2;
+  spacing: number;
+  length: number;
+}
+
+/**
+ * One refinement of the bottom near `p.a`: the lengths at the 3 × 3 points p.a + spacing·(i, j),
+ * i, j ∈ {−1, 0, 1} (8 new evaluations), a quadratic through them (central differences: gradient
+ * and Hessian) and its vertex, taken when the Hessian is positive definite, the vertex within
+ * four spacings and no longer than the best probe — the next spacing then as far as the step went
+ * (between a sixteenth and the whole of the last): Newton's method where the length is smooth.
+ * Otherwise the shortest probe: moved to, at the same spacing, or (the centre itself) kept at half
+ * the spacing — a pattern search, for a bottom on a cusp (collinear data) where no quadratic fits.
+ */
+export function refineStep(length: AccelerationLength, p: Probe, relative = 1e-10): Probe {
+  const s = p.spacing;
+  const v: number[] = [];
+  let best = { a: p.a, length: p.length };
+  for (let j = -1; j <= 1; j++) {
+    for (let i = -1; i <= 1; i++) {
+      const centre = i === 0 && j === 0;
+      const a: Vec2 = [p.a[0] + i * s, p.a[1] + j * s];
+      const L = centre ? p.length : length.length(a[0], a[1], relative);
+      v.push(L);
+      if (!centre && L < best.length) best = { a, length: L };
+    }
+  }
+  const at = (i: number, j: number): number => v[(j + 1) * 3 + i + 1];
+  // central differences on the 3 × 3 stencil (exact for a quadratic), in units of s
+  const gx = (at(1, 0) - at(-1, 0)) / 2, gy = (at(0, 1) - at(0, -1)) / 2;
+  const hxx = at(1, 0) - 2 * at(0, 0) + at(-1, 0), hyy = at(0, 1) - 2 * at(0, 0) + at(0, -1);
+  const hxy = (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) / 4;
+  const det = hxx * hyy - hxy * hxy;
+  if (hxx > 0 && det > 0) {
+    const dx = -(hyy * gx - hxy * gy) / det, dy = -(hxx * gy - hxy * gx) / det;
+    const step = Math.hypot(dx, dy);
+    if (step <= 4) {
+      const a: Vec2 = [p.a[0] + dx * s, p.a[1] + dy * s];
+      const L = length.length(a[0], a[1], relative);
+      if (L <= best.length) return { a, length: L, spacing: s * Math.min(1, Math.max(1 / 16, step)) };
+    }
+  }
+  return best.a === p.a ? { ...p, spacing: s / 2 } : { ...best, spacing: s };
+}
+
+/**
+ * How accurately a probe of `spacing` on a map `half` wide needs its lengths: near the bottom the
+ * length differs by about (spacing/half)² of itself across the probe, so (spacing/half)², from
+ * 1e-4 down to 1e-10 — cheap probes while far, exact ones at the end.
+ */
+export function probeAccuracy(spacing: number, half: number): number {
+  const r = (spacing / half) ** 2;
+  return Number.isFinite(r) ? Math.min(1e-4, Math.max(1e-10, r)) : 1e-10;
+}
+
+/** A probe starting the search for the bottom at `start` (see bottomStep). */
+export function startProbe(length: AccelerationLength, start: Vec2, spacing: number, half: number): Probe {
+  return { a: start, spacing, length: length.length(start[0], start[1], probeAccuracy(spacing, half)) };
+}
+
+/**
+ * One step of the search for the bottom on a map `half` wide: refineStep at probeAccuracy, the
+ * centre's length measured again first when that accuracy has become finer.
+ */
+export function bottomStep(length: AccelerationLength, p: Probe, half: number): Probe {
+  const accuracy = probeAccuracy(p.spacing, half);
+  const q = accuracy < probeAccuracy(4 * p.spacing, half) ? { ...p, length: length.length(p.a[0], p.a[1], accuracy) } : p;
+  return refineStep(length, q, accuracy);
+}
+
+/** The bottom from a start on a map `half` wide: bottomStep until the spacing is under `tolerance` (or 60 steps), its length to 1e-10. */
+export function bowlBottom(length: AccelerationLength, start: Vec2, spacing: number, tolerance: number, half = spacing): Probe {
+  let p = startProbe(length, start, spacing, half);
+  for (let k = 0; k < 60 && p.spacing > tolerance; k++) p = bottomStep(length, p, half);
+  return { ...p, length: length.length(p.a[0], p.a[1], 1e-10) };
+}

@@ -1,8 +1,10 @@
 // Exercise 5's landscape (src/core/length-landscape.ts, src/model/length-map.ts): the map's lengths
 // against an independent integral, and its minimum against the core's shortest acceleration.
+import fc from "fast-check";
 import { describe, expect, test } from "vitest";
+import { propertyTimeout, runs } from "../runs";
 import { AccelerationLength, QuinticSpline, shortestAcceleration, type Knot, type Vec2 } from "../../../src/core/index";
-import { accelerationScale, fillRows, gridMinimum, gridPoint, mapFrame, type MapFrame } from "../../../src/model/length-map";
+import { accelerationScale, bowlBottom, fillRows, gridMinimum, gridPoint, mapFrame, type MapFrame } from "../../../src/model/length-map";
 
 // The notes' exercise 5: c(0) = [1, 0], c′(0) = [1, 1], c(1) = [2, 2], c′(1) = [1, −1], c″(1) = 0.
 const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] };
@@ -66,6 +68,51 @@ describe("the length over a0", () => {
       expect(minima).toBe(1);
     }
   });
+
+  test("the map's bottom, refined from its grid (bowlBottom), is shortestAcceleration's a0: the notes' data and the default segment", () => {
+    const cases: [Knot, Knot][] = [
+      [k0, k1],
+      [{ t: 0, p: [0, 0], v: [1, 5], a: [3, -3] }, { t: 1, p: [4, 0], v: [1, 5], a: [-3, 3] }],
+      [{ t: 0, p: [0, 0], v: [2, 0], a: [0, 0] }, { t: 2, p: [3, 2], v: [2, 1], a: [1, -1] }],
+    ];
+    for (const [a, b] of cases) {
+      const opt = shortestAcceleration(a, b, "a0");
+      const L = new AccelerationLength(a, b, "a0");
+      const best = L.length(opt[0], opt[1], 1e-12);
+      const f = mapFrame(a.a, a.a, accelerationScale(best, b.t - a.t));
+      const n = 25;
+      const values = new Float64Array(n * n);
+      fillRows(L, f, n, 0, n, values, 1e-6);
+      const m = gridMinimum(values, n, f);
+      const cell = (2 * f.half) / (n - 1);
+      const bottom = bowlBottom(L, m.a, cell / 2, 1e-7 * f.half, f.half);
+      expect(bottom.length / best - 1, `length at the map's bottom, data ${JSON.stringify([a, b])}`).toBeLessThan(1e-10);
+      expect(Math.hypot(bottom.a[0] - opt[0], bottom.a[1] - opt[1]), "a0 at the map's bottom").toBeLessThan(1e-4 * Math.hypot(...opt) + 1e-9);
+    }
+  });
+
+  test("property: from the map's grid, bowlBottom is never longer than shortestAcceleration's curve (1e-9), collinear data included", () => {
+    const small = fc.double({ min: -3, max: 3, noNaN: true });
+    const vec = fc.tuple(small, small);
+    fc.assert(
+      fc.property(vec, vec, vec, vec, vec, fc.double({ min: 0.3, max: 3, noNaN: true }), fc.boolean(), (p1, v0, v1, a0, a1, h, line) => {
+        // collinear: every datum on the x axis, so the bottom sits on a cusp of the length
+        const flat = (w: Vec2): Vec2 => (line ? [w[0], 0] : w);
+        // a segment of length ≥ 1 (the chord), so the length is no rounding noise
+        const a: Knot = { t: 0, p: [0, 0], v: flat(v0), a: flat(a0) }, b: Knot = { t: h, p: flat([1 + Math.abs(p1[0]), p1[1]]), v: flat(v1), a: flat(a1) };
+        const opt = shortestAcceleration(a, b, "a0");
+        const L = new AccelerationLength(a, b, "a0");
+        const best = L.length(opt[0], opt[1], 1e-12);
+        const f = mapFrame(a.a, opt, accelerationScale(best, h));
+        const n = 9, values = new Float64Array(n * n);
+        fillRows(L, f, n, 0, n, values, 1e-6);
+        const m = gridMinimum(values, n, f);
+        const bottom = bowlBottom(L, m.a, f.half / (n - 1), 1e-7 * f.half, f.half);
+        expect(bottom.length).toBeLessThanOrEqual(best * (1 + 1e-9));
+      }),
+      runs(15),
+    );
+  }, propertyTimeout(60_000));
 
   test("the map shows its own walls: the rim is longer than the bottom by a visible share", () => {
     const opt = shortestAcceleration(k0, k1, "a0");
