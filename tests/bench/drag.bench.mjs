@@ -35,11 +35,30 @@ export function chainState(segments = 200) {
 }
 
 /**
+ * What a one-segment row shows beside every plot (issue 28): the c′, c″ arrows at the cursor, or
+ * exercise 5's landscape open and in view (a drag of q3 changes it: coarse maps off the frame).
+ */
+const EXTRAS = {
+  arrows: async (el) => el.setState({ ...el.getState(), arrows: true }),
+  landscape: async (el) => {
+    el.shadowRoot.querySelector('details.fold[data-name="Exercises"]').open = true;
+    el.flush();
+    const map = el.shadowRoot.querySelector("details.landscape");
+    for (let i = 0; i < 200 && !/^Bottom of the bowl/.test(el.shadowRoot.querySelector(".map-readout")?.textContent ?? ""); i++) {
+      if (map && !map.open) map.open = true;
+      await new Promise((r) => setTimeout(r, 50));
+    }
+    map.scrollIntoView({ block: "center" });
+  },
+};
+
+/**
  * Drags handle `key` around a circle for `ms` milliseconds; returns the measured figures. With
  * `warm` (ms), a first drag of that length and a pause come before, in the same page: the
- * measured drag is then not the page's first (whose code the JIT compiles as it runs).
+ * measured drag is then not the page's first (whose code the JIT compiles as it runs). `extra`
+ * names an EXTRAS setup.
  */
-async function dragOnce(browser, url, state, key, ms, warm = 0) {
+async function dragOnce(browser, url, state, key, ms, warm = 0, extra = null) {
   const { context, page } = await newPage(browser);
   try {
     await page.addInitScript(installProbe);
@@ -50,6 +69,10 @@ async function dragOnce(browser, url, state, key, ms, warm = 0) {
       el.setState(s ?? { ...el.getState(), basis });
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     }, [state, ALL_PLOTS]);
+    if (extra) {
+      await applet.evaluate(EXTRAS[extra]);
+      await page.waitForTimeout(300);
+    }
     const c = await applet.evaluate((el, k) => {
       const b = el.shadowRoot.querySelector(`[data-handle="${k}"]`).getBoundingClientRect();
       return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
@@ -134,6 +157,8 @@ export async function runDragBench(browser, url, opts = {}) {
   const cases = [
     { name: "bare-canvas floor", kind: "floor", run: () => floorOnce(browser, ms) },
     { name: "1 segment (q3)", kind: "ours", run: () => dragOnce(browser, url, null, "p1", ms) },
+    { name: "the same, c′ c″ arrows on", kind: "ours", run: () => dragOnce(browser, url, null, "p1", ms, 0, "arrows") },
+    { name: "the same, exercise 5's map in view", kind: "ours", run: () => dragOnce(browser, url, null, "p1", ms, 0, "landscape") },
     { name: "200-segment chain (p100)", kind: "ours", run: () => dragOnce(browser, url, chainState(200), "p100", ms) },
     { name: "the same, not the first drag", kind: "ours", run: () => dragOnce(browser, url, chainState(200), "p100", ms, smoke ? 100 : 1000) },
     { name: `${jxg}, SVG (its default)`, kind: "peer", run: () => jsxgraphOnce(browser, url, geometry, "svg", ms) },
@@ -157,7 +182,8 @@ export async function runDragBench(browser, url, opts = {}) {
   console.log("  dropped: browser frames skipped during the drag (rAF gaps over 1.5 vsyncs), worst of the runs");
   console.log(`  ${jxg}: q3 dragged on the same stage (${fmt(geometry.w, 0)}×${fmt(geometry.h, 0)} px, same view): six points, the curve, four arrows, axes and grid; no side panels`);
   const ratios = {};
-  for (const [renderer, i] of [["svg", 4], ["canvas", 5]]) {
+  const peer = (renderer) => cases.findIndex((c) => c.kind === "peer" && c.name.includes(renderer === "svg" ? "SVG" : "canvas"));
+  for (const [renderer, i] of [["svg", peer("svg")], ["canvas", peer("canvas")]]) {
     const perTrial = oneRuns.map((x, t) => aboveFloorRatio(x.busy, runs[i][t].busy, floorRuns[t].busy));
     ratios[renderer] = { ratio: aboveFloorRatio(results[1].busy, results[i].busy, floor), perTrial: median(perTrial), min: Math.min(...perTrial), max: Math.max(...perTrial) };
   }

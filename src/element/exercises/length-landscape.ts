@@ -1,6 +1,6 @@
-import { AccelerationLength, shortestAcceleration, type Knot, type Vec2 } from "../../core/index";
+import { AccelerationLength, type Knot, type Vec2 } from "../../core/index";
 import { setKnotValue } from "../../model/commands";
-import { accelerationScale, fillRows, gridMinimum, mapFrame, shortestSegment, type MapFrame } from "../../model/length-map";
+import { accelerationScale, bottomStep, gridMinimum, gridPoint, mapFrame, shortestSegment, startProbe, type MapFrame, type Probe } from "../../model/length-map";
 import { drawLengthMap, lengthMapLayout, shadeLengths } from "../../view/draw-length-map";
 import { h, setText } from "../../dom/elements";
 import { openByDefault } from "../explain-open";
@@ -11,18 +11,38 @@ import { num, vec } from "./format";
 /** Grid sides: coarse while a drag changes the landscape, fine at rest. */
 const COARSE = 9;
 const FINE = 25;
-/** Relative accuracy of the lengths: coarse, fine (the core's adaptive arc length either way). */
-const COARSE_ACCURACY = 1e-6;
-const FINE_ACCURACY = 1e-9;
+/**
+ * Relative accuracy of the map's lengths, coarse and fine (the core's adaptive arc length either
+ * way: 1e-4 is far finer than the shading's bands, and a wild a0 at the map's rim can cost the
+ * adaptive rule 10 ms at 1e-4 and 100 ms at 1e-6); of the bottom; of yours while live, at rest.
+ */
+const COARSE_ACCURACY = 1e-3;
+const FINE_ACCURACY = 1e-4;
+const EXACT = 1e-10;
+const YOURS_LIVE = 1e-4;
+const YOURS = 1e-7;
+/** The map's least half-width, as a share of accelerationScale (the walls rise by a tenth or more over it). */
+const FRAME_SHARE = 0.75;
+/** The bottom is refined until its probe is this fine, relative to the map's half-width. */
+const BOTTOM_TOLERANCE = 1e-8;
 /** While a drag changes the landscape, a coarse map at most this often (ms). */
 const COARSE_EVERY_MS = 150;
 /** Work per idle slice at most (ms): the map is computed between frames, never in one. */
 const SLICE_MS = 6;
 
-/** The idle callback, or a timer where there is none (Safari): `(remaining ms) → work`. */
+/** The map's accessible name, before what it shows. */
+const MAP_NAME = "Arc length over a0 (arrow keys move a0, Shift for bigger steps, Home goes to the bottom)";
+
+/**
+ * The idle callback, or a timer where there is none (Safari): `work(remaining)`, where
+ * `remaining()` is the ms left of the slice — the idle period's, and never more than SLICE_MS.
+ */
 function idle(work: (remaining: () => number) => void): () => void {
   if (typeof requestIdleCallback === "function") {
-    const id = requestIdleCallback((d) => work(() => d.timeRemaining()), { timeout: 250 });
+    const id = requestIdleCallback((d) => {
+      const end = performance.now() + SLICE_MS;
+      work(() => Math.min(d.timeRemaining(), end - performance.now()));
+    }, { timeout: 250 });
     return () => cancelIdleCallback(id);
   }
   const id = setTimeout(() => {
@@ -32,16 +52,19 @@ function idle(work: (remaining: () => number) => void): () => void {
   return () => clearTimeout(id);
 }
 
-/** The map being computed or shown: its data's key, frame, grid, rows done and the bottom found. */
+/** The map being computed or shown: its data's key, frame, grid, cells done and the bottom found. */
 interface MapJob {
   key: string;
   frame: MapFrame;
   n: number;
   values: Float64Array;
-  rows: number;
+  cells: number;
   fine: boolean;
   length: AccelerationLength;
-  /** The core's shortest a0 (fine maps), else the grid's estimate once complete. */
+  /** The bottom: the grid's estimate, refined (fine maps) until its probe is BOTTOM_TOLERANCE fine. */
+  probe: Probe | null;
+  /** Refinement steps so far (a guard: at most 60). */
+  steps: number;
   minimum: Vec2 | null;
   minLength: number;
 }
@@ -53,15 +76,18 @@ function dataKey(segment: number, k0: Knot, k1: Knot): string {
 
 /**
  * Exercise 5's landscape: the segment's arc length over a0 as a shaded map (a bowl with one
- * bottom), the bottom (the core's shortestAcceleration at rest) and the current a0 marked.
- * Computed off the frame, in idle slices: a coarse 9 × 9 map at most every 150 ms while a drag
- * changes the landscape, a fine 25 × 25 one at rest; dragging a0 itself only moves its marker.
+ * bottom), the bottom (the grid's lowest point refined by refineStep: shortestAcceleration's a0,
+ * see tests/unit/model/length-map.test.ts) and the current a0 marked. Computed off the frame, one
+ * length at a time in idle slices: a coarse 9 × 9 map at most every 150 ms while a drag changes
+ * the landscape, a fine 25 × 25 one and its refined bottom at rest; dragging a0 itself only moves
+ * its marker.
  * Press or drag on the map to set a0; the map is a focusable slider for the keyboard (arrows move
  * a0 by a grid step, Shift by five, Home to the bottom). Collapsible (see openByDefault).
  */
 export class LengthLandscape {
   readonly root: HTMLDetailsElement;
-  private readonly canvas = h("canvas", { class: "plot length-map", role: "slider", tabindex: "0", "aria-label": "Arc length over a0 (arrow keys move a0, Home goes to the bottom)", "aria-valuetext": "" });
+  // a 2-D control of its own keys (a slider has one dimension): its name carries the readout
+  private readonly canvas = h("canvas", { class: "plot length-map", role: "application", tabindex: "0", "aria-roledescription": "map", "aria-label": MAP_NAME });
   private readonly plot: SizedCanvas;
   private readonly readout = h("p", { class: "readout map-readout" });
   private readonly shading = document.createElement("canvas");
@@ -150,8 +176,9 @@ export class LengthLandscape {
   }
 
   /**
-   * Starts computing a map, shown once complete (the last one stays until then): fine, around the
-   * core's optimum (found first, in an idle task of its own); coarse, around the last bottom.
+   * Starts computing a map, shown once complete (the last one stays until then), around the last
+   * bottom (or the current a0) and wide enough for the current a0: the grid one length at a time,
+   * then (fine) the bottom refined one probe per slice.
    */
   private start(key: string, k0: Knot, k1: Knot, fine: boolean): void {
     this.drop();
@@ -163,37 +190,28 @@ export class LengthLandscape {
       return;
     }
     const n = fine ? FINE : COARSE;
-    const last = this.job;
-    const centre = last?.minimum ?? k0.a;
-    const scale = accelerationScale(length.length(centre[0], centre[1], COARSE_ACCURACY), k1.t - k0.t);
-    const job: MapJob = { key, frame: mapFrame(centre, k0.a, scale), n, values: new Float64Array(n * n), rows: 0, fine, length, minimum: null, minLength: NaN };
+    const centre = this.job?.minimum ?? k0.a;
+    let frame: MapFrame;
+    try {
+      frame = mapFrame(centre, k0.a, FRAME_SHARE * accelerationScale(length.length(centre[0], centre[1], COARSE_ACCURACY), k1.t - k0.t));
+    } catch {
+      return;
+    }
+    const job: MapJob = { key, frame, n, values: new Float64Array(n * n), cells: 0, fine, length, probe: null, steps: 0, minimum: null, minLength: NaN };
     const step = (remaining: () => number): void => {
       this.cancel = null;
       if (this.pending !== job) return;
-      if (fine && job.minimum === null) {
-        // first the bottom, exactly (one idle task of its own), then the frame around it
-        try {
-          job.minimum = shortestAcceleration(k0, k1, "a0");
-          job.minLength = length.length(job.minimum[0], job.minimum[1], FINE_ACCURACY);
-          job.frame = mapFrame(job.minimum, k0.a, accelerationScale(job.minLength, k1.t - k0.t));
-        } catch {
+      try {
+        performance.mark("qh:map-slice");
+        const done = this.work(job, remaining);
+        performance.measure("qh:map-work", "qh:map-slice");
+        if (!done) {
+          this.cancel = idle(step);
           return;
         }
-        this.cancel = idle(step);
+      } catch {
+        this.pending = null; // a length past the double range: no map for these data
         return;
-      }
-      while (job.rows < n && remaining() > 1) {
-        fillRows(length, job.frame, n, job.rows, job.rows + 1, job.values, fine ? FINE_ACCURACY : COARSE_ACCURACY);
-        job.rows++;
-      }
-      if (job.rows < n) {
-        this.cancel = idle(step);
-        return;
-      }
-      if (!fine) {
-        const m = gridMinimum(job.values, n, job.frame);
-        job.minimum = m.a;
-        job.minLength = length.length(m.a[0], m.a[1], COARSE_ACCURACY);
       }
       this.pending = null;
       this.job = job;
@@ -202,6 +220,31 @@ export class LengthLandscape {
     };
     this.pending = job;
     this.cancel = idle(step);
+  }
+
+  /** Does some of `job` while `remaining()` allows; true once it is complete. */
+  private work(job: MapJob, remaining: () => number): boolean {
+    const { n } = job;
+    const accuracy = job.fine ? FINE_ACCURACY : COARSE_ACCURACY;
+    while (job.cells < n * n) {
+      if (remaining() <= 1) return false;
+      const i = job.cells % n, j = Math.floor(job.cells / n);
+      const [x, y] = gridPoint(job.frame, n, i, j);
+      job.values[job.cells++] = job.length.length(x, y, accuracy);
+    }
+    const half = job.frame.half;
+    if (job.probe === null) {
+      job.probe = startProbe(job.length, gridMinimum(job.values, n, job.frame).a, half / (n - 1), half);
+      if (remaining() <= 1) return false;
+    }
+    while (job.fine && job.probe.spacing > BOTTOM_TOLERANCE * half && job.steps < 60) {
+      if (remaining() <= 1) return false;
+      job.probe = bottomStep(job.length, job.probe, half);
+      job.steps++;
+    }
+    job.minimum = job.probe.a;
+    job.minLength = job.fine ? job.length.length(job.probe.a[0], job.probe.a[1], EXACT) : job.probe.length;
+    return true;
   }
 
   /** The map being computed, shown once complete. */
@@ -252,21 +295,23 @@ export class LengthLandscape {
   }
 
   private say(job: MapJob | null, k0: Knot, k1: Knot): void {
+    const live = this.host.live();
     if (!job || !job.minimum) {
       setText(this.readout, "Computing the map…");
       return;
     }
     let mine = NaN;
     try {
-      mine = job.length.length(k0.a[0], k0.a[1], FINE_ACCURACY);
+      mine = job.length.length(k0.a[0], k0.a[1], live ? YOURS_LIVE : YOURS);
     } catch {
       mine = NaN;
     }
     const more = 100 * (mine / job.minLength - 1);
     const bottom = `${job.fine ? "Bottom of the bowl" : "≈ Bottom (coarse, while you drag)"}: a0 = ${vec(job.minimum)}, length ${num(job.minLength, 6)}.`;
-    const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, 6)}${Number.isFinite(more) ? `, ${more < 5e-5 ? "the shortest" : `${num(Math.max(0, more), 3)} % longer`}` : ""}.`;
+    const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, live ? 4 : 6)}${Number.isFinite(more) ? `, ${more < 5e-5 ? "the shortest" : `${num(Math.max(0, more), 3)} % longer`}` : ""}.`;
     setText(this.readout, `${bottom} ${yours}`);
-    this.canvas.setAttribute("aria-valuetext", `${yours} ${bottom}`);
+    const name = `${MAP_NAME}. ${yours} ${bottom}`;
+    if (this.canvas.getAttribute("aria-label") !== name) this.canvas.setAttribute("aria-label", name);
     void k1;
   }
 
