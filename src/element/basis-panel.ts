@@ -27,6 +27,8 @@ export class BasisPanel {
   private readonly plot: SizedCanvas;
   private readonly toggles: HTMLInputElement[] = [];
   private readonly scaled = checkbox("Scaled by h (weights in t)");
+  /** The septic comparison (degree 7, C³): its basis here, its curve on the canvas, its motion in the plots. */
+  private readonly septic = checkbox("Septic basis", [h("span", { class: "swatch septic-swatch", "aria-hidden": "true" })]);
   private readonly caption = h("h3", { text: "Basis functions" });
   private readonly canvas: HTMLCanvasElement;
   /** Shown instead of an empty plot (basis="none"). */
@@ -51,6 +53,8 @@ export class BasisPanel {
       toggleRow.append(label);
     }
     this.scaled.input.addEventListener("change", () => host.commit(setBasis(host.state(), { scaled: this.scaled.input.checked }), "change"));
+    this.septic.input.addEventListener("change", () => host.commit(setBasis(host.state(), { septic: this.septic.input.checked }), "change"));
+    toggleRow.append(this.septic.label);
     this.choice = new DerivativeChoice((derivative) => host.commit(setBasis(host.state(), { derivative }), "change"));
     this.root = h("section", { class: "panel basis", "aria-label": "Basis functions" }, [this.caption, this.choice.root, canvas, this.empty, toggleRow, this.scaled.label, this.conditions.root]);
     this.wireCursorDrag(canvas);
@@ -70,6 +74,7 @@ export class BasisPanel {
     setFlag(this.root, "hidden", !s.basis.visible);
     s.basis.quintic.forEach((on, i) => (this.toggles[i].checked = on));
     this.choice.sync(s.basis.derivative);
+    this.septic.input.checked = s.basis.septic;
     openByDefault(this.conditions.root);
     const none = !s.basis.cubic && !s.basis.septic && !s.basis.quintic.includes(true);
     setFlag(this.canvas, "hidden", none);

@@ -23,7 +23,8 @@ export function conditionName(i: number, r: number): string {
 export class ConditionsTable {
   readonly root: HTMLDetailsElement;
   private readonly table = h("table", { class: "conditions" });
-  private readonly readout = h("p", { class: "readout conditions-readout", "aria-live": "polite" });
+  // not live: the focused cell's name says as much to a screen reader
+  private readonly readout = h("p", { class: "readout conditions-readout" });
   private readonly cells: HTMLTableCellElement[][] = [];
   private readonly rowHeads: HTMLTableCellElement[] = [];
   private readonly colHeads: HTMLTableCellElement[] = [];

@@ -4,6 +4,7 @@ import { setArrows } from "../model/commands";
 import { segmentTime, toAppTime } from "../model/interval-time";
 import { h, setFlag, setText } from "../dom/elements";
 import { checkbox } from "./layout";
+import { openByDefault } from "./explain-open";
 import type { PanelHost } from "./panel-host";
 
 /** 4 significant digits, an exponent beyond 1e6 or under 1e-3, "−" for minus; "0" near rounding level. */
@@ -23,14 +24,14 @@ function vectorText(d: Vec2, name?: string): string {
 }
 
 /**
- * The cursor's derivatives, under the cursor readout: a checkbox "c′ and c″ arrows" (the arrows
+ * The cursor's derivatives, under the cursor readout (collapsible, see openByDefault): a checkbox "c′ and c″ arrows" (the arrows
  * at the cursor point on the canvas, state.arrows), c′(t) and c″(t) with their components and
  * magnitudes in the applet's time, and — with the cursor on an interior knot in piecewise mode —
  * the left and right limits of c″ and c‴ side by side (the quintic chain is C²: its c″ agree, its
  * c‴ generally don't; with the septic comparison on, the septic's c‴ too, which agree).
  */
 export class CursorDerivatives {
-  readonly root: HTMLElement;
+  readonly root: HTMLDetailsElement;
   private readonly arrows = checkbox("c′ and c″ arrows");
   private readonly first = h("p", { class: "readout derivative", "data-order": "1" });
   private readonly second = h("p", { class: "readout derivative", "data-order": "2" });
@@ -50,13 +51,16 @@ export class CursorDerivatives {
       this.rows.set(name, cells);
       this.sides.append(tr);
     }
-    this.root = h("div", { class: "cursor-derivatives" }, [this.arrows.label, this.first, this.second, this.sides]);
+    this.root = h("details", { class: "explain cursor-derivatives" }, [h("summary", { text: "Derivatives c′, c″" }), this.arrows.label, this.first, this.second, this.sides]);
+    this.root.addEventListener("toggle", () => this.root.open && this.update());
   }
 
   /** Syncs the checkbox and the readouts with the state (the cursor panel's update). */
   update(): void {
+    openByDefault(this.root);
     const s = this.host.state();
     this.arrows.input.checked = s.arrows;
+    if (!this.root.open) return; // closed: the numbers wait (the toggle brings them)
     const curve = this.host.timeSpline();
     const t = toAppTime(s, s.t);
     setText(this.first, `c′(t) = ${vectorText(curve.derivative(t, 1), "c′")}`);

@@ -10,8 +10,6 @@ export interface Layout {
   redo: HTMLButtonElement;
   basisToggle: HTMLInputElement;
   cubicToggle: HTMLInputElement;
-  /** "Septic basis": the degree-7 (C³) comparison, beside the cubic. */
-  septicToggle: HTMLInputElement;
   piecewiseToggle: HTMLInputElement;
   piecewiseTools: HTMLElement;
   motionToggle: HTMLInputElement;
@@ -54,7 +52,6 @@ export function buildLayout(): Layout {
   const redo = toolButton("Redo", "Redo (Ctrl+Shift+Z)");
   const basis = checkbox("Basis functions");
   const cubic = checkbox("Cubic basis");
-  const septic = checkbox("Septic basis");
   const piecewise = checkbox("Piecewise");
   const motion = checkbox("Motion plots");
   const addSegment = toolButton("Add segment", "Append a knot after the last one");
@@ -93,7 +90,7 @@ export function buildLayout(): Layout {
   });
   const motionTools = h("div", { class: "group motion-tools", id: "motion-tools", role: "group", "aria-label": "More controls" }, [play, loop.label, h("label", { class: "check" }, [duration, "s"]), durationError, comb.label, drawObstacle, exportPng]);
   const toolbar = h("div", { class: "toolbar", role: "toolbar", "aria-label": "Applet controls" }, [
-    h("div", { class: "group views" }, [basis.label, cubic.label, septic.label, motion.label, piecewise.label]),
+    h("div", { class: "group views" }, [basis.label, cubic.label, motion.label, piecewise.label]),
     piecewiseTools,
     h("div", { class: "spacer" }),
     h("div", { class: "group history" }, [undo, redo, fit, more]),
@@ -115,7 +112,6 @@ export function buildLayout(): Layout {
     redo,
     basisToggle: basis.input,
     cubicToggle: cubic.input,
-    septicToggle: septic.input,
     piecewiseToggle: piecewise.input,
     piecewiseTools,
     motionToggle: motion.input,

@@ -1,5 +1,5 @@
 import type { Vec2 } from "../core/index";
-import { addSegment, removeSegment, setBasis, setCubic, setMode, setMotion, spaceKnots } from "../model/commands";
+import { addSegment, removeSegment, setCubic, setMode, setMotion, spaceKnots } from "../model/commands";
 import { viewIncluding } from "../model/fit-view";
 import { setBasisVisible, BasisPanel } from "./basis-panel";
 import { CursorPanel } from "./cursor-panel";
@@ -57,7 +57,6 @@ export class SidePanels {
     for (const f of folds) f.addEventListener("toggle", () => this.opened(f));
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
-    layout.septicToggle.addEventListener("change", () => host.commit(setBasis(host.state(), { septic: layout.septicToggle.checked }), "change"));
     layout.piecewiseToggle.addEventListener("change", () =>
       host.commit(setMode(host.state(), layout.piecewiseToggle.checked ? "piecewise" : "segment"), "change"),
     );
@@ -162,7 +161,6 @@ export class SidePanels {
     const l = this.layout;
     l.basisToggle.checked = s.basis.visible;
     l.cubicToggle.checked = s.basis.cubic;
-    l.septicToggle.checked = s.basis.septic;
     l.piecewiseToggle.checked = s.mode === "piecewise";
     l.motionToggle.checked = s.motion;
     setFlag(l.piecewiseTools, "hidden", s.mode !== "piecewise");

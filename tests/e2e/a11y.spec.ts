@@ -89,6 +89,8 @@ async function unreachedByTab(page: Page, max = 250): Promise<{ total: number; u
     const root = el.shadowRoot!;
     const controls = [...root.querySelectorAll<HTMLElement>("button, input, select, textarea, summary, [tabindex]:not([tabindex='-1'])")].filter((c) => {
       if ((c as HTMLButtonElement).disabled) return false;
+      // a radio group is one Tab stop, its checked radio; the others are reached with the arrow keys
+      if (c instanceof HTMLInputElement && c.type === "radio" && !c.checked) return false;
       if (c.closest("[hidden]")) return false;
       const r = c.getBoundingClientRect();
       const style = getComputedStyle(c);
