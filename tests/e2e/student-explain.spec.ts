@@ -219,7 +219,7 @@ test("finds exercise 5's shortest a0 on the landscape: the bottom of the bowl, b
   const at = (await getState(page)).knots[0].a;
   // the map's own bottom (refined from its grid): the core's optimum to 1e-4 of its size (tests/unit/model/length-map.test.ts)
   expect(Math.hypot(at[0] - opt[0], at[1] - opt[1])).toBeLessThan(1e-4 * Math.hypot(...opt));
-  await expect(readout).toHaveText(/Yours: a0 = \([^)]+\), length [\d.]+, the shortest\.$/);
+  await expect(readout).toHaveText(/Yours: a0 = \([^)]+\), length [\d.]+, within 0\.1 % of the shortest\.$/);
   await page.keyboard.press("ArrowRight");
   await expect(readout).toHaveText(/% longer\.$/);
   await expect(map).toHaveAccessibleName(/^Arc length over a0 .*\. Yours: a0 = \([^)]+\), length [\d.]+, [\d.]+ % longer\. Bottom of the bowl: /);

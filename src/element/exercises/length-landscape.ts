@@ -98,7 +98,11 @@ export class LengthLandscape {
   private drawPending = false;
   private connected = false;
 
-  constructor(private readonly host: PanelHost) {
+  /** `tolerance`: within this fraction of the bottom's length, yours counts as the shortest (exercise 5's 0.1 %). */
+  constructor(
+    private readonly host: PanelHost,
+    private readonly tolerance: number,
+  ) {
     this.plot = new SizedCanvas(this.canvas, () => this.requestDraw());
     this.root = h("details", { class: "explain landscape" }, [
       h("summary", { text: "Length over a0: the landscape" }),
@@ -308,7 +312,7 @@ export class LengthLandscape {
     }
     const more = 100 * (mine / job.minLength - 1);
     const bottom = `${job.fine ? "Bottom of the bowl" : "≈ Bottom (coarse, while you drag)"}: a0 = ${vec(job.minimum)}, length ${num(job.minLength, 6)}.`;
-    const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, live ? 4 : 6)}${Number.isFinite(more) ? `, ${more < 5e-5 ? "the shortest" : `${num(Math.max(0, more), 3)} % longer`}` : ""}.`;
+    const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, live ? 4 : 6)}${Number.isFinite(more) ? `, ${more <= 100 * this.tolerance ? `within ${num(100 * this.tolerance, 3)} % of the shortest` : `${num(more, 3)} % longer`}` : ""}.`;
     setText(this.readout, `${bottom} ${yours}`);
     const name = `${MAP_NAME}. ${yours} ${bottom}`;
     if (this.canvas.getAttribute("aria-label") !== name) this.canvas.setAttribute("aria-label", name);
