@@ -262,6 +262,7 @@ test("compares the cubic, the quintic and the septic: overlay, basis functions, 
   const septic = new HermiteSpline(s.knots, 3);
   expectShown(septic.derivative(1, 3)[0], 400);
   await jx.fill("abc");
+  await jx.press("Enter"); // typed numbers apply on Enter (or leaving the field), never while typing
   await expect(jx).toHaveAttribute("aria-invalid", "true");
   expect((await getState(page)).knots[1].j).toEqual([400, 0]);
 
