@@ -312,7 +312,7 @@ export class LengthLandscape {
     }
     const more = 100 * (mine / job.minLength - 1);
     const bottom = `${job.fine ? "Bottom of the bowl" : "≈ Bottom (coarse, while you drag)"}: a0 = ${vec(job.minimum)}, length ${num(job.minLength, 6)}.`;
-    const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, live ? 4 : 6)}${Number.isFinite(more) ? `, ${more <= 100 * this.tolerance ? `within ${num(100 * this.tolerance, 3)} % of the shortest` : `${num(more, 3)} % longer`}` : ""}.`;
+    const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, live ? 4 : 6)}${Number.isFinite(more) ? `, ${more <= 100 * this.tolerance ? `within ${num(100 * this.tolerance, 3)} % of the shortest` : `${num(more, 2)} % longer`}` : ""}.`;
     setText(this.readout, `${bottom} ${yours}`);
     const name = `${MAP_NAME}. ${yours} ${bottom}`;
     if (this.canvas.getAttribute("aria-label") !== name) this.canvas.setAttribute("aria-label", name);
