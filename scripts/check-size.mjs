@@ -1,14 +1,17 @@
 #!/usr/bin/env node
 /**
  * Size budget of the embeddable element: gzips dist/quintic-hermite-applet.js (zlib level 9),
- * prints raw and gzipped sizes beside the budget (77 KB = 77 × 1024 bytes; the aim is 60 KB: the core's
+ * prints raw and gzipped sizes beside the budget (87.5 KB = 87.5 × 1024 bytes; the aim is 60 KB: the core's
  * range checks (issue 17) took the element from 58.6 to 61.9 KB, the course-page and exercises work
  * (issues 14 and 15) to 69.3 KB; dead code and merged repeats (issue 18) brought it back to 68.0 KB,
  * and the budget came down from 70 KB with it; print and figures (issue 25: the print redraw, the
  * Export dialog's PNG/SVG figure and TikZ writer, +4.4 KB) and a student's numbers (issue 26: the
  * exact rationals in the element for fractions typed and exercise 1's exact data, ~1.5 KB; fields
  * whose messages follow the state, exercise 5's comparison and readout strip, the t marker's drag
- * and the double-click hint, +4.1 KB in all) raised it by what they needed, the budget with them;
+ * and the double-click hint, +4.1 KB in all) and the explaining views (issue 28: Hermite segments
+ * of any odd degree and the septic overlay, H/H′/H″ and the end-condition table, the exact power
+ * form, the cursor's derivatives and a knot's limits, exercise 5's landscape, +10.3 KB) raised it
+ * by what they needed, the budget with them;
  * getting under 60 is open work)
  * and the goal (40 KB),
  * and exits 1 when the gzipped size is over the budget. `npm test` runs it right after the build,
@@ -20,7 +23,7 @@ import { resolve } from "node:path";
 import { gzipSync } from "node:zlib";
 
 /** The budget in bytes, gzipped: over it, `npm run size` (and so `npm test`) fails. */
-export const BUDGET = 77 * 1024;
+export const BUDGET = 87.5 * 1024;
 
 /** The goal in bytes, gzipped: printed beside the budget, not enforced. */
 export const GOAL = 40 * 1024;
