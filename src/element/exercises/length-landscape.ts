@@ -55,7 +55,13 @@ function idle(work: (remaining: () => number) => void): () => void {
 /** The map being computed or shown: its data's key, frame, grid, cells done and the bottom found. */
 interface MapJob {
   key: string;
-  frame: MapFrame;
+  /** Set by the first slice (its length costs an arc length: never in a frame). */
+  frame: MapFrame | null;
+  /** Where the frame is centred, and the a0 it must contain. */
+  centre: Vec2;
+  current: Vec2;
+  /** The segment's duration h. */
+  h: number;
   n: number;
   values: Float64Array;
   cells: number;
@@ -68,6 +74,9 @@ interface MapJob {
   minimum: Vec2 | null;
   minLength: number;
 }
+
+/** A complete map: its frame set. */
+type ShownMap = MapJob & { frame: MapFrame };
 
 /** The segment's data except a0, as a key: the landscape depends on these alone. */
 function dataKey(segment: number, k0: Knot, k1: Knot): string {
@@ -91,7 +100,9 @@ export class LengthLandscape {
   private readonly plot: SizedCanvas;
   private readonly readout = h("p", { class: "readout map-readout" });
   private readonly shading = document.createElement("canvas");
-  private job: MapJob | null = null;
+  /** The map shown (complete), and the data key and a0 whose map could not be computed (not tried again until either changes). */
+  private job: ShownMap | null = null;
+  private failed = "";
   private cancel: (() => void) | null = null;
   private lastCoarse = -Infinity;
   private later: ReturnType<typeof setTimeout> | null = null;
@@ -133,10 +144,12 @@ export class LengthLandscape {
     const key = dataKey(seg.segment, seg.k0, seg.k1);
     const live = this.host.live();
     const target = this.pending ?? this.job;
-    if (!target || target.key !== key) {
+    if (`${key}|${seg.k0.a}` === this.failed) {
+      // no map for these data: nothing to try again until they change
+    } else if (!target || target.key !== key) {
       if (live) this.startCoarse(key, seg.k0, seg.k1);
       else this.start(key, seg.k0, seg.k1, true);
-    } else if (!live && (!target.fine || (target === this.job && !this.within(target.frame, seg.k0.a)))) {
+    } else if (!live && (!target.fine || (this.job !== null && target === this.job && !this.within(this.job.frame, seg.k0.a)))) {
       // at rest: the fine map after a drag's coarse ones, or a new frame when a0 left the map
       this.start(key, seg.k0, seg.k1, true);
     }
@@ -191,17 +204,12 @@ export class LengthLandscape {
       length = new AccelerationLength(k0, k1, "a0");
     } catch {
       this.job = null;
+      this.failed = `${key}|${k0.a}`;
       return;
     }
     const n = fine ? FINE : COARSE;
     const centre = this.job?.minimum ?? k0.a;
-    let frame: MapFrame;
-    try {
-      frame = mapFrame(centre, k0.a, FRAME_SHARE * accelerationScale(length.length(centre[0], centre[1], COARSE_ACCURACY), k1.t - k0.t));
-    } catch {
-      return;
-    }
-    const job: MapJob = { key, frame, n, values: new Float64Array(n * n), cells: 0, fine, length, probe: null, steps: 0, minimum: null, minLength: NaN };
+    const job: MapJob = { key, frame: null, centre, current: k0.a, h: k1.t - k0.t, n, values: new Float64Array(n * n), cells: 0, fine, length, probe: null, steps: 0, minimum: null, minLength: NaN };
     const step = (remaining: () => number): void => {
       this.cancel = null;
       if (this.pending !== job) return;
@@ -215,11 +223,14 @@ export class LengthLandscape {
         }
       } catch {
         this.pending = null; // a length past the double range: no map for these data
+        this.failed = `${key}|${k0.a}`;
         return;
       }
       this.pending = null;
-      this.job = job;
-      this.paintShading(job);
+      if (job.frame === null) return;
+      const shown: ShownMap = { ...job, frame: job.frame };
+      this.job = shown;
+      this.paintShading(shown);
       this.requestDraw();
     };
     this.pending = job;
@@ -229,16 +240,21 @@ export class LengthLandscape {
   /** Does some of `job` while `remaining()` allows; true once it is complete. */
   private work(job: MapJob, remaining: () => number): boolean {
     const { n } = job;
+    if (job.frame === null) {
+      const { centre } = job;
+      job.frame = mapFrame(centre, job.current, FRAME_SHARE * accelerationScale(job.length.length(centre[0], centre[1], COARSE_ACCURACY), job.h));
+    }
+    const frame = job.frame;
     const accuracy = job.fine ? FINE_ACCURACY : COARSE_ACCURACY;
     while (job.cells < n * n) {
       if (remaining() <= 1) return false;
       const i = job.cells % n, j = Math.floor(job.cells / n);
-      const [x, y] = gridPoint(job.frame, n, i, j);
+      const [x, y] = gridPoint(frame, n, i, j);
       job.values[job.cells++] = job.length.length(x, y, accuracy);
     }
-    const half = job.frame.half;
+    const half = frame.half;
     if (job.probe === null) {
-      job.probe = startProbe(job.length, gridMinimum(job.values, n, job.frame).a, half / (n - 1), half);
+      job.probe = startProbe(job.length, gridMinimum(job.values, n, frame).a, half / (n - 1), half);
       if (remaining() <= 1) return false;
     }
     while (job.fine && job.probe.spacing > BOTTOM_TOLERANCE * half && job.steps < 60) {
@@ -254,7 +270,7 @@ export class LengthLandscape {
   /** The map being computed, shown once complete. */
   private pending: MapJob | null = null;
 
-  private paintShading(job: MapJob): void {
+  private paintShading(job: ShownMap): void {
     const L = lengthMapLayout(this.plot.width, this.plot.height, job.frame);
     const side = Math.max(8, Math.round((L.rect.right - L.rect.left) / 2));
     this.shading.width = side;
@@ -298,7 +314,7 @@ export class LengthLandscape {
     this.say(job, seg.k0, seg.k1);
   }
 
-  private say(job: MapJob | null, k0: Knot, k1: Knot): void {
+  private say(job: ShownMap | null, k0: Knot, k1: Knot): void {
     const live = this.host.live();
     if (!job || !job.minimum) {
       setText(this.readout, "Computing the map…");
