@@ -4,7 +4,8 @@
 
 export { add, cross, distance, dot, length, lerp, scale, sub, vec2, type Vec2 } from "./vec";
 export { checkKnot, checkKnots, knot, sameKnot, type Knot } from "./knot";
-export { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, quinticBasis } from "./basis";
+export { CUBIC_BASIS, QUINTIC_BASIS, cubicBasis, hermiteBasis, quinticBasis } from "./basis";
+export { HermiteSpline, hermiteBasisTable, hermiteWriter } from "./hermite";
 export { handlesFromKnots, knotsFromHandles } from "./handles";
 export { hornerDerivative, quinticBezier, writeQuinticCoefficients } from "./segment";
 export { PiecewiseCurve, type Bounds, type SegmentCoefficients } from "./piecewise";
@@ -15,6 +16,7 @@ export { ARC_LENGTH_TOLERANCE, polynomialRoots } from "./measure";
 export { signedCurvature } from "./curvature";
 export { gaussLegendre, type QuadratureRule } from "./quadrature";
 export { interpolateSixPoints, shortestAcceleration } from "./exercises";
+export { AccelerationLength } from "./length-landscape";
 export { uniformTimes } from "./times";
 export { CUSP_SPEED_SHARE, describeCurve, loopSamples, reversesAt, type CurveDescription, type CurveEnd, type CurveSpot, type SegmentBrief, type Turn } from "./describe-curve";
 export {
@@ -68,6 +70,7 @@ export {
   exactSixPoints,
   hermiteBasisMatrix,
   hermiteConditions,
+  hermiteEndValues,
   invert as invertRational,
   type ExactEnd,
   type RationalMatrix,

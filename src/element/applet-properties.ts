@@ -19,7 +19,7 @@ export function reportPropertyErrors(el: object, report: (name: string, message:
 }
 
 /** How a property's value becomes its attribute's text: flags, JSON values, and text (the rest). */
-const FLAGS = ["cubic", "readonly"];
+const FLAGS = ["cubic", "septic", "readonly"];
 const JSON_VALUES = ["knots", "state"];
 
 /** A list as attribute text: items joined by spaces, a pair [x, y] as "x,y"; undefined when an item is neither. */
@@ -71,8 +71,8 @@ function getProperty(el: Element, name: string): string | boolean | null {
 
 /**
  * Every attribute as a property of the same name, as platform elements have them, so React 19,
- * Vue 3, Svelte, Angular and Lit can set either: reading gives the attribute (its text; `cubic`
- * and `readonly` true or false); writing sets it (null or undefined removes it; the value the
+ * Vue 3, Svelte, Angular and Lit can set either: reading gives the attribute (its text; `cubic`,
+ * `septic` and `readonly` true or false); writing sets it (null or undefined removes it; the value the
  * attribute already has changes nothing, so a framework re-rendering the same value keeps the
  * reader's edits). Lists and pairs are written as words (`handles = [[0, 0], …]`,
  * `view = [-1, 6, -2, 3]`), `knots` and `state` objects as JSON. A bad value behaves as the same
@@ -90,6 +90,8 @@ export interface AppletProperties {
   set basis(value: string | readonly number[] | null | undefined);
   get cubic(): boolean;
   set cubic(value: boolean | string | null | undefined);
+  get septic(): boolean;
+  set septic(value: boolean | string | null | undefined);
   get readonly(): boolean;
   set readonly(value: boolean | string | null | undefined);
   get locked(): string | null;

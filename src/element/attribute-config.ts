@@ -10,6 +10,7 @@ import {
   parseModeAttr,
   parseReadonlyAttr,
   parseRememberAttr,
+  parseSepticAttr,
   parseStateAttr,
   parseThemeAttr,
   parseViewAttr,
@@ -43,6 +44,7 @@ const PARSERS: Record<string, (value: string) => Result<unknown>> = {
   mode: parseModeAttr,
   basis: parseBasisAttr,
   cubic: parseCubicAttr,
+  septic: parseSepticAttr,
   readonly: parseReadonlyAttr,
   locked: parseLockedAttr,
   controls: parseControlsAttr,
@@ -101,13 +103,18 @@ export class AttributeConfig {
         break;
       case "basis": {
         const quintic = this.read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
-        // "none": no plot, unless the cubic basis is shown there
-        this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) || s.basis.cubic }));
+        // "none": no plot, unless the cubic or septic basis is shown there
+        this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) || s.basis.cubic || s.basis.septic }));
         break;
       }
       case "cubic": {
         const cubic = this.read(name, value, parseCubicAttr) ?? false;
         this.host.replace(setBasis(setCubic(s, cubic), cubic ? { visible: true } : {}));
+        break;
+      }
+      case "septic": {
+        const septic = this.read(name, value, parseSepticAttr) ?? false;
+        this.host.replace(setBasis(s, septic ? { septic, visible: true } : { septic }));
         break;
       }
       case "view": {
@@ -156,12 +163,12 @@ export class AttributeConfig {
 
   /**
    * `state` removed: the applet becomes what its other attributes describe, as if it had been
-   * written without `state` (the default state, then the curve, basis, cubic and view attributes).
+   * written without `state` (the default state, then the curve, basis, cubic, septic and view attributes).
    */
   private applyWithoutState(): void {
     this.host.replace(defaultState(), { fit: true });
     this.applyCurve("handles", this.host.attribute("handles"));
-    for (const name of ["basis", "cubic", "view"]) {
+    for (const name of ["basis", "cubic", "septic", "view"]) {
       const value = this.host.attribute(name);
       if (value !== null) this.apply(name, value);
     }

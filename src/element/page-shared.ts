@@ -3,6 +3,7 @@ import type { AppState } from "../model/state";
 import stylesText from "./styles.css?inline";
 import exercisesCss from "./exercises/exercises.css?inline";
 import accessCss from "./access.css?inline";
+import explainCss from "./explain.css?inline";
 
 /**
  * What every applet on a page shares, built once by the first that needs it: the constructed
@@ -13,7 +14,7 @@ const sheets = new WeakMap<Document, CSSStyleSheet>();
 let initial: AppState | null = null;
 
 /**
- * The applet's styles (styles.css, the exercises' and the accessibility tools'), one CSSStyleSheet per document, built in
+ * The applet's styles (styles.css, the exercises', the accessibility tools' and the explaining views'), one CSSStyleSheet per document, built in
  * that document's realm (a shadow root can only adopt a sheet of its own document: an applet
  * moved into an iframe needs the iframe's). null for a document with no window.
  */
@@ -23,7 +24,7 @@ export function styleSheet(doc: Document = document): CSSStyleSheet | null {
     const Sheet = doc.defaultView?.CSSStyleSheet;
     if (!Sheet) return null;
     sheet = new Sheet();
-    sheet.replaceSync(`${stylesText}\n${exercisesCss}\n${accessCss}`);
+    sheet.replaceSync(`${stylesText}\n${exercisesCss}\n${accessCss}\n${explainCss}`);
     sheets.set(doc, sheet);
   }
   return sheet;

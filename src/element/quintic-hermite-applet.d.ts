@@ -7,12 +7,15 @@
 /** A point or vector [x, y]. */
 export type QuinticHermiteVec2 = readonly [x: number, y: number];
 
-/** One knot of the curve: time t, position p, velocity v, acceleration a. */
+/** One knot of the curve: time t, position p, velocity v, acceleration a; optionally the jerk j (the septic comparison's, absent = [0, 0]). */
 export interface QuinticHermiteKnot {
   t: number;
   p: QuinticHermiteVec2;
   v: QuinticHermiteVec2;
   a: QuinticHermiteVec2;
+  j?: QuinticHermiteVec2;
+  /** Not read by the applet (the degree-9 core's snap); never in getState. */
+  s?: QuinticHermiteVec2;
 }
 
 /** The applet's whole state as plain JSON (version 1); what getState returns and setState takes. */
@@ -26,9 +29,11 @@ export interface QuinticHermiteState {
   chain: QuinticHermiteKnot[] | null;
   /**
    * Basis panel shown; H0..H5 each shown (the notes' order p0, v0, a0, a1, v1, p1); cubic overlay;
-   * scaled: with an interval ≠ [0, 1], plot the weights in t (h·H1, h²·H2, …; optional in setState).
+   * scaled: with an interval ≠ [0, 1], plot the weights in t (h·H1, h²·H2, …); derivative: the plot
+   * shows H (0), H′ (1) or H″ (2); septic: the degree-7 (C³) comparison overlay. scaled, derivative
+   * and septic are optional in setState.
    */
-  basis: { visible: boolean; quintic: boolean[]; cubic: boolean; scaled: boolean };
+  basis: { visible: boolean; quintic: boolean[]; cubic: boolean; scaled: boolean; derivative: 0 | 1 | 2; septic: boolean };
   /** The world rectangle shown (equal scale on both axes, centred). */
   view: { xmin: number; xmax: number; ymin: number; ymax: number };
   /** The t cursor, within [knots[0].t, knots[last].t]. */
@@ -39,6 +44,8 @@ export interface QuinticHermiteState {
   play: { duration: number; loop: boolean };
   /** Show the curvature comb on the curve. */
   comb: boolean;
+  /** Draw c′(t) and c″(t) as arrows at the cursor (optional in setState). */
+  arrows: boolean;
   /**
    * Figure 7: three quintic paths (t = 0 → 1) whose points control a moving parabola, or null.
    * In segment mode paths[1] is the curve itself (it follows q0..q5); paths[0] and paths[2] have
@@ -78,6 +85,8 @@ export interface QuinticHermiteAppletProperties {
   basis?: string | readonly number[] | null;
   /** Overlay the cubic Hermite comparison. */
   cubic?: boolean | null;
+  /** Overlay the septic (degree 7, C³) comparison. */
+  septic?: boolean | null;
   /** Nothing can be dragged or edited. */
   readonly?: boolean | null;
   /** Labels of handles that cannot move (q0..q5, or pN/vN/aN): "q0 q3" or ["q0", "q3"]. */
@@ -96,12 +105,12 @@ export interface QuinticHermiteAppletProperties {
 
 /**
  * <quintic-hermite-applet>. Attributes (all optional, live): handles, knots, mode, basis, cubic,
- * readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON),
+ * septic, readonly, locked, controls, view, theme, state (a whole state as getState gives it, JSON),
  * remember ("on", the default: the reader's work is kept in the browser per page and applet;
  * "off"). A bad attribute value shows a message inside the
  * element (role="alert") and the value is ignored: the applet stays as it was.
  * Each attribute is also a property of the same name: reading gives the attribute's text (null
- * when absent; cubic and readonly true or false), writing sets the attribute (null removes it;
+ * when absent; cubic, septic and readonly true or false), writing sets the attribute (null removes it;
  * a property set before the script loaded is taken up when the element is defined).
  * @cssprop --qh-aspect - The canvas's aspect ratio (width / height) where the applet is over 760 px wide. Default: 4 / 3.
  * @cssprop --qh-aspect-narrow - The canvas's aspect ratio where the applet is 760 px wide or less. Default: 2 / 1 (4 / 3 at 560 px or less).
@@ -119,6 +128,8 @@ declare class QuinticHermiteApplet extends HTMLElement {
   set basis(value: QuinticHermiteAppletProperties["basis"]);
   get cubic(): boolean;
   set cubic(value: QuinticHermiteAppletProperties["cubic"] | string);
+  get septic(): boolean;
+  set septic(value: QuinticHermiteAppletProperties["septic"] | string);
   get readonly(): boolean;
   set readonly(value: QuinticHermiteAppletProperties["readonly"] | string);
   get locked(): string | null;

@@ -181,6 +181,7 @@ export class SidePanels {
     setFlag(l.removeSegment, "disabled", ro || s.knots.length <= 2);
     setFlag(l.spacing, "disabled", ro);
     setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
+    setFlag(this.legend.septic, "hidden", !s.basis.septic);
     setFlag(this.legend.parabola, "hidden", !s.figure7);
     // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).
     setFlag(this.motion.root, "hidden", !s.motion);

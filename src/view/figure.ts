@@ -12,8 +12,8 @@ import { renderScene } from "./render-scene";
 import { stateScene } from "./state-scene";
 import { viewportFromView } from "./viewport";
 
-/** A legend key's shape: a role's handle (p, v, a), the curve's line or the cubic's dashed one. */
-export type LegendShape = "p" | "v" | "a" | "curve" | "cubic";
+/** A legend key's shape: a role's handle (p, v, a), the curve's line, the cubic's dashed one or the septic's dash-dotted one. */
+export type LegendShape = "p" | "v" | "a" | "curve" | "cubic" | "septic";
 
 /** One legend entry: its shape and text. */
 export interface LegendEntry {
@@ -99,6 +99,8 @@ export function basisPlotOptions(state: AppState, spline: QuinticSpline, palette
     palette,
     quintic: state.basis.quintic,
     cubic: state.basis.cubic,
+    septic: state.basis.septic,
+    derivative: state.basis.derivative,
     t: localTau(state.knots, i, state.t),
     segmentLabel: state.mode === "piecewise" ? `segment ${i} (knots ${i}–${i + 1})` : undefined,
     time,
@@ -151,9 +153,9 @@ function drawLegend(ctx: Ctx2D, rows: LegendKey[][], width: number, height: numb
 function drawKey(ctx: Ctx2D, shape: LegendShape, x: number, y: number, palette: Palette): void {
   ctx.save();
   ctx.beginPath();
-  if (shape === "curve" || shape === "cubic") {
-    ctx.setLineDash(shape === "cubic" ? [3, 2] : []);
-    ctx.strokeStyle = shape === "cubic" ? palette.cubic : palette.curve;
+  if (shape === "curve" || shape === "cubic" || shape === "septic") {
+    ctx.setLineDash(shape === "cubic" ? [3, 2] : shape === "septic" ? [6, 2, 1.5, 2] : []);
+    ctx.strokeStyle = shape === "cubic" ? palette.cubic : shape === "septic" ? palette.septic : palette.curve;
     ctx.lineWidth = 2.5;
     ctx.moveTo(x + 1, y);
     ctx.lineTo(x + 13, y);

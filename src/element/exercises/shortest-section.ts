@@ -9,6 +9,7 @@ import { toolButton } from "../layout";
 import type { PanelHost } from "../panel-host";
 import { num, vec } from "./format";
 import { buttonRow, subsection, type ExerciseSection } from "./section";
+import { LengthLandscape } from "./length-landscape";
 
 /** Within this fraction of the shortest length the student's curve counts as the shortest (0.1 %). */
 export const SHORTEST_TOLERANCE = 1e-3;
@@ -30,7 +31,8 @@ interface Optimum {
  * with the shortest one the free end allows ("You're within 0.1 % of the shortest length"),
  * here and in `strip`, a short readout the side column shows next to the canvas. The shortest
  * length depends on everything but the free acceleration, so dragging that handle costs one
- * arc length a frame; it is recomputed when the idle applet's other data changed.
+ * arc length a frame; it is recomputed when the idle applet's other data changed. Below, the
+ * landscape of the length over a0 (issue 28), its "Yours" judged by the same 0.1 %.
  */
 export class ShortestSection implements ExerciseSection {
   readonly root: HTMLElement;
@@ -54,6 +56,8 @@ export class ShortestSection implements ExerciseSection {
   private target: End | null = null;
   private optimum: Optimum | null = null;
   private pending: ReturnType<typeof setTimeout> | null = null;
+  /** Exercise 5's landscape: the length over a0 (issue 28). */
+  private readonly map: LengthLandscape;
 
   constructor(private readonly host: PanelHost) {
     this.a0.addEventListener("click", () => this.run("a0"));
@@ -73,6 +77,8 @@ export class ShortestSection implements ExerciseSection {
       buttonRow([this.load, this.a0, this.a1]),
       this.result,
     ]);
+    this.map = new LengthLandscape(host, SHORTEST_TOLERANCE);
+    this.root.append(this.map.root);
     this.strip = h("section", { class: "panel ex-strip", "aria-label": "Exercise 5 readout", hidden: true }, [h("h3", { text: "Exercise 5: shortest curve" }), this.task, ...this.stripLines]);
   }
 
@@ -114,6 +120,7 @@ export class ShortestSection implements ExerciseSection {
     setFlag(this.a1, "disabled", ro || this.host.isLocked({ knot: 1, kind: "a" }));
     setFlag(this.load, "disabled", ro);
     setFlag(this.strip, "hidden", this.target === null);
+    this.map.update();
     const live = this.host.live();
     if (s.knots === this.shownKnots && live === this.shownLive) return;
     this.shownKnots = s.knots;

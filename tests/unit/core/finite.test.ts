@@ -134,6 +134,11 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => core.shortestAcceleration(ks[0], ks[1], which), "shortestAcceleration");
   }, 40);
 
+  prop(["AccelerationLength"], [knotList, fc.constantFrom("a0" as const, "a1" as const), vec], (ks, which, a) => {
+    const f = finiteOrRange(() => new core.AccelerationLength(ks[0], ks[1], which), "AccelerationLength");
+    if (f) finiteOrRange(() => f.length(a[0], a[1]), "AccelerationLength.length");
+  }, 100);
+
   prop(["QuinticSpline", "CubicHermiteSpline", "PiecewiseCurve"], [knotList, fc.constantFrom("QuinticSpline" as const, "CubicHermiteSpline" as const), num, num, fc.integer({ min: 0, max: 6 })], (ks, Kind, t, t2, order) => {
     const c = build(Kind, ks);
     if (c === undefined) return;
@@ -163,6 +168,23 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => c.endCoefficients(0), "endCoefficients");
     finiteOrRange(() => (c as core.QuinticSpline).bezier(), "bezier");
   }, 200);
+
+  prop(["HermiteSpline", "hermiteWriter", "hermiteBasisTable", "hermiteBasis"], [knotList, fc.integer({ min: 1, max: 4 }), fc.array(fc.tuple(vec, vec), { minLength: 4, maxLength: 4 }), num, fc.integer({ min: 0, max: 10 })], (ks, k, higher, t, order) => {
+    const withHigher = ks.map((kn, i) => ({ ...kn, j: higher[i][0], s: higher[i][1] }));
+    expect(allFinite(core.hermiteBasisTable(k))).toBe(true);
+    finiteOrRange(() => core.hermiteBasis(k, t, order), "hermiteBasis");
+    finiteOrRange(() => { const out = new Float64Array(4 * k + 4); core.hermiteWriter(k)(withHigher[0], withHigher[1], out, 0); return out; }, "hermiteWriter");
+    const c = finiteOrRange(() => new core.HermiteSpline(withHigher, k), "HermiteSpline");
+    if (c === undefined) return;
+    for (const u of [t, c.start + 0.37 * (c.end - c.start), c.start, c.end]) {
+      finiteOrRange(() => c.point(u), "point");
+      finiteOrRange(() => c.derivative(u, order), "derivative");
+      finiteOrRange(() => { const v = c.curvature(u); return v === Infinity ? 0 : v; }, "curvature");
+    }
+    finiteOrRange(() => c.sample([t, c.end], new Float64Array(4), order), "sample");
+    finiteOrRange(() => c.arcLength(), "arcLength()");
+    finiteOrRange(() => c.bounds(), "bounds");
+  }, 150);
 
   prop(["chordDeviation", "closestPoint", "interiorMinSpeed", "limitViolations", "obstacleHits"], [knotList, vec, fc.tuple(fc.option(fc.double({ min: 1e-300, max: 1e300, noNaN: true })), fc.option(fc.double({ min: 1e-300, max: 1e300, noNaN: true }))), fc.tuple(num, num, num, num)], (ks, p, [ls, la], [x0, x1, y0, y1]) => {
     const c = build("QuinticSpline", ks);
@@ -218,10 +240,11 @@ describe("finite in → finite out or RangeError, for every export", () => {
     finiteOrRange(() => { const p = core.parseRational(text); return p === null ? 0 : core.rationalToNumber(p); }, "parseRational");
   }, 100);
 
-  prop(["hermiteConditions", "hermiteBasisMatrix", "exactPowerForm", "invertRational", "exactSixPoints"], [fc.integer({ min: 0, max: 5 }), fc.array(fc.integer({ min: -1000, max: 1000 }), { minLength: 6, maxLength: 6 }), fc.uniqueArray(fc.integer({ min: -50, max: 50 }), { minLength: 6, maxLength: 6 })], (k, data, times) => {
+  prop(["hermiteConditions", "hermiteEndValues", "hermiteBasisMatrix", "exactPowerForm", "invertRational", "exactSixPoints"], [fc.integer({ min: 0, max: 5 }), fc.array(fc.integer({ min: -1000, max: 1000 }), { minLength: 6, maxLength: 6 }), fc.uniqueArray(fc.integer({ min: -50, max: 50 }), { minLength: 6, maxLength: 6 })], (k, data, times) => {
     const toNum = (m: readonly (readonly core.Rational[])[]): number[][] => m.map((row) => row.map(core.rationalToNumber));
     finiteOrRange(() => core.hermiteConditions(k), "hermiteConditions");
     finiteOrRange(() => toNum(core.hermiteBasisMatrix(k)), "hermiteBasisMatrix");
+    finiteOrRange(() => toNum(core.hermiteEndValues(k)), "hermiteEndValues");
     finiteOrRange(() => core.exactPowerForm(data.slice(0, 2 * k + 2).map(core.rationalInteger), k).map(core.rationalToNumber), "exactPowerForm");
     finiteOrRange(() => toNum(core.invertRational([[core.rationalInteger(data[0]), core.rationalInteger(data[1])], [core.rationalInteger(data[2]), core.rationalInteger(data[3])]])), "invertRational");
     finiteOrRange(() => core.exactSixPoints(data.map(core.rationalInteger), times.map((t) => core.rational(BigInt(t), 7n))).map((e) => [e.p, e.v, e.a].map(core.rationalToNumber)), "exactSixPoints");
