@@ -13,8 +13,9 @@ export default defineConfig({
   retries: 0,
   forbidOnly: !!process.env.CI,
   reporter: process.env.CI ? [["list"]] : [["list"]],
-  // Generous: CI runs on 2 shared cores; tests assert behaviour, never speed.
-  timeout: 60_000,
+  // A hang guard, never a speed limit: CI runs on 2 shared cores, and a spec that takes 15 s on a
+  // quiet machine took over 60 s at load 50 (three runs from a clean clone, issue 24).
+  timeout: 120_000,
   use: {
     baseURL: `http://127.0.0.1:${PORT}`,
     viewport: { width: 1280, height: 800 },

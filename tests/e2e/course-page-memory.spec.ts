@@ -1,4 +1,4 @@
-import { expect, test, type BrowserContext, type Page } from "@playwright/test";
+import { expect, test, type BrowserContext, type Locator, type Page } from "@playwright/test";
 import type { AppState } from "../../src/model/state";
 import { decodeCopy } from "../../src/store/saved-copy";
 import { serveHtml } from "./fixtures/pages";
@@ -8,6 +8,8 @@ import { getState, handleCenter, mouseDrag, settle, watchErrors } from "./helper
 // switches it off; a script's own state wins; two tabs of one page never let the stale one win.
 
 const KEPT = "Your changes are kept in this browser.";
+/** The kept-work note of the applet `scope` (a status, as the description's live line is too). */
+const memoryNote = (scope: Locator): Locator => scope.getByRole("status").and(scope.locator(".memory-note"));
 const MODULE = '<script type="module" src="/quintic-hermite-applet.js"></script>';
 const page_ = (body: string) => `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Course page</title>${MODULE}</head><body style="max-width:760px">${body}</body></html>`;
 
@@ -43,7 +45,7 @@ test("applets without an id are kept by position; remember=\"off\" keeps nothing
   const off0 = await getState(page, "#off");
   await drag(page, "#off", "q1", -20, 20);
   await expect(page.locator(second).getByRole("status").filter({ hasText: KEPT })).toBeVisible();
-  await expect(page.locator("#off").getByRole("status")).toBeHidden();
+  await expect(memoryNote(page.locator("#off"))).toBeHidden();
   await expect.poll(() => copies(page)).toEqual({ "quintic-hermite-applet:applet:/course/day09.html|n:1": expect.any(Number) });
   await page.reload();
   await expect(page.locator("#off").getByRole("button", { name: /^q1[:,]/ })).toBeAttached();
@@ -85,7 +87,7 @@ test("two tabs of a course page: the stale tab's edit is not written over the ne
   let work1 = await drag(tab1, "#a", "q1", 30, -20);
   work1 = await drag(tab1, "#a", "q5", -20, 15);
   await expect.poll(() => copies(tab1)).toEqual({ [key]: expect.any(Number) });
-  const note2 = tab2.locator("#a").getByRole("status");
+  const note2 = memoryNote(tab2.locator("#a"));
   await expect(note2, "the other tab hears of it at once").toContainText("This applet was changed in another tab.");
   await tab2.bringToFront();
   const work2 = await drag(tab2, "#a", "q4", 25, 25);
@@ -103,7 +105,7 @@ test("two tabs of a course page: the stale tab's edit is not written over the ne
   await tab2.reload();
   await expect(tab2.locator("#a").getByRole("button", { name: /^q1[:,]/ })).toBeAttached();
   expect((await getState(tab2, "#a")).knots, "kept by choice").toEqual(work2.knots);
-  await expect(tab1.locator("#a").getByRole("status")).toContainText("This applet was changed in another tab.");
+  await expect(memoryNote(tab1.locator("#a"))).toContainText("This applet was changed in another tab.");
   await tab1.locator("#a").getByRole("button", { name: "Show the newer work" }).click();
   expect((await getState(tab1, "#a")).knots).toEqual(work2.knots);
 });

@@ -75,7 +75,9 @@ test("in a 720 px column the applet is about one screen tall, for every controls
   const el = await open(page, baseURL, coursePage(`${SNIPPET}${minimal}<quintic-hermite-applet id="none" controls="none"></quintic-hermite-applet>`));
   await page.evaluate(() => document.querySelectorAll("quintic-hermite-applet").forEach((a) => (a as unknown as { flush(): number }).flush()));
   const h = async (l: Locator) => (await l.boundingBox())!.height;
-  expect(await h(el)).toBeLessThanOrEqual(1000);
+  // 1050: the README's promise for full controls (1000 before issues 27 and 28 added the
+  // Description and sound section and the explaining views' summaries, 46 px)
+  expect(await h(el)).toBeLessThanOrEqual(1050);
   for (const id of ["min", "min-cubic", "min-chain"]) expect(await h(page.locator(`#${id}`)), id).toBeLessThanOrEqual(800);
   expect(await h(page.locator("#none"))).toBeLessThanOrEqual(800);
   // The side column's sections: plots open, the rest closed with names a student can see.

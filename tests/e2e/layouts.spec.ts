@@ -23,9 +23,12 @@ const BODY = `
 <div style="display:flex">${TAG("sized-flex", 'style="flex:1" controls="none"')}</div>
 <div>${TAG("in-block", 'controls="none"')}</div>`;
 
+// overflow-anchor: none — after a drag the applet shows its kept-work note (31 px, at its foot); with
+// scroll anchoring the browser then scrolls the page by that much (its anchor is below the table),
+// which moves the handle on screen after the gesture, not during it.
 async function open(page: Page, baseURL: string | undefined, width: number): Promise<void> {
   await page.setViewportSize({ width, height: 800 });
-  const html = `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><title>Layouts</title><script src="/quintic-hermite-applet.js" defer></script><style>body{margin:0;font:16px serif}.col{max-width:720px;margin:0 auto;padding:0 8px}</style></head><body><div class="col">${BODY}</div></body></html>`;
+  const html = `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><title>Layouts</title><script src="/quintic-hermite-applet.js" defer></script><style>html{overflow-anchor:none}body{margin:0;font:16px serif}.col{max-width:720px;margin:0 auto;padding:0 8px}</style></head><body><div class="col">${BODY}</div></body></html>`;
   await page.goto(await serveHtml(page, baseURL!, `/layouts-${width}.html`, html));
   await page.waitForFunction(() => customElements.get("quintic-hermite-applet") !== undefined);
   // Those out of view start when they near it; flush() starts them now.

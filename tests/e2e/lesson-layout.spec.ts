@@ -3,7 +3,8 @@
  * is laid out at the height it has once started, so scrolling through (or a test's flush())
  * changes no applet's height, and a jump to a section stays put without scroll anchoring
  * (Safari has none) while the applets round it start. In a 720 px column, `controls="minimal"`
- * keeps under 800 px and the full applet under 1000 px, as the README promises.
+ * keeps under 800 px and the full applet under 1050 px, as the README promises (1000 until the
+ * Description and sound section and the explaining views' summaries, issues 27 and 28, added 46 px).
  */
 import { expect, test, type Page } from "@playwright/test";
 import { watchErrors } from "./helpers";
@@ -59,11 +60,11 @@ test("a jump to #piecewise stays at the section's heading without scroll anchori
   expect(Math.abs(top), `the section's top at ${top} px`).toBeLessThanOrEqual(2);
 });
 
-test("in the lesson's 720 px column every applet keeps its promised height: minimal ≤ 800 px, full ≤ 1000 px", async ({ page }) => {
+test("in the lesson's 720 px column every applet keeps its promised height: minimal ≤ 800 px, full ≤ 1050 px", async ({ page }) => {
   await page.setViewportSize({ width: 760, height: 900 });
   await page.goto("/lesson.html");
   await page.evaluate(() => document.querySelectorAll("quintic-hermite-applet").forEach((el) => (el as unknown as { flush(): number }).flush()));
   const width = await page.locator("#cubic-applet").evaluate((el) => el.getBoundingClientRect().width);
   expect(width).toBeGreaterThanOrEqual(700);
-  for (const a of await applets(page)) expect(a.height, `${a.id} (controls ${a.controls ?? "full"})`).toBeLessThanOrEqual(a.controls === "minimal" ? 800 : 1000);
+  for (const a of await applets(page)) expect(a.height, `${a.id} (controls ${a.controls ?? "full"})`).toBeLessThanOrEqual(a.controls === "minimal" ? 800 : 1050);
 });

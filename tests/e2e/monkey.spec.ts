@@ -295,11 +295,12 @@ async function realAction(page: Page, cdp: CDPSession, rand: () => number): Prom
 }
 
 test("monkey: a seeded storm of random input leaves a valid state; undo returns to the start", async ({ browser }) => {
-  test.setTimeout(150_000);
+  // A hang guard, not a speed test: ~1,600 events took 1.8 min at load 30 and over 2.5 min at load 48.
+  test.setTimeout(600_000);
   test.info().annotations.push({ type: "seed", description: `MONKEY_SEED=${SEED}` });
   const context = await browser.newContext({ hasTouch: true, viewport: { width: 1280, height: 800 } });
   const page = await context.newPage();
-  page.setDefaultTimeout(5000);
+  page.setDefaultTimeout(30_000);
   const watch = watchErrors(page);
   await page.goto("/");
   await expect(applet(page)).toBeVisible();

@@ -17,7 +17,7 @@ const KNOTS = [
   { t: 1, p: [2, 1], v: [2, 0], a: [-1, 0] },
   { t: 2, p: [4, 0], v: [1, -2], a: [0, 2] },
 ];
-const NAMES = ["handles", "knots", "mode", "basis", "cubic", "readonly", "locked", "controls", "view", "theme", "state"];
+const NAMES = ["handles", "knots", "mode", "basis", "cubic", "septic", "readonly", "locked", "controls", "view", "theme", "state", "remember"];
 
 async function open(page: Page, body = '<quintic-hermite-applet id="a"></quintic-hermite-applet>'): Promise<Locator> {
   await pastePage(page, test.info().project.use.baseURL!, `${SCRIPT}\n${body}`, `/properties-${test.info().testId}.html`);

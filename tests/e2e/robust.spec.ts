@@ -341,21 +341,27 @@ test("stray postMessages (any origin, any shape) are ignored", async ({ page }) 
 
 test("framed (?embed), the page posts its parent nothing but its height", async ({ page }) => {
   const watch = watchErrors(page);
-  const got = await page.evaluate(
-    () =>
-      new Promise<unknown[]>((resolve) => {
-        const seen: unknown[] = [];
-        window.addEventListener("message", (ev) => {
-          if (ev.source !== window) seen.push(ev.data);
-        });
-        const f = document.createElement("iframe");
-        f.src = "/?embed";
-        f.style.width = "800px";
-        f.style.height = "600px";
-        document.body.append(f);
-        setTimeout(() => resolve(seen), 1500);
-      }),
-  );
+  // Messages are collected until the frame's applet has drawn and posted at least once (no fixed
+  // time window: a loaded machine may take seconds to start the frame).
+  await page.evaluate(() => {
+    const seen: unknown[] = [];
+    (window as unknown as { seen: unknown[] }).seen = seen;
+    window.addEventListener("message", (ev) => {
+      if (ev.source !== window) seen.push(ev.data);
+    });
+    const f = document.createElement("iframe");
+    f.id = "framed";
+    f.src = "/?embed";
+    f.style.width = "800px";
+    f.style.height = "600px";
+    document.body.append(f);
+  });
+  const framed = page.frameLocator("#framed").locator("quintic-hermite-applet");
+  await expect(framed).toBeVisible();
+  await framed.evaluate((el) => (el as unknown as { flush(): number }).flush());
+  const seen = () => page.evaluate(() => (window as unknown as { seen: unknown[] }).seen);
+  await expect.poll(async () => (await seen()).length, { timeout: 30_000 }).toBeGreaterThan(0);
+  const got = await seen();
   expect(got.length).toBeGreaterThan(0);
   for (const m of got) {
     expect(m).toEqual({ type: "quintic-hermite-applet:height", height: expect.any(Number) });
