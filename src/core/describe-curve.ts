@@ -195,6 +195,7 @@ function refineCrossing(curve: PiecewiseCurve, found: SelfCrossing | null, size:
  *   touching don't count), sampled as the loop challenge samples, its times polished by Newton's
  *   method (to rounding; see `refineCrossing`);
  * - the arc length (relative error ≲ 1e-9), and a brief of each segment of a chain.
+ * Throws a RangeError where a speed overflows the double range.
  */
 export function describeCurve(curve: PiecewiseCurve): CurveDescription {
   const segs = segments(curve);
@@ -250,7 +251,10 @@ export function describeCurve(curve: PiecewiseCurve): CurveDescription {
 
   const end = (t: number, atEnd: boolean): CurveEnd => {
     const v = curve.derivative(t, 1);
-    return { ...spot(t), heading: heading(curve, t, atEnd, size), speed: hypot(v[0], v[1]) };
+    const speed = hypot(v[0], v[1]);
+    // a velocity in range can have a speed past it (fuzz seed −1684745979)
+    if (!Number.isFinite(speed)) throw new RangeError(`describeCurve: the speed at t = ${t} overflows the double range`);
+    return { ...spot(t), heading: heading(curve, t, atEnd, size), speed };
   };
   const start = end(curve.start, false), finish = end(curve.end, true);
   const gap = hypot(finish.point[0] - start.point[0], finish.point[1] - start.point[1]);

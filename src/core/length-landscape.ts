@@ -58,6 +58,9 @@ export class AccelerationLength {
       }
     }
     const estimate = gaussSpeed(c, 0, 6, 5, 0, 1);
-    return segmentArcLength(c, 0, 6, 5, 0, 1, relative * estimate + Number.MIN_VALUE);
+    const length = segmentArcLength(c, 0, 6, 5, 0, 1, relative * estimate + Number.MIN_VALUE);
+    // coefficients in range can still give a speed past the double range (fuzz seed −1923366712)
+    if (!Number.isFinite(length)) throw new RangeError(`AccelerationLength.length: at a·h² = (${describe(x)}, ${describe(y)}) the length overflows the double range`);
+    return length;
   }
 }

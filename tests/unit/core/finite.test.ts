@@ -259,3 +259,21 @@ describe("finite in → finite out or RangeError, for every export", () => {
     expect(Object.keys(core).filter((k) => !covered.has(k))).toEqual([]);
   });
 });
+
+describe("regressions found by the fuzz script (npm run test:fuzz)", () => {
+  it("seed −1923366712: AccelerationLength with a0 = (0, 1.8e308) on a zero segment throws a RangeError instead of returning Infinity", () => {
+    const k0: Knot = { t: 0, p: [0, 0], v: [0, 0], a: [0, 0] }, k1: Knot = { t: 0.4082482904638634, p: [0, 0], v: [0, 0], a: [0, 0] };
+    const L = new core.AccelerationLength(k0, k1, "a0");
+    expect(() => L.length(0, 1.7976931348623123e308)).toThrow(RangeError);
+    expect(L.length(0, 1)).toBeGreaterThan(0); // and an ordinary a0 still measures
+  });
+
+  it("seed −1684745979: describeCurve of a chain whose end velocity has a speed past the double range throws a RangeError instead of reporting speed Infinity", () => {
+    const knots: Knot[] = [
+      { t: -5e-324, p: [0, 0], v: [0, 0], a: [0, 0] },
+      { t: 0, p: [0, 0], v: [0, 0], a: [0, 0] },
+      { t: 5e-324, p: [0, 0], v: [9.084156192120258e300, 1.7976931348623135e308], a: [0, 0] },
+    ];
+    expect(() => core.describeCurve(new core.QuinticSpline(knots))).toThrow(RangeError);
+  });
+});
