@@ -176,7 +176,7 @@ export const checks = [
       assert.deepEqual(s.knots, before.knots);
       assert.notEqual(await t.page((qh) => qh.digest()), plain, "the cubic curve is drawn on the canvas");
       // The t slider, by keyboard.
-      await t.page((qh) => qh.root().querySelector("input[type=range][aria-label=t], input[type=range]").focus());
+      await t.page((qh) => qh.root().querySelector("input[type=range][aria-label=t]").focus());
       const label = await t.page((qh) => qh.root().activeElement.getAttribute("aria-label") ?? qh.root().activeElement.labels?.[0]?.textContent.trim());
       assert.equal(label, "t");
       await t.press("ArrowRight");
