@@ -41,7 +41,7 @@ async function open(browser, url, path, bare = false) {
 function started(page) {
   return page.evaluate(() => {
     const all = [...document.querySelectorAll("quintic-hermite-applet")];
-    const frames = all.map((el) => el.scheduler?.frames ?? 0);
+    const frames = all.map((el) => el.drawStats?.().frames ?? 0);
     return { drawn: frames.filter((n) => n > 0).length, of: all.length, frames: frames.reduce((a, b) => a + b, 0) };
   });
 }

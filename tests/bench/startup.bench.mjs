@@ -54,7 +54,7 @@ async function load(browser, url, path, applet, bare = false) {
         frame,
         own: marks.length > 0,
         applets: all.length,
-        drawn: all.filter((el) => el.scheduler?.frames > 0).length,
+        drawn: all.filter((el) => el.drawStats?.().frames > 0).length,
         lastFrame: Math.max(frame, ...marks),
       };
     }, [applet, SETTLE_MS]);
