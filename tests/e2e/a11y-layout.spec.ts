@@ -5,7 +5,7 @@
  * forced colours (1.4.11).
  */
 import { expect, test, type Browser, type Page } from "@playwright/test";
-import { applet, getState, handleCenter, settle, worldToPage } from "./helpers";
+import { applet, getState, handleCenter, openAllSections, settle, worldToPage } from "./helpers";
 
 type Look = { colorScheme: "light" | "dark"; forcedColors: "none" | "active" };
 
@@ -16,16 +16,6 @@ async function open(browser: Browser, url: string, viewport: { width: number; he
   await expect(applet(page)).toBeVisible();
   await settle(page);
   return { page, close: () => context.close() };
-}
-
-async function openAll(page: Page): Promise<void> {
-  await page.locator("quintic-hermite-applet").evaluateAll((els) => {
-    for (const el of els) {
-      for (const d of el.shadowRoot!.querySelectorAll("details.fold")) (d as HTMLDetailsElement).open = true;
-      (el as unknown as { flush(): void }).flush();
-    }
-  });
-  await settle(page);
 }
 
 /**
@@ -61,7 +51,7 @@ async function sideways(page: Page): Promise<string[]> {
 test("1.4.10 reflow: at 320 CSS px nothing scrolls sideways, on the standalone page (every section, More open) and the lesson", async ({ browser }) => {
   test.setTimeout(180_000);
   const { page, close } = await open(browser, "/", { width: 320, height: 640 });
-  await openAll(page);
+  await openAllSections(page);
   expect(await sideways(page)).toEqual([]);
   await applet(page).getByRole("button", { name: "More" }).click();
   expect(await sideways(page)).toEqual([]);
@@ -71,7 +61,7 @@ test("1.4.10 reflow: at 320 CSS px nothing scrolls sideways, on the standalone p
   expect(await sideways(page)).toEqual([]);
   await close();
   const lesson = await open(browser, "/lesson.html", { width: 320, height: 640 });
-  await openAll(lesson.page);
+  await openAllSections(lesson.page);
   expect(await sideways(lesson.page)).toEqual([]);
   await lesson.close();
 });
@@ -79,7 +69,7 @@ test("1.4.10 reflow: at 320 CSS px nothing scrolls sideways, on the standalone p
 test("1.4.4 resize text: at 200 % zoom (1280 × 800 seen at 640 × 400 CSS px, device pixels doubled) nothing is cut or out of reach", async ({ browser }) => {
   test.setTimeout(120_000);
   const { page, close } = await open(browser, "/", { width: 640, height: 400 }, { colorScheme: "light", forcedColors: "none", deviceScaleFactor: 2 });
-  await openAll(page);
+  await openAllSections(page);
   expect(await sideways(page)).toEqual([]);
   const a = applet(page);
   // every tool reachable: the toolbar's own, and those under More
@@ -106,7 +96,7 @@ test("1.4.12 text spacing: with line height 1.5, letters 0.12 em, words 0.16 em,
   test.setTimeout(120_000);
   for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
     const { page, close } = await open(browser, "/", viewport);
-    await openAll(page);
+    await openAllSections(page);
     await spaceText(page);
     expect(await sideways(page), `${viewport.width} px`).toEqual([]);
     await close();
@@ -137,7 +127,7 @@ test("2.4.11 focus not obscured: Tab through every control (More open where it i
   test.setTimeout(300_000);
   for (const viewport of [{ width: 390, height: 844 }, { width: 1280, height: 800 }]) {
     const { page, close } = await open(browser, "/", viewport);
-    await openAll(page);
+    await openAllSections(page);
     await page.evaluate(() => window.scrollTo(0, 0));
     const problems: string[] = [];
     let openedMore = false;
@@ -280,7 +270,7 @@ for (const [name, look] of [
 test("1.3.4 orientation: a phone held either way shows the whole applet, nothing sideways", async ({ browser }) => {
   for (const viewport of [{ width: 390, height: 844 }, { width: 844, height: 390 }]) {
     const { page, close } = await open(browser, "/", viewport);
-    await openAll(page);
+    await openAllSections(page);
     expect(await sideways(page), `${viewport.width}×${viewport.height}`).toEqual([]);
     await expect(applet(page).getByRole("img", { name: "Quintic Hermite curve with its handles" })).toBeVisible();
     await close();

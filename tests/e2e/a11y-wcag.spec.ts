@@ -6,7 +6,7 @@
  */
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type Browser, type Page } from "@playwright/test";
-import { applet, getState, handleCenter, settle, watchErrors, worldToPage } from "./helpers";
+import { applet, getState, handleCenter, openAllSections, settle, watchErrors, worldToPage } from "./helpers";
 
 const WCAG_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
 
@@ -26,17 +26,6 @@ async function open(browser: Browser, url: string, look: Look, viewport = { widt
   return { page, close: () => context.close() };
 }
 
-/** Opens every side section of every applet and brings them up to date. */
-async function openAll(page: Page): Promise<void> {
-  await page.locator("quintic-hermite-applet").evaluateAll((els) => {
-    for (const el of els) {
-      for (const d of el.shadowRoot!.querySelectorAll("details.fold")) (d as HTMLDetailsElement).open = true;
-      (el as unknown as { flush(): void }).flush();
-    }
-  });
-  await settle(page);
-}
-
 /** axe with the WCAG 2.0, 2.1 and 2.2 A and AA rules: no violation of any impact. */
 async function expectNoViolations(page: Page, what: string): Promise<void> {
   const results = await new AxeBuilder({ page }).withTags(WCAG_TAGS).analyze();
@@ -54,15 +43,15 @@ for (const [name, look] of LOOKS) {
     const { page, close } = await open(browser, "/", look);
     const watch = watchErrors(page);
     const a = applet(page);
-    await openAll(page);
+    await openAllSections(page);
     await expectNoViolations(page, `segment, every section open, ${name}`);
     await a.getByRole("combobox", { name: "Preset" }).selectOption("figure-7");
-    await openAll(page);
+    await openAllSections(page);
     await expectNoViolations(page, `figure 7, ${name}`);
     await a.getByRole("checkbox", { name: "Piecewise" }).check();
     await a.getByRole("button", { name: "Add segment" }).click();
     await a.getByRole("checkbox", { name: "Motion plots" }).check();
-    await openAll(page);
+    await openAllSections(page);
     await expectNoViolations(page, `piecewise with motion plots, ${name}`);
     if (every) {
       // a handle picked up (its hint on the stage)
@@ -92,7 +81,7 @@ for (const [name, look] of LOOKS) {
 test("axe, WCAG 2.2 AA: the standalone page at 320 px, every section open, the More menu open", async ({ browser }) => {
   test.setTimeout(240_000);
   const { page, close } = await open(browser, "/", LOOKS[0][1], { width: 320, height: 640 });
-  await openAll(page);
+  await openAllSections(page);
   await expectNoViolations(page, "320 px, every section open");
   await applet(page).getByRole("button", { name: "More" }).click();
   await expectNoViolations(page, "320 px, More open");
@@ -103,7 +92,7 @@ for (const [name, look] of LOOKS.slice(0, 2)) {
   test(`axe, WCAG 2.2 AA: the lesson, every applet started with its sections open, and the demo page, ${name}`, async ({ browser }) => {
     test.setTimeout(400_000);
     const { page, close } = await open(browser, "/lesson.html", look, { width: 760, height: 1000 });
-    await openAll(page);
+    await openAllSections(page);
     await expectNoViolations(page, `lesson, ${name}`);
     await close();
     const demo = await open(browser, "/demo.html", look);
@@ -175,7 +164,7 @@ test("2.5.8: every target at least 24 × 24 CSS px, on a phone and a desktop, th
   test.setTimeout(180_000);
   for (const [url, viewport] of [["/", { width: 390, height: 844 }], ["/", { width: 1280, height: 800 }], ["/lesson.html", { width: 390, height: 844 }]] as const) {
     const { page, close } = await open(browser, url, LOOKS[0][1], viewport);
-    await openAll(page);
+    await openAllSections(page);
     // the exercises' challenges started (their Start buttons were 21 px tall on a phone)
     const count = await applet(page).getByRole("button", { name: "Start" }).count();
     if (url === "/") expect(count).toBeGreaterThan(3);
@@ -197,7 +186,7 @@ test("1.3.1, 2.4.1, 2.4.6: landmarks and headings inside the applet — the tool
   await expect(a.getByRole("toolbar", { name: "Applet controls" }).getByRole("heading", { name: "Tools" })).toBeAttached();
   await expect(a.getByRole("region", { name: "Curve and handles" }).getByRole("heading", { name: "Curve and handles" })).toBeAttached();
   await expect(a.getByRole("region", { name: "Curve and handles" }).getByRole("img", { name: "Quintic Hermite curve with its handles" })).toBeVisible();
-  await openAll(page);
+  await openAllSections(page);
   for (const name of ["Description and sound", "Basis functions", "Cursor", "Data", "Exercises"]) {
     await expect(a.getByRole("region", { name, exact: true }), name).toBeVisible();
     await expect(a.getByRole("heading", { name, exact: true, level: 3 }), name).toBeVisible();
@@ -237,7 +226,7 @@ test("2.4.5, 3.2.3, 3.2.6: every page links to the others; the lesson has a tabl
 test("2.5.3 label in name: every control's visible words are in its accessible name", async ({ page }) => {
   await page.goto("/");
   await settle(page);
-  await openAll(page);
+  await openAllSections(page);
   const mismatches = await applet(page).evaluate((el) => {
     const out: string[] = [];
     for (const c of el.shadowRoot!.querySelectorAll<HTMLElement>("button, summary, label.check")) {
@@ -257,7 +246,7 @@ test("1.3.2, 2.4.3, 3.2.1: the reading and focus order follows the layout, and f
   test.setTimeout(120_000);
   await page.goto("/");
   await settle(page);
-  await openAll(page);
+  await openAllSections(page);
   const before = await getState(page);
   // the side sections stack in DOM order; the toolbar comes before the stage, the stage before the side
   const order = await applet(page).evaluate((el) => {

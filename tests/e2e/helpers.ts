@@ -97,3 +97,14 @@ export async function openSections(page: Page): Promise<void> {
   });
   await settle(page);
 }
+
+/** Opens every side section of every applet on the page and brings them up to date (flush()). */
+export async function openAllSections(page: Page): Promise<void> {
+  await page.locator("quintic-hermite-applet").evaluateAll((els) => {
+    for (const el of els) {
+      for (const d of el.shadowRoot!.querySelectorAll("details.fold")) (d as HTMLDetailsElement).open = true;
+      (el as unknown as { flush(): void }).flush();
+    }
+  });
+  await settle(page);
+}
