@@ -87,13 +87,16 @@ test("two tabs of a course page: the stale tab's edit is not written over the ne
   let work1 = await drag(tab1, "#a", "q1", 30, -20);
   work1 = await drag(tab1, "#a", "q5", -20, 15);
   await expect.poll(() => copies(tab1)).toEqual({ [key]: expect.any(Number) });
+  const saved = async () => decodeCopy(await tab1.evaluate((k) => localStorage.getItem(k), key))!;
+  const savedKnots = async () => JSON.parse(decodeURIComponent((await saved()).body)).knots;
+  // Each drag is written when the page is next idle: wait for the copy of the second.
+  await expect.poll(savedKnots, "tab 1's second drag is written").toEqual(work1.knots);
   const note2 = memoryNote(tab2.locator("#a"));
   await expect(note2, "the other tab hears of it at once").toContainText("This applet was changed in another tab.");
   await tab2.bringToFront();
   const work2 = await drag(tab2, "#a", "q4", 25, 25);
   await expect(note2).toContainText("your latest change here is not saved");
-  const saved = async () => decodeCopy(await tab1.evaluate((k) => localStorage.getItem(k), key))!;
-  expect((await saved()).body, "the newer work is what is kept").toContain(encodeURIComponent(JSON.stringify(work1.knots)).slice(0, 40));
+  expect(await savedKnots(), "the newer work is what is kept").toEqual(work1.knots);
   await tab1.bringToFront();
   await tab1.reload();
   await expect(tab1.locator("#a").getByRole("button", { name: /^q1[:,]/ })).toBeAttached();

@@ -1,6 +1,7 @@
 // The checks, run in every engine through the same driver interface (driver.mjs). Each gets a
 // Session `t` (harness.mjs); each fails if any page it opened recorded a script error.
 import assert from "node:assert/strict";
+import { isDeepStrictEqual } from "node:util";
 
 /** Quintic Hermite basis in the notes' order p0, v0, a0, a1, v1, p1. */
 function basis(t) {
@@ -281,7 +282,12 @@ export const checks = [
       await t.page((qh) => qh.handle("q1").focus());
       for (let i = 0; i < 3; i++) await t.press("ArrowRight");
       const newer = await t.page((qh) => qh.state());
-      await t.waitFor("tab 1's copy to be written", () => Object.keys(localStorage).some((k) => k.startsWith("quintic-hermite-applet:applet:")));
+      // Each press is written when the page is next idle: wait for the copy of the third.
+      for (const end = Date.now() + 30_000; ; await new Promise((r) => setTimeout(r, 100))) {
+        const knots = await saved();
+        if (isDeepStrictEqual(knots, newer.knots)) break;
+        if (Date.now() > end) assert.deepEqual(knots, newer.knots, "tab 1's copy of its third edit is written");
+      }
       await t.useTab(1);
       await t.waitFor("tab 2 to hear of it", (qh) => (qh.root().querySelector(".memory-note")?.textContent ?? "").startsWith("This applet was changed in another tab."));
       await t.page((qh) => qh.handle("q4").focus());
