@@ -45,8 +45,9 @@ export class ExercisesPanel {
    * Cheap when nothing changed: each section recomputes only what its inputs changed. The
    * sections are built at the first update, when the Exercises section first opens (or a test's
    * flush(); see SidePanels), so the panel's few hundred elements cost nothing until wanted.
+   * During a gesture the sections out of view wait (unless `full`).
    */
-  update(): void {
+  update(full = false): void {
     if (this.sections === null) {
       const host = this.host;
       const challenges = (this.challenges = new ChallengesSection(host));
@@ -63,7 +64,35 @@ export class ExercisesPanel {
         new FilesSection(given),
       ];
       this.root.append(...this.sections.map((s) => s.root));
+      this.watch(this.sections.filter((s) => s !== challenges));
     }
-    for (const s of this.sections) s.update();
+    // During a gesture a section scrolled out of view waits (the challenges are judged as the
+    // curve moves, so they never do); it catches up when it scrolls into view or the gesture ends
+    // (`full`: a flush() brings every section up to date).
+    const live = !full && this.host.live();
+    for (const s of this.sections) {
+      if (live && this.offScreen.has(s.root)) this.stale.add(s);
+      else this.stale.delete(s), s.update();
+    }
+  }
+
+  /** Sections scrolled out of view (by the page or the side column), and those left waiting. */
+  private readonly offScreen = new Set<Element>();
+  private readonly stale = new Set<ExerciseSection>();
+
+  /** Follows which of `sections` are in view; one that scrolls in while waiting catches up. */
+  private watch(sections: ExerciseSection[]): void {
+    if (typeof IntersectionObserver === "undefined") return;
+    const observer = new IntersectionObserver((entries) => {
+      for (const e of entries) {
+        if (!e.isIntersecting) this.offScreen.add(e.target);
+        else {
+          this.offScreen.delete(e.target);
+          const waiting = sections.find((s) => s.root === e.target && this.stale.has(s));
+          if (waiting) this.stale.delete(waiting), waiting.update();
+        }
+      }
+    });
+    for (const s of sections) observer.observe(s.root);
   }
 }

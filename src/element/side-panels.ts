@@ -93,7 +93,7 @@ export class SidePanels {
   }
 
   /** Readout panels whose DOM may wait while they are scrolled out of view during a gesture. */
-  private readonly deferrable = (): { root: HTMLElement; update(): void }[] => [this.cursor, this.motion, this.data, this.formula, this.exercises];
+  private readonly deferrable = (): { root: HTMLElement; update(full?: boolean): void }[] => [this.cursor, this.motion, this.data, this.formula, this.exercises];
   private readonly offScreen = new Set<Element>();
   private readonly stale = new Set<Element>();
   private observer: IntersectionObserver | null = null;
@@ -211,7 +211,7 @@ export class SidePanels {
         continue;
       }
       this.stale.delete(panel.root);
-      panel.update();
+      panel.update(full);
     }
     if (drain && this.drainTimer === null) this.drainTimer = setTimeout(() => this.drain(), 0);
     // A pointer held still mid-drag asks for no more frames: catch the readouts up anyway (not

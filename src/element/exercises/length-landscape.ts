@@ -5,6 +5,7 @@ import { drawLengthMap, lengthMapLayout, shadeLengths } from "../../view/draw-le
 import { h, setText } from "../../dom/elements";
 import { openByDefault } from "../explain-open";
 import type { PanelHost } from "../panel-host";
+import type { Palette } from "../../view/palette";
 import { SizedCanvas } from "../sized-canvas";
 import { num, vec } from "./format";
 
@@ -292,8 +293,15 @@ export class LengthLandscape {
     });
   }
 
-  private palette = "";
+  private palette: Palette | null = null;
+  /** What the last draw showed: a draw that would show the same again is skipped (see draw). */
+  private drawn: { job: ShownMap | null; a: Vec2; palette: Palette; width: number; height: number; live: boolean } | null = null;
 
+  /**
+   * Draws the map and writes its readout — unless they would show what they show already: a drag
+   * of anything but a0 leaves both as they are until its next coarse map is complete (a readout's
+   * text change lays out the whole side column).
+   */
   private draw(): void {
     const job = this.job;
     const ctx = this.plot.context();
@@ -306,8 +314,12 @@ export class LengthLandscape {
       return;
     }
     const palette = this.host.palette();
-    if (job && palette.background !== this.palette) this.paintShading(job);
-    this.palette = palette.background;
+    const shown = { job, a: seg.k0.a, palette, width: this.plot.width, height: this.plot.height, live: this.host.live() };
+    const last = this.drawn;
+    if (last && last.job === shown.job && last.a[0] === shown.a[0] && last.a[1] === shown.a[1] && last.palette === shown.palette && last.width === shown.width && last.height === shown.height && last.live === shown.live) return;
+    this.drawn = shown;
+    if (job && palette !== this.palette) this.paintShading(job);
+    this.palette = palette;
     const current = seg.k0.a;
     const frame = job?.frame ?? { cx: current[0], cy: current[1], half: 1 };
     drawLengthMap(ctx, { width: this.plot.width, height: this.plot.height, palette, frame, shading: job ? this.shading : null, current, minimum: job?.minimum ?? null, exact: !!job?.fine });
