@@ -1,10 +1,10 @@
 /**
  * Builds what the benchmarks measure into a private temporary folder (other builds of dist/ may
  * run at the same time): the core as one Node-importable ES module, the site and the
- * single-file element, a blank Vite page for the start-up comparison, and the JSXGraph peer page
- * for the drag comparison.
+ * single-file element, a blank Vite page and a bare canvas page for the start-up comparisons, a
+ * page holding just one applet, and the JSXGraph peer page for the drag and start-up comparisons.
  */
-import { mkdtempSync, rmSync } from "node:fs";
+import { cpSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import { build } from "vite";
@@ -40,20 +40,23 @@ export async function buildCore(dir) {
  * Builds into `<dir>/site`: the standalone page index.html and the lesson lesson.html (the
  * settings of vite.config.ts, without its demo page, so work in progress there cannot break the
  * bench; the lesson loads the element from beside it, as an instructor's page does), the element
- * with vite.lib.config.ts, the blank page at `blank/index.html` and the JSXGraph peer at
- * `jsxgraph/index.html`.
+ * with vite.lib.config.ts, the blank page at `blank/index.html`, the bare canvas curve at
+ * `bare-curve/index.html`, the JSXGraph peer at `jsxgraph/index.html` and one applet alone at
+ * `applet-only/index.html`. `sourcemap: "hidden"` adds source maps (`.map` beside each script,
+ * not linked from it) for the start-up profile; the code is the same.
  */
-export async function buildSite(dir) {
+export async function buildSite(dir, { sourcemap = false } = {}) {
   const outDir = join(dir, "site");
   await build({
     root: ROOT,
     configFile: false,
     base: "./",
     logLevel: "warn",
-    build: { target: "es2022", outDir, emptyOutDir: true, rollupOptions: { input: { index: join(ROOT, "index.html"), lesson: join(ROOT, "lesson.html") } } },
+    build: { target: "es2022", outDir, emptyOutDir: true, sourcemap, rollupOptions: { input: { index: join(ROOT, "index.html"), lesson: join(ROOT, "lesson.html") } } },
   });
-  await build({ root: ROOT, configFile: join(ROOT, "vite.lib.config.ts"), logLevel: "warn", build: { outDir, emptyOutDir: false } });
-  for (const page of ["blank", "jsxgraph"]) {
+  await build({ root: ROOT, configFile: join(ROOT, "vite.lib.config.ts"), logLevel: "warn", build: { outDir, emptyOutDir: false, sourcemap } });
+  cpSync(join(ROOT, "tests/bench/applet-only"), join(outDir, "applet-only"), { recursive: true });
+  for (const page of ["blank", "bare-curve", "jsxgraph"]) {
     await build({
       root: join(ROOT, "tests/bench", page),
       configFile: false,

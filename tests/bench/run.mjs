@@ -2,8 +2,8 @@
 /**
  * `npm run bench` / `npm run bench:smoke` (`--smoke`: tiny iteration counts, to check that
  * every benchmark runs and prints). Builds into a temporary folder, then runs the core, size,
- * drawing, start-up and lesson-scroll benchmarks. Exits non-zero only when a benchmark crashed,
- * never on slowness. `--only=core,size,drag,startup,scroll` runs a subset.
+ * drawing, start-up, lesson-scroll and phone start-up benchmarks. Exits non-zero only when a
+ * benchmark crashed, never on slowness. `--only=core,size,drag,startup,scroll,phone` runs a subset.
  */
 import { execFileSync } from "node:child_process";
 import { cpus } from "node:os";
@@ -14,6 +14,7 @@ import { buildCore, buildSite, makeWorkDir } from "./build.mjs";
 import { launch } from "./browser.mjs";
 import { runCoreBench } from "./core.bench.mjs";
 import { runDragBench } from "./drag.bench.mjs";
+import { runPhoneStartupBench } from "./phone-startup.bench.mjs";
 import { fmt, printTable, verdict } from "./harness.mjs";
 import { serve } from "./serve.mjs";
 import { runScrollBench } from "./scroll.bench.mjs";
@@ -22,6 +23,7 @@ import { runStartupBench } from "./startup.bench.mjs";
 const smoke = process.argv.includes("--smoke");
 const only = process.argv.find((a) => a.startsWith("--only="))?.slice(7).split(",");
 const wants = (name) => !only || only.includes(name);
+const BROWSER_BENCHES = ["drag", "startup", "scroll", "phone"];
 const work = makeWorkDir();
 const failures = [];
 
@@ -50,7 +52,7 @@ try {
     runCoreBench(core, { smoke });
   });
   let site = null;
-  if (["size", "drag", "startup", "scroll"].some(wants)) {
+  if (["size", ...BROWSER_BENCHES].some(wants)) {
     await step("build", async () => {
       site = await buildSite(work.dir);
     }, true);
@@ -63,8 +65,9 @@ try {
     ]);
     console.log("  budget: npm test fails over it (npm run size); goal: where the element should get to");
   });
-  if (site && ["drag", "startup", "scroll"].some(wants)) {
+  if (site && BROWSER_BENCHES.some(wants)) {
     const server = await serve(site);
+    const zipped = await serve(site, { gzip: true }); // the phone start-up's: bytes as a host sends them
     let browser = null;
     try {
       await step("browser", async () => {
@@ -79,10 +82,12 @@ try {
         });
         await step("startup", () => runStartupBench(browser, server.url, { smoke }));
         await step("scroll", () => runScrollBench(browser, server.url, { smoke, drag }));
+        await step("phone", () => runPhoneStartupBench(browser, zipped.url, { smoke }));
       }
     } finally {
       await browser?.close();
       await server.close();
+      await zipped.close();
     }
   }
 } finally {

@@ -49,6 +49,7 @@ pts[3].on("drag", () => {
   seen.travel = Math.max(seen.travel, Math.hypot(sx - home[0], sy - home[1]));
 });
 board.update();
+window.__qhDrawn?.(); // the start-up bench's probe (paint-probe.mjs): the board has drawn
 
 /** For the bench: the renderer in use, q3's drag record, point `i`'s page position (CSS px) and world coordinates. */
 window.__jxg = {
