@@ -55,9 +55,11 @@ function pages(g) {
  * when its first frame was drawn and rendered (ms from navigation). Throws when it never draws.
  */
 async function load(browser, url, p) {
-  const { context, page } = await newPhonePage(browser);
+  const { context, page, cdp } = await newPhonePage(browser);
   try {
-    if (p.blocked) await page.route("**/*.js", (route) => route.abort());
+    // Blocked in the browser's network stack: page.route would send every request through
+    // Playwright's interception, which delays the page it measures.
+    if (p.blocked) await cdp.send("Network.setBlockedURLs", { urls: ["*.js"] });
     await page.addInitScript(installPaintProbe);
     await page.goto(url + p.path, { waitUntil: "load", timeout: 60_000 });
     const got = await page.evaluate((blocked) => {
