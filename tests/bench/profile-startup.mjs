@@ -85,7 +85,7 @@ function analyze({ events, times }, url, site) {
   const ms = (ts) => (ts - t0) / 1000;
   const sent = new Map(events.filter((e) => e.name === "ResourceSendRequest" && e.pid === pid).map((e) => [e.args.data.requestId, e.args.data.url]));
   const scripts = events.filter((e) => e.name === "ResourceFinish" && e.pid === pid && /\.js$/.test(sent.get(e.args.data.requestId) ?? ""));
-  const evaluate = events.filter((e) => e.name === "EvaluateScript" && e.pid === pid && e.tid === tid && e.ts >= t0).sort((a, b) => a.ts - b.ts);
+  const evaluate = events.filter((e) => /^(EvaluateScript|v8\.evaluateModule)$/.test(e.name) && e.pid === pid && e.tid === tid && e.ts >= t0).sort((a, b) => a.ts - b.ts);
   const milestones = {
     "scripts received (last .js)": Math.max(...scripts.map((e) => ms(e.ts))),
     "script evaluation starts": evaluate.length ? ms(evaluate[0].ts) : NaN,
