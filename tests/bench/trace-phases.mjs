@@ -27,7 +27,8 @@ function kindOf(name) {
 
 /**
  * Milliseconds of main-thread work by kind between trace times `t0` and `t1` (µs) for the
- * complete ("X") events of thread `pid`/`tid`; OTHER is what no kind claims, `busy` the sum of all. Events that start in the window are counted whole.
+ * complete ("X") events of thread `pid`/`tid`, under OTHER what no kind claims, and `busy`, the
+ * sum of all. Events that start in the window are counted whole.
  */
 export function mainThreadPhases(events, pid, tid, t0, t1) {
   const xs = events.filter((e) => e.pid === pid && e.tid === tid && e.ph === "X" && e.dur > 0 && e.ts >= t0 && e.ts < t1).sort((a, b) => a.ts - b.ts || b.dur - a.dur);
