@@ -36,7 +36,10 @@ async function stageGeometry(browser, url) {
   }
 }
 
-/** The pages of one round, in the first round's order; `frame: false` pages are timed to their FCP only. */
+/**
+ * The pages of one round, in the first round's order, at stage geometry `g`: `applet` rows are
+ * held to the issue's targets; `blocked` pages load with every script blocked, timed to FCP.
+ */
 function pages(g) {
   const q = new URLSearchParams({ left: g.left, top: g.top, w: g.w, h: g.h, view: g.view });
   return [
@@ -62,7 +65,7 @@ async function load(browser, url, p) {
     if (p.blocked) await cdp.send("Network.setBlockedURLs", { urls: ["*.js"] });
     await page.addInitScript(installPaintProbe);
     await page.goto(url + p.path, { waitUntil: "load", timeout: 60_000 });
-    const got = await page.evaluate((blocked) => {
+    return await page.evaluate((blocked) => {
       const seen = (type, name) =>
         new Promise((resolve) => {
           const find = (list) => list.find((e) => e.name === name);
@@ -75,7 +78,6 @@ async function load(browser, url, p) {
       const all = Promise.all([seen("paint", "first-contentful-paint"), blocked ? null : seen("mark", "qh:drawn"), blocked ? null : seen("mark", "qh:painted")]);
       return Promise.race([all, timeout]).then(([fcp, drawn, frame]) => ({ fcp, drawn, frame }));
     }, !!p.blocked);
-    return got;
   } finally {
     await context.close();
   }
