@@ -124,7 +124,7 @@ export async function runPhoneStartupBench(browser, url, opts = {}) {
     const ratios = per(key, blocked, "fcp");
     const late = median(got[key].map((x, i) => x.fcp - got[blocked][i].fcp));
     fcpBlocked[key] = median(ratios);
-    console.log(`  first paint, ${name}: FCP ÷ its FCP with scripts blocked ${spread(ratios)}× (${fmt(late, 0)} ms later, median); unaffected (≤ ${TARGET.blockedFcp}×): ${verdict(fcpBlocked[key] <= TARGET.blockedFcp)}`);
+    console.log(`  first paint, ${name}: FCP ÷ its FCP with scripts blocked ${spread(ratios)}× (${fmt(Math.abs(late), 0)} ms ${late >= 0 ? "later" : "earlier"}, median); unaffected (≤ ${TARGET.blockedFcp}×): ${verdict(fcpBlocked[key] <= TARGET.blockedFcp)}`);
   }
   const med = (key) => median(got[key].map((x) => x.frame));
   return {
