@@ -33,7 +33,7 @@ const WORDS = new Uint32Array(BITS.buffer);
 /** x · 2^e for finite x and integer e: exact unless the result is subnormal (then one rounding) or out of range (±Infinity, ±0). */
 export function ldexp(x: number, e: number): number {
   if (e >= -1022 && e <= 1023) {
-    const r = x * POW2[e + 1074]; // exact whenever the product is a normal double
+    const r = x * (POW2 ??= pow2Table())[e + 1074]; // exact whenever the product is a normal double
     if (Math.abs(r) >= MIN_NORMAL && r - r === 0) return r;
     if (x === 0) return r;
   }
@@ -47,12 +47,14 @@ export function ldexp(x: number, e: number): number {
   return m * pow2(total + 60) * pow2(-60); // exact, then the one rounding into the subnormals
 }
 
-/** POW2[e + 1074] = 2^e, e ∈ −1074 … 1023. */
-const POW2 = (() => {
+/** POW2[e + 1074] = 2^e, e ∈ −1074 … 1023; built at ldexp's first call, not at load. */
+let POW2: Float64Array | null = null;
+
+function pow2Table(): Float64Array {
   const t = new Float64Array(2098);
   for (let e = -1074; e <= 1023; e++) t[e + 1074] = e >= -1022 ? 2 ** e : 2 ** (e + 60) * 2 ** -60;
   return t;
-})();
+}
 
 /** 2^e for integer e in −1074 … 1023, exact. */
 function pow2(e: number): number {

@@ -10,12 +10,12 @@ import { readerPref, setReaderPref } from "./reader-pref";
 /** localStorage key of "speak speed and curvature on the t slider" (a reader's preference, for every applet). */
 const SPEAK_MOTION_KEY = "qh-speak-motion";
 
-/** Whether the t slider also speaks |c′(t)| and κ(t): a reader's preference, for every applet, remembered where storage allows. */
-let speakMotion = readerPref(SPEAK_MOTION_KEY);
+/** Whether the t slider also speaks |c′(t)| and κ(t): a reader's preference, for every applet, remembered where storage allows (read when first asked, not at load). */
+let speakMotion: boolean | null = null;
 
 /** Whether the t slider speaks the speed and curvature too. */
 export function speaksMotion(): boolean {
-  return speakMotion;
+  return (speakMotion ??= readerPref(SPEAK_MOTION_KEY));
 }
 
 /** Sets (and remembers) whether the t slider speaks the speed and curvature too. */
@@ -35,7 +35,7 @@ export function spokenCursor(t: string, state: AppState, spline: QuinticSpline, 
   const at = toAppTime(state, state.t);
   const named = knownFacts(timed)?.named.find((p) => Math.abs(p.t - at) <= 1e-9 * Math.max(1, Math.abs(timed.end - timed.start)));
   if (named) out += `, ${named.name}`;
-  if (speakMotion) {
+  if (speaksMotion()) {
     const [dx, dy] = timed.derivative(at, 1);
     const k = timed.curvature(at);
     out += `, speed ${spokenNumber(Math.hypot(dx, dy), 3)}, curvature ${Number.isFinite(k) ? spokenNumber(k, 3) : "undefined (stopped)"}`;

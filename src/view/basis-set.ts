@@ -28,23 +28,24 @@ export function functionValue(f: number, order: number, tau: number): number {
   return hornerDerivative(r, 0, r.length - 1, tau, order);
 }
 
-const EXTREMA = new Map<number, [number, number][]>();
+const EXTREMA = new Map<number, [number, number]>();
 
-/** [min, max] of each plot function's `order`-th derivative on τ ∈ [0, 1] (201 samples), computed once per order. */
-export function functionExtrema(order: number): readonly [number, number][] {
-  let table = EXTREMA.get(order);
-  if (!table) {
-    table = Array.from({ length: FUNCTION_COUNT }, (_, f) => {
-      let lo = Infinity, hi = -Infinity;
-      for (let k = 0; k <= 200; k++) {
-        const v = functionValue(f, order, k / 200);
-        (lo = Math.min(lo, v)), (hi = Math.max(hi, v));
-      }
-      return [lo, hi] as [number, number];
-    });
-    EXTREMA.set(order, table);
+/**
+ * [min, max] of plot function f's `order`-th derivative on τ ∈ [0, 1] (201 samples), computed
+ * once per function and order, when first asked (the septic's table only once the septic is shown).
+ */
+export function functionExtrema(f: number, order: number): readonly [number, number] {
+  const key = order * FUNCTION_COUNT + f;
+  let range = EXTREMA.get(key);
+  if (!range) {
+    let lo = Infinity, hi = -Infinity;
+    for (let k = 0; k <= 200; k++) {
+      const v = functionValue(f, order, k / 200);
+      (lo = Math.min(lo, v)), (hi = Math.max(hi, v));
+    }
+    EXTREMA.set(key, (range = [lo, hi]));
   }
-  return table;
+  return range;
 }
 
 /** The septic's roles: p, v, a at each end, and the jerk (j0, j1) in the middle. */

@@ -66,18 +66,19 @@ function shownFunctions(quintic: readonly boolean[], cubic: boolean, septic: boo
  */
 export function basisValueRange(quintic: readonly boolean[], cubic: boolean, time?: BasisTime | null, derivative = 0, septic = false): ValueRange {
   const fns = shownFunctions(quintic, cubic, septic);
-  const extrema = functionExtrema(derivative);
   let lo = 0;
   let hi = fns.length ? 0 : 1;
   for (const f of fns) {
     const w = plotFactor(f, time);
-    (lo = Math.min(lo, w * extrema[f][0])), (hi = Math.max(hi, w * extrema[f][1]));
+    const [min, max] = functionExtrema(f, derivative);
+    (lo = Math.min(lo, w * min)), (hi = Math.max(hi, w * max));
   }
   const pad = (hi - lo) * 0.06;
   return { min: lo - pad, max: hi + pad };
 }
 
-const ALL_RANGE = basisValueRange([true, true, true, true, true, true], true);
+/** The range of H0–H5 and the cubic's four (basisPlotLayout's default), computed at its first use, not at load. */
+let allRange: ValueRange | null = null;
 
 /**
  * The basis plot's mapping for a width × height CSS px panel (τ ∈ [0, 1] left to right, value up).
@@ -85,7 +86,7 @@ const ALL_RANGE = basisValueRange([true, true, true, true, true, true], true);
  * drawn with fewer. The τ mapping does not depend on `range`, so `xToTau` is all the element needs
  * to turn a pointer x into τ.
  */
-export function basisPlotLayout(width: number, height: number, range: ValueRange = ALL_RANGE): BasisPlotLayout {
+export function basisPlotLayout(width: number, height: number, range: ValueRange = (allRange ??= basisValueRange([true, true, true, true, true, true], true))): BasisPlotLayout {
   const w = Math.max(1, width);
   const h = Math.max(1, height);
   const column = w >= 320 ? 104 : 0;

@@ -56,8 +56,12 @@ const BASELINE: Partial<Record<CanvasTextBaseline, string>> = {
 
 const finite = (...xs: number[]): boolean => xs.every(Number.isFinite);
 
-/** The font-family every SvgCtx document names on its root (the UI font's). */
-const DOCUMENT_FAMILY = parseFont(uiFont()).family;
+/** The font-family every SvgCtx document names on its root (the UI font's); parsed at first use, not at load. */
+let DOCUMENT_FAMILY: string | null = null;
+
+function documentFamily(): string {
+  return (DOCUMENT_FAMILY ??= parseFont(uiFont()).family);
+}
 
 /**
  * A standalone SVG document: XML declaration, `<svg>` root of width × height px (viewBox from 0, 0,
@@ -67,7 +71,7 @@ const DOCUMENT_FAMILY = parseFont(uiFont()).family;
 export function svgDocument(width: number, height: number, title: string, elements: readonly string[]): string {
   const head =
     '<?xml version="1.0" encoding="UTF-8"?>\n' +
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${n(width)}" height="${n(height)}" viewBox="0 0 ${n(width)} ${n(height)}" font-family="${escapeXml(DOCUMENT_FAMILY)}">\n` +
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${n(width)}" height="${n(height)}" viewBox="0 0 ${n(width)} ${n(height)}" font-family="${escapeXml(documentFamily())}">\n` +
     `<title>${escapeXml(title)}</title>\n`;
   return head + elements.map((e) => e + "\n").join("") + "</svg>\n";
 }
@@ -84,7 +88,7 @@ export function svgDocument(width: number, height: number, title: string, elemen
  */
 export class SvgCtx implements Ctx2D {
   /** The document's font-family (on the root element; text in it names no family of its own). */
-  private readonly family = DOCUMENT_FAMILY;
+  private readonly family = documentFamily();
   private s: DrawState = initialState();
   private readonly stack: DrawState[] = [];
   private readonly body: string[] = [];
