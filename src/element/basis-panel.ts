@@ -82,6 +82,11 @@ export class BasisPanel {
     this.scaled.input.checked = s.basis.scaled;
   }
 
+  /** Builds what waits for its section to open (the end-condition table), for flush(). */
+  fillClosed(): void {
+    this.conditions.fill();
+  }
+
   /**
    * Draws the plot (call inside the frame) — only when what it shows changed: the basis
    * functions don't depend on the handles, so a handle drag leaves this canvas alone.

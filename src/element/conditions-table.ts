@@ -18,7 +18,8 @@ export function conditionName(i: number, r: number): string {
  * p0, v0, a0, a1, v1, p1 — and column i the function H_i, every entry exact from the core
  * (`hermiteEndValues`: 1 on the diagonal, 0 elsewhere). The cell under the pointer or the
  * keyboard focus highlights its row and column and is read out below it ("H2″(0) = 1: …"); the
- * cells are one tab stop, arrow keys (Home, End) move between them. Static: built once.
+ * cells are one tab stop, arrow keys (Home, End) move between them. Static: built once, the first
+ * time its section opens (or by fill(), for flush()): closed, it has no size and no reader.
  */
 export class ConditionsTable {
   readonly root: HTMLDetailsElement;
@@ -29,8 +30,17 @@ export class ConditionsTable {
   private readonly rowHeads: HTMLTableCellElement[] = [];
   private readonly colHeads: HTMLTableCellElement[] = [];
   private stop: [number, number] = [2, 2];
+  private built = false;
 
   constructor() {
+    this.root = h("details", { class: "explain conditions-fold" }, [h("summary", { text: "End conditions" })]);
+    this.root.addEventListener("toggle", () => this.root.open && this.fill());
+  }
+
+  /** Builds the table (once); called when the section first opens and by flush(). */
+  fill(): void {
+    if (this.built) return;
+    this.built = true;
     const values = hermiteEndValues(2).map((row) => row.map(formatRational));
     this.table.append(h("caption", { class: "sr-only", text: "End conditions of the quintic basis functions H0 to H5 at τ = 0 and τ = 1" }));
     const head = h("tr", {}, [h("th", { scope: "col", text: "" })]);
@@ -57,7 +67,7 @@ export class ConditionsTable {
     this.table.addEventListener("focusout", (ev) => !this.table.contains(ev.relatedTarget as Node | null) && this.highlight(null, null));
     this.table.addEventListener("keydown", (ev) => this.onKey(ev));
     const note = h("p", { class: "ex-note", text: "Each H_i is 1 at one condition and 0 at the other five: its column has one 1, in the row of the datum it weighs." });
-    this.root = h("details", { class: "explain conditions-fold" }, [h("summary", { text: "End conditions" }), note, this.table, this.readout]);
+    this.root.append(note, this.table, this.readout);
   }
 
   /** Highlights row r and column c (the cell under the cursor) and reads the cell out; null clears. */

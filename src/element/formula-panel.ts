@@ -16,14 +16,16 @@ export class FormulaPanel {
   private readonly x = h("p", { class: "formula" });
   private readonly y = h("p", { class: "formula" });
   private readonly length = h("p", { class: "readout arc-length" });
-  private readonly exact = new ExactPowerFormView();
+  /** The exact derivation, built at the first update: when the Power form section first opens (or flush(); see SidePanels). */
+  private exact: ExactPowerFormView | null = null;
 
   constructor(private readonly host: PanelHost) {
-    this.root = h("section", { class: "panel formula-panel", "aria-label": "Power form and arc length" }, [this.caption, this.x, this.y, this.length, this.exact.root]);
+    this.root = h("section", { class: "panel formula-panel", "aria-label": "Power form and arc length" }, [this.caption, this.x, this.y, this.length]);
   }
 
   /** Recomputes the coefficients and the arc length. */
   update(): void {
+    if (this.exact === null) this.root.append((this.exact = new ExactPowerFormView()).root);
     const s = this.host.state();
     const spline = this.host.spline();
     const i = s.mode === "segment" ? 0 : spline.segmentIndex(s.t);

@@ -5,8 +5,12 @@ import { readerPref, setReaderPref } from "./reader-pref";
 /** localStorage key: "1" when the reader turned single-key shortcuts off (WCAG 2.1.4), for every applet. */
 const OFF_KEY = "qh-shortcuts-off";
 
-/** Whether the reader turned the single-key shortcuts off (remembered where storage allows; else for the page). */
-let off = readerPref(OFF_KEY);
+/** Whether the reader turned the single-key shortcuts off (remembered where storage allows; else for the page; read when first asked, not at load). */
+let off: boolean | null = null;
+
+function shortcutsOff(): boolean {
+  return (off ??= readerPref(OFF_KEY));
+}
 
 /** The single-key shortcuts, in the order the list shows them: key (as KeyboardEvent.key), how it reads, what it does. */
 export const SHORTCUTS: readonly { key: string; label: string; what: string }[] = [
@@ -58,17 +62,22 @@ function ownsKeys(target: EventTarget | undefined): boolean {
  * Each shortcut opens its section if closed and moves the focus, or presses a toolbar button.
  */
 export class Shortcuts {
-  readonly dialog: HTMLDialogElement;
+  /** The list, built the first time it opens (a closed dialog has no reader and no size). */
+  private dialog: HTMLDialogElement | null = null;
   private readonly enabled = checkbox("Single-key shortcuts (letters, digits, ?)");
   private opener: HTMLElement | null = null;
 
   private readonly root: HTMLElement;
 
   constructor(private readonly layout: Layout, private readonly actions: ShortcutActions) {
-    const root = (this.root = layout.root);
+    this.root = layout.root;
+    this.root.addEventListener("keydown", (ev) => this.onKey(ev));
+  }
+
+  private build(): HTMLDialogElement {
     const close = toolButton("Close");
     const rows = (pairs: readonly [string, string][]): HTMLTableRowElement[] => pairs.map(([k, v]) => h("tr", {}, [h("th", { scope: "row", text: k }), h("td", { text: v })]));
-    this.dialog = h("dialog", { class: "shortcuts", "aria-labelledby": "shortcuts-title" }, [
+    const dialog = h("dialog", { class: "shortcuts", "aria-labelledby": "shortcuts-title" }, [
       h("h2", { id: "shortcuts-title", text: "Keyboard shortcuts" }),
       h("table", {}, [h("caption", { class: "sr-only", text: "Single keys, while the focus is in the applet" }), h("tbody", {}, rows(SHORTCUTS.map((s) => [s.label, s.what])))]),
       h("h3", { text: "Keys of the focused part" }),
@@ -76,12 +85,11 @@ export class Shortcuts {
       this.enabled.label,
       h("div", { class: "ex-buttons" }, [close]),
     ]);
-    this.enabled.input.checked = !off;
     this.enabled.input.addEventListener("change", () => this.remember(!this.enabled.input.checked));
-    close.addEventListener("click", () => this.dialog.close());
-    this.dialog.addEventListener("close", () => this.opener?.isConnected && this.opener.focus({ preventScroll: false }));
-    root.append(this.dialog);
-    root.addEventListener("keydown", (ev) => this.onKey(ev));
+    close.addEventListener("click", () => dialog.close());
+    dialog.addEventListener("close", () => this.opener?.isConnected && this.opener.focus({ preventScroll: false }));
+    this.root.append(dialog);
+    return dialog;
   }
 
   private remember(value: boolean): void {
@@ -91,14 +99,15 @@ export class Shortcuts {
 
   /** Opens the list (focus inside; Escape or Close returns it where it was). */
   open(): void {
-    if (this.dialog.open) return;
+    const dialog = (this.dialog ??= this.build());
+    if (dialog.open) return;
     this.opener = deepActive(this.root);
-    this.enabled.input.checked = !off;
-    this.dialog.showModal();
+    this.enabled.input.checked = !shortcutsOff();
+    dialog.showModal();
   }
 
   private onKey(ev: KeyboardEvent): void {
-    if (ev.defaultPrevented || ev.ctrlKey || ev.metaKey || ev.altKey || ev.isComposing || off) return;
+    if (ev.defaultPrevented || ev.ctrlKey || ev.metaKey || ev.altKey || ev.isComposing || shortcutsOff()) return;
     if (ownsKeys(ev.composedPath()[0])) return;
     const key = SHORTCUTS.find((s) => s.key === ev.key)?.key;
     if (key === undefined) return;

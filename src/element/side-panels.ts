@@ -104,6 +104,8 @@ export class SidePanels {
   private catchUp: ReturnType<typeof setTimeout> | null = null;
   /** Whether the first update has happened (see update). */
   private started = false;
+  /** The plots wait for the next frame: the first frame after the start draws the stage alone (see draw). */
+  private plotsLater = false;
   /** The next update leaves nothing waiting (see completeNext). */
   private complete = false;
   private drainTimer: ReturnType<typeof setTimeout> | null = null;
@@ -198,6 +200,7 @@ export class SidePanels {
     // fold (power form and arc length, exercises, motion) follow in the next frame.
     const first = !this.started;
     this.started = true;
+    this.plotsLater = first;
     if (first) setTimeout(() => this.redraw(), 0);
     let drain = false;
     for (const panel of this.deferrable()) {
@@ -269,12 +272,13 @@ export class SidePanels {
   /** For flush(): the panels in closed sections brought up to date too (no frame needed: text only). */
   updateClosed(): void {
     this.updateWaiting((p) => this.shut(p));
+    this.basis.fillClosed();
     for (const panel of this.extra) panel.flush();
   }
 
-  /** Whether some readout waits for a frame (scrolled out of view during a gesture, or below the fold after the first frame); closed sections' don't count (see updateClosed). */
+  /** Whether some readout or plot waits for a frame (scrolled out of view during a gesture, or below the fold after the first frame); closed sections' don't count (see updateClosed). */
   get behind(): boolean {
-    return this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
+    return this.plotsLater || this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
   }
 
   /** Makes the next update bring every readout up to date (for flush()). */
@@ -293,6 +297,7 @@ export class SidePanels {
    * rather than rebuilt, and its scales only grow (see MotionPanel.draw).
    */
   draw(live = false): void {
+    if (this.plotsLater) return; // the first frame: the stage first, the plots in the next frame
     this.basis.draw();
     this.motion.draw(live);
   }
