@@ -59,8 +59,14 @@ export class BasisPanel {
     this.wireCursorDrag(canvas);
   }
 
-  connect(): void {
-    this.plot.connect();
+  /** Starts following the plot's size (see SizedCanvas.connect for `measureNow`). */
+  connect(measureNow = true): void {
+    this.plot.connect(measureNow);
+  }
+
+  /** Reads the plot's size now (its column has just been laid out; see SidePanels.reveal). */
+  measure(): void {
+    this.plot.measure();
   }
 
   disconnect(): void {

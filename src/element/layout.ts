@@ -99,7 +99,7 @@ export function buildLayout(): Layout {
   ]);
   const canvas = h("canvas", { class: "scene", role: "img", "aria-label": "Quintic Hermite curve with its handles" });
   const stage = h("div", { class: "stage", tabindex: "-1" }, [canvas]);
-  const side = h("div", { class: "side" });
+  const side = h("div", { class: "side later" }); // "later": see SidePanels.reveal
   const main = h("div", { class: "main" }, [stage, side]);
   const alert = h("div", { class: "alert", role: "alert", hidden: true });
   const live = h("div", { class: "sr-only", "aria-live": "polite" });

@@ -38,8 +38,14 @@ export class MotionPanel {
     this.wireCursor(canvas);
   }
 
-  connect(): void {
-    this.plot.connect();
+  /** Starts following the plot's size (see SizedCanvas.connect for `measureNow`). */
+  connect(measureNow = true): void {
+    this.plot.connect(measureNow);
+  }
+
+  /** Reads the plot's size now (its column has just been laid out; see SidePanels.reveal). */
+  measure(): void {
+    this.plot.measure();
   }
 
   disconnect(): void {

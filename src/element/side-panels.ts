@@ -16,6 +16,9 @@ import type { PanelHost } from "./panel-host";
 /** During a gesture the text readouts are refreshed at most this often (ms): 10 per second. */
 export const LIVE_READOUT_MS = 100;
 
+/** The side column's contents wait beside the stage at most this long (ms) after the first frame for an idle moment (see SidePanels.reveal). */
+export const REVEAL_MS = 500;
+
 /**
  * Everything beside the canvas — legend, basis plot, cursor, data, power form — and the
  * toolbar toggles that drive them. Reads state through the host; changes it only by commits.
@@ -58,6 +61,7 @@ export class SidePanels {
     layout.side.append(this.exercises.strip, this.legend.root, ...folds);
     this.folds = new Folds(folds, layout.side);
     for (const f of folds) f.addEventListener("toggle", () => this.opened(f));
+    for (const type of ["pointerdown", "focusin"]) layout.root.addEventListener(type, () => this.reveal(), { capture: true });
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
     layout.piecewiseToggle.addEventListener("change", () =>
@@ -127,8 +131,10 @@ export class SidePanels {
 
   connect(): void {
     this.connected = true;
-    this.basis.connect();
-    this.motion.connect();
+    // Beside the stage the column waits (styles.css, .side.later): reading the plots' sizes now would lay it out.
+    const waits = this.layout.side.classList.contains("later") && getComputedStyle(this.layout.side).contentVisibility === "hidden";
+    this.basis.connect(!waits);
+    this.motion.connect(!waits);
     if (typeof IntersectionObserver === "undefined" || this.observer) return;
     this.observer = new IntersectionObserver((entries) => {
       let due = false;
@@ -142,8 +148,46 @@ export class SidePanels {
     for (const p of this.deferrable()) this.observer.observe(p.root);
   }
 
+  /**
+   * Shows the column's contents where they waited beside the stage (styles.css, `.side.later`:
+   * not styled, laid out or focusable until now; the column's size is fixed, so nothing moves).
+   * Called when the page is first idle after the applet's first frame (within REVEAL_MS), when a
+   * pointer or the focus enters the applet, and by flush() (its full update, see completeNext).
+   */
+  reveal(): void {
+    this.cancelReveal?.();
+    this.cancelReveal = null;
+    if (!this.layout.side.classList.contains("later")) return;
+    this.layout.side.classList.remove("later");
+    if (this.connected) {
+      // their sizes were left to the ResizeObserver while the column waited: read them now, so
+      // the next frame (flush()'s too) draws the plots
+      this.basis.measure();
+      this.motion.measure();
+    }
+    this.redraw();
+  }
+
+  /** Cancels the reveal waiting for an idle moment, if any. */
+  private cancelReveal: (() => void) | null = null;
+
+  /** Reveals the column when the page is next idle (within REVEAL_MS; without requestIdleCallback, in a task of its own), once the applet has drawn its first frame. */
+  private revealWhenIdle(): void {
+    if (this.cancelReveal || !this.layout.side.classList.contains("later")) return;
+    const run = (): void => this.reveal();
+    if (typeof requestIdleCallback === "function") {
+      const id = requestIdleCallback(run, { timeout: REVEAL_MS });
+      this.cancelReveal = () => cancelIdleCallback(id);
+    } else {
+      const id = setTimeout(run, 0);
+      this.cancelReveal = () => clearTimeout(id);
+    }
+  }
+
   disconnect(): void {
     this.connected = false;
+    this.cancelReveal?.();
+    this.cancelReveal = null;
     this.basis.disconnect();
     this.motion.disconnect();
     if (this.catchUp !== null) clearTimeout(this.catchUp);
@@ -170,6 +214,7 @@ export class SidePanels {
       this.complete = false;
       this.started = true;
       live = false;
+      this.reveal();
     }
     const s = this.host.state();
     const l = this.layout;
@@ -276,9 +321,9 @@ export class SidePanels {
     for (const panel of this.extra) panel.flush();
   }
 
-  /** Whether some readout or plot waits for a frame (scrolled out of view during a gesture, or below the fold after the first frame); closed sections' don't count (see updateClosed). */
+  /** Whether some readout or plot waits for a frame (scrolled out of view during a gesture, below the fold after the first frame, or in the column that waits beside the stage: see reveal); closed sections' don't count (see updateClosed). */
   get behind(): boolean {
-    return this.plotsLater || this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
+    return this.plotsLater || this.layout.side.classList.contains("later") || this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
   }
 
   /** Makes the next update bring every readout up to date (for flush()). */
@@ -297,7 +342,7 @@ export class SidePanels {
    * rather than rebuilt, and its scales only grow (see MotionPanel.draw).
    */
   draw(live = false): void {
-    if (this.plotsLater) return; // the first frame: the stage first, the plots in the next frame
+    if (this.plotsLater) return this.revealWhenIdle(); // the first frame: the stage first, the plots in the next frame
     this.basis.draw();
     this.motion.draw(live);
   }

@@ -16,15 +16,19 @@ export class SizedCanvas {
 
   constructor(readonly canvas: HTMLCanvasElement, private readonly onResize: () => void) {}
 
-  /** Starts observing; call when the element is connected. */
-  connect(): void {
+  /**
+   * Starts observing; call when the element is connected. With `measureNow` false the first size
+   * comes from the ResizeObserver alone (a canvas whose column waits to be laid out: reading its
+   * size now would lay the column out).
+   */
+  connect(measureNow = true): void {
     if (this.observer) return;
     this.observer = new ResizeObserver(() => this.measure());
     this.observer.observe(this.canvas);
     // A deck rescales its slides on a window resize: the box stays, its on-screen scale changes.
     globalThis.addEventListener?.("resize", this.remeasure);
     this.unprint = onPrintChange(this.remeasure);
-    this.measure();
+    if (measureNow) this.measure();
   }
 
   private readonly remeasure = (): void => this.measure();
