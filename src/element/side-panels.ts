@@ -155,8 +155,6 @@ export class SidePanels {
    * pointer or the focus enters the applet, and by flush() (its full update, see completeNext).
    */
   reveal(): void {
-    this.cancelReveal?.();
-    this.cancelReveal = null;
     if (!this.layout.side.classList.contains("later")) return;
     this.layout.side.classList.remove("later");
     if (this.connected) {
@@ -168,26 +166,20 @@ export class SidePanels {
     this.redraw();
   }
 
-  /** Cancels the reveal waiting for an idle moment, if any. */
-  private cancelReveal: (() => void) | null = null;
+  /** Whether the reveal waits for an idle moment already (see revealWhenIdle). */
+  private revealAsked = false;
 
   /** Reveals the column when the page is next idle (within REVEAL_MS; without requestIdleCallback, in a task of its own), once the applet has drawn its first frame. */
   private revealWhenIdle(): void {
-    if (this.cancelReveal || !this.layout.side.classList.contains("later")) return;
-    const run = (): void => this.reveal();
-    if (typeof requestIdleCallback === "function") {
-      const id = requestIdleCallback(run, { timeout: REVEAL_MS });
-      this.cancelReveal = () => cancelIdleCallback(id);
-    } else {
-      const id = setTimeout(run, 0);
-      this.cancelReveal = () => clearTimeout(id);
-    }
+    if (this.revealAsked) return;
+    this.revealAsked = true;
+    const reveal = (): void => this.reveal();
+    if (typeof requestIdleCallback === "function") requestIdleCallback(reveal, { timeout: REVEAL_MS });
+    else setTimeout(reveal, 0);
   }
 
   disconnect(): void {
     this.connected = false;
-    this.cancelReveal?.();
-    this.cancelReveal = null;
     this.basis.disconnect();
     this.motion.disconnect();
     if (this.catchUp !== null) clearTimeout(this.catchUp);
