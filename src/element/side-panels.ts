@@ -16,6 +16,9 @@ import type { PanelHost } from "./panel-host";
 /** During a gesture the text readouts are refreshed at most this often (ms): 10 per second. */
 export const LIVE_READOUT_MS = 100;
 
+/** The side column's contents wait beside the stage at most this long (ms) after the first frame for an idle moment (see SidePanels.reveal). */
+export const REVEAL_MS = 500;
+
 /**
  * Everything beside the canvas — legend, basis plot, cursor, data, power form — and the
  * toolbar toggles that drive them. Reads state through the host; changes it only by commits.
@@ -58,6 +61,7 @@ export class SidePanels {
     layout.side.append(this.exercises.strip, this.legend.root, ...folds);
     this.folds = new Folds(folds, layout.side);
     for (const f of folds) f.addEventListener("toggle", () => this.opened(f));
+    for (const type of ["pointerdown", "focusin"]) layout.root.addEventListener(type, () => this.reveal(), { capture: true });
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
     layout.piecewiseToggle.addEventListener("change", () =>
@@ -104,6 +108,8 @@ export class SidePanels {
   private catchUp: ReturnType<typeof setTimeout> | null = null;
   /** Whether the first update has happened (see update). */
   private started = false;
+  /** The plots wait for the next frame: the first frame after the start draws the stage alone (see draw). */
+  private plotsLater = false;
   /** The next update leaves nothing waiting (see completeNext). */
   private complete = false;
   private drainTimer: ReturnType<typeof setTimeout> | null = null;
@@ -125,8 +131,10 @@ export class SidePanels {
 
   connect(): void {
     this.connected = true;
-    this.basis.connect();
-    this.motion.connect();
+    // Beside the stage the column waits (styles.css, .side.later): reading the plots' sizes now would lay it out.
+    const waits = this.layout.side.classList.contains("later") && getComputedStyle(this.layout.side).contentVisibility === "hidden";
+    this.basis.connect(!waits);
+    this.motion.connect(!waits);
     if (typeof IntersectionObserver === "undefined" || this.observer) return;
     this.observer = new IntersectionObserver((entries) => {
       let due = false;
@@ -138,6 +146,36 @@ export class SidePanels {
       if (due) this.redraw();
     });
     for (const p of this.deferrable()) this.observer.observe(p.root);
+  }
+
+  /**
+   * Shows the column's contents where they waited beside the stage (styles.css, `.side.later`:
+   * not styled, laid out or focusable until now; the column's size is fixed, so nothing moves).
+   * Called when the page is first idle after the applet's first frame (within REVEAL_MS), when a
+   * pointer or the focus enters the applet, and by flush() (its full update, see completeNext).
+   */
+  reveal(): void {
+    if (!this.layout.side.classList.contains("later")) return;
+    this.layout.side.classList.remove("later");
+    if (this.connected) {
+      // their sizes were left to the ResizeObserver while the column waited: read them now, so
+      // the next frame (flush()'s too) draws the plots
+      this.basis.measure();
+      this.motion.measure();
+    }
+    this.redraw();
+  }
+
+  /** Whether the reveal waits for an idle moment already (see revealWhenIdle). */
+  private revealAsked = false;
+
+  /** Reveals the column when the page is next idle (within REVEAL_MS; without requestIdleCallback, in a task of its own), once the applet has drawn its first frame. */
+  private revealWhenIdle(): void {
+    if (this.revealAsked) return;
+    this.revealAsked = true;
+    const reveal = (): void => this.reveal();
+    if (typeof requestIdleCallback === "function") requestIdleCallback(reveal, { timeout: REVEAL_MS });
+    else setTimeout(reveal, 0);
   }
 
   disconnect(): void {
@@ -168,6 +206,7 @@ export class SidePanels {
       this.complete = false;
       this.started = true;
       live = false;
+      this.reveal();
     }
     const s = this.host.state();
     const l = this.layout;
@@ -198,6 +237,7 @@ export class SidePanels {
     // fold (power form and arc length, exercises, motion) follow in the next frame.
     const first = !this.started;
     this.started = true;
+    this.plotsLater = first;
     if (first) setTimeout(() => this.redraw(), 0);
     let drain = false;
     for (const panel of this.deferrable()) {
@@ -269,12 +309,13 @@ export class SidePanels {
   /** For flush(): the panels in closed sections brought up to date too (no frame needed: text only). */
   updateClosed(): void {
     this.updateWaiting((p) => this.shut(p));
+    this.basis.fillClosed();
     for (const panel of this.extra) panel.flush();
   }
 
-  /** Whether some readout waits for a frame (scrolled out of view during a gesture, or below the fold after the first frame); closed sections' don't count (see updateClosed). */
+  /** Whether some readout or plot waits for a frame (scrolled out of view during a gesture, below the fold after the first frame, or in the column that waits beside the stage: see reveal); closed sections' don't count (see updateClosed). */
   get behind(): boolean {
-    return this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
+    return this.plotsLater || this.layout.side.classList.contains("later") || this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
   }
 
   /** Makes the next update bring every readout up to date (for flush()). */
@@ -293,6 +334,7 @@ export class SidePanels {
    * rather than rebuilt, and its scales only grow (see MotionPanel.draw).
    */
   draw(live = false): void {
+    if (this.plotsLater) return this.revealWhenIdle(); // the first frame: the stage first, the plots in the next frame
     this.basis.draw();
     this.motion.draw(live);
   }
