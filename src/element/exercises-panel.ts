@@ -70,10 +70,7 @@ export class ExercisesPanel {
     // curve moves, so they never do); it catches up when it scrolls into view or the gesture ends
     // (`full`: a flush() brings every section up to date).
     const live = !full && this.host.live();
-    for (const s of this.sections) {
-      if (live && this.offScreen.has(s.root)) this.stale.add(s);
-      else this.stale.delete(s), s.update();
-    }
+    for (const s of this.sections) live && this.offScreen.has(s.root) ? this.stale.add(s) : (this.stale.delete(s), s.update());
   }
 
   /** Sections scrolled out of view (by the page or the side column), and those left waiting. */
@@ -84,14 +81,8 @@ export class ExercisesPanel {
   private watch(sections: ExerciseSection[]): void {
     if (typeof IntersectionObserver === "undefined") return;
     const observer = new IntersectionObserver((entries) => {
-      for (const e of entries) {
-        if (!e.isIntersecting) this.offScreen.add(e.target);
-        else {
-          this.offScreen.delete(e.target);
-          const waiting = sections.find((s) => s.root === e.target && this.stale.has(s));
-          if (waiting) this.stale.delete(waiting), waiting.update();
-        }
-      }
+      for (const e of entries) e.isIntersecting ? this.offScreen.delete(e.target) : this.offScreen.add(e.target);
+      for (const s of this.stale) if (!this.offScreen.has(s.root)) this.stale.delete(s), s.update();
     });
     for (const s of sections) observer.observe(s.root);
   }

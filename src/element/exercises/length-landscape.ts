@@ -5,7 +5,6 @@ import { drawLengthMap, lengthMapLayout, shadeLengths } from "../../view/draw-le
 import { h, setText } from "../../dom/elements";
 import { openByDefault } from "../explain-open";
 import type { PanelHost } from "../panel-host";
-import type { Palette } from "../../view/palette";
 import { SizedCanvas } from "../sized-canvas";
 import { num, vec } from "./format";
 
@@ -215,10 +214,7 @@ export class LengthLandscape {
       this.cancel = null;
       if (this.pending !== job) return;
       try {
-        performance.mark("qh:map-slice");
-        const done = this.work(job, remaining);
-        performance.measure("qh:map-work", "qh:map-slice");
-        if (!done) {
+        if (!this.work(job, remaining)) {
           this.cancel = idle(step);
           return;
         }
@@ -293,9 +289,8 @@ export class LengthLandscape {
     });
   }
 
-  private palette: Palette | null = null;
-  /** What the last draw showed: a draw that would show the same again is skipped (see draw). */
-  private drawn: { job: ShownMap | null; a: Vec2; palette: Palette; width: number; height: number; live: boolean } | null = null;
+  /** What the last draw showed (the map, a0, palette, size, live): a draw that would show the same again is skipped. */
+  private drawn: unknown[] = [];
 
   /**
    * Draws the map and writes its readout — unless they would show what they show already: a drag
@@ -314,19 +309,17 @@ export class LengthLandscape {
       return;
     }
     const palette = this.host.palette();
-    const shown = { job, a: seg.k0.a, palette, width: this.plot.width, height: this.plot.height, live: this.host.live() };
-    const last = this.drawn;
-    if (last && last.job === shown.job && last.a[0] === shown.a[0] && last.a[1] === shown.a[1] && last.palette === shown.palette && last.width === shown.width && last.height === shown.height && last.live === shown.live) return;
+    const shown = [job, ...seg.k0.a, palette, this.plot.width, this.plot.height, this.host.live()];
+    if (shown.every((v, i) => v === this.drawn[i])) return;
+    if (job && palette !== this.drawn[3]) this.paintShading(job);
     this.drawn = shown;
-    if (job && palette !== this.palette) this.paintShading(job);
-    this.palette = palette;
     const current = seg.k0.a;
     const frame = job?.frame ?? { cx: current[0], cy: current[1], half: 1 };
     drawLengthMap(ctx, { width: this.plot.width, height: this.plot.height, palette, frame, shading: job ? this.shading : null, current, minimum: job?.minimum ?? null, exact: !!job?.fine });
-    this.say(job, seg.k0, seg.k1);
+    this.say(job, seg.k0);
   }
 
-  private say(job: ShownMap | null, k0: Knot, k1: Knot): void {
+  private say(job: ShownMap | null, k0: Knot): void {
     const live = this.host.live();
     if (!job || !job.minimum) {
       setText(this.readout, "Computing the map…");
@@ -344,7 +337,6 @@ export class LengthLandscape {
     setText(this.readout, `${bottom} ${yours}`);
     const name = `${MAP_NAME}. ${yours} ${bottom}`;
     if (this.canvas.getAttribute("aria-label") !== name) this.canvas.setAttribute("aria-label", name);
-    void k1;
   }
 
   /** Sets a0 (the segment's start acceleration) to `a`; "input" while scrubbing, "change" at the end. */
