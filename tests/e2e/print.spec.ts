@@ -193,7 +193,12 @@ test("under print media no control of an applet or of the page is rendered, and 
     await settle(page);
     // the standalone page with its Description and sound section open: its words print, its controls don't
     if (path === "/") await page.locator("quintic-hermite-applet").evaluate((el) => ((el.shadowRoot!.querySelector('details.fold[data-name="Description and sound"]') as HTMLDetailsElement).open = true));
+    // The page hears of emulated print media at its next rendering update (a real print tells it
+    // at once): wait for the print query's change event, which the applets' listeners (added
+    // when they started) receive first, and draw in, synchronously.
+    await page.evaluate(() => void ((window as unknown as { printSeen: Promise<unknown> }).printSeen = new Promise((r) => matchMedia("print").addEventListener("change", r, { once: true }))));
     await page.emulateMedia({ media: "print" });
+    await page.evaluate(() => (window as unknown as { printSeen: Promise<unknown> }).printSeen);
     const shown = await page.evaluate(() => {
       const roots: (Document | ShadowRoot)[] = [document, ...[...document.querySelectorAll("quintic-hermite-applet")].map((el) => el.shadowRoot!)];
       const controls = roots.flatMap((r) => [...r.querySelectorAll("button, input, select, textarea, label.check, [role=slider], [role=toolbar]")]);
