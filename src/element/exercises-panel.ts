@@ -11,6 +11,7 @@ import type { ExerciseSection } from "./exercises/section";
 import { ShortestSection } from "./exercises/shortest-section";
 import { SixPointsSection } from "./exercises/six-points-section";
 import type { PanelHost } from "./panel-host";
+import { followOutOfView } from "./out-of-view";
 
 /**
  * The Exercises side panel: presets, the notes' exercises 1, 3 and 5, motion limits, the
@@ -64,7 +65,10 @@ export class ExercisesPanel {
         new FilesSection(given),
       ];
       this.root.append(...this.sections.map((s) => s.root));
-      this.watch(this.sections.filter((s) => s !== challenges));
+      // a waiting section that scrolls into view catches up
+      followOutOfView(this.sections.filter((s) => s !== challenges).map((s) => s.root), this.offScreen, (t) => {
+        for (const s of this.stale) if (s.root === t) this.stale.delete(s), s.update();
+      });
     }
     // During a gesture a section scrolled out of view waits (the challenges are judged as the
     // curve moves, so they never do); it catches up when it scrolls into view or the gesture ends
@@ -76,14 +80,4 @@ export class ExercisesPanel {
   /** Sections scrolled out of view (by the page or the side column), and those left waiting. */
   private readonly offScreen = new Set<Element>();
   private readonly stale = new Set<ExerciseSection>();
-
-  /** Follows which of `sections` are in view; one that scrolls in while waiting catches up. */
-  private watch(sections: ExerciseSection[]): void {
-    if (typeof IntersectionObserver === "undefined") return;
-    const observer = new IntersectionObserver((entries) => {
-      for (const e of entries) e.isIntersecting ? this.offScreen.delete(e.target) : this.offScreen.add(e.target);
-      for (const s of this.stale) if (!this.offScreen.has(s.root)) this.stale.delete(s), s.update();
-    });
-    for (const s of sections) observer.observe(s.root);
-  }
 }

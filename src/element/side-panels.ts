@@ -12,6 +12,7 @@ import { fold, Folds } from "./fold";
 import { setFlag, setText } from "../dom/elements";
 import type { Layout } from "./layout";
 import type { PanelHost } from "./panel-host";
+import { followOutOfView } from "./out-of-view";
 
 /** During a gesture the text readouts are refreshed at most this often (ms): 10 per second. */
 export const LIVE_READOUT_MS = 100;
@@ -135,17 +136,8 @@ export class SidePanels {
     const waits = this.layout.side.classList.contains("later") && getComputedStyle(this.layout.side).contentVisibility === "hidden";
     this.basis.connect(!waits);
     this.motion.connect(!waits);
-    if (typeof IntersectionObserver === "undefined" || this.observer) return;
-    this.observer = new IntersectionObserver((entries) => {
-      let due = false;
-      for (const e of entries) {
-        if (e.isIntersecting) this.offScreen.delete(e.target);
-        else this.offScreen.add(e.target);
-        due ||= e.isIntersecting && this.stale.has(e.target);
-      }
-      if (due) this.redraw();
-    });
-    for (const p of this.deferrable()) this.observer.observe(p.root);
+    // a panel that scrolls into view while it waits catches up (see update)
+    this.observer ??= followOutOfView(this.deferrable().map((p) => p.root), this.offScreen, (t) => this.stale.has(t) && this.redraw());
   }
 
   /**

@@ -134,13 +134,8 @@ export class LengthLandscape {
       this.connected = true;
       this.plot.connect();
     }
-    const s = this.host.state();
-    let seg: ReturnType<typeof shortestSegment>;
-    try {
-      seg = shortestSegment(s);
-    } catch {
-      return;
-    }
+    const seg = this.segment();
+    if (!seg) return;
     const key = dataKey(seg.segment, seg.k0, seg.k1);
     const live = this.host.live();
     const target = this.pending ?? this.job;
@@ -154,6 +149,15 @@ export class LengthLandscape {
       this.start(key, seg.k0, seg.k1, true);
     }
     this.requestDraw();
+  }
+
+  /** Exercise 5's segment of the current state (see shortestSegment), or null where it has none. */
+  private segment(): ReturnType<typeof shortestSegment> | null {
+    try {
+      return shortestSegment(this.host.state());
+    } catch {
+      return null;
+    }
   }
 
   /** Open, and its Exercises section open: else the map waits (and costs nothing). */
@@ -300,14 +304,8 @@ export class LengthLandscape {
   private draw(): void {
     const job = this.job;
     const ctx = this.plot.context();
-    if (!ctx) return;
-    const s = this.host.state();
-    let seg: ReturnType<typeof shortestSegment>;
-    try {
-      seg = shortestSegment(s);
-    } catch {
-      return;
-    }
+    const seg = this.segment();
+    if (!ctx || !seg) return;
     const palette = this.host.palette();
     const shown = [job, ...seg.k0.a, palette, this.plot.width, this.plot.height, this.host.live()];
     if (shown.every((v, i) => v === this.drawn[i])) return;
