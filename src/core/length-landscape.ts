@@ -19,10 +19,10 @@ import { describe, requireFinite } from "./validate";
 export class AccelerationLength {
   /** Which end's acceleration varies. */
   readonly which: "a0" | "a1";
-  private readonly rest = new Float64Array(12);
-  private readonly trial = new Float64Array(12);
-  private readonly row: readonly number[];
-  private readonly h2: number;
+  readonly #rest = new Float64Array(12);
+  readonly #trial = new Float64Array(12);
+  readonly #row: readonly number[];
+  readonly #h2: number;
 
   /**
    * k0, k1: valid knots (see `checkKnot`) with k1.t > k0.t and h² finite and normal; `which`:
@@ -34,12 +34,12 @@ export class AccelerationLength {
     if (!(b.t > a.t)) throw new RangeError(`${where}: k1.t must be greater than k0.t (got ${describe(b.t)} after ${describe(a.t)})`);
     if (which !== "a0" && which !== "a1") throw new RangeError(`${where}: which must be "a0" or "a1" (got ${describe(which)})`);
     const h = b.t - a.t;
-    this.h2 = h * h;
-    if (!Number.isFinite(this.h2) || this.h2 === 0) throw new RangeError(`${where}: (k1.t − k0.t)² must be finite and non-zero (got h = ${describe(h)})`);
+    this.#h2 = h * h;
+    if (!Number.isFinite(this.#h2) || this.#h2 === 0) throw new RangeError(`${where}: (k1.t − k0.t)² must be finite and non-zero (got h = ${describe(h)})`);
     this.which = which;
-    this.row = QUINTIC_BASIS[which === "a0" ? 2 : 3];
+    this.#row = QUINTIC_BASIS[which === "a0" ? 2 : 3];
     const zero: [number, number] = [0, 0];
-    writeQuinticCoefficients(which === "a0" ? { ...a, a: zero } : a, which === "a1" ? { ...b, a: zero } : b, this.rest, 0);
+    writeQuinticCoefficients(which === "a0" ? { ...a, a: zero } : a, which === "a1" ? { ...b, a: zero } : b, this.#rest, 0);
   }
 
   /**
@@ -47,12 +47,12 @@ export class AccelerationLength {
    * coarse map may ask for 1e-6, several times cheaper). RangeError if a coefficient overflows.
    */
   length(ax: number, ay: number, relative = 1e-9): number {
-    const x = requireFinite(ax, "ax", "AccelerationLength.length") * this.h2;
-    const y = requireFinite(ay, "ay", "AccelerationLength.length") * this.h2;
-    const c = this.trial;
+    const x = requireFinite(ax, "ax", "AccelerationLength.length") * this.#h2;
+    const y = requireFinite(ay, "ay", "AccelerationLength.length") * this.#h2;
+    const c = this.#trial;
     for (let j = 0; j < 6; j++) {
-      c[j] = this.rest[j] + this.row[j] * x;
-      c[6 + j] = this.rest[6 + j] + this.row[j] * y;
+      c[j] = this.#rest[j] + this.#row[j] * x;
+      c[6 + j] = this.#rest[6 + j] + this.#row[j] * y;
       if (!Number.isFinite(c[j]) || !Number.isFinite(c[6 + j])) {
         throw new RangeError(`AccelerationLength.length: a·h² = (${describe(x)}, ${describe(y)}) overflows the segment's coefficients`);
       }

@@ -58,51 +58,51 @@ export abstract class PiecewiseCurve {
   /** Polynomial degree of every segment (5 quintic, 3 cubic; 2k + 1 for a `HermiteSpline`). */
   readonly degree: number;
 
-  private readonly name: string;
-  private readonly times: Float64Array;
-  private readonly widths: Float64Array;
+  readonly #name: string;
+  readonly #times: Float64Array;
+  readonly #widths: Float64Array;
   /** Per segment i, at i·stride: x0..xd, y0..yd about the start, then x0..xd, y0..yd about the end. */
-  private readonly coeffs: Float64Array;
-  private readonly stride: number;
-  private readonly views: readonly SegmentCoefficients[];
-  private readonly endViews: readonly SegmentCoefficients[];
+  readonly #coeffs: Float64Array;
+  readonly #stride: number;
+  readonly #views: readonly SegmentCoefficients[];
+  readonly #endViews: readonly SegmentCoefficients[];
 
   protected constructor(name: string, degree: number, knots: readonly Knot[], write: CoefficientWriter) {
-    this.name = name;
+    this.#name = name;
     this.degree = degree;
     this.knots = checkKnots(knots, name);
     const n = this.knots.length;
     this.segmentCount = n - 1;
     this.start = this.knots[0].t;
     this.end = this.knots[n - 1].t;
-    this.times = new Float64Array(n);
-    this.widths = new Float64Array(n - 1);
+    this.#times = new Float64Array(n);
+    this.#widths = new Float64Array(n - 1);
     const m = degree + 1;
-    this.stride = 4 * m;
-    this.coeffs = new Float64Array((n - 1) * this.stride);
+    this.#stride = 4 * m;
+    this.#coeffs = new Float64Array((n - 1) * this.#stride);
     const views: SegmentCoefficients[] = [], endViews: SegmentCoefficients[] = [];
-    for (let i = 0; i < n; i++) this.times[i] = this.knots[i].t;
+    for (let i = 0; i < n; i++) this.#times[i] = this.knots[i].t;
     for (let i = 0; i + 1 < n; i++) {
-      const h = this.times[i + 1] - this.times[i];
+      const h = this.#times[i + 1] - this.#times[i];
       if (!Number.isFinite(h)) {
         throw new RangeError(
           `${name}: knots[${i + 1}].t − knots[${i}].t must be finite (got ${describe(this.knots[i + 1].t)} − ${describe(this.knots[i].t)})`,
         );
       }
-      this.widths[i] = h;
-      const o = i * this.stride;
-      writeExpansions(write, this.knots[i], this.knots[i + 1], degree, this.coeffs, o, i, name);
+      this.#widths[i] = h;
+      const o = i * this.#stride;
+      writeExpansions(write, this.knots[i], this.knots[i + 1], degree, this.#coeffs, o, i, name);
       const view = (p: number): SegmentCoefficients =>
-        Object.freeze({ x: this.coeffs.subarray(p, p + m), y: this.coeffs.subarray(p + m, p + 2 * m) });
+        Object.freeze({ x: this.#coeffs.subarray(p, p + m), y: this.#coeffs.subarray(p + m, p + 2 * m) });
       views.push(view(o));
       endViews.push(view(o + 2 * m));
     }
-    this.views = Object.freeze(views);
-    this.endViews = Object.freeze(endViews);
+    this.#views = Object.freeze(views);
+    this.#endViews = Object.freeze(endViews);
   }
 
-  private index(t: number): number {
-    const times = this.times;
+  #index(t: number): number {
+    const times = this.#times;
     const last = times.length - 2;
     if (!(t >= times[1])) return 0;
     if (t >= times[last]) return last;
@@ -119,14 +119,14 @@ export abstract class PiecewiseCurve {
    * The expansion of segment i that evaluates t: the offset of its x coefficients, and t's
    * parameter in it — τ about the start (τ < ½), else u = (t − t(i+1))/h about the end.
    */
-  private nearer(i: number, t: number): [offset: number, x: number] {
-    const tau = (t - this.times[i]) / this.widths[i];
-    return tau < 0.5 ? [i * this.stride, tau] : [i * this.stride + 2 * (this.degree + 1), (t - this.times[i + 1]) / this.widths[i]];
+  #nearer(i: number, t: number): [offset: number, x: number] {
+    const tau = (t - this.#times[i]) / this.#widths[i];
+    return tau < 0.5 ? [i * this.#stride, tau] : [i * this.#stride + 2 * (this.degree + 1), (t - this.#times[i + 1]) / this.#widths[i]];
   }
 
-  private overflow(where: string, t: number, what: string): never {
+  #overflow(where: string, t: number, what: string): never {
     throw new RangeError(
-      `${this.name}.${where}: t = ${describe(t)} is outside the domain: ${what} exceeds the double range (±${describe(Number.MAX_VALUE)}); [start, end] = [${describe(this.start)}, ${describe(this.end)}]`,
+      `${this.#name}.${where}: t = ${describe(t)} is outside the domain: ${what} exceeds the double range (±${describe(Number.MAX_VALUE)}); [start, end] = [${describe(this.start)}, ${describe(this.end)}]`,
     );
   }
 
@@ -135,7 +135,7 @@ export abstract class PiecewiseCurve {
    * [0, segmentCount − 1]. At an interior knot it is the segment that starts there.
    */
   segmentIndex(t: number): number {
-    return this.index(requireFinite(t, "t", `${this.name}.segmentIndex`));
+    return this.#index(requireFinite(t, "t", `${this.#name}.segmentIndex`));
   }
 
   /**
@@ -143,7 +143,7 @@ export abstract class PiecewiseCurve {
    * about the segment's start. Read-only views into the curve's own storage: do not write.
    */
   coefficients(i: number): SegmentCoefficients {
-    return this.views[this.checkSegment(i, "coefficients")];
+    return this.#views[this.#checkSegment(i, "coefficients")];
   }
 
   /**
@@ -151,13 +151,13 @@ export abstract class PiecewiseCurve {
    * c = Σ dj u^j, so d0 = p1, d1 = v1·h, d2 = a1·h²/2 (quintic). Read-only views, no copy.
    */
   endCoefficients(i: number): SegmentCoefficients {
-    return this.endViews[this.checkSegment(i, "endCoefficients")];
+    return this.#endViews[this.#checkSegment(i, "endCoefficients")];
   }
 
-  private checkSegment(i: number, where: string): number {
+  #checkSegment(i: number, where: string): number {
     if (!Number.isInteger(i) || i < 0 || i >= this.segmentCount) {
       throw new RangeError(
-        `${this.name}.${where}: i must be a whole number in 0..${this.segmentCount - 1} (got ${describe(i)})`,
+        `${this.#name}.${where}: i must be a whole number in 0..${this.segmentCount - 1} (got ${describe(i)})`,
       );
     }
     return i;
@@ -170,24 +170,24 @@ export abstract class PiecewiseCurve {
    */
   point(t: number): Vec2 {
     // Written out (no evaluate(), no nearer() pair): the hot path of every lookup, 3× faster (core bench).
-    if (!Number.isFinite(t)) requireFinite(t, "t", `${this.name}.point`);
-    const i = this.index(t);
-    const h = this.widths[i];
+    if (!Number.isFinite(t)) requireFinite(t, "t", `${this.#name}.point`);
+    const i = this.#index(t);
+    const h = this.#widths[i];
     const d = this.degree;
-    let tau = (t - this.times[i]) / h;
-    let ox = i * this.stride;
+    let tau = (t - this.#times[i]) / h;
+    let ox = i * this.#stride;
     if (tau >= 0.5) {
-      tau = (t - this.times[i + 1]) / h;
+      tau = (t - this.#times[i + 1]) / h;
       ox += 2 * (d + 1);
     }
-    const c = this.coeffs;
+    const c = this.#coeffs;
     const oy = ox + d + 1;
     let x = c[ox + d], y = c[oy + d];
     for (let j = d - 1; j >= 0; j--) {
       x = x * tau + c[ox + j];
       y = y * tau + c[oy + j];
     }
-    if (x - x !== 0 || y - y !== 0) this.overflow("point", t, "c(t)");
+    if (x - x !== 0 || y - y !== 0) this.#overflow("point", t, "c(t)");
     return [x, y];
   }
 
@@ -199,27 +199,27 @@ export abstract class PiecewiseCurve {
    * where the derivative exceeds the double range.
    */
   derivative(t: number, order: number): Vec2 {
-    const where = `${this.name}.derivative`;
+    const where = `${this.#name}.derivative`;
     requireFinite(t, "t", where);
     requireOrder(order, "order", where);
-    return order > this.degree ? [0, 0] : this.evaluate("derivative", t, order);
+    return order > this.degree ? [0, 0] : this.#evaluate("derivative", t, order);
   }
 
   /** The `order`-th derivative (≤ degree) at a finite t, for `point` and `derivative` (`where`: which, for the overflow message). */
-  private evaluate(where: "point" | "derivative", t: number, order: number): Vec2 {
-    const i = this.index(t);
-    const h = this.widths[i];
-    const [ox, x] = this.nearer(i, t);
+  #evaluate(where: "point" | "derivative", t: number, order: number): Vec2 {
+    const i = this.#index(t);
+    const h = this.#widths[i];
+    const [ox, x] = this.#nearer(i, t);
     const oy = ox + this.degree + 1;
-    let dx = uncheckedHornerDerivative(this.coeffs, ox, this.degree, x, order);
-    let dy = uncheckedHornerDerivative(this.coeffs, oy, this.degree, x, order);
+    let dx = uncheckedHornerDerivative(this.#coeffs, ox, this.degree, x, order);
+    let dy = uncheckedHornerDerivative(this.#coeffs, oy, this.degree, x, order);
     const s = Math.pow(h, order);
     if (Number.isFinite(s) && s >= MIN_NORMAL) {
       dx /= s;
       dy /= s;
     } else if (x === 0 && 2 * order < this.degree) {
       // at a knot with h^k subnormal, v·h, a·h² (j·h³, s·h⁴) lost bits: the knot's own data are the answer
-      const k = this.knots[ox === i * this.stride ? i : i + 1];
+      const k = this.knots[ox === i * this.#stride ? i : i + 1];
       const w = [k.v, k.a, k.j, k.s][order - 1] ?? [0, 0];
       return [w[0], w[1]];
     } else {
@@ -228,7 +228,7 @@ export abstract class PiecewiseCurve {
         dy /= h;
       }
     }
-    if (isNonFinite(dx) || isNonFinite(dy)) this.overflow(where, t, where === "point" ? "c(t)" : `the order-${order} derivative`);
+    if (isNonFinite(dx) || isNonFinite(dy)) this.#overflow(where, t, where === "point" ? "c(t)" : `the order-${order} derivative`);
     return [dx, dy];
   }
 
@@ -240,7 +240,7 @@ export abstract class PiecewiseCurve {
    * domain as `point` / `derivative` (RangeError at the first t whose value overflows).
    */
   sample(ts: ArrayLike<number>, out: Float64Array, order = 0): Float64Array {
-    const where = `${this.name}.sample`;
+    const where = `${this.#name}.sample`;
     requireOrder(order, "order", where);
     if (ts === null || typeof ts !== "object" || typeof ts.length !== "number") {
       throw new TypeError(`${where}: ts must be an array of numbers (got ${describe(ts)})`);
@@ -257,7 +257,7 @@ export abstract class PiecewiseCurve {
       out.fill(0, 0, 2 * n);
       return out;
     }
-    const times = this.times, widths = this.widths, c = this.coeffs, stride = this.stride;
+    const times = this.#times, widths = this.#widths, c = this.#coeffs, stride = this.#stride;
     const last = times.length - 2;
     const row = order * (MAX_DEGREE + 1);
     const fall = FALLING; // one binding lookup, not one per term
@@ -273,7 +273,7 @@ export abstract class PiecewiseCurve {
         if (t >= next) {
           do i++; while (i < last && t >= times[i + 1]);
         } else {
-          i = this.index(t);
+          i = this.#index(t);
         }
         t0 = times[i];
         next = times[i + 1];
@@ -315,7 +315,7 @@ export abstract class PiecewiseCurve {
           y *= scale;
         }
       }
-      if (x - x !== 0 || y - y !== 0) this.overflow("sample", t, `the order-${order} value`);
+      if (x - x !== 0 || y - y !== 0) this.#overflow("sample", t, `the order-${order} value`);
       out[2 * k] = x;
       out[2 * k + 1] = y;
     }
@@ -332,13 +332,13 @@ export abstract class PiecewiseCurve {
    * exceeds the double range.
    */
   arcLength(from?: number, to?: number): number {
-    const where = `${this.name}.arcLength`;
+    const where = `${this.#name}.arcLength`;
     const a = from === undefined ? this.start : requireFinite(from, "from", where);
     const b = to === undefined ? this.end : requireFinite(to, "to", where);
     if (b < a) return -this.arcLength(b, a);
     if (a === b) return 0;
-    const total = chainArcLength(this.coeffs, this.times, this.widths, this.stride, this.degree, this.index(a), this.index(b), a, b);
-    if (isNonFinite(total)) this.overflow("arcLength", b, "the arc length from `from`");
+    const total = chainArcLength(this.#coeffs, this.#times, this.#widths, this.#stride, this.degree, this.#index(a), this.#index(b), a, b);
+    if (isNonFinite(total)) this.#overflow("arcLength", b, "the arc length from `from`");
     return total;
   }
 
@@ -350,22 +350,22 @@ export abstract class PiecewiseCurve {
    * Infinity where c′(t) = [0, 0] exactly (undefined there).
    */
   curvature(t: number): number {
-    requireFinite(t, "t", `${this.name}.curvature`);
-    const i = this.index(t);
-    const [ox, x] = this.nearer(i, t);
-    if (x === 0) return this.knotCurvature(i, ox);
+    requireFinite(t, "t", `${this.#name}.curvature`);
+    const i = this.#index(t);
+    const [ox, x] = this.#nearer(i, t);
+    if (x === 0) return this.#knotCurvature(i, ox);
     // τ-derivatives suffice: the curvature does not depend on the parametrization's speed.
-    return polynomialCurvature(this.coeffs, ox, ox + this.degree + 1, this.degree, x);
+    return polynomialCurvature(this.#coeffs, ox, ox + this.degree + 1, this.degree, x);
   }
 
   /** κ at the knot where the expansion at ox starts: from the knot's v (and a, quintic), as `derivative` reads them. */
-  private knotCurvature(i: number, ox: number): number {
-    const k = this.knots[ox === i * this.stride ? i : i + 1];
+  #knotCurvature(i: number, ox: number): number {
+    const k = this.knots[ox === i * this.#stride ? i : i + 1];
     if (this.degree >= 5) return scaledCurvature(k.v[0], k.v[1], k.a[0], k.a[1], 0);
     // c″ = 2·c2/h² (the cubic's own acceleration), with h's power of two applied exactly
-    const h = this.widths[i], eh = exponentOf(h), f = ldexp(h, -eh);
+    const h = this.#widths[i], eh = exponentOf(h), f = ldexp(h, -eh);
     const oy = ox + this.degree + 1;
-    return scaledCurvature(k.v[0], k.v[1], (2 * this.coeffs[ox + 2]) / (f * f), (2 * this.coeffs[oy + 2]) / (f * f), -2 * eh);
+    return scaledCurvature(k.v[0], k.v[1], (2 * this.#coeffs[ox + 2]) / (f * f), (2 * this.#coeffs[oy + 2]) / (f * f), -2 * eh);
   }
 
   /**
@@ -377,9 +377,9 @@ export abstract class PiecewiseCurve {
     let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
     const d = this.degree;
     for (let i = 0; i < this.segmentCount; i++) {
-      const ox = i * this.stride;
-      const [x0, x1] = polynomialRange(this.coeffs, ox, d, 0, 1);
-      const [y0, y1] = polynomialRange(this.coeffs, ox + d + 1, d, 0, 1);
+      const ox = i * this.#stride;
+      const [x0, x1] = polynomialRange(this.#coeffs, ox, d, 0, 1);
+      const [y0, y1] = polynomialRange(this.#coeffs, ox + d + 1, d, 0, 1);
       xmin = Math.min(xmin, x0);
       xmax = Math.max(xmax, x1);
       ymin = Math.min(ymin, y0);

@@ -74,8 +74,8 @@ export class AttributeConfig {
   controls: ControlsMode = "full";
   /** The `theme` attribute; null (absent or bad): follow the host page's color-scheme. */
   theme: Theme | null = null;
-  private readonly errors = new Map<string, string>();
-  private lastRead: { parse: unknown; value: string; result: Result<unknown> } | null = null;
+  readonly #errors = new Map<string, string>();
+  #lastRead: { parse: unknown; value: string; result: Result<unknown> } | null = null;
 
   constructor(private readonly host: AttributeHost, private readonly alert: HTMLElement) {}
 
@@ -86,88 +86,88 @@ export class AttributeConfig {
 
   /** Applies one attribute's new value (null: removed → default; bad: shown in the alert, nothing changes). */
   apply(name: string, value: string | null): void {
-    this.errors.delete(name);
-    this.errors.delete(`property ${name}`);
-    this.lastRead = null;
-    if (value !== null && this.read(name, value, PARSERS[name]) === null) return this.showErrors();
+    this.#errors.delete(name);
+    this.#errors.delete(`property ${name}`);
+    this.#lastRead = null;
+    if (value !== null && this.#read(name, value, PARSERS[name]) === null) return this.#showErrors();
     const s = this.host.state();
     switch (name) {
       case "handles":
       case "knots":
-        this.applyCurve(name, value);
+        this.#applyCurve(name, value);
         break;
       case "mode":
-        this.host.replace(setMode(s, this.modeAttr(this.host.attribute("knots") !== null ? "piecewise" : "segment", true)), {
-          fit: this.autoFit(),
+        this.host.replace(setMode(s, this.#modeAttr(this.host.attribute("knots") !== null ? "piecewise" : "segment", true)), {
+          fit: this.#autoFit(),
         });
         break;
       case "basis": {
-        const quintic = this.read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
+        const quintic = this.#read(name, value, parseBasisAttr) ?? defaultBasis().quintic;
         // "none": no plot, unless the cubic or septic basis is shown there
         this.host.replace(setBasis(s, { quintic, visible: quintic.includes(true) || s.basis.cubic || s.basis.septic }));
         break;
       }
       case "cubic": {
-        const cubic = this.read(name, value, parseCubicAttr) ?? false;
+        const cubic = this.#read(name, value, parseCubicAttr) ?? false;
         this.host.replace(setBasis(setCubic(s, cubic), cubic ? { visible: true } : {}));
         break;
       }
       case "septic": {
-        const septic = this.read(name, value, parseSepticAttr) ?? false;
+        const septic = this.#read(name, value, parseSepticAttr) ?? false;
         this.host.replace(setBasis(s, septic ? { septic, visible: true } : { septic }));
         break;
       }
       case "view": {
-        const view = this.read(name, value, parseViewAttr);
+        const view = this.#read(name, value, parseViewAttr);
         // The view the page asks for is the view shown: no fit at start-up either.
         if (view) this.host.replace(setView(s, view), { fit: false });
         else this.host.replace(s, { fit: true });
         break;
       }
       case "readonly":
-        this.readonly = this.read(name, value, parseReadonlyAttr) ?? false;
+        this.readonly = this.#read(name, value, parseReadonlyAttr) ?? false;
         this.host.optionsChanged();
         break;
       case "locked":
-        this.locked = this.read(name, value, parseLockedAttr) ?? new Set();
+        this.locked = this.#read(name, value, parseLockedAttr) ?? new Set();
         this.host.optionsChanged();
         break;
       case "controls":
-        this.controls = this.read(name, value, parseControlsAttr) ?? "full";
+        this.controls = this.#read(name, value, parseControlsAttr) ?? "full";
         this.host.optionsChanged();
         break;
       case "state": {
         if (value === null) {
-          this.applyWithoutState();
+          this.#applyWithoutState();
           break;
         }
-        const next = this.read(name, value, parseStateAttr);
+        const next = this.#read(name, value, parseStateAttr);
         if (next) this.host.replace(next, { fit: false });
         break;
       }
       case "theme":
-        this.theme = this.read(name, value, parseThemeAttr);
+        this.theme = this.#read(name, value, parseThemeAttr);
         this.host.optionsChanged();
         break;
     }
-    this.lastRead = null;
-    this.showErrors();
+    this.#lastRead = null;
+    this.#showErrors();
   }
 
   /** A property set to a value no attribute text can carry (`message`, shown like a bad attribute's); null clears it. */
   reject(name: string, message: string | null): void {
-    if (message === null && !this.errors.delete(`property ${name}`)) return;
-    if (message !== null) this.errors.set(`property ${name}`, message);
-    this.showErrors();
+    if (message === null && !this.#errors.delete(`property ${name}`)) return;
+    if (message !== null) this.#errors.set(`property ${name}`, message);
+    this.#showErrors();
   }
 
   /**
    * `state` removed: the applet becomes what its other attributes describe, as if it had been
    * written without `state` (the default state, then the curve, basis, cubic, septic and view attributes).
    */
-  private applyWithoutState(): void {
+  #applyWithoutState(): void {
     this.host.replace(defaultState(), { fit: true });
-    this.applyCurve("handles", this.host.attribute("handles"));
+    this.#applyCurve("handles", this.host.attribute("handles"));
     for (const name of ["basis", "cubic", "septic", "view"]) {
       const value = this.host.attribute(name);
       if (value !== null) this.apply(name, value);
@@ -179,54 +179,54 @@ export class AttributeConfig {
    * removed or bad, the other one (if present and valid) or the default segment takes over.
    * A present `mode` attribute applies on top (knots + mode="segment" edits the first segment).
    */
-  private applyCurve(name: "handles" | "knots", value: string | null): void {
+  #applyCurve(name: "handles" | "knots", value: string | null): void {
     const s = this.host.state();
     const other = name === "handles" ? "knots" : "handles";
-    const curve = this.curve(name, value, true) ?? this.curve(other, this.host.attribute(other), false);
+    const curve = this.#curve(name, value, true) ?? this.#curve(other, this.host.attribute(other), false);
     const mode = curve?.mode ?? "segment";
     const knots = curve?.knots ?? defaultKnots();
-    this.host.replace(setMode(replaceCurve(s, mode, knots), this.modeAttr(mode, false)), { fit: this.autoFit() });
+    this.host.replace(setMode(replaceCurve(s, mode, knots), this.#modeAttr(mode, false)), { fit: this.#autoFit() });
   }
 
   /** The curve an attribute describes; a bad value is recorded as an error only when `report`. */
-  private curve(name: "handles" | "knots", value: string | null, report: boolean): Curve | null {
+  #curve(name: "handles" | "knots", value: string | null, report: boolean): Curve | null {
     if (value === null) return null;
     if (name === "handles") {
-      const q = this.read(name, value, parseHandlesAttr, report);
+      const q = this.#read(name, value, parseHandlesAttr, report);
       return q ? { mode: "segment", knots: knotsFromHandles(q) } : null;
     }
-    const knots = this.read(name, value, parseKnotsAttr, report);
+    const knots = this.#read(name, value, parseKnotsAttr, report);
     return knots ? { mode: "piecewise", knots } : null;
   }
 
   /** The `mode` attribute's mode, or `fallback` when it is absent (or bad). */
-  private modeAttr(fallback: Mode, report: boolean): Mode {
+  #modeAttr(fallback: Mode, report: boolean): Mode {
     const value = this.host.attribute("mode");
     if (value === null) return fallback;
-    return this.read("mode", value, parseModeAttr, report) ?? fallback;
+    return this.#read("mode", value, parseModeAttr, report) ?? fallback;
   }
 
   /** Re-frame after a curve change unless a valid `view` attribute fixes the view. */
-  private autoFit(): boolean {
+  #autoFit(): boolean {
     const view = this.host.attribute("view");
     return view === null || !parseViewAttr(view).ok;
   }
 
   /** Parses a present attribute; returns null when it is bad (recording its error when `report`) or absent. */
-  private read<T>(name: string, value: string | null, parse: (v: string) => Result<T>, report = true): T | null {
+  #read<T>(name: string, value: string | null, parse: (v: string) => Result<T>, report = true): T | null {
     if (value === null) return null;
     // within one apply(), the value is checked before it is used: the second read (a long chain's
     // state) takes the first's result; apply() forgets it at its start and end
-    const last = this.lastRead;
+    const last = this.#lastRead;
     const r = last?.parse === parse && last.value === value ? (last.result as Result<T>) : parse(value);
-    this.lastRead = { parse, value, result: r };
+    this.#lastRead = { parse, value, result: r };
     if (r.ok) return r.value;
-    if (report) this.errors.set(name, `Attribute ${r.error}; ignored, nothing changed.`);
+    if (report) this.#errors.set(name, `Attribute ${r.error}; ignored, nothing changed.`);
     return null;
   }
 
-  private showErrors(): void {
-    const text = [...this.errors.values()].join(" ");
+  #showErrors(): void {
+    const text = [...this.#errors.values()].join(" ");
     setText(this.alert, text);
     setFlag(this.alert, "hidden", text === "");
   }

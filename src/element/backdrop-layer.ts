@@ -12,19 +12,19 @@ import { isPrinting } from "./print-media";
  * as vector graphics (Chromium) prints its lines and numbers as such.
  */
 export class BackdropLayer {
-  private canvas: HTMLCanvasElement | null = null;
-  private key = "";
+  #canvas: HTMLCanvasElement | null = null;
+  #key = "";
 
   /** The backdrop for `vp` and `palette`, re-rendered only when one of them changed; null while printing. */
   get(vp: Viewport, palette: Palette): HTMLCanvasElement | null {
     if (isPrinting()) return null;
     const key = `${viewportKey(vp)}:${palette.background}:${palette.grid}`;
-    if (key === this.key && this.canvas) return this.canvas;
-    const target = offscreen(this.canvas, vp.width, vp.height, vp.dpr);
+    if (key === this.#key && this.#canvas) return this.#canvas;
+    const target = offscreen(this.#canvas, vp.width, vp.height, vp.dpr);
     if (!target) return null;
-    this.canvas = target.canvas;
+    this.#canvas = target.canvas;
     drawBackdrop(target.ctx, vp, palette);
-    this.key = key;
-    return this.canvas;
+    this.#key = key;
+    return this.#canvas;
   }
 }

@@ -27,12 +27,12 @@ export interface PlaceHost {
 export class ClickPlace {
   /** The handle picked up, or null. */
   picked: HandleId | null = null;
-  private readonly text = h("span");
-  private readonly putDown = h("button", { type: "button", class: "tool", text: "Put down" });
-  readonly hint = h("div", { class: "place-hint", hidden: true }, [this.text, this.putDown]);
+  readonly #text = h("span");
+  readonly #putDown = h("button", { type: "button", class: "tool", text: "Put down" });
+  readonly hint = h("div", { class: "place-hint", hidden: true }, [this.#text, this.#putDown]);
 
   constructor(private readonly host: PlaceHost) {
-    this.putDown.addEventListener("click", () => this.drop());
+    this.#putDown.addEventListener("click", () => this.drop());
   }
 
   /** A click (no drag) at canvas point `pos` (CSS px), on handle `hit` or on empty canvas. */
@@ -45,7 +45,7 @@ export class ClickPlace {
       this.picked = hit;
       host.focusHandle(hit);
       const name = handleLabel(host.state(), hit);
-      setText(this.text, `${name} picked up: click where it goes`);
+      setText(this.#text, `${name} picked up: click where it goes`);
       setFlag(this.hint, "hidden", false);
       host.say(`${name} picked up. Click or tap where it should go; Escape puts it down.`);
       return;

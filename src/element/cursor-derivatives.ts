@@ -32,26 +32,26 @@ function vectorText(d: Vec2, name?: string): string {
  */
 export class CursorDerivatives {
   readonly root: HTMLDetailsElement;
-  private readonly arrows = checkbox("c′ and c″ arrows");
-  private readonly first = h("p", { class: "readout derivative", "data-order": "1" });
-  private readonly second = h("p", { class: "readout derivative", "data-order": "2" });
-  private readonly caption = h("caption", {});
-  private readonly sides = h("table", { class: "data knot-sides", hidden: true });
-  private readonly rows = new Map<string, [HTMLTableCellElement, HTMLTableCellElement]>();
-  private septicOf: { knots: unknown; spline: HermiteSpline | null } | null = null;
+  readonly #arrows = checkbox("c′ and c″ arrows");
+  readonly #first = h("p", { class: "readout derivative", "data-order": "1" });
+  readonly #second = h("p", { class: "readout derivative", "data-order": "2" });
+  readonly #caption = h("caption", {});
+  readonly #sides = h("table", { class: "data knot-sides", hidden: true });
+  readonly #rows = new Map<string, [HTMLTableCellElement, HTMLTableCellElement]>();
+  #septicOf: { knots: unknown; spline: HermiteSpline | null } | null = null;
 
   constructor(private readonly host: PanelHost) {
-    this.arrows.input.addEventListener("change", () => host.commit(setArrows(host.state(), this.arrows.input.checked), "change"));
+    this.#arrows.input.addEventListener("change", () => host.commit(setArrows(host.state(), this.#arrows.input.checked), "change"));
     const head = h("tr", {}, [h("td"), h("th", { scope: "col", text: "left (x, y), |·|" }), h("th", { scope: "col", text: "right" })]);
-    this.sides.append(this.caption, head);
+    this.#sides.append(this.#caption, head);
     for (const name of ["c″", "c‴", "septic c‴"]) {
       const cells: [HTMLTableCellElement, HTMLTableCellElement] = [h("td"), h("td")];
       const tr = h("tr", {}, [h("th", { scope: "row", text: name }), ...cells]);
       tr.dataset.row = name;
-      this.rows.set(name, cells);
-      this.sides.append(tr);
+      this.#rows.set(name, cells);
+      this.#sides.append(tr);
     }
-    this.root = h("details", { class: "explain cursor-derivatives" }, [h("summary", { text: "Derivatives c′, c″" }), this.arrows.label, this.first, this.second, this.sides]);
+    this.root = h("details", { class: "explain cursor-derivatives" }, [h("summary", { text: "Derivatives c′, c″" }), this.#arrows.label, this.#first, this.#second, this.#sides]);
     this.root.addEventListener("toggle", () => this.root.open && this.update());
   }
 
@@ -59,41 +59,41 @@ export class CursorDerivatives {
   update(): void {
     openByDefault(this.root);
     const s = this.host.state();
-    this.arrows.input.checked = s.arrows;
+    this.#arrows.input.checked = s.arrows;
     if (!this.root.open) return; // closed: the numbers wait (the toggle brings them)
     const curve = this.host.timeSpline();
     const t = toAppTime(s, s.t);
-    setText(this.first, `c′(t) = ${vectorText(curve.derivative(t, 1), "c′")}`);
-    setText(this.second, `c″(t) = ${vectorText(curve.derivative(t, 2), "c″")}`);
+    setText(this.#first, `c′(t) = ${vectorText(curve.derivative(t, 1), "c′")}`);
+    setText(this.#second, `c″(t) = ${vectorText(curve.derivative(t, 2), "c″")}`);
     const k = s.mode === "piecewise" ? curve.knots.findIndex((kn, i) => i > 0 && i < curve.knots.length - 1 && kn.t === t) : -1;
-    setFlag(this.sides, "hidden", k < 0);
+    setFlag(this.#sides, "hidden", k < 0);
     if (k < 0) return;
-    setText(this.caption, `At knot ${k} (t = ${derivativeNumber(t)}): the limits from segment ${k - 1} (left) and segment ${k} (right)`);
-    this.side("c″", curve, k, 2);
-    this.side("c‴", curve, k, 3);
-    const septic = s.basis.septic ? this.septic(curve) : null;
-    this.rows.get("septic c‴")![0].parentElement!.hidden = !septic;
-    if (septic) this.side("septic c‴", septic, k, 3);
+    setText(this.#caption, `At knot ${k} (t = ${derivativeNumber(t)}): the limits from segment ${k - 1} (left) and segment ${k} (right)`);
+    this.#side("c″", curve, k, 2);
+    this.#side("c‴", curve, k, 3);
+    const septic = s.basis.septic ? this.#septic(curve) : null;
+    this.#rows.get("septic c‴")![0].parentElement!.hidden = !septic;
+    if (septic) this.#side("septic c‴", septic, k, 3);
   }
 
-  private side(name: string, curve: PiecewiseCurve, k: number, order: number): void {
+  #side(name: string, curve: PiecewiseCurve, k: number, order: number): void {
     const { left, right } = knotLimits(curve, k, order);
-    const [l, r] = this.rows.get(name)!;
+    const [l, r] = this.#rows.get(name)!;
     setText(l, vectorText(left));
     setText(r, vectorText(right));
   }
 
   /** The septic chain of the knots (in piecewise mode the applet's time is the knots' own), built once per knots. */
-  private septic(curve: PiecewiseCurve): HermiteSpline | null {
-    if (this.septicOf?.knots !== curve.knots) {
+  #septic(curve: PiecewiseCurve): HermiteSpline | null {
+    if (this.#septicOf?.knots !== curve.knots) {
       let spline: HermiteSpline | null = null;
       try {
         spline = segmentTime(this.host.state()) ? null : new HermiteSpline(curve.knots, 3);
       } catch {
         spline = null;
       }
-      this.septicOf = { knots: curve.knots, spline };
+      this.#septicOf = { knots: curve.knots, spline };
     }
-    return this.septicOf.spline;
+    return this.#septicOf.spline;
   }
 }

@@ -20,25 +20,25 @@ const STEPS = 1000;
  */
 export class CursorPanel {
   readonly root: HTMLElement;
-  private readonly slider = h("input", { type: "range", "aria-label": "t", min: "0", max: "1", step: "any" });
-  private readonly value = h("output", { "aria-hidden": "true" });
-  private readonly point = h("div", { class: "readout" });
-  private readonly weights = h("div", { class: "readout weights" });
-  private readonly derivatives: CursorDerivatives;
+  readonly #slider = h("input", { type: "range", "aria-label": "t", min: "0", max: "1", step: "any" });
+  readonly #value = h("output", { "aria-hidden": "true" });
+  readonly #point = h("div", { class: "readout" });
+  readonly #weights = h("div", { class: "readout weights" });
+  readonly #derivatives: CursorDerivatives;
 
   constructor(private readonly host: PanelHost) {
     this.root = h("section", { class: "panel cursor", "aria-label": "Cursor" }, [
       h("h3", { text: "Cursor" }),
-      h("div", { class: "slider-row" }, [this.slider, this.value]),
-      this.point,
-      this.weights,
+      h("div", { class: "slider-row" }, [this.#slider, this.#value]),
+      this.#point,
+      this.#weights,
     ]);
-    this.derivatives = new CursorDerivatives(host);
-    this.root.append(this.derivatives.root);
-    const at = (): number => fromAppTime(host.state(), Number(this.slider.value));
-    this.slider.addEventListener("input", () => host.commit(setCursor(host.state(), at()), "input"));
-    this.slider.addEventListener("change", () => host.commit(setCursor(host.state(), at()), "change"));
-    exploreKeys(this.slider, host);
+    this.#derivatives = new CursorDerivatives(host);
+    this.root.append(this.#derivatives.root);
+    const at = (): number => fromAppTime(host.state(), Number(this.#slider.value));
+    this.#slider.addEventListener("input", () => host.commit(setCursor(host.state(), at()), "input"));
+    this.#slider.addEventListener("change", () => host.commit(setCursor(host.state(), at()), "change"));
+    exploreKeys(this.#slider, host);
   }
 
   /** Syncs the slider range and the readouts with the state. */
@@ -47,7 +47,7 @@ export class CursorPanel {
     const s = this.host.state();
     const spline = this.host.spline();
     const [x, y] = spline.point(s.t);
-    setText(this.point, `c(t) = (${x.toFixed(3)}, ${y.toFixed(3)})`);
+    setText(this.#point, `c(t) = (${x.toFixed(3)}, ${y.toFixed(3)})`);
     const i = spline.segmentIndex(s.t);
     const tau = localTau(s.knots, i, s.t);
     const hs = quinticBasis(tau);
@@ -58,8 +58,8 @@ export class CursorPanel {
     const m = segmentTime(s);
     const time = m && { ...m, scaled: s.basis.scaled };
     const weight = (v: number, k: number) => `${weightName("q", k, !!time?.scaled)} = ${(v * weightFactor("q", k, time)).toFixed(3)} (${names[k]})`;
-    setText(this.weights, `${s.mode === "piecewise" ? `segment ${i}: ` : ""}${hs.map(weight).join(" · ")}`);
-    this.derivatives.update();
+    setText(this.#weights, `${s.mode === "piecewise" ? `segment ${i}: ` : ""}${hs.map(weight).join(" · ")}`);
+    this.#derivatives.update();
   }
 
   /** The slider and its t alone (every frame, even mid-Play: they agree with the basis plot's τ). */
@@ -71,13 +71,13 @@ export class CursorPanel {
     const end = m ? m.t0 + m.h : spline.end;
     const t = toAppTime(s, s.t);
     const step = niceStep(end - start, STEPS);
-    setAttr(this.slider, "min", String(start));
-    setAttr(this.slider, "max", String(end));
-    setAttr(this.slider, "step", String(step));
-    if (!this.slider.matches(":active")) this.slider.value = String(t);
+    setAttr(this.#slider, "min", String(start));
+    setAttr(this.#slider, "max", String(end));
+    setAttr(this.#slider, "step", String(step));
+    if (!this.#slider.matches(":active")) this.#slider.value = String(t);
     const text = m ? `t = ${t.toFixed(3)} (τ = ${s.t.toFixed(3)})` : `t = ${s.t.toFixed(3)}`;
-    setAttr(this.slider, "aria-valuetext", spokenCursor(text, s, spline, this.host.timeSpline()));
-    setText(this.value, text);
+    setAttr(this.#slider, "aria-valuetext", spokenCursor(text, s, spline, this.host.timeSpline()));
+    setText(this.#value, text);
   }
 }
 

@@ -17,22 +17,22 @@ const CHOICES = [
  */
 export class DerivativeChoice {
   readonly root: HTMLElement;
-  private readonly inputs: HTMLInputElement[];
+  readonly #inputs: HTMLInputElement[];
 
   constructor(choose: (derivative: BasisDerivative) => void) {
     const name = `qh-derivative-${++groups}`;
-    this.inputs = CHOICES.map((_, d) => {
+    this.#inputs = CHOICES.map((_, d) => {
       const input = h("input", { type: "radio", name, value: String(d) });
       input.addEventListener("change", () => input.checked && choose(d as BasisDerivative));
       return input;
     });
-    const labels = CHOICES.map(([text, title], d) => h("label", { class: "seg-option", title: `Plot ${title}` }, [this.inputs[d], h("span", { text })]));
+    const labels = CHOICES.map(([text, title], d) => h("label", { class: "seg-option", title: `Plot ${title}` }, [this.#inputs[d], h("span", { text })]));
     this.root = h("div", { class: "segmented", role: "radiogroup", "aria-label": "Plot" }, labels);
   }
 
   /** Checks the radio of `derivative` (without firing a change). */
   sync(derivative: BasisDerivative): void {
-    const input = this.inputs[derivative];
+    const input = this.#inputs[derivative];
     if (input && !input.checked) input.checked = true;
   }
 }

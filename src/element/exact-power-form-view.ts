@@ -25,10 +25,10 @@ function decimal(x: number): string {
  */
 export class ExactPowerFormView {
   readonly root: HTMLDetailsElement;
-  private readonly note = h("p", { class: "readout exact-note" });
-  private readonly values = h("table", { class: "data exact-values" });
-  private readonly cells: [HTMLTableCellElement, HTMLTableCellElement][] = [];
-  private shown: { k0: Knot; k1: Knot } | null = null;
+  readonly #note = h("p", { class: "readout exact-note" });
+  readonly #values = h("table", { class: "data exact-values" });
+  readonly #cells: [HTMLTableCellElement, HTMLTableCellElement][] = [];
+  #shown: { k0: Knot; k1: Knot } | null = null;
 
   constructor() {
     const matrix = h("table", { class: "data matrix" }, [h("caption", { text: "b = M · (p0, v0, a0, a1, v1, p1): row j gives b_j, the coefficient of τ^j" })]);
@@ -36,14 +36,14 @@ export class ExactPowerFormView {
     powerFormMatrix().forEach((row, j) => {
       matrix.append(h("tr", {}, [h("th", { scope: "row", text: `b${j}`, title: `coefficient of ${POWERS[j]}` }), ...row.map((c) => h("td", { class: c.n === 0n ? "zero" : undefined, text: fraction(c) }))]));
     });
-    this.values.append(h("caption", { text: "This segment: its data, then b0…b5" }), h("tr", {}, [h("td"), h("th", { scope: "col", text: "x" }), h("th", { scope: "col", text: "y" })]));
+    this.#values.append(h("caption", { text: "This segment: its data, then b0…b5" }), h("tr", {}, [h("td"), h("th", { scope: "col", text: "x" }), h("th", { scope: "col", text: "y" })]));
     const rows = [...DATA_NAMES.map((n) => `${n}`), ...POWERS.map((_, j) => `b${j}`)];
     rows.forEach((name, r) => {
       const cells: [HTMLTableCellElement, HTMLTableCellElement] = [h("td"), h("td")];
-      this.cells.push(cells);
-      this.values.append(h("tr", { class: r === DATA_NAMES.length ? "sep" : undefined }, [h("th", { scope: "row", text: name }), ...cells]));
+      this.#cells.push(cells);
+      this.#values.append(h("tr", { class: r === DATA_NAMES.length ? "sep" : undefined }, [h("th", { scope: "row", text: name }), ...cells]));
     });
-    this.root = h("details", { class: "explain power-exact" }, [h("summary", { text: "The linear system, exactly" }), matrix, this.note, this.values]);
+    this.root = h("details", { class: "explain power-exact" }, [h("summary", { text: "The linear system, exactly" }), matrix, this.#note, this.#values]);
   }
 
   /**
@@ -51,14 +51,14 @@ export class ExactPowerFormView {
    * power form (x then y), recomputed only when the knots changed.
    */
   update(k0: Knot, k1: Knot, coefficients: { x: ArrayLike<number>; y: ArrayLike<number> }): void {
-    if (this.shown?.k0 === k0 && this.shown.k1 === k1) return;
-    this.shown = { k0, k1 };
+    if (this.#shown?.k0 === k0 && this.#shown.k1 === k1) return;
+    this.#shown = { k0, k1 };
     const e = exactSegment(k0, k1);
     const h0 = k1.t - k0.t;
     const unit = h0 === 1 ? "" : ` (per unit τ: v·h, a·h², h = ${decimal(h0)})`;
-    setText(this.note, e.exact ? `Exact: each number read as the simplest fraction it stands for, as typed (${example(e.data)})${unit}.` : `Decimals only: ${e.reason} is no simple fraction (a dragged value)${unit}.`);
+    setText(this.#note, e.exact ? `Exact: each number read as the simplest fraction it stands for, as typed (${example(e.data)})${unit}.` : `Decimals only: ${e.reason} is no simple fraction (a dragged value)${unit}.`);
     const doubles = [k0.p, [k0.v[0] * h0, k0.v[1] * h0], [k0.a[0] * h0 * h0, k0.a[1] * h0 * h0], [k1.a[0] * h0 * h0, k1.a[1] * h0 * h0], [k1.v[0] * h0, k1.v[1] * h0], k1.p];
-    this.cells.forEach(([cx, cy], r) => {
+    this.#cells.forEach(([cx, cy], r) => {
       const isData = r < DATA_NAMES.length;
       const dx = isData ? doubles[r][0] : coefficients.x[r - DATA_NAMES.length];
       const dy = isData ? doubles[r][1] : coefficients.y[r - DATA_NAMES.length];

@@ -22,24 +22,24 @@ export class ExercisesPanel {
   readonly root = h("section", { class: "panel exercises", "aria-label": "Exercises" });
   /** Exercise 5's key readouts, for the side column to place beside the canvas (see ShortestSection). */
   readonly strip: HTMLElement;
-  private sections: ExerciseSection[] | null = null;
-  private readonly shortest: ShortestSection;
+  #sections: ExerciseSection[] | null = null;
+  readonly #shortest: ShortestSection;
 
   constructor(private readonly host: PanelHost) {
-    this.shortest = new ShortestSection(host);
-    this.strip = this.shortest.strip;
+    this.#shortest = new ShortestSection(host);
+    this.strip = this.#shortest.strip;
   }
 
   /** The points the started challenges ask for, drawn on the canvas (restored ones too, before the section is built). */
   targets(): Vec2[] {
-    return this.challenges?.targets() ?? (this.host.progress?.started("target") ? [CHALLENGE_TARGET] : []);
+    return this.#challenges?.targets() ?? (this.host.progress?.started("target") ? [CHALLENGE_TARGET] : []);
   }
 
-  private challenges: ChallengesSection | null = null;
+  #challenges: ChallengesSection | null = null;
 
   /** Whether the sections exist yet (they are built at the first update). */
   get built(): boolean {
-    return this.sections !== null;
+    return this.#sections !== null;
   }
 
   /**
@@ -49,35 +49,35 @@ export class ExercisesPanel {
    * During a gesture the sections out of view wait (unless `full`).
    */
   update(full = false): void {
-    if (this.sections === null) {
+    if (this.#sections === null) {
       const host = this.host;
-      const challenges = (this.challenges = new ChallengesSection(host));
+      const challenges = (this.#challenges = new ChallengesSection(host));
       // A preset or an imported file is not the student's work: started challenges start over from it.
       const given: PanelHost = { ...host, commit: (next, kind) => (host.commit(next, kind), challenges.rebase()) };
-      this.sections = [
+      this.#sections = [
         // exercise 5's preset turns its comparison on (a0 free), any other preset off
-        new PresetsSection(given, (id) => (id === "exercise-5" ? this.shortest.setTarget("a0", presetById(id)!.description) : this.shortest.setTarget(null))),
+        new PresetsSection(given, (id) => (id === "exercise-5" ? this.#shortest.setTarget("a0", presetById(id)!.description) : this.#shortest.setTarget(null))),
         new SixPointsSection(host),
         new IntervalSection(host),
-        this.shortest,
+        this.#shortest,
         new LimitsSection(host),
         challenges,
         new FilesSection(given),
       ];
-      this.root.append(...this.sections.map((s) => s.root));
+      this.root.append(...this.#sections.map((s) => s.root));
       // a waiting section that scrolls into view catches up
-      followOutOfView(this.sections.filter((s) => s !== challenges).map((s) => s.root), this.offScreen, (t) => {
-        for (const s of this.stale) if (s.root === t) this.stale.delete(s), s.update();
+      followOutOfView(this.#sections.filter((s) => s !== challenges).map((s) => s.root), this.#offScreen, (t) => {
+        for (const s of this.#stale) if (s.root === t) this.#stale.delete(s), s.update();
       });
     }
     // During a gesture a section scrolled out of view waits (the challenges are judged as the
     // curve moves, so they never do); it catches up when it scrolls into view or the gesture ends
     // (`full`: a flush() brings every section up to date).
     const live = !full && this.host.live();
-    for (const s of this.sections) live && this.offScreen.has(s.root) ? this.stale.add(s) : (this.stale.delete(s), s.update());
+    for (const s of this.#sections) live && this.#offScreen.has(s.root) ? this.#stale.add(s) : (this.#stale.delete(s), s.update());
   }
 
   /** Sections scrolled out of view (by the page or the side column), and those left waiting. */
-  private readonly offScreen = new Set<Element>();
-  private readonly stale = new Set<ExerciseSection>();
+  readonly #offScreen = new Set<Element>();
+  readonly #stale = new Set<ExerciseSection>();
 }

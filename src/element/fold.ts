@@ -22,18 +22,18 @@ export function fold(name: string, content: HTMLElement[], open: boolean): HTMLD
  */
 export class Folds {
   constructor(private readonly folds: HTMLDetailsElement[], private readonly side: HTMLElement) {
-    for (const f of folds) f.addEventListener("toggle", () => this.store(f));
+    for (const f of folds) f.addEventListener("toggle", () => this.#store(f));
   }
 
-  private key(f: HTMLDetailsElement): string | null {
+  #key(f: HTMLDetailsElement): string | null {
     const host = (this.side.getRootNode() as ShadowRoot).host;
     if (!host?.isConnected) return null;
     const id = host.id || String([...document.querySelectorAll(host.localName)].indexOf(host));
     return `${KEY}${location.pathname}#${id}:${f.dataset.name}`;
   }
 
-  private store(f: HTMLDetailsElement): void {
-    const key = this.key(f);
+  #store(f: HTMLDetailsElement): void {
+    const key = this.#key(f);
     try {
       if (key) sessionStorage.setItem(key, f.open ? "1" : "0");
     } catch {
@@ -44,7 +44,7 @@ export class Folds {
   /** Opens or closes each section as the reader last left it in this tab. */
   restore(): void {
     for (const f of this.folds) {
-      const key = this.key(f);
+      const key = this.#key(f);
       let v: string | null = null;
       try {
         v = key ? sessionStorage.getItem(key) : null;

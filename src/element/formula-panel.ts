@@ -12,20 +12,20 @@ const SUPERSCRIPTS = ["", "", "²", "³", "⁴", "⁵"];
  */
 export class FormulaPanel {
   readonly root: HTMLElement;
-  private readonly caption = h("h3", { text: "Power form" });
-  private readonly x = h("p", { class: "formula" });
-  private readonly y = h("p", { class: "formula" });
-  private readonly length = h("p", { class: "readout arc-length" });
+  readonly #caption = h("h3", { text: "Power form" });
+  readonly #x = h("p", { class: "formula" });
+  readonly #y = h("p", { class: "formula" });
+  readonly #length = h("p", { class: "readout arc-length" });
   /** The exact derivation, built at the first update: when the Power form section first opens (or flush(); see SidePanels). */
-  private exact: ExactPowerFormView | null = null;
+  #exact: ExactPowerFormView | null = null;
 
   constructor(private readonly host: PanelHost) {
-    this.root = h("section", { class: "panel formula-panel", "aria-label": "Power form and arc length" }, [this.caption, this.x, this.y, this.length]);
+    this.root = h("section", { class: "panel formula-panel", "aria-label": "Power form and arc length" }, [this.#caption, this.#x, this.#y, this.#length]);
   }
 
   /** Recomputes the coefficients and the arc length. */
   update(): void {
-    if (this.exact === null) this.root.append((this.exact = new ExactPowerFormView()).root);
+    if (this.#exact === null) this.root.append((this.#exact = new ExactPowerFormView()).root);
     const s = this.host.state();
     const spline = this.host.spline();
     const i = s.mode === "segment" ? 0 : spline.segmentIndex(s.t);
@@ -34,12 +34,12 @@ export class FormulaPanel {
     const m = segmentTime(s);
     const v = s.mode === "segment" && !m ? "t" : "τ";
     const local = m ? `(τ = (t − ${fmt(m.t0)}) / ${fmt(m.h)})` : `(τ = (t − ${fmt(s.knots[i].t)}) / ${fmt(s.knots[i + 1].t - s.knots[i].t)})`;
-    setText(this.caption, v === "t" ? "Power form" : s.mode === "segment" ? `Power form ${local}` : `Power form, segment ${i} ${local}`);
-    setText(this.x, `x(${v}) = ${polynomial(c.x, v)}`);
-    setText(this.y, `y(${v}) = ${polynomial(c.y, v)}`);
-    setText(this.length, `Arc length: ${fmt(spline.arcLength(), 6)}`);
-    openByDefault(this.exact.root);
-    this.exact.update(s.knots[i], s.knots[i + 1], c);
+    setText(this.#caption, v === "t" ? "Power form" : s.mode === "segment" ? `Power form ${local}` : `Power form, segment ${i} ${local}`);
+    setText(this.#x, `x(${v}) = ${polynomial(c.x, v)}`);
+    setText(this.#y, `y(${v}) = ${polynomial(c.y, v)}`);
+    setText(this.#length, `Arc length: ${fmt(spline.arcLength(), 6)}`);
+    openByDefault(this.#exact.root);
+    this.#exact.update(s.knots[i], s.knots[i + 1], c);
   }
 }
 

@@ -10,11 +10,11 @@ import { onPrintChange } from "./print-media";
  * they subscribe first, see print-media.ts).
  */
 export class FrameScheduler {
-  private pending = 0;
-  private paused = false;
-  private waiting = false;
-  private tick: ((now: number) => void) | null = null;
-  private unprint: (() => void) | null = null;
+  #pending = 0;
+  #paused = false;
+  #waiting = false;
+  #tick: ((now: number) => void) | null = null;
+  #unprint: (() => void) | null = null;
   /** Frames actually drawn (for tests and benchmarks). */
   frames = 0;
 
@@ -22,53 +22,53 @@ export class FrameScheduler {
 
   /** Ask for one draw at the next animation frame (idempotent until it runs). */
   request(): void {
-    if (this.paused) {
-      this.waiting = true;
+    if (this.#paused) {
+      this.#waiting = true;
       return;
     }
-    if (this.pending) return;
-    this.pending = requestAnimationFrame((now) => {
-      this.pending = 0;
+    if (this.#pending) return;
+    this.#pending = requestAnimationFrame((now) => {
+      this.#pending = 0;
       this.frames++;
       // The tick commits its step, which asks for the next frame: the loop goes on by itself.
-      this.tick?.(now);
+      this.#tick?.(now);
       this.draw();
     });
   }
 
   /** Runs `tick(now)` at the start of every frame from the next on (null: stop). */
   animate(tick: ((now: number) => void) | null): void {
-    this.tick = tick;
+    this.#tick = tick;
     if (tick) this.request();
   }
 
   /** Draw now if a frame is pending (e.g. before taking a screenshot); an animation goes on at the next frame. */
   flush(): void {
-    if (!this.pending) return;
-    cancelAnimationFrame(this.pending);
-    this.pending = 0;
+    if (!this.#pending) return;
+    cancelAnimationFrame(this.#pending);
+    this.#pending = 0;
     this.frames++;
     this.draw();
-    if (this.tick) this.request();
+    if (this.#tick) this.request();
   }
 
   /** Drops a pending frame and runs nothing until resume(). */
   pause(): void {
-    if (this.pending) {
-      cancelAnimationFrame(this.pending);
-      this.waiting = true;
+    if (this.#pending) {
+      cancelAnimationFrame(this.#pending);
+      this.#waiting = true;
     }
-    this.pending = 0;
-    this.paused = true;
-    this.unprint?.();
-    this.unprint = null;
+    this.#pending = 0;
+    this.#paused = true;
+    this.#unprint?.();
+    this.#unprint = null;
   }
 
   /** Runs again; a frame asked for while paused is drawn next. */
   resume(): void {
-    this.paused = false;
-    if (this.waiting || this.tick) this.request();
-    this.waiting = false;
-    this.unprint ??= onPrintChange(() => this.flush());
+    this.#paused = false;
+    if (this.#waiting || this.#tick) this.request();
+    this.#waiting = false;
+    this.#unprint ??= onPrintChange(() => this.flush());
   }
 }

@@ -14,24 +14,24 @@ import type { Viewport } from "../view/viewport";
 export class HandleLayer {
   readonly root = h("div", { class: "handles" });
   /** First in the tab order when there are many handles: one Tab stop past all of them. */
-  private readonly skip = h("button", { type: "button", class: "skip-handles" });
+  readonly #skip = h("button", { type: "button", class: "skip-handles" });
   /** Where the skip link puts the focus: after the last handle (the next Tab leaves the stage). */
-  private readonly after = h("span", { class: "after-handles", tabindex: "-1" });
-  private buttons = new Map<string, HTMLButtonElement>();
-  private order: string[] = [];
+  readonly #after = h("span", { class: "after-handles", tabindex: "-1" });
+  #buttons = new Map<string, HTMLButtonElement>();
+  #order: string[] = [];
   /** Last transform written per button, so unchanged handles cost no style write. */
-  private readonly transforms = new Map<string, string>();
+  readonly #transforms = new Map<string, string>();
 
   constructor(
     private readonly onKey: (id: HandleId, ev: KeyboardEvent) => void,
     private readonly onFocus: (id: HandleId | null) => void,
   ) {
-    this.skip.addEventListener("click", () => this.after.focus({ preventScroll: true }));
+    this.#skip.addEventListener("click", () => this.#after.focus({ preventScroll: true }));
   }
 
   /** How many buttons there are. */
   get size(): number {
-    return this.order.length;
+    return this.#order.length;
   }
 
   /**
@@ -52,21 +52,21 @@ export class HandleLayer {
   /** Brings the buttons in line with `views` (created, reordered, renamed, moved). */
   update(views: readonly HandleView[]): void {
     const keys = views.map((v) => v.key);
-    const sameOrder = keys.length === this.order.length && keys.every((k, i) => k === this.order[i]);
-    if (!sameOrder) this.rebuild(views);
+    const sameOrder = keys.length === this.#order.length && keys.every((k, i) => k === this.#order[i]);
+    if (!sameOrder) this.#rebuild(views);
     this.updateSome(views);
   }
 
   /** Renames and moves the buttons of `views` only (others stay as they are); unknown keys are skipped. */
   updateSome(views: readonly HandleView[]): void {
     for (const view of views) {
-      const button = this.buttons.get(view.key);
+      const button = this.#buttons.get(view.key);
       if (!button) continue;
       if (button.getAttribute("aria-label") !== view.name) button.setAttribute("aria-label", view.name);
       const transform = translatePx(view.screen[0], view.screen[1]);
-      if (this.transforms.get(view.key) !== transform) {
+      if (this.#transforms.get(view.key) !== transform) {
         button.style.transform = transform;
-        this.transforms.set(view.key, transform);
+        this.#transforms.set(view.key, transform);
       }
       const disabled = String(view.disabled);
       if (button.getAttribute("aria-disabled") !== disabled) button.setAttribute("aria-disabled", disabled);
@@ -75,40 +75,40 @@ export class HandleLayer {
 
   /** The button for a handle, if it exists. */
   button(key: string): HTMLButtonElement | undefined {
-    return this.buttons.get(key);
+    return this.#buttons.get(key);
   }
 
   /** Page Up / Page Down / Home / End on a handle: the focus moves to another handle (see handleNavIndex); true if the key did that. */
-  private navigate(key: string, ev: KeyboardEvent): boolean {
+  #navigate(key: string, ev: KeyboardEvent): boolean {
     if (ev.altKey || ev.ctrlKey || ev.metaKey || ev.shiftKey) return false;
-    const to = handleNavIndex(this.order.length, this.order.indexOf(key), ev.key);
+    const to = handleNavIndex(this.#order.length, this.#order.indexOf(key), ev.key);
     if (to === null) return false;
     ev.preventDefault();
-    this.buttons.get(this.order[to])?.focus({ preventScroll: true });
+    this.#buttons.get(this.#order[to])?.focus({ preventScroll: true });
     return true;
   }
 
-  private rebuild(views: readonly HandleView[]): void {
-    const focusedKey = [...this.buttons].find(([, b]) => b.matches(":focus"))?.[0];
+  #rebuild(views: readonly HandleView[]): void {
+    const focusedKey = [...this.#buttons].find(([, b]) => b.matches(":focus"))?.[0];
     this.root.replaceChildren();
     if (views.length > SKIP_FROM) {
-      this.skip.textContent = `Skip the ${views.length} handles`;
-      this.root.append(this.skip);
+      this.#skip.textContent = `Skip the ${views.length} handles`;
+      this.root.append(this.#skip);
     }
-    this.buttons.clear();
-    this.transforms.clear();
+    this.#buttons.clear();
+    this.#transforms.clear();
     for (const view of views) {
       const button = h("button", { type: "button", class: "handle", "data-handle": view.key, "aria-roledescription": "draggable point" });
       const id = view.id;
-      button.addEventListener("keydown", (ev) => this.navigate(view.key, ev) || this.onKey(id, ev));
+      button.addEventListener("keydown", (ev) => this.#navigate(view.key, ev) || this.onKey(id, ev));
       button.addEventListener("focus", () => this.onFocus(id));
       button.addEventListener("blur", () => this.onFocus(null));
-      this.buttons.set(view.key, button);
+      this.#buttons.set(view.key, button);
       this.root.append(button);
     }
-    if (views.length > SKIP_FROM) this.root.append(this.after);
-    this.order = views.map((v) => v.key);
-    if (focusedKey) this.buttons.get(focusedKey)?.focus({ preventScroll: true });
+    if (views.length > SKIP_FROM) this.root.append(this.#after);
+    this.#order = views.map((v) => v.key);
+    if (focusedKey) this.#buttons.get(focusedKey)?.focus({ preventScroll: true });
   }
 }
 

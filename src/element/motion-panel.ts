@@ -19,37 +19,37 @@ const MAX_ROWS = 12;
  */
 export class MotionPanel {
   readonly root: HTMLElement;
-  private readonly plot: SizedCanvas;
-  private readonly table = h("table", { class: "data jumps" });
-  private readonly note = h("p", { class: "readout" });
+  readonly #plot: SizedCanvas;
+  readonly #table = h("table", { class: "data jumps" });
+  readonly #note = h("p", { class: "readout" });
   /** The table's cells as last rendered, so an unchanged readout costs no DOM work. */
-  private shown = "";
-  private readonly still = new MotionStill();
-  private readonly memo = new QuantileMemo();
-  private liveScales: { vmax: number; step: number }[] | null = null;
+  #shown = "";
+  readonly #still = new MotionStill();
+  readonly #memo = new QuantileMemo();
+  #liveScales: { vmax: number; step: number }[] | null = null;
   /** Which comparison curves are drawn (the key line under the plot says so). */
-  private readonly key = h("p", { class: "readout motion-key", hidden: true });
-  private compared: { quintic: QuinticSpline; cubic: CubicHermiteSpline | null; septic: HermiteSpline | null } | null = null;
+  readonly #key = h("p", { class: "readout motion-key", hidden: true });
+  #compared: { quintic: QuinticSpline; cubic: CubicHermiteSpline | null; septic: HermiteSpline | null } | null = null;
 
   constructor(private readonly host: PanelHost, requestDraw: () => void) {
     const canvas = h("canvas", { class: "plot motion", role: "img", "aria-label": "Speed |c′(t)|, acceleration |c″(t)|, jerk |c‴(t)| and curvature |κ(t)| along the curve" });
-    this.plot = new SizedCanvas(canvas, requestDraw);
-    this.root = h("section", { class: "panel motion-panel", "aria-label": "Motion" }, [h("h3", { text: "Motion |c′|, |c″|, |c‴|, |κ|" }), canvas, this.key, this.note, this.table]);
-    this.wireCursor(canvas);
+    this.#plot = new SizedCanvas(canvas, requestDraw);
+    this.root = h("section", { class: "panel motion-panel", "aria-label": "Motion" }, [h("h3", { text: "Motion |c′|, |c″|, |c‴|, |κ|" }), canvas, this.#key, this.#note, this.#table]);
+    this.#wireCursor(canvas);
   }
 
   /** Starts following the plot's size (see SizedCanvas.connect for `measureNow`). */
   connect(measureNow = true): void {
-    this.plot.connect(measureNow);
+    this.#plot.connect(measureNow);
   }
 
   /** Reads the plot's size now (its column has just been laid out; see SidePanels.reveal). */
   measure(): void {
-    this.plot.measure();
+    this.#plot.measure();
   }
 
   disconnect(): void {
-    this.plot.disconnect();
+    this.#plot.disconnect();
   }
 
   /** Shows the panel when motion plots are on; refreshes the jump readout. */
@@ -58,24 +58,24 @@ export class MotionPanel {
     setFlag(this.root, "hidden", !s.motion);
     if (!s.motion) return;
     const { cubic, septic } = s.basis;
-    setFlag(this.key, "hidden", !cubic && !septic);
-    setText(this.key, [cubic && "dashed: the cubic (C¹: its c″ jumps at the knots)", septic && "dash-dotted: the septic (C³: its c‴ is continuous)"].filter(Boolean).join("; "));
+    setFlag(this.#key, "hidden", !cubic && !septic);
+    setText(this.#key, [cubic && "dashed: the cubic (C¹: its c″ jumps at the knots)", septic && "dash-dotted: the septic (C³: its c‴ is continuous)"].filter(Boolean).join("; "));
     const jumps = knotJumps(this.host.spline());
     if (jumps.length === 0) {
-      setText(this.note, "One segment: no interior knots, so no jumps.");
-      this.table.replaceChildren();
-      this.shown = "";
+      setText(this.#note, "One segment: no interior knots, so no jumps.");
+      this.#table.replaceChildren();
+      this.#shown = "";
       return;
     }
     const rows = jumps.length > MAX_ROWS ? [...jumps].sort((a, b) => b.magnitude[3] - a.magnitude[3]).slice(0, MAX_ROWS).sort((a, b) => a.knot - b.knot) : jumps;
-    setText(this.note, jumps.length > MAX_ROWS ? `Jumps at the ${MAX_ROWS} knots with the largest jerk jump (of ${jumps.length}):` : "Jumps at the interior knots:");
+    setText(this.#note, jumps.length > MAX_ROWS ? `Jumps at the ${MAX_ROWS} knots with the largest jerk jump (of ${jumps.length}):` : "Jumps at the interior knots:");
     const cells = rows.map((j) => [String(j.knot), ...j.magnitude.map(fmtJump)]);
     const key = cells.join(";");
-    if (key === this.shown) return;
-    this.shown = key;
+    if (key === this.#shown) return;
+    this.#shown = key;
     const head = h("tr", {}, ["knot", "Δc", "Δc′", "Δc″", "Δc‴"].map((t) => h("th", { scope: "col", text: t })));
     const body = cells.map(([knot, ...jumps]) => h("tr", {}, [h("th", { scope: "row", text: knot }), ...jumps.map((text) => h("td", { text }))]));
-    this.table.replaceChildren(head, ...body);
+    this.#table.replaceChildren(head, ...body);
   }
 
   /**
@@ -84,19 +84,19 @@ export class MotionPanel {
    */
   draw(live = false): void {
     if (!this.host.state().motion) return;
-    const ctx = this.plot.context();
+    const ctx = this.#plot.context();
     if (!ctx) return;
     // While live, the scales only grow (a drag's plots don't jitter, and the still layer lasts);
     // at rest each panel is scaled to its own maximum again.
-    const floor = live ? this.liveScales : null;
+    const floor = live ? this.#liveScales : null;
     // in the applet's time: with exercise 3's interval, over [t0, t1] with dc/dt = (dc/dτ)/h
     const s = this.host.state();
     const spline = this.host.timeSpline();
-    const o = { width: this.plot.width, height: this.plot.height, palette: this.host.palette(), spline, t: toAppTime(s, s.t), floor: floor ?? undefined, compare: this.comparisons(spline) };
-    const m = motionPlotModel(o, this.memo);
-    this.liveScales = live ? m.panels.map(({ vmax, step }) => ({ vmax, step })) : null;
-    if (this.still.draw(ctx, o, m, this.plot.dpr, !live)) return;
-    this.still.drop();
+    const o = { width: this.#plot.width, height: this.#plot.height, palette: this.host.palette(), spline, t: toAppTime(s, s.t), floor: floor ?? undefined, compare: this.#comparisons(spline) };
+    const m = motionPlotModel(o, this.#memo);
+    this.#liveScales = live ? m.panels.map(({ vmax, step }) => ({ vmax, step })) : null;
+    if (this.#still.draw(ctx, o, m, this.#plot.dpr, !live)) return;
+    this.#still.drop();
     drawMotionPlot(ctx, o, m);
   }
 
@@ -105,9 +105,9 @@ export class MotionPanel {
    * septic (same p, v, a, and each knot's jerk j, divided by h³ with exercise 3's interval), as
    * the toggles ask; built once per curve.
    */
-  private comparisons(quintic: QuinticSpline): MotionComparison[] {
+  #comparisons(quintic: QuinticSpline): MotionComparison[] {
     const { cubic, septic } = this.host.state().basis;
-    let c = this.compared;
+    let c = this.#compared;
     if (!c || c.quintic !== quintic || !!c.cubic !== cubic || !!c.septic !== septic) {
       const knots = quintic.knots;
       const unit = this.host.state().knots;
@@ -121,7 +121,7 @@ export class MotionPanel {
           return null;
         }
       };
-      c = this.compared = { quintic, cubic: cubic ? make(() => new CubicHermiteSpline(knots)) : null, septic: septic ? make(() => new HermiteSpline(timed, 3)) : null };
+      c = this.#compared = { quintic, cubic: cubic ? make(() => new CubicHermiteSpline(knots)) : null, septic: septic ? make(() => new HermiteSpline(timed, 3)) : null };
     }
     const p = this.host.palette();
     const out: MotionComparison[] = [];
@@ -132,15 +132,15 @@ export class MotionPanel {
 
   /** @internal Layers built and panels repainted by the still layer so far (for tests). */
   get stillStats(): { builds: number; repaints: number } {
-    return { builds: this.still.builds, repaints: this.still.repaints };
+    return { builds: this.#still.builds, repaints: this.#still.repaints };
   }
 
-  private wireCursor(canvas: HTMLCanvasElement): void {
+  #wireCursor(canvas: HTMLCanvasElement): void {
     scrubbable(
       canvas,
       (ev) => {
         const spline = this.host.timeSpline();
-        const t = motionPlotLayout(this.plot.width, this.plot.height, spline.start, spline.end).xToT(this.plot.pointer(ev)[0]);
+        const t = motionPlotLayout(this.#plot.width, this.#plot.height, spline.start, spline.end).xToT(this.#plot.pointer(ev)[0]);
         this.host.commit(setCursor(this.host.state(), fromAppTime(this.host.state(), t)), "input");
       },
       () => this.host.commit(this.host.state(), "change"),

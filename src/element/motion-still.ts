@@ -17,14 +17,14 @@ const REBUILD_SHARE = 0.25;
  * drag's first frame finds it built.
  */
 export class MotionStill {
-  private canvas: HTMLCanvasElement | null = null;
-  private model: MotionPlotModel | null = null;
-  private palette: Palette | null = null;
-  private size = "";
+  #canvas: HTMLCanvasElement | null = null;
+  #model: MotionPlotModel | null = null;
+  #palette: Palette | null = null;
+  #size = "";
   /** Whether a panel was repainted since the build (the layer then equals a build only up to anti-aliasing). */
-  private patched = false;
+  #patched = false;
   /** Whether the drawing a drag does over the layer has been run once, unseen (see build). */
-  private warmed = false;
+  #warmed = false;
   /** Layers built and panels repainted so far (for tests). */
   builds = 0;
   repaints = 0;
@@ -35,18 +35,18 @@ export class MotionStill {
    * from `m` in any way is rebuilt rather than patched.
    */
   draw(ctx: CanvasRenderingContext2D, o: MotionPlotOptions, m: MotionPlotModel, dpr: number, exact = false): boolean {
-    const rescaled = this.fits(o, dpr) ? rescaledPanels(this.model!, m) : null;
-    let changed = rescaled && changedSegments(this.model!, m);
+    const rescaled = this.#fits(o, dpr) ? rescaledPanels(this.#model!, m) : null;
+    let changed = rescaled && changedSegments(this.#model!, m);
     const rebuild =
-      rescaled === null || changed!.length > REBUILD_SHARE * m.panels[0].pieces.length || (exact && (this.patched || rescaled.length > 0 || changed!.length > 0));
+      rescaled === null || changed!.length > REBUILD_SHARE * m.panels[0].pieces.length || (exact && (this.#patched || rescaled.length > 0 || changed!.length > 0));
     if (rebuild) {
-      if (!this.build(o, m, dpr)) return false;
+      if (!this.#build(o, m, dpr)) return false;
       changed = [];
     } else if (rescaled.length > 0) {
-      this.repaint(o, m, dpr, rescaled);
-      changed = changedSegments(this.model!, m);
+      this.#repaint(o, m, dpr, rescaled);
+      changed = changedSegments(this.#model!, m);
     }
-    blit(ctx, this.canvas!);
+    blit(ctx, this.#canvas!);
     if (changed!.length > 0) {
       const strips = stripsOf(changed!, m, o.spline.knots);
       ctx.save();
@@ -62,30 +62,30 @@ export class MotionStill {
 
   /** Forgets the still layer (the plot is drawn in full from now on). */
   drop(): void {
-    this.model = null;
-    this.palette = null;
-    this.size = "";
+    this.#model = null;
+    this.#palette = null;
+    this.#size = "";
   }
 
-  private fits(o: MotionPlotOptions, dpr: number): boolean {
-    return !!this.model && !!this.canvas && this.palette === o.palette && this.size === sizeKey(o.width, o.height, dpr);
+  #fits(o: MotionPlotOptions, dpr: number): boolean {
+    return !!this.#model && !!this.#canvas && this.#palette === o.palette && this.#size === sizeKey(o.width, o.height, dpr);
   }
 
-  private build(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
-    const target = offscreen(this.canvas, o.width, o.height, dpr);
+  #build(o: MotionPlotOptions, m: MotionPlotModel, dpr: number): boolean {
+    const target = offscreen(this.#canvas, o.width, o.height, dpr);
     if (!target) return false;
-    this.canvas = target.canvas;
+    this.#canvas = target.canvas;
     drawMotionBase(target.ctx, o, m);
-    this.model = m;
-    this.palette = o.palette;
-    this.size = sizeKey(o.width, o.height, dpr);
-    this.patched = false;
+    this.#model = m;
+    this.#palette = o.palette;
+    this.#size = sizeKey(o.width, o.height, dpr);
+    this.#patched = false;
     this.builds++;
-    if (!this.warmed && m.panels[0].pieces.length * REBUILD_SHARE >= 2) {
+    if (!this.#warmed && m.panels[0].pieces.length * REBUILD_SHARE >= 2) {
       // Once per layer (one per applet), for a chain long enough to be patched in strips: the drawing a drag's
       // frames do over the layer (strips, a panel on its own), done where no one sees it
       // (1 × 1 px) in a task of its own, so it is compiled before the first drag.
-      this.warmed = true;
+      this.#warmed = true;
       setTimeout(() => {
         const scratch = offscreen(null, 1, 1, 1);
         if (!scratch) return;
@@ -97,8 +97,8 @@ export class MotionStill {
   }
 
   /** Paints panels `ks` of `m` into the layer, each within its band (see panelBand); the rest stays as it was. */
-  private repaint(o: MotionPlotOptions, m: MotionPlotModel, dpr: number, ks: readonly number[]): void {
-    const ctx = this.canvas!.getContext("2d")!;
+  #repaint(o: MotionPlotOptions, m: MotionPlotModel, dpr: number, ks: readonly number[]): void {
+    const ctx = this.#canvas!.getContext("2d")!;
     ctx.save();
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.beginPath();
@@ -109,9 +109,9 @@ export class MotionStill {
     ctx.clip();
     drawMotionBase(ctx, o, m, undefined, (k) => ks.includes(k));
     ctx.restore();
-    const old = this.model!;
-    this.model = { ...old, panels: old.panels.map((p, k) => (ks.includes(k) ? m.panels[k] : p)) };
-    this.patched = true;
+    const old = this.#model!;
+    this.#model = { ...old, panels: old.panels.map((p, k) => (ks.includes(k) ? m.panels[k] : p)) };
+    this.#patched = true;
     this.repaints += ks.length;
   }
 }

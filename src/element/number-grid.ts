@@ -87,15 +87,15 @@ interface Entry {
  */
 export class NumberGrid {
   readonly root: HTMLElement;
-  private readonly table = h("table", { class: "data", tabindex: "-1" });
-  private readonly id = `qh-field-error-${++gridCount}`;
-  private inputs: Entry[] = [];
-  private structure = "";
+  readonly #table = h("table", { class: "data", tabindex: "-1" });
+  readonly #id = `qh-field-error-${++gridCount}`;
+  #inputs: Entry[] = [];
+  #structure = "";
 
   /** `onRefused`: called when a field starts or stops showing a refused text (see refused()). */
   constructor(caption: string, private readonly onRefused: () => void = () => undefined) {
-    this.root = h("div", {}, [this.table]);
-    this.table.append(h("caption", { class: "sr-only", text: caption }));
+    this.root = h("div", {}, [this.#table]);
+    this.#table.append(h("caption", { class: "sr-only", text: caption }));
   }
 
   /**
@@ -103,15 +103,15 @@ export class NumberGrid {
    * `readOnly`, every input is made read-only (or editable) too.
    */
   update(rows: readonly NumberRow[], structureKey: string, readOnly?: boolean): void {
-    if (structureKey !== this.structure) this.rebuild(rows, structureKey);
-    else this.rebind(rows);
+    if (structureKey !== this.#structure) this.#rebuild(rows, structureKey);
+    else this.#rebind(rows);
     this.refresh();
-    if (readOnly !== undefined) for (const { input } of this.inputs) if (input.readOnly !== readOnly) input.readOnly = readOnly;
+    if (readOnly !== undefined) for (const { input } of this.#inputs) if (input.readOnly !== readOnly) input.readOnly = readOnly;
   }
 
   /** The names of the fields showing a refused text (not the value in use). */
   refused(): string[] {
-    return this.inputs.filter((e) => e.error).map((e) => e.field.name);
+    return this.#inputs.filter((e) => e.error).map((e) => e.field.name);
   }
 
   /**
@@ -119,58 +119,58 @@ export class NumberGrid {
    * refused text; a refused text's message is brought up to date with the state.
    */
   refresh(): void {
-    for (const entry of this.inputs) {
+    for (const entry of this.#inputs) {
       const { input, field, error } = entry;
       if (error && Object.is(field.get(), error.value)) {
-        this.mark(entry, error.text, this.reason(entry, error.text), false);
+        this.#mark(entry, error.text, this.#reason(entry, error.text), false);
         continue;
       }
-      if (error) this.mark(entry, "", null);
+      if (error) this.#mark(entry, "", null);
       if (input.matches(":focus") && input.value !== entry.shown) continue; // being typed in
-      this.show(entry);
+      this.#show(entry);
     }
   }
 
-  private rebind(rows: readonly NumberRow[]): void {
+  #rebind(rows: readonly NumberRow[]): void {
     const fields = rows.flatMap((r) => r.fields);
-    if (fields.length !== this.inputs.length) return;
-    fields.forEach((f, i) => (this.inputs[i].field = f));
+    if (fields.length !== this.#inputs.length) return;
+    fields.forEach((f, i) => (this.#inputs[i].field = f));
   }
 
-  private rebuild(rows: readonly NumberRow[], key: string): void {
+  #rebuild(rows: readonly NumberRow[], key: string): void {
     // The field being typed in keeps the focus, its text and its caret across the rebuild (a
     // typed knot time can shift a long chain's window), and every refused text its text and
     // message; if the focused field is gone, the table takes the focus, so it never falls out of
     // the applet and the applet's keys keep working.
-    const active = this.inputs.find((e) => e.input.matches(":focus"));
+    const active = this.#inputs.find((e) => e.input.matches(":focus"));
     const caret = active?.input.selectionStart ?? null;
-    const kept = this.inputs.filter((e) => e === active || e.error).map((e) => ({ name: e.field.name, text: e.input.value, shown: e.shown, error: e.error }));
-    this.rebuildRows(rows, key);
+    const kept = this.#inputs.filter((e) => e === active || e.error).map((e) => ({ name: e.field.name, text: e.input.value, shown: e.shown, error: e.error }));
+    this.#rebuildRows(rows, key);
     for (const k of kept) {
-      const again = this.inputs.find((e) => e.field.name === k.name);
+      const again = this.#inputs.find((e) => e.field.name === k.name);
       if (!again) continue;
       again.input.value = k.text;
       again.shown = k.shown;
       if (k.error) {
-        this.mark(again, k.error.text, this.reason(again, k.error.text), false);
+        this.#mark(again, k.error.text, this.#reason(again, k.error.text), false);
         again.error!.value = k.error.value; // refused against that value: the refresh below compares
       }
     }
     if (!active) return;
-    const again = this.inputs.find((e) => e.field.name === active.field.name);
-    if (!again) return this.table.focus({ preventScroll: true });
+    const again = this.#inputs.find((e) => e.field.name === active.field.name);
+    if (!again) return this.#table.focus({ preventScroll: true });
     again.input.focus({ preventScroll: true });
     if (caret !== null) again.input.setSelectionRange(caret, caret);
   }
 
-  private rebuildRows(rows: readonly NumberRow[], key: string): void {
-    this.structure = key;
+  #rebuildRows(rows: readonly NumberRow[], key: string): void {
+    this.#structure = key;
     // Removing a focused input fires its blur (and, in some engines, change): a field bound to a
     // knot that no longer exists must never be read or applied.
-    for (const e of this.inputs) e.closed = true;
-    const caption = this.table.querySelector("caption");
-    this.table.replaceChildren(...(caption ? [caption] : []));
-    this.inputs = [];
+    for (const e of this.#inputs) e.closed = true;
+    const caption = this.#table.querySelector("caption");
+    this.#table.replaceChildren(...(caption ? [caption] : []));
+    this.#inputs = [];
     for (const row of rows) {
       const tr = h("tr", { class: row.separator ? "sep" : undefined });
       tr.append(h("th", { scope: "row", title: row.title, text: row.label }));
@@ -178,43 +178,43 @@ export class NumberGrid {
         const input = h("input", { type: "text", inputmode: "decimal", autocomplete: "off", spellcheck: "false", "aria-label": field.name });
         const entry: Entry = { input, field, shown: "", error: null };
         // New typing ends the refusal of the old text; nothing is applied until the edit is committed.
-        input.addEventListener("input", () => entry.error && !entry.closed && this.mark(entry, "", null));
-        input.addEventListener("change", () => !entry.closed && this.apply(entry));
+        input.addEventListener("input", () => entry.error && !entry.closed && this.#mark(entry, "", null));
+        input.addEventListener("change", () => !entry.closed && this.#apply(entry));
         input.addEventListener("keydown", (ev) => {
           if (entry.closed) return;
-          if (ev.key === "Enter") this.apply(entry);
+          if (ev.key === "Enter") this.#apply(entry);
           else if (ev.key === "Escape") {
-            this.mark(entry, "", null);
-            this.show(entry);
+            this.#mark(entry, "", null);
+            this.#show(entry);
           }
         });
-        input.addEventListener("blur", () => !entry.error && !entry.closed && this.show(entry));
-        this.inputs.push(entry);
+        input.addEventListener("blur", () => !entry.error && !entry.closed && this.#show(entry));
+        this.#inputs.push(entry);
         tr.append(h("td", {}, [input]));
       }
-      this.table.append(tr);
+      this.#table.append(tr);
     }
   }
 
   /** Commits the field's text: applied whole (the value in use shown), or refused and marked. Unchanged text applies nothing. */
-  private apply(entry: Entry): void {
+  #apply(entry: Entry): void {
     const text = entry.input.value;
     if (text === entry.shown && !entry.error) return;
     const edit = entry.field.prepare(text);
-    if (!edit.ok) return this.mark(entry, text, edit.error);
-    this.mark(entry, "", null);
+    if (!edit.ok) return this.#mark(entry, text, edit.error);
+    this.#mark(entry, "", null);
     edit.value();
-    this.show(entry);
+    this.#show(entry);
   }
 
   /** Why `text` is not in use: the field's refusal now, or (the state changed since) that Enter would apply it. */
-  private reason(entry: Entry, text: string): string {
+  #reason(entry: Entry, text: string): string {
     const edit = entry.field.prepare(text);
     return edit.ok ? `${entry.field.name}: "${text}" is not applied yet (Enter in the field applies it).` : edit.error;
   }
 
   /** Writes the value in use into the input. */
-  private show(entry: Entry): void {
+  #show(entry: Entry): void {
     entry.shown = format(entry.field.get());
     setValue(entry.input, entry.shown);
   }
@@ -224,7 +224,7 @@ export class NumberGrid {
    * under the field's row (scrolled into view when `scroll`), which describes it — or, with a
    * null message, unmarks it.
    */
-  private mark(entry: Entry, text: string, message: string | null, scroll = true): void {
+  #mark(entry: Entry, text: string, message: string | null, scroll = true): void {
     const { input } = entry;
     if (message === null) {
       if (!entry.error) return;
@@ -235,7 +235,7 @@ export class NumberGrid {
       return this.onRefused();
     }
     const fresh = !entry.error;
-    const id = `${this.id}-${this.inputs.indexOf(entry)}`;
+    const id = `${this.#id}-${this.#inputs.indexOf(entry)}`;
     const row = entry.error?.row ?? h("tr", { class: "err-row" }, [h("td", { colspan: "3" }, [h("div", { class: "field-error", role: "status", id })])]);
     const inUse = format(entry.field.get());
     setText(row.querySelector(".field-error")!, `${message}${message.endsWith(".") ? "" : "."} In use: ${inUse === "" ? "none" : inUse}.`);

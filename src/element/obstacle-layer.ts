@@ -33,14 +33,14 @@ const clean = (x: number): number => Number(x.toPrecision(12)) + 0;
  */
 export class ObstacleLayer {
   readonly root = h("div", { class: "handles obstacles" });
-  private readonly text = h("span");
-  private readonly remove = h("button", { type: "button", class: "tool", text: "Remove" });
-  private readonly hint = h("div", { class: "stage-hint", hidden: true }, [this.text, this.remove]);
-  private buttons: HTMLButtonElement[] = [];
+  readonly #text = h("span");
+  readonly #remove = h("button", { type: "button", class: "tool", text: "Remove" });
+  readonly #hint = h("div", { class: "stage-hint", hidden: true }, [this.#text, this.#remove]);
+  #buttons: HTMLButtonElement[] = [];
 
   constructor(private readonly host: ObstacleHost, private readonly sel: ObstacleSelection) {
-    this.root.append(this.hint);
-    this.remove.addEventListener("click", () => this.removeAt(sel.selectedObstacle ?? -1));
+    this.root.append(this.#hint);
+    this.#remove.addEventListener("click", () => this.removeAt(sel.selectedObstacle ?? -1));
   }
 
   /** Adds an obstacle in the middle of the view (a fifth of it), selected and focused. */
@@ -51,7 +51,7 @@ export class ObstacleLayer {
     if (!r.ok) return this.host.say(r.error);
     this.host.commit(r.value, "change");
     this.sync();
-    this.buttons[r.value.obstacles.length - 1]?.focus({ preventScroll: true });
+    this.#buttons[r.value.obstacles.length - 1]?.focus({ preventScroll: true });
   }
 
   /** Buttons and hint follow the state (call each frame). */
@@ -59,28 +59,28 @@ export class ObstacleLayer {
     const { obstacles } = this.host.state();
     const vp = this.host.viewport();
     const off = this.host.readonly();
-    while (this.buttons.length > obstacles.length) this.buttons.pop()!.remove();
-    while (this.buttons.length < obstacles.length) this.buttons.push(this.button(this.buttons.length));
-    obstacles.forEach((o, i) => place(this.buttons[i], o, vp, off));
+    while (this.#buttons.length > obstacles.length) this.#buttons.pop()!.remove();
+    while (this.#buttons.length < obstacles.length) this.#buttons.push(this.#button(this.#buttons.length));
+    obstacles.forEach((o, i) => place(this.#buttons[i], o, vp, off));
     const i = this.sel.selectedObstacle;
     const picked = i !== null && i < obstacles.length && !off;
-    setText(this.text, this.sel.armed ? (this.sel.corner ? "Click the opposite corner (Esc: cancel)" : "Drag out a rectangle (Esc: cancel) or click two corners") : picked ? `Obstacle ${i + 1}: drag or arrows move, Shift+arrows resize` : "");
-    setFlag(this.remove, "hidden", !picked || this.sel.armed);
-    setFlag(this.hint, "hidden", !this.sel.armed && !picked);
+    setText(this.#text, this.sel.armed ? (this.sel.corner ? "Click the opposite corner (Esc: cancel)" : "Drag out a rectangle (Esc: cancel) or click two corners") : picked ? `Obstacle ${i + 1}: drag or arrows move, Shift+arrows resize` : "");
+    setFlag(this.#remove, "hidden", !picked || this.sel.armed);
+    setFlag(this.#hint, "hidden", !this.sel.armed && !picked);
   }
 
-  private button(i: number): HTMLButtonElement {
+  #button(i: number): HTMLButtonElement {
     const b = h("button", { type: "button", class: "handle obstacle", "aria-label": `Obstacle ${i + 1}` });
     b.addEventListener("focus", () => {
       this.sel.selectedObstacle = i;
       this.host.requestFrame();
     });
-    b.addEventListener("keydown", (ev) => this.onKey(i, ev));
+    b.addEventListener("keydown", (ev) => this.#onKey(i, ev));
     this.root.append(b);
     return b;
   }
 
-  private onKey(i: number, ev: KeyboardEvent): void {
+  #onKey(i: number, ev: KeyboardEvent): void {
     const s = this.host.state();
     const o = s.obstacles[i];
     if (!o || this.host.readonly()) return;
@@ -111,7 +111,7 @@ export class ObstacleLayer {
     this.host.commit(removeObstacle(s, i), "change");
     this.host.say(`Obstacle ${i + 1} removed`);
     this.sync();
-    if (refocus) (this.buttons[Math.min(i, this.buttons.length - 1)] ?? this.root.parentElement)?.focus({ preventScroll: true });
+    if (refocus) (this.#buttons[Math.min(i, this.#buttons.length - 1)] ?? this.root.parentElement)?.focus({ preventScroll: true });
   }
 }
 

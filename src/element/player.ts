@@ -9,9 +9,9 @@ import type { PanelHost } from "./panel-host";
  * is unavailable and the t slider remains.
  */
 export class Player {
-  private active = false;
-  private startedAt = 0;
-  private readonly reduced = globalThis.matchMedia?.("(prefers-reduced-motion: reduce)") ?? null;
+  #active = false;
+  #startedAt = 0;
+  readonly #reduced = globalThis.matchMedia?.("(prefers-reduced-motion: reduce)") ?? null;
 
   constructor(
     private readonly host: PanelHost,
@@ -21,12 +21,12 @@ export class Player {
 
   /** Whether the cursor is being played. */
   get playing(): boolean {
-    return this.active;
+    return this.#active;
   }
 
   /** Whether the reader asked for reduced motion (then Play does nothing). */
   get reducedMotion(): boolean {
-    return !!this.reduced?.matches;
+    return !!this.#reduced?.matches;
   }
 
   /** Starts (from the cursor; from the start if the cursor is at the end) or stops playing. */
@@ -40,29 +40,29 @@ export class Player {
     const s = this.host.state();
     const spline = this.host.spline();
     const t = s.t >= spline.end ? spline.start : s.t;
-    this.startedAt = performance.now() - 1000 * playbackElapsed(t, spline.start, spline.end, s.play.duration);
-    this.active = true;
-    this.animate(this.tick);
+    this.#startedAt = performance.now() - 1000 * playbackElapsed(t, spline.start, spline.end, s.play.duration);
+    this.#active = true;
+    this.animate(this.#tick);
     this.onChange();
   }
 
   stop(): void {
     if (!this.playing) return;
-    this.finish();
+    this.#finish();
   }
 
-  private finish(): void {
-    this.active = false;
+  #finish(): void {
+    this.#active = false;
     this.animate(null);
     this.host.commit(this.host.state(), "change");
     this.onChange();
   }
 
-  private readonly tick = (now: number): void => {
+  readonly #tick = (now: number): void => {
     const s = this.host.state();
     const spline = this.host.spline();
-    const { t, done } = playbackT((now - this.startedAt) / 1000, spline.start, spline.end, s.play.duration, s.play.loop);
+    const { t, done } = playbackT((now - this.#startedAt) / 1000, spline.start, spline.end, s.play.duration, s.play.loop);
     this.host.commit(setCursor(s, t), "input");
-    if (done) this.finish();
+    if (done) this.#finish();
   };
 }

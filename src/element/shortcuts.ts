@@ -63,18 +63,18 @@ function ownsKeys(target: EventTarget | undefined): boolean {
  */
 export class Shortcuts {
   /** The list, built the first time it opens (a closed dialog has no reader and no size). */
-  private dialog: HTMLDialogElement | null = null;
-  private readonly enabled = checkbox("Single-key shortcuts (letters, digits, ?)");
-  private opener: HTMLElement | null = null;
+  #dialog: HTMLDialogElement | null = null;
+  readonly #enabled = checkbox("Single-key shortcuts (letters, digits, ?)");
+  #opener: HTMLElement | null = null;
 
-  private readonly root: HTMLElement;
+  readonly #root: HTMLElement;
 
   constructor(private readonly layout: Layout, private readonly actions: ShortcutActions) {
-    this.root = layout.root;
-    this.root.addEventListener("keydown", (ev) => this.onKey(ev));
+    this.#root = layout.root;
+    this.#root.addEventListener("keydown", (ev) => this.#onKey(ev));
   }
 
-  private build(): HTMLDialogElement {
+  #build(): HTMLDialogElement {
     const close = toolButton("Close");
     const rows = (pairs: readonly [string, string][]): HTMLTableRowElement[] => pairs.map(([k, v]) => h("tr", {}, [h("th", { scope: "row", text: k }), h("td", { text: v })]));
     const dialog = h("dialog", { class: "shortcuts", "aria-labelledby": "shortcuts-title" }, [
@@ -82,31 +82,31 @@ export class Shortcuts {
       h("table", {}, [h("caption", { class: "sr-only", text: "Single keys, while the focus is in the applet" }), h("tbody", {}, rows(SHORTCUTS.map((s) => [s.label, s.what])))]),
       h("h3", { text: "Keys of the focused part" }),
       h("table", {}, [h("tbody", {}, rows(CONTEXT_KEYS))]),
-      this.enabled.label,
+      this.#enabled.label,
       h("div", { class: "ex-buttons" }, [close]),
     ]);
-    this.enabled.input.addEventListener("change", () => this.remember(!this.enabled.input.checked));
+    this.#enabled.input.addEventListener("change", () => this.#remember(!this.#enabled.input.checked));
     close.addEventListener("click", () => dialog.close());
-    dialog.addEventListener("close", () => this.opener?.isConnected && this.opener.focus({ preventScroll: false }));
-    this.root.append(dialog);
+    dialog.addEventListener("close", () => this.#opener?.isConnected && this.#opener.focus({ preventScroll: false }));
+    this.#root.append(dialog);
     return dialog;
   }
 
-  private remember(value: boolean): void {
+  #remember(value: boolean): void {
     off = value;
     setReaderPref(OFF_KEY, value);
   }
 
   /** Opens the list (focus inside; Escape or Close returns it where it was). */
   open(): void {
-    const dialog = (this.dialog ??= this.build());
+    const dialog = (this.#dialog ??= this.#build());
     if (dialog.open) return;
-    this.opener = deepActive(this.root);
-    this.enabled.input.checked = !shortcutsOff();
+    this.#opener = deepActive(this.#root);
+    this.#enabled.input.checked = !shortcutsOff();
     dialog.showModal();
   }
 
-  private onKey(ev: KeyboardEvent): void {
+  #onKey(ev: KeyboardEvent): void {
     if (ev.defaultPrevented || ev.ctrlKey || ev.metaKey || ev.altKey || ev.isComposing || shortcutsOff()) return;
     if (ownsKeys(ev.composedPath()[0])) return;
     const key = SHORTCUTS.find((s) => s.key === ev.key)?.key;
@@ -115,26 +115,26 @@ export class Shortcuts {
     const a = this.actions;
     if (key === "?") this.open();
     else if (key === "h" || key === "H") a.hear(key === "h" ? "curve" : "basis");
-    else if (key === "d") this.focusIn("Description and sound", ".describe-summary");
-    else if (key === "t") this.focusIn("Cursor", 'input[aria-label="t"]');
-    else if (key === "e") this.focusIn("Exercises", ".ex-presets select");
-    else if (key === "1" || key === "3" || key === "5") this.focusIn("Exercises", `.${{ 1: "ex-six", 3: "ex-interval", 5: "ex-shortest" }[key]} :is(input, button, select):not(:disabled)`);
+    else if (key === "d") this.#focusIn("Description and sound", ".describe-summary");
+    else if (key === "t") this.#focusIn("Cursor", 'input[aria-label="t"]');
+    else if (key === "e") this.#focusIn("Exercises", ".ex-presets select");
+    else if (key === "1" || key === "3" || key === "5") this.#focusIn("Exercises", `.${{ 1: "ex-six", 3: "ex-interval", 5: "ex-shortest" }[key]} :is(input, button, select):not(:disabled)`);
     else if (key === "k") this.layout.piecewiseToggle.checked && a.split();
-    else if (key === "q") this.press(this.layout.stage.querySelector<HTMLElement>("button.handle:not(.obstacle)"), false);
-    else this.press(key === "f" ? this.layout.fit : this.layout.play, true);
+    else if (key === "q") this.#press(this.layout.stage.querySelector<HTMLElement>("button.handle:not(.obstacle)"), false);
+    else this.#press(key === "f" ? this.layout.fit : this.layout.play, true);
   }
 
   /** Opens the side section `name` (a closed one is built first) and focuses its first `selector`. */
-  private focusIn(name: string, selector: string): void {
+  #focusIn(name: string, selector: string): void {
     const fold = this.layout.side.querySelector<HTMLDetailsElement>(`details.fold[data-name="${name}"]`);
     if (!fold || fold.hidden) return;
     fold.open = true;
     this.actions.flush();
-    this.press(fold.querySelector<HTMLElement>(selector), false);
+    this.#press(fold.querySelector<HTMLElement>(selector), false);
   }
 
   /** Focuses `el` (and clicks it, for a button), scrolling it into view. */
-  private press(el: HTMLElement | null, click: boolean): void {
+  #press(el: HTMLElement | null, click: boolean): void {
     if (!el || (el as HTMLButtonElement).disabled) return;
     if (click) el.click();
     else {

@@ -25,43 +25,43 @@ export const REVEAL_MS = 500;
  * toolbar toggles that drive them. Reads state through the host; changes it only by commits.
  */
 export class SidePanels {
-  private readonly basis: BasisPanel;
-  private readonly cursor: CursorPanel;
-  private readonly data: DataPanel;
-  private readonly formula: FormulaPanel;
-  private readonly exercises: ExercisesPanel;
-  private readonly motion: MotionPanel;
-  private readonly legend = buildLegend();
-  private readonly motionFold: HTMLDetailsElement;
-  private readonly basisFold: HTMLDetailsElement;
-  private readonly folds: Folds;
+  readonly #basis: BasisPanel;
+  readonly #cursor: CursorPanel;
+  readonly #data: DataPanel;
+  readonly #formula: FormulaPanel;
+  readonly #exercises: ExercisesPanel;
+  readonly #motion: MotionPanel;
+  readonly #legend = buildLegend();
+  readonly #motionFold: HTMLDetailsElement;
+  readonly #basisFold: HTMLDetailsElement;
+  readonly #folds: Folds;
   /** Sections added by other owners (see addSection): updated each frame, flushed with the closed ones. */
-  private readonly extra: { update(): void; flush(): void }[] = [];
+  readonly #extra: { update(): void; flush(): void }[] = [];
 
   constructor(private readonly layout: Layout, private readonly host: PanelHost) {
-    this.basis = new BasisPanel(host, () => this.redraw());
-    this.cursor = new CursorPanel(host);
-    this.data = new DataPanel(host);
-    this.formula = new FormulaPanel(host);
-    this.exercises = new ExercisesPanel(host);
-    this.motion = new MotionPanel(host, () => this.redraw());
+    this.#basis = new BasisPanel(host, () => this.redraw());
+    this.#cursor = new CursorPanel(host);
+    this.#data = new DataPanel(host);
+    this.#formula = new FormulaPanel(host);
+    this.#exercises = new ExercisesPanel(host);
+    this.#motion = new MotionPanel(host, () => this.redraw());
     // Collapsible sections, so the column is one screen, not 3,500 px: the plots open, the rest closed.
-    this.motionFold = fold("Motion", [this.motion.root], true);
-    this.basisFold = fold("Basis functions", [this.basis.root], true);
+    this.#motionFold = fold("Motion", [this.#motion.root], true);
+    this.#basisFold = fold("Basis functions", [this.#basis.root], true);
     const folds = [
-      this.basisFold,
-      fold("Cursor", [this.cursor.root], true),
-      this.motionFold,
-      fold("Data", [this.data.root], false),
-      fold("Power form", [this.formula.root], false),
-      fold("Exercises", [this.exercises.root], false),
+      this.#basisFold,
+      fold("Cursor", [this.#cursor.root], true),
+      this.#motionFold,
+      fold("Data", [this.#data.root], false),
+      fold("Power form", [this.#formula.root], false),
+      fold("Exercises", [this.#exercises.root], false),
     ];
     // The legend (a key to the canvas) heads the column, in no section: it stays when the basis
     // plot is hidden, whose section goes with it (the toolbar's "Basis functions" brings both back).
     // Exercise 5's readouts head it while that exercise is on: beside the canvas, right under it on a phone.
-    layout.side.append(this.exercises.strip, this.legend.root, ...folds);
-    this.folds = new Folds(folds, layout.side);
-    for (const f of folds) f.addEventListener("toggle", () => this.opened(f));
+    layout.side.append(this.#exercises.strip, this.#legend.root, ...folds);
+    this.#folds = new Folds(folds, layout.side);
+    for (const f of folds) f.addEventListener("toggle", () => this.#opened(f));
     for (const type of ["pointerdown", "focusin"]) layout.root.addEventListener(type, () => this.reveal(), { capture: true });
     layout.basisToggle.addEventListener("change", () => setBasisVisible(host, layout.basisToggle.checked));
     layout.cubicToggle.addEventListener("change", () => host.commit(setCubic(host.state(), layout.cubicToggle.checked), "change"));
@@ -87,37 +87,37 @@ export class SidePanels {
    * every frame (it must be cheap and defer its own costly work), its flush() with updateClosed().
    */
   addSection(name: string, panel: { root: HTMLElement; update(): void; flush(): void }): void {
-    this.legend.root.after(fold(name, [panel.root], false));
-    this.extra.push(panel);
+    this.#legend.root.after(fold(name, [panel.root], false));
+    this.#extra.push(panel);
   }
 
-  private redrawRequest: (() => void) | null = null;
+  #redrawRequest: (() => void) | null = null;
   /** The points the started challenges ask the curve to pass through (drawn on the canvas). */
   targets(): Vec2[] {
-    return this.exercises.targets();
+    return this.#exercises.targets();
   }
 
   /** Readout panels whose DOM may wait while they are scrolled out of view during a gesture. */
-  private readonly deferrable = (): { root: HTMLElement; update(full?: boolean): void }[] => [this.cursor, this.motion, this.data, this.formula, this.exercises];
-  private readonly offScreen = new Set<Element>();
-  private readonly stale = new Set<Element>();
-  private observer: IntersectionObserver | null = null;
+  readonly #deferrable = (): { root: HTMLElement; update(full?: boolean): void }[] => [this.#cursor, this.#motion, this.#data, this.#formula, this.#exercises];
+  readonly #offScreen = new Set<Element>();
+  readonly #stale = new Set<Element>();
+  #observer: IntersectionObserver | null = null;
   /** Between connect() (the applet started) and disconnect(). */
-  private connected = false;
+  #connected = false;
   /** When the readouts were last brought up to date during a gesture (performance.now() ms). */
-  private lastLive = -Infinity;
-  private catchUp: ReturnType<typeof setTimeout> | null = null;
+  #lastLive = -Infinity;
+  #catchUp: ReturnType<typeof setTimeout> | null = null;
   /** Whether the first update has happened (see update). */
-  private started = false;
+  #started = false;
   /** The plots wait for the next frame: the first frame after the start draws the stage alone (see draw). */
-  private plotsLater = false;
+  #plotsLater = false;
   /** The next update leaves nothing waiting (see completeNext). */
-  private complete = false;
-  private drainTimer: ReturnType<typeof setTimeout> | null = null;
+  #complete = false;
+  #drainTimer: ReturnType<typeof setTimeout> | null = null;
 
   /** Lets the panels ask the applet for a frame (their plots draw inside it). */
   onRedraw(request: () => void): void {
-    this.redrawRequest = request;
+    this.#redrawRequest = request;
   }
 
   /**
@@ -125,19 +125,19 @@ export class SidePanels {
    * readouts up to date, so a waiting applet has the height it will have once started.
    */
   prepare(): void {
-    this.folds.restore();
+    this.#folds.restore();
     this.update();
-    this.started = false; // the first frame still leaves the costly panels below the fold to the next
+    this.#started = false; // the first frame still leaves the costly panels below the fold to the next
   }
 
   connect(): void {
-    this.connected = true;
+    this.#connected = true;
     // Beside the stage the column waits (styles.css, .side.later): reading the plots' sizes now would lay it out.
     const waits = this.layout.side.classList.contains("later") && getComputedStyle(this.layout.side).contentVisibility === "hidden";
-    this.basis.connect(!waits);
-    this.motion.connect(!waits);
+    this.#basis.connect(!waits);
+    this.#motion.connect(!waits);
     // a panel that scrolls into view while it waits catches up (see update)
-    this.observer ??= followOutOfView(this.deferrable().map((p) => p.root), this.offScreen, (t) => this.stale.has(t) && this.redraw());
+    this.#observer ??= followOutOfView(this.#deferrable().map((p) => p.root), this.#offScreen, (t) => this.#stale.has(t) && this.redraw());
   }
 
   /**
@@ -149,38 +149,38 @@ export class SidePanels {
   reveal(): void {
     if (!this.layout.side.classList.contains("later")) return;
     this.layout.side.classList.remove("later");
-    if (this.connected) {
+    if (this.#connected) {
       // their sizes were left to the ResizeObserver while the column waited: read them now, so
       // the next frame (flush()'s too) draws the plots
-      this.basis.measure();
-      this.motion.measure();
+      this.#basis.measure();
+      this.#motion.measure();
     }
     this.redraw();
   }
 
   /** Whether the reveal waits for an idle moment already (see revealWhenIdle). */
-  private revealAsked = false;
+  #revealAsked = false;
 
   /** Reveals the column when the page is next idle (within REVEAL_MS; without requestIdleCallback, in a task of its own), once the applet has drawn its first frame. */
-  private revealWhenIdle(): void {
-    if (this.revealAsked) return;
-    this.revealAsked = true;
+  #revealWhenIdle(): void {
+    if (this.#revealAsked) return;
+    this.#revealAsked = true;
     const reveal = (): void => this.reveal();
     if (typeof requestIdleCallback === "function") requestIdleCallback(reveal, { timeout: REVEAL_MS });
     else setTimeout(reveal, 0);
   }
 
   disconnect(): void {
-    this.connected = false;
-    this.basis.disconnect();
-    this.motion.disconnect();
-    if (this.catchUp !== null) clearTimeout(this.catchUp);
-    this.catchUp = null;
-    if (this.drainTimer !== null) clearTimeout(this.drainTimer);
-    this.drainTimer = null;
-    this.observer?.disconnect();
-    this.observer = null;
-    this.offScreen.clear();
+    this.#connected = false;
+    this.#basis.disconnect();
+    this.#motion.disconnect();
+    if (this.#catchUp !== null) clearTimeout(this.#catchUp);
+    this.#catchUp = null;
+    if (this.#drainTimer !== null) clearTimeout(this.#drainTimer);
+    this.#drainTimer = null;
+    this.#observer?.disconnect();
+    this.#observer = null;
+    this.#offScreen.clear();
   }
 
   /**
@@ -193,10 +193,10 @@ export class SidePanels {
    * gesture doesn't end in one long frame.
    */
   update(live = false): void {
-    const full = this.complete;
+    const full = this.#complete;
     if (full) {
-      this.complete = false;
-      this.started = true;
+      this.#complete = false;
+      this.#started = true;
       live = false;
       this.reveal();
     }
@@ -211,64 +211,64 @@ export class SidePanels {
     setFlag(l.addSegment, "disabled", ro);
     setFlag(l.removeSegment, "disabled", ro || s.knots.length <= 2);
     setFlag(l.spacing, "disabled", ro);
-    setFlag(this.legend.cubic, "hidden", !s.basis.cubic);
-    setFlag(this.legend.septic, "hidden", !s.basis.septic);
-    setFlag(this.legend.parabola, "hidden", !s.figure7);
+    setFlag(this.#legend.cubic, "hidden", !s.basis.cubic);
+    setFlag(this.#legend.septic, "hidden", !s.basis.septic);
+    setFlag(this.#legend.parabola, "hidden", !s.figure7);
     // Shown or hidden at once even while its readout waits (hidden, it never scrolls into view).
-    setFlag(this.motion.root, "hidden", !s.motion);
-    setFlag(this.motionFold, "hidden", !s.motion);
-    setFlag(this.basisFold, "hidden", !s.basis.visible);
-    LEGEND_TEXT[s.figure7 && s.mode === "segment" ? "figure7" : s.mode].forEach((text, i) => setText(this.legend.segmentNames[i], text));
-    this.basis.update();
-    this.cursor.follow();
-    for (const panel of this.extra) panel.update();
+    setFlag(this.#motion.root, "hidden", !s.motion);
+    setFlag(this.#motionFold, "hidden", !s.motion);
+    setFlag(this.#basisFold, "hidden", !s.basis.visible);
+    LEGEND_TEXT[s.figure7 && s.mode === "segment" ? "figure7" : s.mode].forEach((text, i) => setText(this.#legend.segmentNames[i], text));
+    this.#basis.update();
+    this.#cursor.follow();
+    for (const panel of this.#extra) panel.update();
     const now = performance.now();
-    const wait = live ? LIVE_READOUT_MS - (now - this.lastLive) : 0;
-    if (live && wait <= 0) this.lastLive = now;
+    const wait = live ? LIVE_READOUT_MS - (now - this.#lastLive) : 0;
+    if (live && wait <= 0) this.#lastLive = now;
     // The first frame shows the canvas and the panels at the top; the costly ones below the
     // fold (power form and arc length, exercises, motion) follow in the next frame.
-    const first = !this.started;
-    this.started = true;
-    this.plotsLater = first;
+    const first = !this.#started;
+    this.#started = true;
+    this.#plotsLater = first;
     if (first) setTimeout(() => this.redraw(), 0);
     let drain = false;
-    for (const panel of this.deferrable()) {
-      const hidden = this.offScreen.has(panel.root);
-      if ((!full && this.shut(panel)) || (first && (panel === this.formula || panel === this.exercises || panel === this.motion)) || (live && (wait > 0 || hidden))) {
-        this.stale.add(panel.root);
+    for (const panel of this.#deferrable()) {
+      const hidden = this.#offScreen.has(panel.root);
+      if ((!full && this.#shut(panel)) || (first && (panel === this.#formula || panel === this.#exercises || panel === this.#motion)) || (live && (wait > 0 || hidden))) {
+        this.#stale.add(panel.root);
         continue;
       }
-      if (!full && hidden && this.stale.has(panel.root)) {
+      if (!full && hidden && this.#stale.has(panel.root)) {
         drain = true;
         continue;
       }
-      this.stale.delete(panel.root);
+      this.#stale.delete(panel.root);
       panel.update(full);
     }
-    if (drain && this.drainTimer === null) this.drainTimer = setTimeout(() => this.drain(), 0);
+    if (drain && this.#drainTimer === null) this.#drainTimer = setTimeout(() => this.#drain(), 0);
     // A pointer held still mid-drag asks for no more frames: catch the readouts up anyway (not
     // once the gesture is over: this update brought them up to date, and a frame is saved).
-    if (!live && this.catchUp !== null) {
-      clearTimeout(this.catchUp);
-      this.catchUp = null;
+    if (!live && this.#catchUp !== null) {
+      clearTimeout(this.#catchUp);
+      this.#catchUp = null;
     }
-    if (wait > 0 && this.catchUp === null) {
-      this.catchUp = setTimeout(() => {
-        this.catchUp = null;
+    if (wait > 0 && this.#catchUp === null) {
+      this.#catchUp = setTimeout(() => {
+        this.#catchUp = null;
         this.redraw();
       }, wait);
     }
   }
 
   /** Brings one waiting off-screen panel up to date, then schedules the next (none mid-gesture). */
-  private drain(): void {
-    this.drainTimer = null;
+  #drain(): void {
+    this.#drainTimer = null;
     if (this.host.live()) return;
-    const waiting = this.deferrable().filter((p) => this.stale.has(p.root) && this.offScreen.has(p.root) && !this.shut(p));
+    const waiting = this.#deferrable().filter((p) => this.#stale.has(p.root) && this.#offScreen.has(p.root) && !this.#shut(p));
     if (waiting.length === 0) return;
-    this.stale.delete(waiting[0].root);
+    this.#stale.delete(waiting[0].root);
     waiting[0].update();
-    if (waiting.length > 1) this.drainTimer = setTimeout(() => this.drain(), 0);
+    if (waiting.length > 1) this.#drainTimer = setTimeout(() => this.#drain(), 0);
   }
 
   /**
@@ -276,48 +276,48 @@ export class SidePanels {
    * opens (see the folds' toggle listener). The exercises are built the first time theirs opens;
    * once built they keep up even when closed (a started challenge is judged as the curve moves).
    */
-  private shut(panel: { root: HTMLElement }): boolean {
-    return !(panel === this.exercises && this.exercises.built) && panel.root.closest("details")?.open === false;
+  #shut(panel: { root: HTMLElement }): boolean {
+    return !(panel === this.#exercises && this.#exercises.built) && panel.root.closest("details")?.open === false;
   }
 
   /**
    * A section opened: its waiting readouts catch up at once — once the applet has drawn its first
    * frame (a section restored open by prepare() waits for the start and that frame, as before).
    */
-  private opened(section: HTMLDetailsElement): void {
-    if (!section.open || !this.started || !this.connected) return;
-    this.updateWaiting((p) => section.contains(p.root));
+  #opened(section: HTMLDetailsElement): void {
+    if (!section.open || !this.#started || !this.#connected) return;
+    this.#updateWaiting((p) => section.contains(p.root));
   }
 
   /** Updates the waiting panels that `which` picks, now. */
-  private updateWaiting(which: (panel: { root: HTMLElement }) => boolean): void {
-    for (const panel of this.deferrable()) {
-      if (!this.stale.has(panel.root) || !which(panel)) continue;
-      this.stale.delete(panel.root);
+  #updateWaiting(which: (panel: { root: HTMLElement }) => boolean): void {
+    for (const panel of this.#deferrable()) {
+      if (!this.#stale.has(panel.root) || !which(panel)) continue;
+      this.#stale.delete(panel.root);
       panel.update();
     }
   }
 
   /** For flush(): the panels in closed sections brought up to date too (no frame needed: text only). */
   updateClosed(): void {
-    this.updateWaiting((p) => this.shut(p));
-    this.basis.fillClosed();
-    for (const panel of this.extra) panel.flush();
+    this.#updateWaiting((p) => this.#shut(p));
+    this.#basis.fillClosed();
+    for (const panel of this.#extra) panel.flush();
   }
 
   /** Whether some readout or plot waits for a frame (scrolled out of view during a gesture, below the fold after the first frame, or in the column that waits beside the stage: see reveal); closed sections' don't count (see updateClosed). */
   get behind(): boolean {
-    return this.plotsLater || this.layout.side.classList.contains("later") || this.deferrable().some((p) => this.stale.has(p.root) && !this.shut(p));
+    return this.#plotsLater || this.layout.side.classList.contains("later") || this.#deferrable().some((p) => this.#stale.has(p.root) && !this.#shut(p));
   }
 
   /** Makes the next update bring every readout up to date (for flush()). */
   completeNext(): void {
-    this.complete = true;
+    this.#complete = true;
   }
 
   /** Asks for a redraw of the plots. */
   redraw(): void {
-    this.redrawRequest?.();
+    this.#redrawRequest?.();
   }
 
   /**
@@ -326,13 +326,13 @@ export class SidePanels {
    * rather than rebuilt, and its scales only grow (see MotionPanel.draw).
    */
   draw(live = false): void {
-    if (this.plotsLater) return this.revealWhenIdle(); // the first frame: the stage first, the plots in the next frame
-    this.basis.draw();
-    this.motion.draw(live);
+    if (this.#plotsLater) return this.#revealWhenIdle(); // the first frame: the stage first, the plots in the next frame
+    this.#basis.draw();
+    this.#motion.draw(live);
   }
 
   /** @internal The motion plot's still layer: layers built and panels repainted so far (for tests). */
   get motionStill(): { builds: number; repaints: number } {
-    return this.motion.stillStats;
+    return this.#motion.stillStats;
   }
 }

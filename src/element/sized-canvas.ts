@@ -11,8 +11,8 @@ export class SizedCanvas {
   width = 0;
   height = 0;
   dpr = 1;
-  private observer: ResizeObserver | null = null;
-  private unprint: (() => void) | null = null;
+  #observer: ResizeObserver | null = null;
+  #unprint: (() => void) | null = null;
 
   constructor(readonly canvas: HTMLCanvasElement, private readonly onResize: () => void) {}
 
@@ -22,24 +22,24 @@ export class SizedCanvas {
    * size now would lay the column out).
    */
   connect(measureNow = true): void {
-    if (this.observer) return;
-    this.observer = new ResizeObserver(() => this.measure());
-    this.observer.observe(this.canvas);
+    if (this.#observer) return;
+    this.#observer = new ResizeObserver(() => this.measure());
+    this.#observer.observe(this.canvas);
     // A deck rescales its slides on a window resize: the box stays, its on-screen scale changes.
-    globalThis.addEventListener?.("resize", this.remeasure);
-    this.unprint = onPrintChange(this.remeasure);
+    globalThis.addEventListener?.("resize", this.#remeasure);
+    this.#unprint = onPrintChange(this.#remeasure);
     if (measureNow) this.measure();
   }
 
-  private readonly remeasure = (): void => this.measure();
+  readonly #remeasure = (): void => this.measure();
 
   /** Stops observing; call when the element is disconnected. */
   disconnect(): void {
-    this.observer?.disconnect();
-    this.observer = null;
-    globalThis.removeEventListener?.("resize", this.remeasure);
-    this.unprint?.();
-    this.unprint = null;
+    this.#observer?.disconnect();
+    this.#observer = null;
+    globalThis.removeEventListener?.("resize", this.#remeasure);
+    this.#unprint?.();
+    this.#unprint = null;
   }
 
   /** Re-reads the CSS size and device pixel ratio; resizes the backing store when they changed. */

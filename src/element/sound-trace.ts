@@ -112,17 +112,17 @@ function audioContextClass(): (new () => AudioContext) | undefined {
  * applet leaves the page, is hidden or its page is.
  */
 export class SoundTrace {
-  private ctx: AudioContext | null = null;
-  private frame = 0;
-  private startedAt = 0;
-  private score: TraceScore | null = null;
-  private sweepsSaid = 0;
+  #ctx: AudioContext | null = null;
+  #frame = 0;
+  #startedAt = 0;
+  #score: TraceScore | null = null;
+  #sweepsSaid = 0;
   /** What is playing: the curve, the basis functions, or nothing. */
   playing: "curve" | "basis" | null = null;
-  private readonly reduced = globalThis.matchMedia?.("(prefers-reduced-motion: reduce)") ?? null;
+  readonly #reduced = globalThis.matchMedia?.("(prefers-reduced-motion: reduce)") ?? null;
 
   /** A hidden page (another tab, a minimised window) is silenced. */
-  private readonly onHidden = (): void => void (document.visibilityState === "hidden" && this.stop());
+  readonly #onHidden = (): void => void (document.visibilityState === "hidden" && this.stop());
 
   constructor(private readonly host: SoundHost, private readonly root: HTMLElement, private readonly onChange: () => void) {}
 
@@ -138,48 +138,48 @@ export class SoundTrace {
     void ctx.resume?.();
     // a moment's lead so the first step isn't already past when the graph starts
     scheduleScore(ctx, score, volume, ctx.currentTime + 0.05);
-    this.ctx = ctx;
-    this.score = score;
+    this.#ctx = ctx;
+    this.#score = score;
     this.playing = kind;
-    this.sweepsSaid = 0;
-    this.startedAt = performance.now() + 50;
+    this.#sweepsSaid = 0;
+    this.#startedAt = performance.now() + 50;
     this.host.say(kind === "curve" ? `Hearing the curve: ${seconds} s. Escape stops.` : "Hearing the basis functions. Escape stops.");
-    this.frame = requestAnimationFrame(this.tick);
-    document.addEventListener("visibilitychange", this.onHidden);
+    this.#frame = requestAnimationFrame(this.#tick);
+    document.addEventListener("visibilitychange", this.#onHidden);
     this.onChange();
   }
 
   /** Stops the sound (and the cursor's sweep) if any is playing. */
   stop(): void {
     if (this.playing === null) return;
-    cancelAnimationFrame(this.frame);
-    document.removeEventListener("visibilitychange", this.onHidden);
-    const ctx = this.ctx;
-    this.ctx = null;
+    cancelAnimationFrame(this.#frame);
+    document.removeEventListener("visibilitychange", this.#onHidden);
+    const ctx = this.#ctx;
+    this.#ctx = null;
     // an OfflineAudioContext (tests) has no close()
     void (ctx as { close?: () => Promise<void> } | null)?.close?.().catch(() => undefined);
-    const swept = this.playing === "curve" && !this.reduced?.matches;
+    const swept = this.playing === "curve" && !this.#reduced?.matches;
     this.playing = null;
-    this.score = null;
+    this.#score = null;
     if (swept) this.host.commit(this.host.state(), "change");
     this.onChange();
   }
 
-  private readonly tick = (now: number): void => {
-    const score = this.score;
+  readonly #tick = (now: number): void => {
+    const score = this.#score;
     if (!score || this.playing === null) return;
     // gone from the page, or hidden (display: none, a closed ancestor): silence
     if (!this.root.isConnected || (this.root as { checkVisibility?: () => boolean }).checkVisibility?.() === false) return this.stop();
-    const elapsed = Math.max(0, (now - this.startedAt) / 1000);
-    if (this.playing === "curve" && !this.reduced?.matches) {
+    const elapsed = Math.max(0, (now - this.#startedAt) / 1000);
+    if (this.playing === "curve" && !this.#reduced?.matches) {
       const spline = this.host.spline();
       const u = score.seconds > 0 ? Math.min(1, elapsed / score.seconds) : 1;
       this.host.commit(setCursor(this.host.state(), spline.start + u * (spline.end - spline.start)), "input");
     }
     if (this.playing === "basis") {
-      while (this.sweepsSaid < score.sweeps.length && elapsed >= score.sweeps[this.sweepsSaid].steps[0].time) this.host.say(score.sweeps[this.sweepsSaid++].label);
+      while (this.#sweepsSaid < score.sweeps.length && elapsed >= score.sweeps[this.#sweepsSaid].steps[0].time) this.host.say(score.sweeps[this.#sweepsSaid++].label);
     }
     if (elapsed >= score.seconds + 0.1) return this.stop();
-    this.frame = requestAnimationFrame(this.tick);
+    this.#frame = requestAnimationFrame(this.#tick);
   };
 }

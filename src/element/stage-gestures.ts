@@ -58,7 +58,7 @@ export interface GestureHost {
  * obstacle; state changes only through the host's commit.
  */
 export class StageGestures {
-  private machine: DragState = IDLE;
+  #machine: DragState = IDLE;
   /** Draw obstacle is on: a press on empty canvas draws a rectangle. */
   armed = false;
   /** Draw obstacle by clicks (WCAG 2.5.7): the first corner clicked, waiting for the opposite one (world units), or null. */
@@ -70,37 +70,37 @@ export class StageGestures {
   /** Click a handle, then where it goes: moving without a drag (WCAG 2.5.7). */
   readonly place: ClickPlace;
   /** The obstacle the pointer is moving, where it would be unrounded (rounding each step would drift from the pointer). */
-  private moving: { index: number; exact: ObstacleState } | null = null;
+  #moving: { index: number; exact: ObstacleState } | null = null;
   /** The t where a drag of the t cursor's marker began (Escape returns there). */
-  private scrubFrom = 0;
+  #scrubFrom = 0;
   /** Piecewise mode's hint on the canvas that teaches the double click, until one is made. */
-  private readonly splitHint = h("div", { class: "split-hint", "aria-hidden": "true", hidden: true, text: "Double-click the curve to split a segment there, or empty space to add a knot." });
-  private splitLearnt = false;
+  readonly #splitHint = h("div", { class: "split-hint", "aria-hidden": "true", hidden: true, text: "Double-click the curve to split a segment there, or empty space to add a knot." });
+  #splitLearnt = false;
 
   constructor(private readonly canvas: HTMLCanvasElement, private readonly host: GestureHost, private readonly onToolChange: () => void) {
     this.obstacles = new ObstacleLayer({ ...host, readonly: () => host.rules().readonly }, this);
     this.place = new ClickPlace(host);
     this.obstacles.root.append(this.place.hint);
-    canvas.parentElement?.append(this.splitHint);
-    canvas.addEventListener("pointerdown", (ev) => this.onPointer(ev, "down"));
-    canvas.addEventListener("pointermove", (ev) => this.onPointer(ev, ev.buttons === 0 && this.machine.kind === "idle" ? "hover" : "move"));
-    canvas.addEventListener("pointerup", (ev) => this.onPointer(ev, "up"));
-    canvas.addEventListener("pointercancel", (ev) => this.onPointer(ev, "cancel"));
+    canvas.parentElement?.append(this.#splitHint);
+    canvas.addEventListener("pointerdown", (ev) => this.#onPointer(ev, "down"));
+    canvas.addEventListener("pointermove", (ev) => this.#onPointer(ev, ev.buttons === 0 && this.#machine.kind === "idle" ? "hover" : "move"));
+    canvas.addEventListener("pointerup", (ev) => this.#onPointer(ev, "up"));
+    canvas.addEventListener("pointercancel", (ev) => this.#onPointer(ev, "cancel"));
     canvas.addEventListener("pointerleave", () => {
-      if (this.machine.kind === "idle") host.pointed("hovered", null);
+      if (this.#machine.kind === "idle") host.pointed("hovered", null);
     });
-    canvas.addEventListener("wheel", (ev) => this.onWheel(ev), { passive: false });
+    canvas.addEventListener("wheel", (ev) => this.#onWheel(ev), { passive: false });
     canvas.addEventListener("dblclick", (ev) => {
       const pos = host.pointer(ev);
-      this.run({ type: "dblclick", pos, hit: hitTest(host.pickable(), pos) }, ev);
+      this.#run({ type: "dblclick", pos, hit: hitTest(host.pickable(), pos) }, ev);
     });
     canvas.addEventListener("contextmenu", (ev) => {
-      if (this.machine.kind !== "idle") ev.preventDefault();
+      if (this.#machine.kind !== "idle") ev.preventDefault();
     });
     // Capture lost without a pointerup (the element moved mid-drag, the browser took the pointer):
     // the gesture ends where it is instead of following a mouse with no button down.
     canvas.addEventListener("lostpointercapture", (ev) => {
-      const m = this.machine;
+      const m = this.#machine;
       if (m.kind !== "idle" && m.kind !== "pinching" && m.pointerId === ev.pointerId) this.end();
     });
   }
@@ -108,23 +108,23 @@ export class StageGestures {
   /** Shows the double-click hint while it is news: piecewise mode, editable, not yet split or appended here (call each frame). */
   syncHint(): void {
     const s = this.host.state();
-    setFlag(this.splitHint, "hidden", this.splitLearnt || s.mode !== "piecewise" || this.host.rules().readonly || this.armed);
+    setFlag(this.#splitHint, "hidden", this.#splitLearnt || s.mode !== "piecewise" || this.host.rules().readonly || this.armed);
   }
 
   /** Starts ending gestures when the window loses focus or the page is hidden (call on connect). */
   connect(): void {
-    globalThis.addEventListener?.("blur", this.onLeave);
-    globalThis.document?.addEventListener("visibilitychange", this.onLeave);
+    globalThis.addEventListener?.("blur", this.#onLeave);
+    globalThis.document?.addEventListener("visibilitychange", this.#onLeave);
   }
 
   /** Stops listening to the window and ends any gesture (call on disconnect). */
   disconnect(): void {
-    globalThis.removeEventListener?.("blur", this.onLeave);
-    globalThis.document?.removeEventListener("visibilitychange", this.onLeave);
+    globalThis.removeEventListener?.("blur", this.#onLeave);
+    globalThis.document?.removeEventListener("visibilitychange", this.#onLeave);
     this.end();
   }
 
-  private readonly onLeave = (): void => {
+  readonly #onLeave = (): void => {
     if (document.visibilityState === "hidden" || !document.hasFocus()) this.end();
   };
 
@@ -134,33 +134,33 @@ export class StageGestures {
    * a moved obstacle kept).
    */
   end(): void {
-    const m = this.machine;
+    const m = this.#machine;
     if (m.kind === "idle") return;
-    if (m.kind === "dragging") this.run({ type: "up", pointerId: m.pointerId, pos: m.last });
-    else if (m.kind === "pointing") this.run({ type: "up", pointerId: m.pointerId, pos: m.start });
-    else this.run({ type: "escape" });
+    if (m.kind === "dragging") this.#run({ type: "up", pointerId: m.pointerId, pos: m.last });
+    else if (m.kind === "pointing") this.#run({ type: "up", pointerId: m.pointerId, pos: m.start });
+    else this.#run({ type: "escape" });
     this.host.gestureEnded();
   }
 
   /** Whether no gesture is under way. */
   get idle(): boolean {
-    return this.machine.kind === "idle";
+    return this.#machine.kind === "idle";
   }
 
   /** The handle pressed (before it moves) or being dragged, or null. */
   get pressed(): HandleId | null {
-    const m = this.machine;
+    const m = this.#machine;
     return m.kind === "dragging" ? m.id : m.kind === "pointing" ? m.hit : null;
   }
 
   /** The handle being dragged, or null. */
   get dragged(): HandleId | null {
-    return draggedHandle(this.machine);
+    return draggedHandle(this.#machine);
   }
 
   /** The obstacle being drawn, in world units, or null. */
   draft(vp: Viewport): ObstacleState | null {
-    const d = obstacleDraft(this.machine);
+    const d = obstacleDraft(this.#machine);
     return d && rectOf(toWorld(vp, d.from), toWorld(vp, d.to));
   }
 
@@ -169,30 +169,30 @@ export class StageGestures {
     if (this.idle && this.place.drop()) return true;
     if (this.idle && this.armed) this.toggleTool(false);
     else if (this.idle) return false;
-    this.run({ type: "escape" });
+    this.#run({ type: "escape" });
     return true;
   }
 
   /** Drops a gesture in progress without carrying it out (the state it started from is being replaced). */
   drop(): void {
-    if (this.machine.kind === "idle") return;
-    const m = this.machine;
+    if (this.#machine.kind === "idle") return;
+    const m = this.#machine;
     for (const id of m.kind === "pinching" ? [m.a.pointerId, m.b.pointerId] : [m.pointerId]) {
       if (this.canvas.hasPointerCapture(id)) this.canvas.releasePointerCapture(id);
     }
     if (m.kind === "dragging") this.host.mark("drop");
-    this.machine = IDLE;
+    this.#machine = IDLE;
     this.host.pointed("dragged", null);
   }
 
   /** Whether a press at this client point would move something (a handle, an obstacle, or draw one): a touch there must not scroll the page. */
   grabs(at: { clientX: number; clientY: number }): boolean {
     // The pointerdown comes first: a press on empty canvas ("pointing" at nothing) still lets the page scroll.
-    const m = this.machine;
+    const m = this.#machine;
     if (this.armed || (m.kind !== "idle" && m.kind !== "panning" && !(m.kind === "pointing" && m.hit === null && !m.cursor))) return true;
     const pos = this.host.pointer(at);
     if (hitTest(this.host.pickable().filter((p) => !p.locked), pos)) return true; // a locked handle doesn't move: the page scrolls
-    if (this.onCursor(pos, null)) return true;
+    if (this.#onCursor(pos, null)) return true;
     return !this.host.rules().readonly && obstacleAt(this.host.state(), toWorld(this.host.viewport(), pos)) !== null;
   }
 
@@ -205,7 +205,7 @@ export class StageGestures {
     this.host.requestFrame();
   }
 
-  private onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
+  #onPointer(ev: PointerEvent, type: "down" | "hover" | "move" | "up" | "cancel"): void {
     const host = this.host;
     const pos = host.pointer(ev);
     let input: InputEvent;
@@ -227,13 +227,13 @@ export class StageGestures {
         locked: !!picked?.locked,
         obstacle,
         tool: this.armed && !rules.readonly ? "obstacle" : null,
-        cursor: !this.armed && this.onCursor(pos, picked && !picked.locked ? picked.screen : null),
+        cursor: !this.armed && this.#onCursor(pos, picked && !picked.locked ? picked.screen : null),
       };
       if (input.cursor) input.hit = input.handleScreen = null;
     } else if (type === "hover") {
       const points = host.pickable().filter((p) => !p.locked);
       const hit = hitTest(points, pos);
-      const cursor = this.onCursor(pos, hit ? points.find((p) => handleKey(p.id) === handleKey(hit))!.screen : null);
+      const cursor = this.#onCursor(pos, hit ? points.find((p) => handleKey(p.id) === handleKey(hit))!.screen : null);
       input = { type: "hover", pos, hit: cursor ? null : hit, cursor };
       host.pointed("hovered", input.hit);
     } else if (type === "cancel") {
@@ -241,37 +241,37 @@ export class StageGestures {
     } else {
       input = { type, pointerId: ev.pointerId, pos };
     }
-    this.run(input, ev);
+    this.#run(input, ev);
     // A press on a handle: draw now, while the pointer hasn't moved — a long chain whose still
     // layer wasn't built during the hover (touch) builds it in this frame, not the first move's.
-    if (this.machine.kind === "pointing" && this.machine.hit) host.requestFrame();
+    if (this.#machine.kind === "pointing" && this.#machine.hit) host.requestFrame();
     if (type === "up" || type === "cancel") host.gestureEnded();
   }
 
   /** Whether `pos` takes the t cursor's marker: within CURSOR_HIT_RADIUS of it and nearer it than the handle at `handle` (if any). */
-  private onCursor(pos: Vec2, handle: Vec2 | null): boolean {
+  #onCursor(pos: Vec2, handle: Vec2 | null): boolean {
     const c = this.host.cursorScreen();
     if (c === null) return false;
     const d = Math.hypot(c[0] - pos[0], c[1] - pos[1]);
     return d <= CURSOR_HIT_RADIUS && (handle === null || d < Math.hypot(handle[0] - pos[0], handle[1] - pos[1]));
   }
 
-  private onWheel(ev: WheelEvent): void {
+  #onWheel(ev: WheelEvent): void {
     if (!shouldZoom(ev.ctrlKey, ev.metaKey)) return void (ev.deltaY !== 0 && this.host.wheelHint());
     ev.preventDefault();
     const factor = wheelZoomFactor(ev.deltaY, ev.deltaMode as 0 | 1 | 2, ev.ctrlKey);
     this.host.setView(zoomView(this.host.viewport(), factor, this.host.pointer(ev)));
   }
 
-  private run(input: InputEvent, ev?: Event): void {
-    const { state, effects } = step(this.machine, input);
-    this.machine = state;
+  #run(input: InputEvent, ev?: Event): void {
+    const { state, effects } = step(this.#machine, input);
+    this.#machine = state;
     let vp = this.host.viewport();
-    for (const effect of effects) vp = this.execute(effect, vp, ev);
+    for (const effect of effects) vp = this.#execute(effect, vp, ev);
   }
 
   /** Carries out one effect; returns the viewport for the next (a pan or pinch moves it). */
-  private execute(effect: Effect, vp: Viewport, ev?: Event): Viewport {
+  #execute(effect: Effect, vp: Viewport, ev?: Event): Viewport {
     const host = this.host;
     switch (effect.type) {
       case "capture":
@@ -321,7 +321,7 @@ export class StageGestures {
       case "obstacle-select":
         if (this.selectedObstacle !== effect.index) host.requestFrame();
         this.selectedObstacle = effect.index;
-        this.moving = null;
+        this.#moving = null;
         break;
       case "obstacle-draft":
         host.requestFrame();
@@ -336,31 +336,31 @@ export class StageGestures {
             this.host.requestFrame();
             break;
           }
-          this.addDrawn(rectOf(this.corner, at(effect.to)));
-        } else this.addDrawn(rectOf(at(effect.from), at(effect.to)));
+          this.#addDrawn(rectOf(this.corner, at(effect.to)));
+        } else this.#addDrawn(rectOf(at(effect.from), at(effect.to)));
         break;
       }
       case "obstacle-move": {
         // Sides rounded to one pixel's worth, like a dragged handle's; a rectangle thinner than that keeps them exact.
         const s = host.state();
-        const from = this.moving?.index === effect.index ? this.moving.exact : s.obstacles[effect.index];
+        const from = this.#moving?.index === effect.index ? this.#moving.exact : s.obstacles[effect.index];
         if (!from) break;
         const exact = moveObstacle({ ...s, obstacles: [from] }, 0, effect.dx / vp.scale, -effect.dy / vp.scale).obstacles[0];
-        this.moving = { index: effect.index, exact };
+        this.#moving = { index: effect.index, exact };
         const rounded = roundRectToPixel(exact, vp.scale);
         const next = resizeObstacle(s, effect.index, rounded.xmax > rounded.xmin && rounded.ymax > rounded.ymin ? rounded : exact);
         if (next.ok) host.commit(next.value, "input");
         break;
       }
       case "obstacle-moved":
-        this.moving = null;
+        this.#moving = null;
         host.commit(host.state(), "change");
         break;
       case "double-click":
-        this.doubleClick(effect.pos, vp, ev);
+        this.#doubleClick(effect.pos, vp, ev);
         break;
       case "scrub-start":
-        this.scrubFrom = host.state().t;
+        this.#scrubFrom = host.state().t;
         break;
       case "scrub": {
         const s = host.state();
@@ -371,14 +371,14 @@ export class StageGestures {
         host.commit(host.state(), "change"); // t alone: no undo step (see sameEdits)
         break;
       case "scrub-cancel":
-        host.commit(setCursor(host.state(), this.scrubFrom), "change");
+        host.commit(setCursor(host.state(), this.#scrubFrom), "change");
         break;
     }
     return vp;
   }
 
   /** The drawn rectangle becomes an obstacle (and the selected one); the tool turns off either way. */
-  private addDrawn(r: ObstacleState): void {
+  #addDrawn(r: ObstacleState): void {
     this.armed = false;
     this.corner = null;
     this.onToolChange();
@@ -394,7 +394,7 @@ export class StageGestures {
   }
 
   /** Piecewise mode: double-clicking the curve splits its segment there (shape unchanged); double-clicking empty canvas appends a knot there. */
-  private doubleClick(pos: Vec2, vp: Viewport, ev?: Event): void {
+  #doubleClick(pos: Vec2, vp: Viewport, ev?: Event): void {
     const s = this.host.state();
     if (s.mode !== "piecewise" || this.host.rules().readonly) return;
     ev?.preventDefault();
@@ -405,7 +405,7 @@ export class StageGestures {
       else this.host.say(split.error);
     }
     else if (action?.kind === "append") this.host.commit(appendKnotAt(s, toWorld(vp, pos)), "change");
-    if (action !== null) this.splitLearnt = true;
+    if (action !== null) this.#splitLearnt = true;
   }
 }
 

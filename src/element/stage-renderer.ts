@@ -44,12 +44,12 @@ export type SceneParts = Omit<Scene, "backdrop" | "pieces">;
  * after a drag, and the counters tests read. The element hands it a scene each frame.
  */
 export class StageRenderer {
-  private readonly backdrop = new BackdropLayer();
-  private readonly still = new StillLayer();
-  private readonly quinticPieces = new SegmentSampler();
-  private readonly cubicPieces = new SegmentSampler();
-  private settleTimer: ReturnType<typeof setTimeout> | undefined;
-  private prepareTimer: ReturnType<typeof setTimeout> | undefined;
+  readonly #backdrop = new BackdropLayer();
+  readonly #still = new StillLayer();
+  readonly #quinticPieces = new SegmentSampler();
+  readonly #cubicPieces = new SegmentSampler();
+  #settleTimer: ReturnType<typeof setTimeout> | undefined;
+  #prepareTimer: ReturnType<typeof setTimeout> | undefined;
 
   constructor(private readonly host: StageHost) {}
 
@@ -58,8 +58,8 @@ export class StageRenderer {
     const vp = parts.viewport;
     return {
       ...parts,
-      backdrop: this.backdrop.get(vp, parts.palette),
-      pieces: { quintic: this.quinticPieces.pieces(parts.spline, vp), cubic: parts.cubic && this.cubicPieces.pieces(parts.cubic, vp) },
+      backdrop: this.#backdrop.get(vp, parts.palette),
+      pieces: { quintic: this.#quinticPieces.pieces(parts.spline, vp), cubic: parts.cubic && this.#cubicPieces.pieces(parts.cubic, vp) },
     };
   }
 
@@ -70,40 +70,40 @@ export class StageRenderer {
    */
   draw(ctx: CanvasRenderingContext2D, scene: Scene): void {
     const pointer = this.host.pointer();
-    const pressed = this.pressedChainKnot(scene, pointer);
-    if (!this.still.draw(ctx, scene, pressed)) {
+    const pressed = this.#pressedChainKnot(scene, pointer);
+    if (!this.#still.draw(ctx, scene, pressed)) {
       // Forget a drag's layer, but keep one built ahead of a press (it is checked at the press);
       // where no layer may be used (segment mode, a short chain, overlays), free its memory.
-      if (pressed === undefined && pointer.idle) this.still.free();
-      else if (this.still.prepared === null || pressed === undefined) this.still.drop();
+      if (pressed === undefined && pointer.idle) this.#still.free();
+      else if (this.#still.prepared === null || pressed === undefined) this.#still.drop();
       renderScene(ctx, scene);
     } else if (pressed === null) {
-      this.settle();
+      this.#settle();
     }
-    if (pressed === null) this.prepareSoon(pointer);
+    if (pressed === null) this.#prepareSoon(pointer);
   }
 
   /** A gesture ended: a press that never moved drew over the still layer and asks for no frame, so settle the picture too. */
   gestureEnded(): void {
-    if (this.still.holding && this.settleTimer === undefined) this.settle();
+    if (this.#still.holding && this.#settleTimer === undefined) this.#settle();
   }
 
   /** For flush(): at rest, a picture waiting to settle is settled now. */
   settleIfDue(): void {
-    if (this.settleTimer !== undefined && this.host.pointer().idle) this.settleNow();
+    if (this.#settleTimer !== undefined && this.host.pointer().idle) this.#settleNow();
   }
 
   /** Stops both timers (the element is disconnected). */
   stop(): void {
-    clearTimeout(this.settleTimer);
-    this.settleTimer = undefined;
-    clearTimeout(this.prepareTimer);
-    this.prepareTimer = undefined;
+    clearTimeout(this.#settleTimer);
+    this.#settleTimer = undefined;
+    clearTimeout(this.#prepareTimer);
+    this.#prepareTimer = undefined;
   }
 
   /** Frames drawn over a still layer and still layers built so far (for tests). */
   get stats(): { layered: number; stillBuilds: number } {
-    return { layered: this.still.frames, stillBuilds: this.still.builds };
+    return { layered: this.#still.frames, stillBuilds: this.#still.builds };
   }
 
   /**
@@ -113,7 +113,7 @@ export class StageRenderer {
    * layer prepared ahead of a press is not); undefined when none may be (segment mode, fewer
    * than STILL_LAYER_KNOTS knots, overlays shown).
    */
-  private pressedChainKnot(scene: Scene, pointer: StagePointer): number | null | undefined {
+  #pressedChainKnot(scene: Scene, pointer: StagePointer): number | null | undefined {
     if (!scene.piecewise || scene.spline.knots.length < STILL_LAYER_KNOTS) return undefined;
     if ((scene.overlays?.length ?? 0) > 0) return undefined;
     const d = pointer.pressed;
@@ -126,12 +126,12 @@ export class StageRenderer {
    * spending its first frame on it (a layer that still fits costs nothing). Touch has no hover:
    * there the press builds it.
    */
-  private prepareSoon(pointer: StagePointer): void {
+  #prepareSoon(pointer: StagePointer): void {
     const h = pointer.hovered;
     if (!h || h.path !== undefined || !pointer.idle) return;
-    clearTimeout(this.prepareTimer);
-    this.prepareTimer = setTimeout(() => {
-      this.prepareTimer = undefined;
+    clearTimeout(this.#prepareTimer);
+    this.#prepareTimer = setTimeout(() => {
+      this.#prepareTimer = undefined;
       const now = this.host.pointer();
       const ctx = this.host.context();
       if (!now.hovered || now.hovered.knot !== h.knot || now.hovered.path !== undefined || !now.idle || !ctx) return;
@@ -139,7 +139,7 @@ export class StageRenderer {
       // frame sees no handle focused, the stage having taken the focus, which for the layer's
       // key is the same: the focus is on this knot's own handle either way.)
       const scene = this.host.sceneAhead(now.hovered);
-      if (scene && this.pressedChainKnot(scene, { ...now, pressed: null }) === null) this.still.prepare(scene, h.knot);
+      if (scene && this.#pressedChainKnot(scene, { ...now, pressed: null }) === null) this.#still.prepare(scene, h.knot);
     }, PREPARE_STILL_MS);
   }
 
@@ -148,19 +148,19 @@ export class StageRenderer {
    * things are quiet, redraw in full, so the picture at rest never depends on how it was reached
    * (the layered one may differ from it in anti-aliasing at redrawn edges).
    */
-  private settle(): void {
-    clearTimeout(this.settleTimer);
-    this.settleTimer = setTimeout(() => {
-      if (this.host.pointer().idle) this.settleNow();
-      else this.settleTimer = undefined;
+  #settle(): void {
+    clearTimeout(this.#settleTimer);
+    this.#settleTimer = setTimeout(() => {
+      if (this.host.pointer().idle) this.#settleNow();
+      else this.#settleTimer = undefined;
     }, STAGE_SETTLE_MS);
   }
 
-  private settleNow(): void {
-    clearTimeout(this.settleTimer);
-    this.settleTimer = undefined;
+  #settleNow(): void {
+    clearTimeout(this.#settleTimer);
+    this.#settleTimer = undefined;
     // Drawn in full from now on; the layer is kept for the next press on the same knot.
-    this.still.release();
+    this.#still.release();
     this.host.requestFrame();
   }
 }

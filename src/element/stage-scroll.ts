@@ -21,13 +21,13 @@ export interface StageScrollHost {
  * zooms with + / − and pans with the arrows.
  */
 export class StageScroll {
-  private readonly hintBox: HTMLElement;
-  private timer: ReturnType<typeof setTimeout> | null = null;
+  readonly #hintBox: HTMLElement;
+  #timer: ReturnType<typeof setTimeout> | null = null;
 
   constructor(private readonly stage: HTMLElement, canvas: HTMLCanvasElement, private readonly host: StageScrollHost) {
     const mac = /Mac|iPhone|iPad/.test(globalThis.navigator?.platform ?? "");
-    this.hintBox = h("div", { class: "wheel-hint", "aria-hidden": "true", hidden: true, text: `${mac ? "⌘" : "Ctrl"} + scroll to zoom` });
-    stage.append(this.hintBox);
+    this.#hintBox = h("div", { class: "wheel-hint", "aria-hidden": "true", hidden: true, text: `${mac ? "⌘" : "Ctrl"} + scroll to zoom` });
+    stage.append(this.#hintBox);
     canvas.addEventListener(
       "touchstart",
       (ev) => {
@@ -35,20 +35,20 @@ export class StageScroll {
       },
       { passive: false },
     );
-    stage.addEventListener("keydown", (ev) => this.onKey(ev));
+    stage.addEventListener("keydown", (ev) => this.#onKey(ev));
   }
 
   /** Shows the zoom hint over the canvas for HINT_MS. */
   hint(): void {
-    this.hintBox.hidden = false;
-    if (this.timer !== null) clearTimeout(this.timer);
-    this.timer = setTimeout(() => {
-      this.timer = null;
-      this.hintBox.hidden = true;
+    this.#hintBox.hidden = false;
+    if (this.#timer !== null) clearTimeout(this.#timer);
+    this.#timer = setTimeout(() => {
+      this.#timer = null;
+      this.#hintBox.hidden = true;
     }, HINT_MS);
   }
 
-  private onKey(ev: KeyboardEvent): void {
+  #onKey(ev: KeyboardEvent): void {
     if (ev.composedPath()[0] !== this.stage) return;
     const vp = this.host.viewport();
     const a = viewKeyAction(ev.key, { ctrl: ev.ctrlKey, meta: ev.metaKey, alt: ev.altKey }, Math.min(vp.width, vp.height));

@@ -19,14 +19,14 @@ const WARM_PX = 300;
  * or any still handle's label, lock or presence. Only for scenes without overlays or legend.
  */
 export class StillLayer {
-  private canvas: HTMLCanvasElement | null = null;
-  private key = "";
-  private knots: readonly Knot[] = [];
-  private palette: Palette | null = null;
-  private live: LiveParts | null = null;
-  private preparedKnot: number | null = null;
+  #canvas: HTMLCanvasElement | null = null;
+  #key = "";
+  #knots: readonly Knot[] = [];
+  #palette: Palette | null = null;
+  #live: LiveParts | null = null;
+  #preparedKnot: number | null = null;
   /** Whether one layered frame has been drawn unseen, so the drag's code is compiled (see prepare). */
-  private warmed = false;
+  #warmed = false;
   /** Still layers built so far, and frames drawn over one (for tests). */
   builds = 0;
   frames = 0;
@@ -45,13 +45,13 @@ export class StillLayer {
     const vp = scene.viewport;
     let still: HTMLCanvasElement | null;
     if (knot === null) {
-      if (!this.live || this.prepared !== null) return false;
-      still = this.fits(scene, this.live) ? this.canvas : null;
+      if (!this.#live || this.prepared !== null) return false;
+      still = this.#fits(scene, this.#live) ? this.#canvas : null;
     } else {
-      still = this.ensure(scene, liveParts(knot, pieces.quintic.length));
-      this.preparedKnot = null;
+      still = this.#ensure(scene, liveParts(knot, pieces.quintic.length));
+      this.#preparedKnot = null;
     }
-    const live = this.live;
+    const live = this.#live;
     if (!still || !live) return false;
     blit(ctx, still);
     this.frames++;
@@ -73,19 +73,19 @@ export class StillLayer {
    */
   prepare(scene: Scene, knot: number): void {
     if ((scene.overlays?.length ?? 0) > 0) return;
-    if (!this.ensure(scene, liveParts(knot, scenePieces(scene).quintic.length))) return;
-    this.preparedKnot = knot;
-    if (!this.warmed) {
+    if (!this.#ensure(scene, liveParts(knot, scenePieces(scene).quintic.length))) return;
+    this.#preparedKnot = knot;
+    if (!this.#warmed) {
       // Once per layer (one per applet): one layered frame drawn where no one sees it, so the code a drag runs is
       // compiled now and not in the page's first drag. The scratch canvas is as large as a
       // GPU-backed one (a tiny canvas is kept in software, and copying the layer onto it would
       // read the layer back from the GPU).
-      this.warmed = true;
+      this.#warmed = true;
       const scratch = offscreen(null, WARM_PX, WARM_PX, 1);
       try {
         if (scratch && this.draw(scratch.ctx, scene, knot)) this.frames--;
       } finally {
-        this.preparedKnot = knot;
+        this.#preparedKnot = knot;
       }
     }
   }
@@ -95,66 +95,66 @@ export class StillLayer {
    * it, as if prepared for its knot: a press there finds it ready if it still fits.
    */
   release(): void {
-    if (this.live) this.preparedKnot = this.live.knot;
+    if (this.#live) this.#preparedKnot = this.#live.knot;
   }
 
   /** The knot of a layer built ahead of a press or released (see prepare, release) and not drawn over since; else null. */
   get prepared(): number | null {
-    return this.preparedKnot;
+    return this.#preparedKnot;
   }
 
   /** Whether a still layer is held that the frames on screen are drawn over (until release or drop). */
   get holding(): boolean {
-    return this.live !== null && this.prepared === null;
+    return this.#live !== null && this.prepared === null;
   }
 
   /** Forgets the still layer: the next press builds a fresh one (the canvas is kept for it). */
   drop(): void {
-    this.key = "";
-    this.knots = [];
-    this.palette = null;
-    this.live = null;
-    this.preparedKnot = null;
+    this.#key = "";
+    this.#knots = [];
+    this.#palette = null;
+    this.#live = null;
+    this.#preparedKnot = null;
   }
 
   /** Forgets the still layer and lets its canvas go (none will be used for a while). */
   free(): void {
     this.drop();
-    this.canvas = null;
+    this.#canvas = null;
   }
 
   /** Whether the layer built for `live` shows exactly the still part of `scene`. */
-  private fits(scene: Scene, live: LiveParts): boolean {
-    return !!this.canvas && this.palette === scene.palette && this.key === this.keyOf(scene, live) && this.sameStillKnots(scene.spline.knots, live);
+  #fits(scene: Scene, live: LiveParts): boolean {
+    return !!this.#canvas && this.#palette === scene.palette && this.#key === this.#keyOf(scene, live) && this.#sameStillKnots(scene.spline.knots, live);
   }
 
-  private ensure(scene: Scene, live: LiveParts): HTMLCanvasElement | null {
-    if (this.live && this.fits(scene, live)) return this.canvas;
+  #ensure(scene: Scene, live: LiveParts): HTMLCanvasElement | null {
+    if (this.#live && this.#fits(scene, live)) return this.#canvas;
     this.drop();
     const vp = scene.viewport;
-    const target = offscreen(this.canvas, vp.width, vp.height, vp.dpr);
+    const target = offscreen(this.#canvas, vp.width, vp.height, vp.dpr);
     if (!target) return null;
-    this.canvas = target.canvas;
+    this.#canvas = target.canvas;
     renderScene(target.ctx, scene, stillSelection(live));
-    this.key = this.keyOf(scene, live);
-    this.palette = scene.palette;
-    this.knots = scene.spline.knots;
-    this.live = live;
+    this.#key = this.#keyOf(scene, live);
+    this.#palette = scene.palette;
+    this.#knots = scene.spline.knots;
+    this.#live = live;
     this.builds++;
-    return this.canvas;
+    return this.#canvas;
   }
 
   /** Everything the still layer depends on but the knots and the palette: view, layers, live knot, still handles. */
-  private keyOf(scene: Scene, live: LiveParts): string {
+  #keyOf(scene: Scene, live: LiveParts): string {
     const vp = scene.viewport;
     let sprites = "";
     for (const s of scene.handles) if (!isLiveSprite(s, live)) sprites += `${handleKey(s.id)}${s.label ? `=${s.label}` : ""}${s.locked ? "!" : ""},`;
     return [viewportKey(vp), scene.cubic !== null, scene.piecewise, live.knot, live.segTo, sprites].join("|");
   }
 
-  private sameStillKnots(knots: readonly Knot[], live: LiveParts): boolean {
-    if (knots.length !== this.knots.length) return false;
-    for (let i = 0; i < knots.length; i++) if (i !== live.knot && knots[i] !== this.knots[i] && !sameKnot(knots[i], this.knots[i])) return false;
+  #sameStillKnots(knots: readonly Knot[], live: LiveParts): boolean {
+    if (knots.length !== this.#knots.length) return false;
+    for (let i = 0; i < knots.length; i++) if (i !== live.knot && knots[i] !== this.#knots[i] && !sameKnot(knots[i], this.#knots[i])) return false;
     return true;
   }
 }

@@ -8,38 +8,38 @@ import { isPrinting, onPrintChange } from "./print-media";
  * properties on the shadow root's top element for the controls. Printed, it is light (paper).
  */
 export class ThemeColors {
-  private query: MediaQueryList | null = null;
+  #query: MediaQueryList | null = null;
   /** Forced colours (Windows High Contrast): the canvases then draw in the user's system colours. */
-  private forcedQuery: MediaQueryList | null = null;
-  private forced: Palette | null = null;
+  #forcedQuery: MediaQueryList | null = null;
+  #forced: Palette | null = null;
   /** The host page's scheme (pageTheme), read when the colours are applied, not per frame. */
-  private page: Theme = "light";
+  #page: Theme = "light";
   /** Between connect and disconnect: apply() reads the page's scheme (a style recalc) only then. */
-  private connected = false;
-  private unprint: (() => void) | null = null;
+  #connected = false;
+  #unprint: (() => void) | null = null;
 
   constructor(private readonly root: HTMLElement, private readonly theme: () => Theme | null, private readonly onChange: () => void) {}
 
   /** Starts following the system scheme and applies the colours. */
   connect(): void {
-    this.query = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
-    this.query?.addEventListener("change", this.onChange);
-    this.forcedQuery = globalThis.matchMedia?.("(forced-colors: active)") ?? null;
-    this.forcedQuery?.addEventListener("change", this.onChange);
-    this.connected = true;
-    this.unprint = onPrintChange(this.onChange);
+    this.#query = globalThis.matchMedia?.("(prefers-color-scheme: dark)") ?? null;
+    this.#query?.addEventListener("change", this.onChange);
+    this.#forcedQuery = globalThis.matchMedia?.("(forced-colors: active)") ?? null;
+    this.#forcedQuery?.addEventListener("change", this.onChange);
+    this.#connected = true;
+    this.#unprint = onPrintChange(this.onChange);
     this.apply();
   }
 
   /** Stops following the system scheme. */
   disconnect(): void {
-    this.query?.removeEventListener("change", this.onChange);
-    this.query = null;
-    this.forcedQuery?.removeEventListener("change", this.onChange);
-    this.forcedQuery = null;
-    this.connected = false;
-    this.unprint?.();
-    this.unprint = null;
+    this.#query?.removeEventListener("change", this.onChange);
+    this.#query = null;
+    this.#forcedQuery?.removeEventListener("change", this.onChange);
+    this.#forcedQuery = null;
+    this.#connected = false;
+    this.#unprint?.();
+    this.#unprint = null;
   }
 
   /**
@@ -49,13 +49,13 @@ export class ThemeColors {
    */
   get dark(): boolean {
     if (isPrinting()) return false;
-    const theme = this.theme() ?? this.page;
-    return theme === "dark" || (theme === "auto" && !!this.query?.matches);
+    const theme = this.theme() ?? this.#page;
+    return theme === "dark" || (theme === "auto" && !!this.#query?.matches);
   }
 
   /** The canvas palette in use. */
   get palette(): Palette {
-    return this.forced ?? (this.dark ? darkPalette : lightPalette);
+    return this.#forced ?? (this.dark ? darkPalette : lightPalette);
   }
 
   /**
@@ -63,9 +63,9 @@ export class ThemeColors {
    * class; does nothing until connect (an applet waiting to start forces no style recalc).
    */
   apply(): void {
-    if (!this.connected) return;
-    this.page = pageTheme(this.root);
-    this.forced = this.forcedQuery?.matches ? forcedPalette(systemColors(this.root)) : null;
+    if (!this.#connected) return;
+    this.#page = pageTheme(this.root);
+    this.#forced = this.#forcedQuery?.matches ? forcedPalette(systemColors(this.root)) : null;
     const p = this.palette;
     const dark = this.dark;
     this.root.classList.toggle("dark", dark);

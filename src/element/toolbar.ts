@@ -34,7 +34,7 @@ export interface ToolbarHost {
  * setState, links) in sync(), called inside the frame.
  */
 export class Toolbar {
-  private exportDialog: ExportDialog | null = null;
+  #exportDialog: ExportDialog | null = null;
 
   constructor(private readonly layout: Layout, private readonly host: ToolbarHost, private readonly player: Player, private readonly gestures: StageGestures) {
     const l = layout;
@@ -43,13 +43,13 @@ export class Toolbar {
     l.redo.addEventListener("click", () => host.redo());
     l.play.addEventListener("click", () => player.toggle());
     l.loop.addEventListener("change", () => host.commit(setPlay(host.state(), { loop: l.loop.checked }), "change"));
-    l.duration.addEventListener("change", () => this.applyDuration());
+    l.duration.addEventListener("change", () => this.#applyDuration());
     l.duration.addEventListener("keydown", (ev) => {
       if ((ev.key !== "ArrowUp" && ev.key !== "ArrowDown") || ev.shiftKey) return;
       ev.preventDefault();
       const d = host.state().play.duration + (ev.key === "ArrowUp" ? DURATION_STEP : -DURATION_STEP);
       l.duration.value = String(Math.min(MAX_DURATION, Math.max(MIN_DURATION, d)));
-      this.applyDuration();
+      this.#applyDuration();
     });
     // Leaving a refused value shows the current duration again.
     l.duration.addEventListener("blur", () => {
@@ -71,17 +71,17 @@ export class Toolbar {
     });
     l.exportFigure.addEventListener("click", () => {
       const stageSize = (): { width: number; height: number } => ({ width: l.canvas.clientWidth, height: l.canvas.clientHeight });
-      (this.exportDialog ??= new ExportDialog(l.root, { state: () => host.state(), spline: () => host.spline(), palette: () => host.palette(), stageSize })).open();
+      (this.#exportDialog ??= new ExportDialog(l.root, { state: () => host.state(), spline: () => host.spline(), palette: () => host.palette(), stageSize })).open();
     });
-    l.more.addEventListener("click", () => this.openMore(l.more.getAttribute("aria-expanded") !== "true"));
+    l.more.addEventListener("click", () => this.#openMore(l.more.getAttribute("aria-expanded") !== "true"));
     l.toolbar.addEventListener("keydown", (ev) => {
       if (ev.key !== "Escape" || l.more.getAttribute("aria-expanded") !== "true") return;
       ev.stopPropagation();
-      this.openMore(false);
+      this.#openMore(false);
       l.more.focus();
     });
     l.toolbar.addEventListener("focusout", (ev) => {
-      if (!l.toolbar.contains(ev.relatedTarget as Node | null)) this.openMore(false);
+      if (!l.toolbar.contains(ev.relatedTarget as Node | null)) this.#openMore(false);
     });
     this.syncPlay();
   }
@@ -91,7 +91,7 @@ export class Toolbar {
    * outside [MIN_DURATION, MAX_DURATION] s ("−1.5", "500") is refused and marked
    * (aria-invalid and a message beside the field); the duration stays as it was.
    */
-  private applyDuration(): void {
+  #applyDuration(): void {
     const l = this.layout;
     const input = l.duration;
     const r = parseNumberInput(input.value, "Duration");
@@ -114,7 +114,7 @@ export class Toolbar {
    * motion tools there, and on a phone the view toggles and Knot times), it shows them — the
    * motion tools below the row — and Play takes the focus; Escape closes it.
    */
-  private openMore(open: boolean): void {
+  #openMore(open: boolean): void {
     const l = this.layout;
     l.more.setAttribute("aria-expanded", String(open));
     l.toolbar.classList.toggle("more-open", open);

@@ -53,13 +53,13 @@ export function trimmedMessage(dropped: readonly WorkEntry[]): string {
  * its notice once, until a save succeeds again; a trimmed Recent work list says what went.
  */
 export class CurrentWork {
-  private baseline = "";
+  #baseline = "";
   /** The write of the copy this tab last opened or saved (null: none). */
-  private seen: CopyHead | null = null;
+  #seen: CopyHead | null = null;
   /** A defer-policy edit not saved because another tab's copy is newer. */
-  private held: { state: AppState; hash: string } | null = null;
+  #held: { state: AppState; hash: string } | null = null;
   /** What the notice shows: failures and offers go when a save works; other news stays. */
-  private showing: "failed" | "offer" | "news" | null = null;
+  #showing: "failed" | "offer" | "news" | null = null;
 
   constructor(
     private readonly works: WorkStore,
@@ -76,53 +76,53 @@ export class CurrentWork {
   /** Makes `id` the current document, opened with the state whose hash is `hash` (not saved); its stored copy is what this tab has seen. */
   switchTo(id: string, hash: string): void {
     this.id = id;
-    this.baseline = hash;
-    this.seen = headOf(this.works.readCopy(id));
-    this.held = null;
-    if (this.showing === "offer" || this.showing === "news") this.say(null);
+    this.#baseline = hash;
+    this.#seen = headOf(this.works.readCopy(id));
+    this.#held = null;
+    if (this.#showing === "offer" || this.#showing === "news") this.#say(null);
     this.options.onSwitch?.(id);
   }
 
   /** Saves `state` (its hash `hash`) as the current document's copy if it changed. */
   save(state: AppState, hash: string): void {
-    if (hash === this.baseline && this.held === null) return;
-    this.baseline = hash;
-    this.write(state, hash, this.seen);
+    if (hash === this.#baseline && this.#held === null) return;
+    this.#baseline = hash;
+    this.#write(state, hash, this.#seen);
   }
 
-  private write(state: AppState, hash: string, seen: CopyHead | null): void {
+  #write(state: AppState, hash: string, seen: CopyHead | null): void {
     const meta = workMeta(state);
     const r = this.works.save(this.id, hash, meta, Date.now(), { by: this.options.by, seen });
-    if (!r.ok && r.stale) return this.stale(state, hash);
-    this.held = null;
+    if (!r.ok && r.stale) return this.#stale(state, hash);
+    this.#held = null;
     if (!r.ok) {
-      if (r.head) this.seen = r.head; // the copy was written (an orphan until the index has room)
-      return this.say("failed", SAVE_FAILED_MESSAGE);
+      if (r.head) this.#seen = r.head; // the copy was written (an orphan until the index has room)
+      return this.#say("failed", SAVE_FAILED_MESSAGE);
     }
-    this.seen = r.head;
-    if (r.dropped.length > 0) this.say("news", trimmedMessage(r.dropped));
-    else if (this.showing === "failed" || this.showing === "offer") this.say(null);
+    this.#seen = r.head;
+    if (r.dropped.length > 0) this.#say("news", trimmedMessage(r.dropped));
+    else if (this.#showing === "failed" || this.#showing === "offer") this.#say(null);
   }
 
   /** Another tab saved the copy since: fork it into a new document, or hold it and offer both. */
-  private stale(state: AppState, hash: string): void {
+  #stale(state: AppState, hash: string): void {
     if (this.options.policy === "defer") {
-      this.held = { state, hash };
-      this.say("offer", DEFERRED_MESSAGE, [...this.newerAction(), { text: "Keep mine", run: () => this.keepMine() }]);
+      this.#held = { state, hash };
+      this.#say("offer", DEFERRED_MESSAGE, [...this.#newerAction(), { text: "Keep mine", run: () => this.#keepMine() }]);
       return;
     }
     this.id = this.options.newId();
-    this.seen = null;
+    this.#seen = null;
     this.options.onSwitch?.(this.id);
-    this.write(state, hash, null);
-    if (this.showing !== "failed") this.say("news", FORKED_MESSAGE);
+    this.#write(state, hash, null);
+    if (this.#showing !== "failed") this.#say("news", FORKED_MESSAGE);
   }
 
   /** "Keep mine": the held edit is written over the other tab's copy (the reader chose it). */
-  private keepMine(): void {
-    const held = this.held;
+  #keepMine(): void {
+    const held = this.#held;
     if (held === null) return;
-    this.write(held.state, held.hash, headOf(this.works.readCopy(this.id)));
+    this.#write(held.state, held.hash, headOf(this.works.readCopy(this.id)));
   }
 
   /**
@@ -130,17 +130,17 @@ export class CurrentWork {
    * tab wrote it, this tab says so and offers to show it; its next save will fork or defer.
    */
   otherTabWrote(copy: SavedCopy | null): void {
-    if (copy === null || sameHead(headOf(copy), this.seen)) return;
-    if (this.held === null) this.say("offer", NEWER_MESSAGE, this.newerAction());
+    if (copy === null || sameHead(headOf(copy), this.#seen)) return;
+    if (this.#held === null) this.#say("offer", NEWER_MESSAGE, this.#newerAction());
   }
 
-  private newerAction(): NoteAction[] {
+  #newerAction(): NoteAction[] {
     const show = this.options.showNewer;
     return show ? [{ text: "Show the newer work", run: show }] : [];
   }
 
-  private say(kind: "failed" | "offer" | "news" | null, message = "", actions: NoteAction[] = []): void {
-    this.showing = kind;
+  #say(kind: "failed" | "offer" | "news" | null, message = "", actions: NoteAction[] = []): void {
+    this.#showing = kind;
     if (kind === null) this.notice.hide();
     else this.notice.show(message, actions);
   }

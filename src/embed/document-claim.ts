@@ -26,9 +26,9 @@ interface ClaimMessage {
  * from winning if the handshake is missed.)
  */
 export class DocumentClaim {
-  private release: (() => void) | null = null;
-  private claimed: string | null = null;
-  private listening = false;
+  #release: (() => void) | null = null;
+  #claimed: string | null = null;
+  #listening = false;
 
   constructor(
     private readonly onTaken: () => void,
@@ -38,20 +38,20 @@ export class DocumentClaim {
 
   /** Claims document `id` for this tab, giving up the one claimed before. */
   claim(id: string): void {
-    if (id === this.claimed && (this.release !== null || this.listening)) return; // already ours (Restore of the open work)
-    this.release?.();
-    this.release = null;
-    this.claimed = id;
+    if (id === this.#claimed && (this.#release !== null || this.#listening)) return; // already ours (Restore of the open work)
+    this.#release?.();
+    this.#release = null;
+    this.#claimed = id;
     const locks = globalThis.navigator?.locks;
-    if (!locks) return this.ask(id);
+    if (!locks) return this.#ask(id);
     let free = (): void => {};
     const held = new Promise<void>((resolve) => (free = resolve));
-    this.release = free;
+    this.#release = free;
     locks
       .request(CLAIM_PREFIX + id, { ifAvailable: true }, (lock) => {
         if (lock !== null) return held;
-        if (this.release === free) {
-          this.release = null;
+        if (this.#release === free) {
+          this.#release = null;
           this.onTaken();
         }
         return undefined;
@@ -62,27 +62,27 @@ export class DocumentClaim {
   }
 
   /** Without Web Locks: asks the other tabs whether one of them edits `id`. */
-  private ask(id: string): void {
-    if (!this.listening) {
-      this.listening = true;
-      globalThis.addEventListener?.("storage", (ev) => ev.key === CLAIM_KEY && this.heard(ev.newValue));
+  #ask(id: string): void {
+    if (!this.#listening) {
+      this.#listening = true;
+      globalThis.addEventListener?.("storage", (ev) => ev.key === CLAIM_KEY && this.#heard(ev.newValue));
     }
-    this.send({ id, from: this.by, ask: true, n: Math.random() });
+    this.#send({ id, from: this.by, ask: true, n: Math.random() });
   }
 
-  private heard(raw: string | null): void {
+  #heard(raw: string | null): void {
     let m: ClaimMessage;
     try {
       m = JSON.parse(raw ?? "null");
     } catch {
       return;
     }
-    if (m === null || typeof m !== "object" || m.id !== this.claimed || m.from === this.by) return;
-    if (m.ask) this.send({ id: m.id, from: this.by, ask: false, to: m.from, n: Math.random() });
+    if (m === null || typeof m !== "object" || m.id !== this.#claimed || m.from === this.by) return;
+    if (m.ask) this.#send({ id: m.id, from: this.by, ask: false, to: m.from, n: Math.random() });
     else if (m.to === this.by) this.onTaken();
   }
 
-  private send(m: ClaimMessage): void {
+  #send(m: ClaimMessage): void {
     try {
       this.store?.setItem(CLAIM_KEY, JSON.stringify(m));
     } catch {

@@ -34,46 +34,46 @@ function snippetBlock(title: string, hint: string, what: string, status: HTMLEle
  */
 export class EmbedDialog {
   readonly dialog: HTMLDialogElement;
-  private readonly status = h("p", { class: "status", role: "status" });
-  private readonly iframe: HTMLTextAreaElement;
-  private readonly element: HTMLTextAreaElement;
-  private readonly note = h("p", { class: "hint" });
+  readonly #status = h("p", { class: "status", role: "status" });
+  readonly #iframe: HTMLTextAreaElement;
+  readonly #element: HTMLTextAreaElement;
+  readonly #note = h("p", { class: "hint" });
   /** The width of the column the frame goes in (CSS px): the snippet's height fits the applet there. */
-  private readonly column = h("input", { type: "text", inputmode: "numeric", value: String(DEFAULT_COLUMN), class: "embed-column", "aria-label": "Column width (px)", "aria-describedby": "embed-column-error" });
-  private readonly columnError = h("span", { class: "field-error", id: "embed-column-error", role: "status" });
-  private readonly controls = h("select", { "aria-label": "Controls in the frame" }, [
+  readonly #column = h("input", { type: "text", inputmode: "numeric", value: String(DEFAULT_COLUMN), class: "embed-column", "aria-label": "Column width (px)", "aria-describedby": "embed-column-error" });
+  readonly #columnError = h("span", { class: "field-error", id: "embed-column-error", role: "status" });
+  readonly #controls = h("select", { "aria-label": "Controls in the frame" }, [
     h("option", { value: "full", text: "full" }),
     h("option", { value: "minimal", text: "minimal" }),
     h("option", { value: "none", text: "none (canvas only)" }),
   ]);
   /** The iframe options last used (a refused column width keeps them). */
-  private frame: IframeOptions & { column: number } = { column: DEFAULT_COLUMN, controls: "full" };
+  #frame: IframeOptions & { column: number } = { column: DEFAULT_COLUMN, controls: "full" };
 
   constructor(private readonly state: () => AppState, private readonly pageUrl: () => string) {
     const frame = snippetBlock(
       "As an iframe",
       "Paste into any page or learning-management system that allows iframes. Its height fits the applet in a column of the width below; the frame also reports its height to the page (see the README).",
       "Iframe snippet",
-      this.status,
+      this.#status,
     );
     const element = snippetBlock(
       "As an element",
       `Put ${MODULE_FILE} (from this applet's dist folder) next to your page, then paste. No network, no account.`,
       "Element snippet",
-      this.status,
+      this.#status,
     );
     frame.root.insertBefore(
       h("div", { class: "frame-options" }, [
-        h("label", {}, ["Column width ", this.column, " px"]),
-        h("label", {}, ["Controls ", this.controls]),
-        this.columnError,
+        h("label", {}, ["Column width ", this.#column, " px"]),
+        h("label", {}, ["Controls ", this.#controls]),
+        this.#columnError,
       ]),
       frame.root.querySelector(".snippet-row"),
     );
-    this.column.addEventListener("change", () => this.refit());
-    this.controls.addEventListener("change", () => this.refit());
-    this.iframe = frame.text;
-    this.element = element.text;
+    this.#column.addEventListener("change", () => this.#refit());
+    this.#controls.addEventListener("change", () => this.#refit());
+    this.#iframe = frame.text;
+    this.#element = element.text;
     const close = h("button", { type: "button", class: "page-button", text: "Close" });
     close.addEventListener("click", () => this.dialog.close());
     this.dialog = h("dialog", { class: "embed-dialog", "aria-labelledby": "embed-title" }, [
@@ -81,8 +81,8 @@ export class EmbedDialog {
       h("p", { text: "Both snippets show the curve as it is now." }),
       frame.root,
       element.root,
-      this.note,
-      this.status,
+      this.#note,
+      this.#status,
       h("div", { class: "dialog-actions" }, [close]),
     ]);
     document.body.append(this.dialog);
@@ -91,14 +91,14 @@ export class EmbedDialog {
   /** Fills both snippets from the current state and opens the dialog (modal). */
   open(): void {
     const s = this.state();
-    this.refit();
-    this.element.value = elementSnippet(s);
+    this.#refit();
+    this.#element.value = elementSnippet(s);
     // Says plainly what the element snippet carries (the short form frames the curve anew).
-    this.note.textContent = isPlainCurve(serializeState(s)) ? "The element snippet frames the curve itself, not this view." : "The element snippet holds the whole state, this view included.";
-    this.status.textContent = "";
+    this.#note.textContent = isPlainCurve(serializeState(s)) ? "The element snippet frames the curve itself, not this view." : "The element snippet holds the whole state, this view included.";
+    this.#status.textContent = "";
     this.dialog.showModal();
-    this.iframe.scrollTop = 0;
-    this.element.scrollTop = 0;
+    this.#iframe.scrollTop = 0;
+    this.#element.scrollTop = 0;
   }
 
   /**
@@ -106,18 +106,18 @@ export class EmbedDialog {
    * at that width. A width that isn't a number in COLUMN_RANGE is refused with a message beside the
    * field, and the snippet stays as it was.
    */
-  private refit(): void {
-    const r = parseNumberInput(this.column.value, "Column width");
+  #refit(): void {
+    const r = parseNumberInput(this.#column.value, "Column width");
     const [lo, hi] = COLUMN_RANGE;
     const message = !r.ok ? r.error : r.value < lo || r.value > hi ? `Column width: between ${lo} and ${hi} px, got ${r.value}` : "";
-    if (message) this.column.setAttribute("aria-invalid", "true");
-    else this.column.removeAttribute("aria-invalid");
-    this.columnError.textContent = message;
-    const controls = this.controls.value as IframeOptions["controls"];
-    if (r.ok && !message) this.frame = { column: Math.round(r.value), controls };
-    else this.frame = { ...this.frame, controls };
-    const attributes: [string, string][] = this.frame.controls === "full" ? [] : [["controls", this.frame.controls!]];
-    const height = frameFit(this.state(), this.frame.column, attributes) ?? undefined;
-    this.iframe.value = iframeSnippet(this.pageUrl(), this.state(), { height, controls: this.frame.controls });
+    if (message) this.#column.setAttribute("aria-invalid", "true");
+    else this.#column.removeAttribute("aria-invalid");
+    this.#columnError.textContent = message;
+    const controls = this.#controls.value as IframeOptions["controls"];
+    if (r.ok && !message) this.#frame = { column: Math.round(r.value), controls };
+    else this.#frame = { ...this.#frame, controls };
+    const attributes: [string, string][] = this.#frame.controls === "full" ? [] : [["controls", this.#frame.controls!]];
+    const height = frameFit(this.state(), this.#frame.column, attributes) ?? undefined;
+    this.#iframe.value = iframeSnippet(this.pageUrl(), this.state(), { height, controls: this.#frame.controls });
   }
 }

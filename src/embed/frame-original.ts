@@ -19,38 +19,38 @@ interface AppletApi {
  * state back as one undo step and saves it.
  */
 export class FrameOriginal {
-  private state: AppState;
-  private key: string;
-  private readonly note: WorkNote;
+  #state: AppState;
+  #key: string;
+  readonly #note: WorkNote;
 
   constructor(root: HTMLElement, linkHash: string, private readonly applet: AppletApi, private readonly save: (state: AppState) => void) {
-    this.note = new WorkNote(root, "page-button");
-    this.state = this.fromLink(linkHash) ?? applet.getState();
-    this.key = workKey(this.state);
+    this.#note = new WorkNote(root, "page-button");
+    this.#state = this.#fromLink(linkHash) ?? applet.getState();
+    this.#key = workKey(this.#state);
   }
 
   /** A link followed in the frame becomes its original (a bad one changes nothing). */
   setLink(linkHash: string): void {
-    const s = this.fromLink(linkHash);
+    const s = this.#fromLink(linkHash);
     if (s === null) return;
-    this.state = s;
-    this.key = workKey(s);
+    this.#state = s;
+    this.#key = workKey(s);
   }
 
   /** Shows or hides the note for the state on screen. */
   follow(shown: AppState): void {
-    if (workKey(shown) === this.key) this.note.hide();
-    else this.note.show(FRAME_KEPT_MESSAGE, [{ text: "Reset to the original", run: () => this.reset() }]);
+    if (workKey(shown) === this.#key) this.#note.hide();
+    else this.#note.show(FRAME_KEPT_MESSAGE, [{ text: "Reset to the original", run: () => this.#reset() }]);
   }
 
-  private reset(): void {
-    this.applet.setState(this.state);
+  #reset(): void {
+    this.applet.setState(this.#state);
     const now = this.applet.getState();
     this.save(now);
     this.follow(now);
   }
 
-  private fromLink(linkHash: string): AppState | null {
+  #fromLink(linkHash: string): AppState | null {
     if (linkHash === "") return null;
     const parsed = decodeHash(linkHash);
     return parsed.ok ? parsed.value : null;

@@ -34,8 +34,8 @@ function thumbnail(d: string): SVGSVGElement {
  */
 export class RecentWorkDialog {
   readonly dialog: HTMLDialogElement;
-  private readonly list = h("ol", { class: "recent-list" });
-  private readonly empty = h("p", { class: "hint", text: "Nothing saved yet: your work is saved here as you edit." });
+  readonly #list = h("ol", { class: "recent-list" });
+  readonly #empty = h("p", { class: "hint", text: "Nothing saved yet: your work is saved here as you edit." });
 
   constructor(
     private readonly entries: () => WorkEntry[],
@@ -47,8 +47,8 @@ export class RecentWorkDialog {
     this.dialog = h("dialog", { class: "page-dialog recent-dialog", "aria-labelledby": "recent-title" }, [
       h("h2", { id: "recent-title", text: "Recent work" }),
       h("p", { class: "hint", text: "Saved in this browser only. Each tab and each opened link keeps its own copy; the last 20 are kept." }),
-      this.list,
-      this.empty,
+      this.#list,
+      this.#empty,
       h("div", { class: "dialog-actions" }, [close]),
     ]);
     document.body.append(this.dialog);
@@ -74,9 +74,9 @@ export class RecentWorkDialog {
         restore,
       ]);
     });
-    this.list.replaceChildren(...items);
-    this.list.hidden = items.length === 0;
-    this.empty.hidden = items.length > 0;
+    this.#list.replaceChildren(...items);
+    this.#list.hidden = items.length === 0;
+    this.#empty.hidden = items.length > 0;
     this.dialog.showModal();
   }
 }

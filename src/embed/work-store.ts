@@ -68,7 +68,7 @@ export class WorkStore {
 
   /** The saved documents, newest (highest revision) first: the index's, then any unlisted copies. */
   list(): WorkEntry[] {
-    const listed = this.listed();
+    const listed = this.#listed();
     const known = new Set(listed.map((e) => e.id));
     const orphans: WorkEntry[] = [];
     for (const key of keysWithPrefix(this.store, this.copyKey(""))) {
@@ -84,7 +84,7 @@ export class WorkStore {
   }
 
   /** The index's entries (unreadable ones skipped). */
-  private listed(): WorkEntry[] {
+  #listed(): WorkEntry[] {
     let raw: string | null = null;
     try {
       raw = this.store?.getItem(`${this.prefix}docs`) ?? null;

@@ -127,82 +127,82 @@ export function trimToBudget<S>(h: HistoryValue<S>, budget: HistoryBudget<S>): H
  * are also dropped, oldest first, when the history outweighs it (see trimToBudget).
  */
 export class History<S> {
-  private h: HistoryValue<S>;
+  #h: HistoryValue<S>;
 
   constructor(present: S, limit: number = HISTORY_LIMIT, private readonly budget: HistoryBudget<S> | null = null) {
-    this.h = createHistory(present, limit);
+    this.#h = createHistory(present, limit);
   }
 
   /** The current immutable value (for tests and inspection). */
   get value(): HistoryValue<S> {
-    return this.h;
+    return this.#h;
   }
 
   /** The state on screen according to the history. */
   get present(): S {
-    return this.h.present;
+    return this.#h.present;
   }
 
   /** Whether undo would change anything. */
   get canUndo(): boolean {
-    return canUndo(this.h);
+    return canUndo(this.#h);
   }
 
   /** Whether redo would change anything. */
   get canRedo(): boolean {
-    return canRedo(this.h);
+    return canRedo(this.#h);
   }
 
   /** Whether a gesture is open (between beginMark and commitMark or cancelMark). */
   get marking(): boolean {
-    return this.h.mark !== null;
+    return this.#h.mark !== null;
   }
 
   /** Records `state` as one undoable step (see push). */
   push(state: S): void {
-    this.h = push(this.h, state);
-    if (this.budget && this.h.mark === null) this.h = trimToBudget(this.h, this.budget);
+    this.#h = push(this.#h, state);
+    if (this.budget && this.#h.mark === null) this.#h = trimToBudget(this.#h, this.budget);
   }
 
   /** Sets the present without an undo entry (see replace). */
   replace(state: S): void {
-    this.h = replace(this.h, state);
+    this.#h = replace(this.#h, state);
   }
 
   /** Forgets all entries and any open gesture; `state` becomes the only one. */
   reset(state: S): void {
-    this.h = createHistory(state, this.h.limit);
+    this.#h = createHistory(state, this.#h.limit);
   }
 
   /** Steps back; the new present, or null if there was nothing to undo. */
   undo(): S | null {
-    if (!canUndo(this.h)) return null;
-    this.h = undo(this.h);
-    return this.h.present;
+    if (!canUndo(this.#h)) return null;
+    this.#h = undo(this.#h);
+    return this.#h.present;
   }
 
   /** Steps forward; the new present, or null if there was nothing to redo. */
   redo(): S | null {
-    if (!canRedo(this.h)) return null;
-    this.h = redo(this.h);
-    return this.h.present;
+    if (!canRedo(this.#h)) return null;
+    this.#h = redo(this.#h);
+    return this.#h.present;
   }
 
   /** Opens a gesture (drag start). */
   beginMark(): void {
-    this.h = beginMark(this.h);
+    this.#h = beginMark(this.#h);
   }
 
   /** Closes the gesture as one entry (drag end). */
   commitMark(): void {
-    this.h = commitMark(this.h);
-    if (this.budget) this.h = trimToBudget(this.h, this.budget);
+    this.#h = commitMark(this.#h);
+    if (this.budget) this.#h = trimToBudget(this.#h, this.budget);
   }
 
   /** Abandons the gesture (Escape); returns the restored state, or null if none was open. */
   cancelMark(): S | null {
-    if (this.h.mark === null) return null;
-    this.h = cancelMark(this.h);
-    return this.h.present;
+    if (this.#h.mark === null) return null;
+    this.#h = cancelMark(this.#h);
+    return this.#h.present;
   }
 }

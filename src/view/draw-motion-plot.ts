@@ -312,14 +312,14 @@ function fillEnvelope(ctx: Ctx2D, pieces: readonly MotionPiece[], L: MotionPlotL
  * owned by whoever draws the plot frame after frame (the motion panel), not by this module.
  */
 export class QuantileMemo {
-  private last: { pieces: readonly MotionPiece[]; q: number; value: number } | null = null;
+  #last: { pieces: readonly MotionPiece[]; q: number; value: number } | null = null;
 
   /** The q-quantile of the finite values of all pieces (0 when there are none). */
   quantile(pieces: readonly MotionPiece[], q: number): number {
-    const last = this.last;
+    const last = this.#last;
     if (last && last.q === q && last.pieces.length === pieces.length && last.pieces.every((p, i) => p === pieces[i])) return last.value;
     const value = quantile(pieces, q);
-    this.last = { pieces, q, value };
+    this.#last = { pieces, q, value };
     return value;
   }
 }

@@ -24,13 +24,13 @@ export interface SegmentedCurve extends PointCurve {
  * quintic and the cubic chain.
  */
 export class SegmentSampler {
-  private readonly cache = new SegmentCache<Piece>();
+  readonly #cache = new SegmentCache<Piece>();
 
   /** The pieces of `spline` on `vp`, segment i at index i. */
   pieces(spline: SegmentedCurve, vp: Viewport): Piece[] {
     // The point cap is shared across segments (see sampleSegment): a new count samples afresh.
     const key = `${viewportKey(vp)}:${spline.knots.length}`;
-    return this.cache.values(key, spline.knots, (i) => {
+    return this.#cache.values(key, spline.knots, (i) => {
       const pts = sampleSegment(spline, vp, i);
       return { pts, box: boxOfPoints(pts) };
     });

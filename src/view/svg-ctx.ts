@@ -88,18 +88,18 @@ export function svgDocument(width: number, height: number, title: string, elemen
  */
 export class SvgCtx implements Ctx2D {
   /** The document's font-family (on the root element; text in it names no family of its own). */
-  private readonly family = documentFamily();
-  private s: DrawState = initialState();
-  private readonly stack: DrawState[] = [];
-  private readonly body: string[] = [];
-  private d: string[] = [];
+  readonly #family = documentFamily();
+  #s: DrawState = initialState();
+  readonly #stack: DrawState[] = [];
+  readonly #body: string[] = [];
+  #d: string[] = [];
   /** Whether the path has anything a fill or stroke shows (not just moveTo); it has a current point when `d` isn't empty. */
-  private inked = false;
-  private cx = 0;
-  private cy = 0;
-  private sx = 0;
-  private sy = 0;
-  private clips = 0;
+  #inked = false;
+  #cx = 0;
+  #cy = 0;
+  #sx = 0;
+  #sy = 0;
+  #clips = 0;
 
   // The drawing state's properties (all of DrawState but the dash and clip, which have methods),
   // read and written through `s`; see CHECKS.
@@ -120,10 +120,10 @@ export class SvgCtx implements Ctx2D {
       const ok = CHECKS[name];
       Object.defineProperty(SvgCtx.prototype, name, {
         get(this: SvgCtx) {
-          return this.s[name];
+          return this.#s[name];
         },
         set(this: SvgCtx, v: never) {
-          if (!ok || ok(v)) (this.s as unknown as Record<string, unknown>)[name] = v;
+          if (!ok || ok(v)) (this.#s as unknown as Record<string, unknown>)[name] = v;
         },
       });
     }
@@ -131,53 +131,53 @@ export class SvgCtx implements Ctx2D {
 
   save(): void {
     // A shallow copy: setLineDash replaces the dash array, never changes it in place.
-    this.stack.push({ ...this.s });
+    this.#stack.push({ ...this.#s });
   }
 
   restore(): void {
-    const s = this.stack.pop();
-    if (s) this.s = s;
+    const s = this.#stack.pop();
+    if (s) this.#s = s;
   }
 
   setLineDash(segments: Iterable<number>): void {
     const d = [...segments];
-    if (d.every((x) => x >= 0 && Number.isFinite(x))) this.s.dash = d.length % 2 ? [...d, ...d] : d;
+    if (d.every((x) => x >= 0 && Number.isFinite(x))) this.#s.dash = d.length % 2 ? [...d, ...d] : d;
   }
 
   beginPath(): void {
-    this.d = [];
-    this.inked = false;
+    this.#d = [];
+    this.#inked = false;
   }
 
   moveTo(x: number, y: number): void {
     if (!finite(x, y)) return;
-    this.d.push(`M${n(x)} ${n(y)}`);
-    this.cx = this.sx = x;
-    this.cy = this.sy = y;
+    this.#d.push(`M${n(x)} ${n(y)}`);
+    this.#cx = this.#sx = x;
+    this.#cy = this.#sy = y;
   }
 
   lineTo(x: number, y: number): void {
     if (!finite(x, y)) return;
-    if (this.d.length === 0) return this.moveTo(x, y);
-    this.d.push(`L${n(x)} ${n(y)}`);
-    this.inked = true;
-    this.cx = x;
-    this.cy = y;
+    if (this.#d.length === 0) return this.moveTo(x, y);
+    this.#d.push(`L${n(x)} ${n(y)}`);
+    this.#inked = true;
+    this.#cx = x;
+    this.#cy = y;
   }
 
   closePath(): void {
-    if (this.d.length === 0) return;
-    this.d.push("Z");
-    this.cx = this.sx;
-    this.cy = this.sy;
+    if (this.#d.length === 0) return;
+    this.#d.push("Z");
+    this.#cx = this.#sx;
+    this.#cy = this.#sy;
   }
 
   rect(x: number, y: number, w: number, h: number): void {
     if (!finite(x, y, w, h)) return;
-    this.d.push(`M${n(x)} ${n(y)}L${n(x + w)} ${n(y)}L${n(x + w)} ${n(y + h)}L${n(x)} ${n(y + h)}Z`);
-    this.inked = true;
-    this.cx = this.sx = x;
-    this.cy = this.sy = y;
+    this.#d.push(`M${n(x)} ${n(y)}L${n(x + w)} ${n(y)}L${n(x + w)} ${n(y + h)}L${n(x)} ${n(y + h)}Z`);
+    this.#inked = true;
+    this.#cx = this.#sx = x;
+    this.#cy = this.#sy = y;
   }
 
   /** Canvas arc semantics: a line from the current point to the start, then clockwise (or anticlockwise) from a0 to a1; a sweep ≥ 2π is a full circle. */
@@ -189,15 +189,15 @@ export class SvgCtx implements Ctx2D {
     const sweep = dir * (turn >= TAU ? TAU : ((turn % TAU) + TAU) % TAU);
     const at = (a: number): [number, number] => [x + r * Math.cos(a), y + r * Math.sin(a)];
     const [bx, by] = at(a0);
-    if (this.d.length === 0) this.moveTo(bx, by);
-    else if (Math.abs(bx - this.cx) + Math.abs(by - this.cy) > 1e-9) this.lineTo(bx, by);
+    if (this.#d.length === 0) this.moveTo(bx, by);
+    else if (Math.abs(bx - this.#cx) + Math.abs(by - this.#cy) > 1e-9) this.lineTo(bx, by);
     if (sweep === 0 || r === 0) return;
     const flag = sweep > 0 ? 1 : 0;
     const arcTo = (a: number, large: number): void => {
       const [ex, ey] = at(a);
-      this.d.push(`A${n(r)} ${n(r)} 0 ${large} ${flag} ${n(ex)} ${n(ey)}`);
-      this.cx = ex;
-      this.cy = ey;
+      this.#d.push(`A${n(r)} ${n(r)} 0 ${large} ${flag} ${n(ex)} ${n(ey)}`);
+      this.#cx = ex;
+      this.#cy = ey;
     };
     if (Math.abs(sweep) >= TAU) {
       arcTo(a0 + sweep / 2, 0);
@@ -205,44 +205,44 @@ export class SvgCtx implements Ctx2D {
     } else {
       arcTo(a0 + sweep, Math.abs(sweep) > Math.PI ? 1 : 0);
     }
-    this.inked = true;
+    this.#inked = true;
   }
 
   fill(): void {
-    if (!this.inked) return;
-    this.body.push(`<path d="${this.d.join("")}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
+    if (!this.#inked) return;
+    this.#body.push(`<path d="${this.#d.join("")}" fill="${this.#paint(this.#s.fillStyle)}"${this.#common()}/>`);
   }
 
   stroke(): void {
-    if (!this.inked) return;
-    this.body.push(`<path d="${this.d.join("")}" fill="none"${this.strokeAttributes()}${this.common()}/>`);
+    if (!this.#inked) return;
+    this.#body.push(`<path d="${this.#d.join("")}" fill="none"${this.#strokeAttributes()}${this.#common()}/>`);
   }
 
   fillRect(x: number, y: number, w: number, h: number): void {
     if (!finite(x, y, w, h) || w === 0 || h === 0) return;
     // A negative width or height extends the rectangle left or up, as on a canvas.
-    this.body.push(`<rect x="${n(Math.min(x, x + w))}" y="${n(Math.min(y, y + h))}" width="${n(Math.abs(w))}" height="${n(Math.abs(h))}" fill="${this.paint(this.s.fillStyle)}"${this.common()}/>`);
+    this.#body.push(`<rect x="${n(Math.min(x, x + w))}" y="${n(Math.min(y, y + h))}" width="${n(Math.abs(w))}" height="${n(Math.abs(h))}" fill="${this.#paint(this.#s.fillStyle)}"${this.#common()}/>`);
   }
 
   fillText(text: string, x: number, y: number): void {
-    this.text(text, x, y, ` fill="${this.paint(this.s.fillStyle)}"`);
+    this.#text(text, x, y, ` fill="${this.#paint(this.#s.fillStyle)}"`);
   }
 
   strokeText(text: string, x: number, y: number): void {
-    this.text(text, x, y, ` fill="none"${this.strokeAttributes()}`);
+    this.#text(text, x, y, ` fill="none"${this.#strokeAttributes()}`);
   }
 
   /** Only the width (the one metric the view reads), approximate: see the class doc. */
   measureText(text: string): TextMetrics {
-    return { width: approximateTextWidth(String(text), parseFont(this.s.font)) } as TextMetrics;
+    return { width: approximateTextWidth(String(text), parseFont(this.#s.font)) } as TextMetrics;
   }
 
   /** Clips later drawing to the current path (within this save level), intersected with any clip in effect. */
   clip(): void {
-    const id = `clip${++this.clips}`;
-    const outer = this.s.clip ? ` clip-path="url(#${this.s.clip})"` : "";
-    this.body.push(`<clipPath id="${id}"${outer}><path d="${this.d.join("")}"/></clipPath>`);
-    this.s.clip = id;
+    const id = `clip${++this.#clips}`;
+    const outer = this.#s.clip ? ` clip-path="url(#${this.#s.clip})"` : "";
+    this.#body.push(`<clipPath id="${id}"${outer}><path d="${this.#d.join("")}"/></clipPath>`);
+    this.#s.clip = id;
   }
 
   /** Draws nothing: a recording has no pixels to copy (see the class doc). */
@@ -250,7 +250,7 @@ export class SvgCtx implements Ctx2D {
 
   /** The elements recorded so far, one per line. */
   elements(): string[] {
-    return [...this.body];
+    return [...this.#body];
   }
 
   /**
@@ -258,16 +258,16 @@ export class SvgCtx implements Ctx2D {
    * (viewBox from 0, 0), `<title>`, then the elements in drawing order.
    */
   document(width: number, height: number, title: string): string {
-    return svgDocument(width, height, title, this.body);
+    return svgDocument(width, height, title, this.#body);
   }
 
-  private paint(p: Paint): string {
+  #paint(p: Paint): string {
     return escapeXml(typeof p === "string" ? p : "#000000");
   }
 
-  private strokeAttributes(): string {
-    const s = this.s;
-    let out = ` stroke="${this.paint(s.strokeStyle)}" stroke-width="${n(s.lineWidth)}"`;
+  #strokeAttributes(): string {
+    const s = this.#s;
+    let out = ` stroke="${this.#paint(s.strokeStyle)}" stroke-width="${n(s.lineWidth)}"`;
     if (s.lineCap !== "butt") out += ` stroke-linecap="${s.lineCap}"`;
     out += s.lineJoin !== "miter" ? ` stroke-linejoin="${s.lineJoin}"` : ' stroke-miterlimit="10"';
     if (s.dash.some((x) => x > 0)) {
@@ -278,20 +278,20 @@ export class SvgCtx implements Ctx2D {
   }
 
   /** Opacity and clip, common to every element. */
-  private common(): string {
-    const s = this.s;
+  #common(): string {
+    const s = this.#s;
     return (s.globalAlpha < 1 ? ` opacity="${n(s.globalAlpha)}"` : "") + (s.clip ? ` clip-path="url(#${s.clip})"` : "");
   }
 
-  private text(text: string, x: number, y: number, paint: string): void {
+  #text(text: string, x: number, y: number, paint: string): void {
     if (!finite(x, y) || text === "") return;
-    const s = this.s;
+    const s = this.#s;
     const anchor = ANCHOR[s.textAlign];
     const baseline = BASELINE[s.textBaseline];
     const attrs =
-      `x="${n(x)}" y="${n(y)}"${fontAttributes(parseFont(s.font), this.family)}` +
+      `x="${n(x)}" y="${n(y)}"${fontAttributes(parseFont(s.font), this.#family)}` +
       (anchor ? ` text-anchor="${anchor}"` : "") +
       (baseline ? ` dominant-baseline="${baseline}"` : "");
-    this.body.push(`<text ${attrs}${paint}${this.common()}>${escapeXml(String(text))}</text>`);
+    this.#body.push(`<text ${attrs}${paint}${this.#common()}>${escapeXml(String(text))}</text>`);
   }
 }

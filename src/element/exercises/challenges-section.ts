@@ -45,14 +45,14 @@ const SETTLE_MS = 200;
  */
 export class ChallengesSection implements ExerciseSection {
   readonly root: HTMLElement;
-  private readonly count = h("p", { class: "readout ex-count" });
-  private readonly items: Item[];
-  private shown: Snapshot | null = null;
+  readonly #count = h("p", { class: "readout ex-count" });
+  readonly #items: Item[];
+  #shown: Snapshot | null = null;
   /** Curves a preset or an imported file gave (by their knots arrays): Undo back to one doesn't count either. */
-  private readonly given = new WeakSet<object>();
+  readonly #given = new WeakSet<object>();
 
   constructor(private readonly host: PanelHost) {
-    this.items = CHALLENGES.map((challenge) => {
+    this.#items = CHALLENGES.map((challenge) => {
       const box = h("input", { type: "checkbox", disabled: true, "aria-describedby": `ex-ch-${challenge.id}-hint` });
       const tick = h("span", { class: "ex-tick", text: "not yet" });
       const detail = h("p", { class: "readout ex-detail" });
@@ -65,23 +65,23 @@ export class ChallengesSection implements ExerciseSection {
         detail,
       ]);
       const item: Item = { challenge, box, tick, detail, li, start, from: null, counts: false, metAtStart: false };
-      start.addEventListener("click", () => this.begin(item));
+      start.addEventListener("click", () => this.#begin(item));
       return item;
     });
-    this.root = subsection("Challenges", "ex-challenges", null, [this.count, h("ul", { class: "ex-list" }, this.items.map((i) => i.li))]);
-    host.progress?.attach({ read: () => this.marks(), apply: (m) => this.applyMarks(m), rebase: () => this.rebase() });
+    this.root = subsection("Challenges", "ex-challenges", null, [this.#count, h("ul", { class: "ex-list" }, this.#items.map((i) => i.li))]);
+    host.progress?.attach({ read: () => this.#marks(), apply: (m) => this.#applyMarks(m), rebase: () => this.rebase() });
   }
 
   /**
    * Starts (or restarts) a challenge from the curve as it is now; its target appears on the
    * canvas. A curve that already meets it counts: the student needn't break it to start over.
    */
-  private begin(item: Item): void {
+  #begin(item: Item): void {
     const s = this.host.state();
     item.from = snapshot(s);
-    item.counts = item.metAtStart = this.result(item, s, this.host.timeSpline()).done;
+    item.counts = item.metAtStart = this.#result(item, s, this.host.timeSpline()).done;
     setText(item.start, "Restart");
-    this.shown = null;
+    this.#shown = null;
     // A new state object (same data, no history, no event) asks for a frame: the target is drawn.
     this.host.commit({ ...s }, "silent");
     this.host.progress?.changed();
@@ -90,113 +90,113 @@ export class ChallengesSection implements ExerciseSection {
   /** The curve was replaced for the student (a preset, an imported file, Reset): each started challenge starts over from it. */
   rebase(): void {
     const s = this.host.state();
-    for (const item of this.items) {
+    for (const item of this.#items) {
       if (item.from) item.from = snapshot(s);
       item.counts = item.metAtStart = false;
     }
-    this.given.add(s.knots);
-    this.shown = null;
+    this.#given.add(s.knots);
+    this.#shown = null;
   }
 
   /** Whether the curve `s` counts as the student's for a started challenge (changed since Start, or counted at Start). */
-  private counts(item: Item, s: AppState): boolean {
+  #counts(item: Item, s: AppState): boolean {
     const f = item.from;
     if (!f) return false;
-    return differs(f, s) ? !this.given.has(s.knots) : item.counts;
+    return differs(f, s) ? !this.#given.has(s.knots) : item.counts;
   }
 
   /** The progress to keep: the started challenges and whether the curve counts for each. */
-  private marks(): ChallengeMarks {
+  #marks(): ChallengeMarks {
     const s = this.host.state();
     const marks: ChallengeMarks = {};
-    for (const item of this.items) if (item.from) marks[item.challenge.id] = { own: this.counts(item, s) };
+    for (const item of this.#items) if (item.from) marks[item.challenge.id] = { own: this.#counts(item, s) };
     return marks;
   }
 
   /** Shows kept progress: those challenges started from the curve as it is now, the others not. */
-  private applyMarks(marks: ChallengeMarks): void {
+  #applyMarks(marks: ChallengeMarks): void {
     const s = this.host.state();
-    for (const item of this.items) {
+    for (const item of this.#items) {
       const m = marks[item.challenge.id];
       item.from = m ? snapshot(s) : null;
       item.counts = m?.own ?? false;
       item.metAtStart = false;
       setText(item.start, m ? "Restart" : "Start");
     }
-    this.shown = null;
+    this.#shown = null;
   }
 
   /** The points the started challenges ask the curve to reach (drawn on the canvas). */
   targets(): Vec2[] {
-    return this.items.some((i) => i.from && i.challenge.id === "target") ? [CHALLENGE_TARGET] : [];
+    return this.#items.some((i) => i.from && i.challenge.id === "target") ? [CHALLENGE_TARGET] : [];
   }
 
   /** How long the checks took last time (ms). */
-  private lastCost = 0;
-  private timer: ReturnType<typeof setTimeout> | null = null;
+  #lastCost = 0;
+  #timer: ReturnType<typeof setTimeout> | null = null;
 
   update(): void {
     const s = this.host.state();
-    if (this.shown && !differs(this.shown, s)) return;
+    if (this.#shown && !differs(this.#shown, s)) return;
     // Cheap checks run every frame. Costly ones (a long chain's self-intersection test) wait
     // until the curve has been still for a moment, so a drag never carries them in its frames.
-    if (this.lastCost > COSTLY_MS) this.settleThenCheck();
-    else this.check();
+    if (this.#lastCost > COSTLY_MS) this.#settleThenCheck();
+    else this.#check();
   }
 
   /** Runs the checks once the curve has been still for SETTLE_MS and no gesture is going on. */
-  private settleThenCheck(): void {
-    if (this.timer !== null) clearTimeout(this.timer);
-    this.timer = setTimeout(() => {
-      this.timer = null;
-      if (this.host.live()) return this.settleThenCheck();
-      this.checkInSteps();
+  #settleThenCheck(): void {
+    if (this.#timer !== null) clearTimeout(this.#timer);
+    this.#timer = setTimeout(() => {
+      this.#timer = null;
+      if (this.host.live()) return this.#settleThenCheck();
+      this.#checkInSteps();
     }, SETTLE_MS);
   }
 
   /** All checks now, in this task. */
-  private check(): void {
+  #check(): void {
     const s = this.host.state();
     const started = performance.now();
-    this.shown = snapshot(s);
+    this.#shown = snapshot(s);
     const spline = this.host.timeSpline();
     let done = 0;
-    for (const item of this.items) if (this.show(item, s, spline)) done++;
-    setText(this.count, `${done} of ${this.items.length} done`);
-    this.lastCost = performance.now() - started;
+    for (const item of this.#items) if (this.#show(item, s, spline)) done++;
+    setText(this.#count, `${done} of ${this.#items.length} done`);
+    this.#lastCost = performance.now() - started;
   }
 
   /**
    * The costly checks one per task (a long chain's took 35–160 ms together, one long frame):
    * each result shows as it comes; a change in between starts over once the curve settles.
    */
-  private checkInSteps(): void {
+  #checkInSteps(): void {
     const s = this.host.state();
-    this.shown = snapshot(s);
+    this.#shown = snapshot(s);
     const spline = this.host.timeSpline();
     let i = 0;
     let done = 0;
     let cost = 0;
     const next = (): void => {
-      this.timer = null;
+      this.#timer = null;
       const now = this.host.state();
       if (differs(now, s)) return this.update();
-      if (this.host.live()) return this.settleThenCheck(); // a gesture began: wait for it
+      if (this.host.live()) return this.#settleThenCheck(); // a gesture began: wait for it
       const started = performance.now();
-      if (this.show(this.items[i++], s, spline)) done++;
+      if (this.#show(this.#items[i++], s, spline)) done++;
       cost += performance.now() - started;
-      if (i < this.items.length) {
-        this.timer = setTimeout(next, 0);
+      if (i < this.#items.length) {
+        this.#timer = setTimeout(next, 0);
         return;
       }
-      setText(this.count, `${done} of ${this.items.length} done`);
-      this.lastCost = cost;
+      setText(this.#count, `${done} of ${this.#items.length} done`);
+      this.#lastCost = cost;
     };
     next();
   }
 
   /** One challenge's check on `s` (never throws). */
-  private result(item: Item, s: AppState, spline: ReturnType<PanelHost["timeSpline"]>): ChallengeResult {
+  #result(item: Item, s: AppState, spline: ReturnType<PanelHost["timeSpline"]>): ChallengeResult {
     try {
       return item.challenge.check(s, spline);
     } catch {
@@ -205,10 +205,10 @@ export class ChallengesSection implements ExerciseSection {
   }
 
   /** Runs one challenge's check and shows its result; true when it is done. */
-  private show(item: Item, s: AppState, spline: ReturnType<PanelHost["timeSpline"]>): boolean {
-    const result = this.result(item, s, spline);
+  #show(item: Item, s: AppState, spline: ReturnType<PanelHost["timeSpline"]>): boolean {
+    const result = this.#result(item, s, spline);
     const f = item.from;
-    const counts = this.counts(item, s);
+    const counts = this.#counts(item, s);
     const done = result.done && counts;
     const note = done && item.metAtStart && !differs(f!, s) ? "✓ done: already met at Start" : "✓ done";
     if (item.box.checked !== done) item.box.checked = done;

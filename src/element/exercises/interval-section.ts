@@ -20,26 +20,26 @@ const ROWS = ["p0", "v0", "a0", "p1", "v1", "a1"] as const;
  */
 export class IntervalSection implements ExerciseSection {
   readonly root: HTMLElement;
-  private readonly grid = new NumberGrid("Exercise 3: the segment's time interval");
-  private readonly rows: NumberRow[];
-  private readonly hLine = h("p", { class: "readout" });
-  private readonly table = new ReadoutTable("Hermite data with respect to τ and to t", ["τ ∈ [0, 1]", "t ∈ [t0, t1]"], ROWS);
-  private readonly caption = h("p", { class: "readout ex-note" });
-  private shown = "";
+  readonly #grid = new NumberGrid("Exercise 3: the segment's time interval");
+  readonly #rows: NumberRow[];
+  readonly #hLine = h("p", { class: "readout" });
+  readonly #table = new ReadoutTable("Hermite data with respect to τ and to t", ["τ ∈ [0, 1]", "t ∈ [t0, t1]"], ROWS);
+  readonly #caption = h("p", { class: "readout ex-note" });
+  #shown = "";
 
   constructor(private readonly host: PanelHost) {
-    this.rows = [{ label: "[t0, t1]", title: "the time interval of the segment", fields: [0, 1].map((end) => this.endField(end as 0 | 1)) }];
+    this.#rows = [{ label: "[t0, t1]", title: "the time interval of the segment", fields: [0, 1].map((end) => this.#endField(end as 0 | 1)) }];
     this.root = subsection("Time interval", "ex-interval", "Exercise 3: run the same segment over t ∈ [t0, t1] instead of [0, 1]. The curve keeps its shape; v and a scale by the chain rule.", [
-      this.grid.root,
-      this.hLine,
+      this.#grid.root,
+      this.#hLine,
       h("p", { class: "formula", text: "τ = (t − t0) / h" }),
       h("p", { class: "formula", text: "v_t = v_τ / h,  a_t = a_τ / h²" }),
-      this.caption,
-      this.table.root,
+      this.#caption,
+      this.#table.root,
     ]);
   }
 
-  private endField(end: 0 | 1): NumberField {
+  #endField(end: 0 | 1): NumberField {
     const name = `interval t${end}`;
     return stateField(this.host, name, () => this.host.state().interval[end], (v) => {
       const s = this.host.state();
@@ -55,23 +55,23 @@ export class IntervalSection implements ExerciseSection {
   update(): void {
     const s = this.host.state();
     const piecewise = s.mode === "piecewise";
-    setFlag(this.grid.root, "hidden", piecewise);
-    if (!piecewise) this.grid.update(this.rows, "interval", this.host.readonly());
+    setFlag(this.#grid.root, "hidden", piecewise);
+    if (!piecewise) this.#grid.update(this.#rows, "interval", this.host.readonly());
     const seg = piecewise ? this.host.spline().segmentIndex(s.t) : 0;
     const key = `${s.mode}:${seg}:${s.interval[0]}:${s.interval[1]}:${s.figure7 !== null}`;
-    if (key === this.shown && s.knots === this.lastKnots) return;
-    this.shown = key;
-    this.lastKnots = s.knots;
-    this.show(s, piecewise ? segmentData(s, seg) : scaledData(s));
+    if (key === this.#shown && s.knots === this.#lastKnots) return;
+    this.#shown = key;
+    this.#lastKnots = s.knots;
+    this.#show(s, piecewise ? segmentData(s, seg) : scaledData(s));
   }
 
-  private lastKnots: AppState["knots"] | null = null;
+  #lastKnots: AppState["knots"] | null = null;
 
-  private show(s: AppState, d: ScaledData): void {
+  #show(s: AppState, d: ScaledData): void {
     const hh = d.h;
-    setText(this.hLine, `h = t1 − t0 = ${num(d.t1)} − ${num(d.t0)} = ${num(hh)}`);
+    setText(this.#hLine, `h = t1 − t0 = ${num(d.t1)} − ${num(d.t0)} = ${num(hh)}`);
     setText(
-      this.caption,
+      this.#caption,
       s.mode === "piecewise"
         ? `Piecewise: segment ${d.segment} (under the cursor) on t ∈ [${num(d.t0)}, ${num(d.t1)}]; its knots store the t-data.`
         : `Stored unit data (τ) and the same curve's data w.r.t. t ∈ [${num(d.t0)}, ${num(d.t1)}]:`,
@@ -85,9 +85,9 @@ export class IntervalSection implements ExerciseSection {
         : [d.p0, times(d.v0, hh), times(d.a0, hh * hh), d.p1, times(d.v1, hh), times(d.a1, hh * hh)];
     const names = segmentDataNames(s, d.segment); // as the canvas labels them
     ROWS.forEach((_, i) => {
-      this.table.setRowLabel(i, names[i]);
-      this.table.set(i, 0, vec(unit[i]));
-      this.table.set(i, 1, vec(scaled[i]));
+      this.#table.setRowLabel(i, names[i]);
+      this.#table.set(i, 0, vec(unit[i]));
+      this.#table.set(i, 1, vec(scaled[i]));
     });
   }
 }

@@ -96,63 +96,63 @@ function dataKey(segment: number, k0: Knot, k1: Knot): string {
 export class LengthLandscape {
   readonly root: HTMLDetailsElement;
   // a 2-D control of its own keys (a slider has one dimension): its name carries the readout
-  private readonly canvas = h("canvas", { class: "plot length-map", role: "application", tabindex: "0", "aria-roledescription": "map", "aria-label": MAP_NAME });
-  private readonly plot: SizedCanvas;
-  private readonly readout = h("p", { class: "readout map-readout" });
-  private readonly shading = document.createElement("canvas");
+  readonly #canvas = h("canvas", { class: "plot length-map", role: "application", tabindex: "0", "aria-roledescription": "map", "aria-label": MAP_NAME });
+  readonly #plot: SizedCanvas;
+  readonly #readout = h("p", { class: "readout map-readout" });
+  readonly #shading = document.createElement("canvas");
   /** The map shown (complete), and the data key and a0 whose map could not be computed (not tried again until either changes). */
-  private job: ShownMap | null = null;
-  private failed = "";
-  private cancel: (() => void) | null = null;
-  private lastCoarse = -Infinity;
-  private later: ReturnType<typeof setTimeout> | null = null;
-  private drawPending = false;
-  private connected = false;
+  #job: ShownMap | null = null;
+  #failed = "";
+  #cancel: (() => void) | null = null;
+  #lastCoarse = -Infinity;
+  #later: ReturnType<typeof setTimeout> | null = null;
+  #drawPending = false;
+  #connected = false;
 
   /** `tolerance`: within this fraction of the bottom's length, yours counts as the shortest (exercise 5's 0.1 %). */
   constructor(
     private readonly host: PanelHost,
     private readonly tolerance: number,
   ) {
-    this.plot = new SizedCanvas(this.canvas, () => this.requestDraw());
+    this.#plot = new SizedCanvas(this.#canvas, () => this.#requestDraw());
     this.root = h("details", { class: "explain landscape" }, [
       h("summary", { text: "Length over a0: the landscape" }),
       h("p", { class: "ex-note", text: "Each point of the map is an a0; its shade, the curve's length with it (darker: shorter). The bowl has one bottom: the shortest curve." }),
-      this.canvas,
-      this.readout,
+      this.#canvas,
+      this.#readout,
     ]);
     this.root.addEventListener("toggle", () => this.update());
-    this.wirePointer();
-    this.canvas.addEventListener("keydown", (ev) => this.onKey(ev));
+    this.#wirePointer();
+    this.#canvas.addEventListener("keydown", (ev) => this.#onKey(ev));
   }
 
   /** Keeps the map in step with the state (call every frame the section updates; cheap when nothing changed). */
   update(): void {
     openByDefault(this.root);
-    if (!this.visible()) return;
-    if (!this.connected) {
-      this.connected = true;
-      this.plot.connect();
+    if (!this.#visible()) return;
+    if (!this.#connected) {
+      this.#connected = true;
+      this.#plot.connect();
     }
-    const seg = this.segment();
+    const seg = this.#segment();
     if (!seg) return;
     const key = dataKey(seg.segment, seg.k0, seg.k1);
     const live = this.host.live();
-    const target = this.pending ?? this.job;
-    if (`${key}|${seg.k0.a}` === this.failed) {
+    const target = this.#pending ?? this.#job;
+    if (`${key}|${seg.k0.a}` === this.#failed) {
       // no map for these data: nothing to try again until they change
     } else if (!target || target.key !== key) {
-      if (live) this.startCoarse(key, seg.k0, seg.k1);
-      else this.start(key, seg.k0, seg.k1, true);
-    } else if (!live && (!target.fine || (this.job !== null && target === this.job && !this.within(this.job.frame, seg.k0.a)))) {
+      if (live) this.#startCoarse(key, seg.k0, seg.k1);
+      else this.#start(key, seg.k0, seg.k1, true);
+    } else if (!live && (!target.fine || (this.#job !== null && target === this.#job && !this.#within(this.#job.frame, seg.k0.a)))) {
       // at rest: the fine map after a drag's coarse ones, or a new frame when a0 left the map
-      this.start(key, seg.k0, seg.k1, true);
+      this.#start(key, seg.k0, seg.k1, true);
     }
-    this.requestDraw();
+    this.#requestDraw();
   }
 
   /** Exercise 5's segment of the current state (see shortestSegment), or null where it has none. */
-  private segment(): ReturnType<typeof shortestSegment> | null {
+  #segment(): ReturnType<typeof shortestSegment> | null {
     try {
       return shortestSegment(this.host.state());
     } catch {
@@ -161,7 +161,7 @@ export class LengthLandscape {
   }
 
   /** Open, and its Exercises section open: else the map waits (and costs nothing). */
-  private visible(): boolean {
+  #visible(): boolean {
     const fold = this.root.closest<HTMLDetailsElement>("details.fold");
     if (fold && !fold.open) {
       if (!fold.dataset.mapWatch) {
@@ -173,27 +173,27 @@ export class LengthLandscape {
     return this.root.open && this.root.isConnected;
   }
 
-  private within(f: MapFrame, a: Vec2): boolean {
+  #within(f: MapFrame, a: Vec2): boolean {
     return Math.abs(a[0] - f.cx) <= f.half && Math.abs(a[1] - f.cy) <= f.half;
   }
 
   /** A coarse map now, or in COARSE_EVERY_MS when one was started less than that ago (the map being computed is dropped). */
-  private startCoarse(key: string, k0: Knot, k1: Knot): void {
-    const wait = this.lastCoarse + COARSE_EVERY_MS - performance.now();
+  #startCoarse(key: string, k0: Knot, k1: Knot): void {
+    const wait = this.#lastCoarse + COARSE_EVERY_MS - performance.now();
     if (wait > 0) {
-      this.drop();
-      this.later ??= setTimeout(() => ((this.later = null), this.update()), wait);
+      this.#drop();
+      this.#later ??= setTimeout(() => ((this.#later = null), this.update()), wait);
       return;
     }
-    this.lastCoarse = performance.now();
-    this.start(key, k0, k1, false);
+    this.#lastCoarse = performance.now();
+    this.#start(key, k0, k1, false);
   }
 
   /** Stops computing the pending map, if any (the one shown stays). */
-  private drop(): void {
-    this.cancel?.();
-    this.cancel = null;
-    this.pending = null;
+  #drop(): void {
+    this.#cancel?.();
+    this.#cancel = null;
+    this.#pending = null;
   }
 
   /**
@@ -201,45 +201,45 @@ export class LengthLandscape {
    * bottom (or the current a0) and wide enough for the current a0: the grid one length at a time,
    * then (fine) the bottom refined one probe per slice.
    */
-  private start(key: string, k0: Knot, k1: Knot, fine: boolean): void {
-    this.drop();
+  #start(key: string, k0: Knot, k1: Knot, fine: boolean): void {
+    this.#drop();
     let length: AccelerationLength;
     try {
       length = new AccelerationLength(k0, k1, "a0");
     } catch {
-      this.job = null;
-      this.failed = `${key}|${k0.a}`;
+      this.#job = null;
+      this.#failed = `${key}|${k0.a}`;
       return;
     }
     const n = fine ? FINE : COARSE;
-    const centre = this.job?.minimum ?? k0.a;
+    const centre = this.#job?.minimum ?? k0.a;
     const job: MapJob = { key, frame: null, centre, current: k0.a, h: k1.t - k0.t, n, values: new Float64Array(n * n), cells: 0, fine, length, probe: null, steps: 0, minimum: null, minLength: NaN };
     const step = (remaining: () => number): void => {
-      this.cancel = null;
-      if (this.pending !== job) return;
+      this.#cancel = null;
+      if (this.#pending !== job) return;
       try {
-        if (!this.work(job, remaining)) {
-          this.cancel = idle(step);
+        if (!this.#work(job, remaining)) {
+          this.#cancel = idle(step);
           return;
         }
       } catch {
-        this.pending = null; // a length past the double range: no map for these data
-        this.failed = `${key}|${k0.a}`;
+        this.#pending = null; // a length past the double range: no map for these data
+        this.#failed = `${key}|${k0.a}`;
         return;
       }
-      this.pending = null;
+      this.#pending = null;
       if (job.frame === null) return;
       const shown: ShownMap = { ...job, frame: job.frame };
-      this.job = shown;
-      this.paintShading(shown);
-      this.requestDraw();
+      this.#job = shown;
+      this.#paintShading(shown);
+      this.#requestDraw();
     };
-    this.pending = job;
-    this.cancel = idle(step);
+    this.#pending = job;
+    this.#cancel = idle(step);
   }
 
   /** Does some of `job` while `remaining()` allows; true once it is complete. */
-  private work(job: MapJob, remaining: () => number): boolean {
+  #work(job: MapJob, remaining: () => number): boolean {
     const { n } = job;
     if (job.frame === null) {
       const { centre } = job;
@@ -269,14 +269,14 @@ export class LengthLandscape {
   }
 
   /** The map being computed, shown once complete. */
-  private pending: MapJob | null = null;
+  #pending: MapJob | null = null;
 
-  private paintShading(job: ShownMap): void {
-    const L = lengthMapLayout(this.plot.width, this.plot.height, job.frame);
+  #paintShading(job: ShownMap): void {
+    const L = lengthMapLayout(this.#plot.width, this.#plot.height, job.frame);
     const side = Math.max(8, Math.round((L.rect.right - L.rect.left) / 2));
-    this.shading.width = side;
-    this.shading.height = side;
-    const ctx = this.shading.getContext("2d");
+    this.#shading.width = side;
+    this.#shading.height = side;
+    const ctx = this.#shading.getContext("2d");
     if (!ctx) return;
     const image = ctx.createImageData(side, side);
     image.data.set(shadeLengths(job.values, job.n, side, side, this.host.palette()));
@@ -284,43 +284,43 @@ export class LengthLandscape {
   }
 
   /** Redraws the map in the next idle moment (marker moves, a finished map, a resize). */
-  private requestDraw(): void {
-    if (this.drawPending) return;
-    this.drawPending = true;
+  #requestDraw(): void {
+    if (this.#drawPending) return;
+    this.#drawPending = true;
     idle(() => {
-      this.drawPending = false;
-      this.draw();
+      this.#drawPending = false;
+      this.#draw();
     });
   }
 
   /** What the last draw showed (the map, a0, palette, size, live): a draw that would show the same again is skipped. */
-  private drawn: unknown[] = [];
+  #drawn: unknown[] = [];
 
   /**
    * Draws the map and writes its readout — unless they would show what they show already: a drag
    * of anything but a0 leaves both as they are until its next coarse map is complete (a readout's
    * text change lays out the whole side column).
    */
-  private draw(): void {
-    const job = this.job;
-    const ctx = this.plot.context();
-    const seg = this.segment();
+  #draw(): void {
+    const job = this.#job;
+    const ctx = this.#plot.context();
+    const seg = this.#segment();
     if (!ctx || !seg) return;
     const palette = this.host.palette();
-    const shown = [job, ...seg.k0.a, palette, this.plot.width, this.plot.height, this.host.live()];
-    if (shown.every((v, i) => v === this.drawn[i])) return;
-    if (job && palette !== this.drawn[3]) this.paintShading(job);
-    this.drawn = shown;
+    const shown = [job, ...seg.k0.a, palette, this.#plot.width, this.#plot.height, this.host.live()];
+    if (shown.every((v, i) => v === this.#drawn[i])) return;
+    if (job && palette !== this.#drawn[3]) this.#paintShading(job);
+    this.#drawn = shown;
     const current = seg.k0.a;
     const frame = job?.frame ?? { cx: current[0], cy: current[1], half: 1 };
-    drawLengthMap(ctx, { width: this.plot.width, height: this.plot.height, palette, frame, shading: job ? this.shading : null, current, minimum: job?.minimum ?? null, exact: !!job?.fine });
-    this.say(job, seg.k0);
+    drawLengthMap(ctx, { width: this.#plot.width, height: this.#plot.height, palette, frame, shading: job ? this.#shading : null, current, minimum: job?.minimum ?? null, exact: !!job?.fine });
+    this.#say(job, seg.k0);
   }
 
-  private say(job: ShownMap | null, k0: Knot): void {
+  #say(job: ShownMap | null, k0: Knot): void {
     const live = this.host.live();
     if (!job || !job.minimum) {
-      setText(this.readout, "Computing the map…");
+      setText(this.#readout, "Computing the map…");
       return;
     }
     let mine = NaN;
@@ -332,13 +332,13 @@ export class LengthLandscape {
     const more = 100 * (mine / job.minLength - 1);
     const bottom = `${job.fine ? "Bottom of the bowl" : "≈ Bottom (coarse, while you drag)"}: a0 = ${vec(job.minimum)}, length ${num(job.minLength, 6)}.`;
     const yours = `Yours: a0 = ${vec(k0.a)}, length ${num(mine, live ? 4 : 6)}${Number.isFinite(more) ? `, ${more <= 100 * this.tolerance ? `within ${num(100 * this.tolerance, 3)} % of the shortest` : `${num(more, 2)} % longer`}` : ""}.`;
-    setText(this.readout, `${bottom} ${yours}`);
+    setText(this.#readout, `${bottom} ${yours}`);
     const name = `${MAP_NAME}. ${yours} ${bottom}`;
-    if (this.canvas.getAttribute("aria-label") !== name) this.canvas.setAttribute("aria-label", name);
+    if (this.#canvas.getAttribute("aria-label") !== name) this.#canvas.setAttribute("aria-label", name);
   }
 
   /** Sets a0 (the segment's start acceleration) to `a`; "input" while scrubbing, "change" at the end. */
-  private setA0(a: Vec2, kind: "input" | "change"): void {
+  #setA0(a: Vec2, kind: "input" | "change"): void {
     if (this.host.readonly()) return;
     const s = this.host.state();
     const { segment } = shortestSegment(s);
@@ -346,48 +346,48 @@ export class LengthLandscape {
     this.host.commit(setKnotValue(s, segment, "a", a), kind);
   }
 
-  private wirePointer(): void {
+  #wirePointer(): void {
     let active = -1;
     const at = (ev: PointerEvent): Vec2 | null => {
-      const job = this.job;
+      const job = this.#job;
       if (!job) return null;
-      const [x, y] = this.plot.pointer(ev);
-      const L = lengthMapLayout(this.plot.width, this.plot.height, job.frame);
+      const [x, y] = this.#plot.pointer(ev);
+      const L = lengthMapLayout(this.#plot.width, this.#plot.height, job.frame);
       const r = L.rect;
       return L.fromPx(Math.min(r.right, Math.max(r.left, x)), Math.min(r.bottom, Math.max(r.top, y)));
     };
-    this.canvas.addEventListener("pointerdown", (ev) => {
+    this.#canvas.addEventListener("pointerdown", (ev) => {
       const a = ev.button === 0 ? at(ev) : null;
       if (!a) return;
       active = ev.pointerId;
-      this.canvas.setPointerCapture(ev.pointerId);
-      this.setA0(a, "input");
+      this.#canvas.setPointerCapture(ev.pointerId);
+      this.#setA0(a, "input");
     });
-    this.canvas.addEventListener("pointermove", (ev) => {
+    this.#canvas.addEventListener("pointermove", (ev) => {
       const a = ev.pointerId === active ? at(ev) : null;
-      if (a) this.setA0(a, "input");
+      if (a) this.#setA0(a, "input");
     });
     const end = (ev: PointerEvent): void => {
       if (ev.pointerId !== active) return;
       active = -1;
-      this.setA0(shortestSegment(this.host.state()).k0.a, "change");
+      this.#setA0(shortestSegment(this.host.state()).k0.a, "change");
     };
-    this.canvas.addEventListener("pointerup", end);
-    this.canvas.addEventListener("pointercancel", end);
+    this.#canvas.addEventListener("pointerup", end);
+    this.#canvas.addEventListener("pointercancel", end);
   }
 
-  private onKey(ev: KeyboardEvent): void {
-    const job = this.job;
+  #onKey(ev: KeyboardEvent): void {
+    const job = this.#job;
     if (!job) return;
     const a = shortestSegment(this.host.state()).k0.a;
     const step = ((2 * job.frame.half) / (job.n - 1)) * (ev.shiftKey ? 5 : 1);
     const moves: Record<string, Vec2> = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
     if (ev.key === "Home" && job.minimum) {
       ev.preventDefault();
-      this.setA0(job.minimum, "change");
+      this.#setA0(job.minimum, "change");
     } else if (moves[ev.key]) {
       ev.preventDefault();
-      this.setA0([a[0] + moves[ev.key][0], a[1] + moves[ev.key][1]], "change");
+      this.#setA0([a[0] + moves[ev.key][0], a[1] + moves[ev.key][1]], "change");
     }
   }
 }

@@ -22,29 +22,29 @@ const NAMES: Record<Key, { field: string; symbol: string }> = {
  */
 export class LimitsSection implements ExerciseSection {
   readonly root: HTMLElement;
-  private readonly grid = new NumberGrid("Motion limits");
-  private readonly rows: NumberRow[];
-  private readonly reports: Record<Key, HTMLElement> = {
+  readonly #grid = new NumberGrid("Motion limits");
+  readonly #rows: NumberRow[];
+  readonly #reports: Record<Key, HTMLElement> = {
     speed: h("p", { class: "readout ex-limit" }),
     acceleration: h("p", { class: "readout ex-limit" }),
   };
-  private shown: { spline: QuinticSpline; limits: LimitsState } | null = null;
-  private placeholders = false;
+  #shown: { spline: QuinticSpline; limits: LimitsState } | null = null;
+  #placeholders = false;
 
   constructor(private readonly host: PanelHost) {
-    this.rows = (["speed", "acceleration"] as const).map((key) => ({
+    this.#rows = (["speed", "acceleration"] as const).map((key) => ({
       label: `max ${NAMES[key].symbol}`,
       title: `${NAMES[key].field} (empty: no limit)`,
-      fields: [this.limitField(key)],
+      fields: [this.#limitField(key)],
     }));
     this.root = subsection("Motion limits", "ex-limits", "Optional: the fastest speed and the hardest acceleration allowed (leave empty for none).", [
-      this.grid.root,
-      this.reports.speed,
-      this.reports.acceleration,
+      this.#grid.root,
+      this.#reports.speed,
+      this.#reports.acceleration,
     ]);
   }
 
-  private limitField(key: Key): NumberField {
+  #limitField(key: Key): NumberField {
     const name = NAMES[key].field;
     return stateField(
       this.host,
@@ -60,29 +60,29 @@ export class LimitsSection implements ExerciseSection {
 
   update(): void {
     const s = this.host.state();
-    this.grid.update(this.rows, "limits", this.host.readonly());
-    if (!this.placeholders) {
-      this.placeholders = true;
-      for (const input of this.grid.root.querySelectorAll("input")) input.placeholder = "none";
+    this.#grid.update(this.#rows, "limits", this.host.readonly());
+    if (!this.#placeholders) {
+      this.#placeholders = true;
+      for (const input of this.#grid.root.querySelectorAll("input")) input.placeholder = "none";
     }
     // with respect to the applet's time (exercise 3's interval: |dc/dt| = |dc/dτ|/h), like the motion plots
     const spline = this.host.timeSpline();
-    if (this.shown?.spline === spline && this.shown.limits === s.limits) return;
-    this.shown = { spline, limits: s.limits };
+    if (this.#shown?.spline === spline && this.#shown.limits === s.limits) return;
+    this.#shown = { spline, limits: s.limits };
     let report;
     try {
       report = limitViolations(spline, s.limits);
     } catch {
-      setText(this.reports.speed, "");
-      setText(this.reports.acceleration, "");
+      setText(this.#reports.speed, "");
+      setText(this.#reports.acceleration, "");
       return;
     }
-    this.report("speed", report.worstSpeed, report.speed, s.limits.speed);
-    this.report("acceleration", report.worstAcceleration, report.acceleration, s.limits.acceleration);
+    this.#report("speed", report.worstSpeed, report.speed, s.limits.speed);
+    this.#report("acceleration", report.worstAcceleration, report.acceleration, s.limits.acceleration);
   }
 
-  private report(key: Key, worst: TValue, over: readonly TInterval[], limit: number | null): void {
-    const el = this.reports[key];
+  #report(key: Key, worst: TValue, over: readonly TInterval[], limit: number | null): void {
+    const el = this.#reports[key];
     const head = `max ${NAMES[key].symbol} = ${num(worst.value)} at t = ${num(worst.t, 3)}`;
     let text: string;
     if (limit === null) text = `${head} (no limit)`;

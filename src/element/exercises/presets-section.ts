@@ -18,16 +18,16 @@ const GENERAL = "The notes' examples and exercise data, and shapes worth seeing.
  */
 export class PresetsSection implements ExerciseSection {
   readonly root: HTMLElement;
-  private readonly select: HTMLSelectElement;
-  private readonly description = h("p", { class: "readout ex-note" });
-  private readonly heading = h("h4", { class: "ex-task", hidden: true });
-  private readonly again = toolButton("Start over", "Load this example again, as it began", { hidden: true });
+  readonly #select: HTMLSelectElement;
+  readonly #description = h("p", { class: "readout ex-note" });
+  readonly #heading = h("h4", { class: "ex-task", hidden: true });
+  readonly #again = toolButton("Start over", "Load this example again, as it began", { hidden: true });
   /** The preset chosen and the knots before it (undone back to them, it is no longer the task). */
-  private chosen: { preset: Preset; before: readonly Knot[] } | null = null;
+  #chosen: { preset: Preset; before: readonly Knot[] } | null = null;
 
   /** `onTask`: told the preset id whose task is at hand, or null when none is. */
   constructor(private readonly host: PanelHost, private readonly onTask: (id: string | null) => void = () => undefined) {
-    this.select = h("select", { class: "ex-select", "aria-label": "Preset" }, [
+    this.#select = h("select", { class: "ex-select", "aria-label": "Preset" }, [
       h("option", { value: "", text: "Choose an example…" }),
       ...PRESETS.map((p) => h("option", { value: p.id, text: p.name })),
     ]);
@@ -35,49 +35,49 @@ export class PresetsSection implements ExerciseSection {
     // not choosing (it would replace the curve at every step). Enter chooses; so does a pick
     // from the open list (Alt+ArrowDown opens it).
     let browsing = false;
-    this.select.addEventListener("pointerdown", () => (browsing = false));
-    this.select.addEventListener("keydown", (ev) => {
+    this.#select.addEventListener("pointerdown", () => (browsing = false));
+    this.#select.addEventListener("keydown", (ev) => {
       browsing = ARROWS.has(ev.key) && !ev.altKey;
       // The change a key makes fires in this task; later ones (a pick from an open menu) choose.
       if (browsing) setTimeout(() => (browsing = false), 0);
-      if (ev.key === "Enter" && this.select.value !== "") {
+      if (ev.key === "Enter" && this.#select.value !== "") {
         ev.preventDefault();
-        this.choose(this.select.value);
+        this.#choose(this.#select.value);
       }
     });
-    this.select.addEventListener("change", () => {
-      if (!browsing) this.choose(this.select.value);
+    this.#select.addEventListener("change", () => {
+      if (!browsing) this.#choose(this.#select.value);
       browsing = false;
     });
-    this.again.addEventListener("click", () => this.chosen && this.choose(this.chosen.preset.id));
-    this.root = subsection("Presets", "ex-presets", null, [this.select, this.heading, this.description, this.again]);
-    this.description.textContent = GENERAL;
+    this.#again.addEventListener("click", () => this.#chosen && this.#choose(this.#chosen.preset.id));
+    this.root = subsection("Presets", "ex-presets", null, [this.#select, this.#heading, this.#description, this.#again]);
+    this.#description.textContent = GENERAL;
   }
 
-  private choose(id: string): void {
+  #choose(id: string): void {
     const preset = presetById(id);
     if (this.host.readonly()) return;
-    if (!preset) return this.show(null);
+    if (!preset) return this.#show(null);
     const before = this.host.state().knots;
     this.host.commit(preset.state(), "change");
-    this.show({ preset, before: this.chosen?.preset === preset ? this.chosen.before : before });
+    this.#show({ preset, before: this.#chosen?.preset === preset ? this.#chosen.before : before });
   }
 
   /** Shows the task at hand (or, with null, the general note and the prompt). */
-  private show(chosen: { preset: Preset; before: readonly Knot[] } | null): void {
-    this.chosen = chosen;
-    this.select.value = chosen?.preset.id ?? "";
-    setText(this.heading, chosen?.preset.name ?? "");
-    setFlag(this.heading, "hidden", chosen === null);
-    setFlag(this.again, "hidden", chosen === null);
-    setText(this.description, chosen?.preset.description ?? GENERAL);
+  #show(chosen: { preset: Preset; before: readonly Knot[] } | null): void {
+    this.#chosen = chosen;
+    this.#select.value = chosen?.preset.id ?? "";
+    setText(this.#heading, chosen?.preset.name ?? "");
+    setFlag(this.#heading, "hidden", chosen === null);
+    setFlag(this.#again, "hidden", chosen === null);
+    setText(this.#description, chosen?.preset.description ?? GENERAL);
     this.onTask(chosen?.preset.id ?? null);
   }
 
   update(): void {
     const ro = this.host.readonly();
-    setFlag(this.select, "disabled", ro);
-    setFlag(this.again, "disabled", ro);
-    if (this.chosen !== null && this.host.state().knots === this.chosen.before) this.show(null);
+    setFlag(this.#select, "disabled", ro);
+    setFlag(this.#again, "disabled", ro);
+    if (this.#chosen !== null && this.host.state().knots === this.#chosen.before) this.#show(null);
   }
 }

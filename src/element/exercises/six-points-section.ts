@@ -33,83 +33,83 @@ function notesPoints(): SixPointsState {
 export class SixPointsSection implements ExerciseSection {
   readonly root: HTMLElement;
   // a refusal changes whose answer the data is (see showData): update at once, no frame needed
-  private readonly grid = new NumberGrid("Exercise 1: six points and their times", () => queueMicrotask(() => this.update()));
-  private readonly rows: NumberRow[];
-  private readonly data = new ReadoutTable("Hermite data of the quintic through the six points", ["w.r.t. t", "exact"], DATA_ROWS);
+  readonly #grid = new NumberGrid("Exercise 1: six points and their times", () => queueMicrotask(() => this.update()));
+  readonly #rows: NumberRow[];
+  readonly #data = new ReadoutTable("Hermite data of the quintic through the six points", ["w.r.t. t", "exact"], DATA_ROWS);
   /** What was typed into each field as an exact rational ("x2", "t5"), while its double is the one stored. */
-  private readonly typed = new Map<string, Rational>();
-  private typedChanges = 0;
+  readonly #typed = new Map<string, Rational>();
+  #typedChanges = 0;
   /** The fields showing a refused text ("" for none) and the typed rationals (typedChanges), as last shown. */
-  private shownRefused = "";
-  private shownTyped = 0;
-  private readonly span = h("p", { class: "readout ex-note" });
-  private readonly fit = h("p", { class: "readout" });
-  private readonly load = toolButton("Load into handles", "Make the segment the quintic through these six points");
-  private readonly clear = toolButton("Clear points", "Hide the six points (the curve stays)");
-  private shownSix: SixPointsState | null | undefined = undefined;
-  private shownKnots: readonly Knot[] | null = null;
+  #shownRefused = "";
+  #shownTyped = 0;
+  readonly #span = h("p", { class: "readout ex-note" });
+  readonly #fit = h("p", { class: "readout" });
+  readonly #load = toolButton("Load into handles", "Make the segment the quintic through these six points");
+  readonly #clear = toolButton("Clear points", "Hide the six points (the curve stays)");
+  #shownSix: SixPointsState | null | undefined = undefined;
+  #shownKnots: readonly Knot[] | null = null;
 
   constructor(private readonly host: PanelHost) {
-    this.rows = Array.from({ length: 6 }, (_, i) => ({
+    this.#rows = Array.from({ length: 6 }, (_, i) => ({
       label: `${i}`,
       title: `point ${i}: x, y and its time`,
-      fields: [this.pointField(i, 0), this.pointField(i, 1), this.timeField(i)],
+      fields: [this.#pointField(i, 0), this.#pointField(i, 1), this.#timeField(i)],
     }));
-    this.load.addEventListener("click", () => this.loadIntoHandles());
-    this.clear.addEventListener("click", () => !this.host.readonly() && this.host.commit(clearSixPoints(this.host.state()), "change"));
+    this.#load.addEventListener("click", () => this.#loadIntoHandles());
+    this.#clear.addEventListener("click", () => !this.host.readonly() && this.host.commit(clearSixPoints(this.host.state()), "change"));
     this.root = subsection("Through six points", "ex-six", "Exercise 1: type six points (x, y) and their times t.", [
       h("div", { class: "ex-grid-head", "aria-hidden": "true" }, [h("span"), h("span", { text: "x" }), h("span", { text: "y" }), h("span", { text: "t" })]),
-      this.grid.root,
-      this.span,
-      this.data.root,
-      this.fit,
-      buttonRow([this.load, this.clear]),
+      this.#grid.root,
+      this.#span,
+      this.#data.root,
+      this.#fit,
+      buttonRow([this.#load, this.#clear]),
     ]);
   }
 
-  private six(): SixPointsState {
+  #six(): SixPointsState {
     return this.host.state().sixPoints ?? notesPoints();
   }
 
-  private pointField(i: number, axis: 0 | 1): NumberField {
+  #pointField(i: number, axis: 0 | 1): NumberField {
     const name = `point ${i} ${axis ? "y" : "x"}`;
-    return stateField(this.host, name, () => this.six().points[i][axis], (v) => {
-      const six = this.six();
+    return stateField(this.host, name, () => this.#six().points[i][axis], (v) => {
+      const six = this.#six();
       const points = six.points.map((p, j) => (j === i ? (axis ? [p[0], v] : [v, p[1]]) : p) as Vec2);
-      return this.named(setSixPoints(this.host.state(), points, six.times));
-    }, this.exactParser(name, `${axis ? "y" : "x"}${i}`));
+      return this.#named(setSixPoints(this.host.state(), points, six.times));
+    }, this.#exactParser(name, `${axis ? "y" : "x"}${i}`));
   }
 
-  private timeField(i: number): NumberField {
+  #timeField(i: number): NumberField {
     const name = `time ${i}`;
-    return stateField(this.host, name, () => this.six().times[i], (t) => {
-      const six = this.six();
+    return stateField(this.host, name, () => this.#six().times[i], (t) => {
+      const six = this.#six();
       const before = six.times[i - 1], after = six.times[i + 1];
       // the message names the field typed in, beside which it shows
       if (i > 0 && !(t > before)) return err(`${name}: must be greater than time ${i - 1} (${num(before)}), got ${num(t)}`);
       if (i < 5 && !(t < after)) return err(`${name}: must be less than time ${i + 1} (${num(after)}), got ${num(t)}`);
       const times = six.times.map((old, j) => (j === i ? t : old));
-      return this.named(setSixPoints(this.host.state(), six.points, times));
-    }, this.exactParser(name, `t${i}`));
+      return this.#named(setSixPoints(this.host.state(), six.points, times));
+    }, this.#exactParser(name, `t${i}`));
   }
 
   /** Reads a typed number and remembers the rational it spells under `key` (see standsFor). */
-  private exactParser(name: string, key: string): (text: string) => Result<number> {
+  #exactParser(name: string, key: string): (text: string) => Result<number> {
     return (text) => {
       const r = parseExactInput(text, name);
       if (!r.ok) return r;
-      const before = this.typed.get(key);
-      if (!before || !equal(before, r.value.exact)) (this.typed.set(key, r.value.exact), this.typedChanges++);
+      const before = this.#typed.get(key);
+      if (!before || !equal(before, r.value.exact)) (this.#typed.set(key, r.value.exact), this.#typedChanges++);
       return ok(r.value.value);
     };
   }
 
   /** A model error (e.g. `times[3]: must be greater …`) with the field named as on screen. */
-  private named(r: Result<AppState>): Result<AppState> {
+  #named(r: Result<AppState>): Result<AppState> {
     return r.ok ? r : err(r.error.replace(/^times\[(\d)\]/, "time $1").replace(/^points\[(\d)\]/, "point $1"));
   }
 
-  private loadIntoHandles(): void {
+  #loadIntoHandles(): void {
     if (this.host.readonly()) return;
     let s = this.host.state();
     if (s.sixPoints === null) {
@@ -124,53 +124,53 @@ export class SixPointsSection implements ExerciseSection {
   update(): void {
     const s = this.host.state();
     const ro = this.host.readonly();
-    this.grid.update(this.rows, "six", ro);
-    setFlag(this.load, "disabled", ro);
-    setFlag(this.clear, "disabled", ro || s.sixPoints === null);
-    const refused = this.grid.refused().join(", ");
-    if (s.sixPoints !== this.shownSix || refused !== this.shownRefused || this.typedChanges !== this.shownTyped) {
-      this.shownSix = s.sixPoints;
-      this.shownRefused = refused;
-      this.shownTyped = this.typedChanges;
-      this.shownKnots = null;
-      this.showData();
+    this.#grid.update(this.#rows, "six", ro);
+    setFlag(this.#load, "disabled", ro);
+    setFlag(this.#clear, "disabled", ro || s.sixPoints === null);
+    const refused = this.#grid.refused().join(", ");
+    if (s.sixPoints !== this.#shownSix || refused !== this.#shownRefused || this.#typedChanges !== this.#shownTyped) {
+      this.#shownSix = s.sixPoints;
+      this.#shownRefused = refused;
+      this.#shownTyped = this.#typedChanges;
+      this.#shownKnots = null;
+      this.#showData();
     }
-    if (s.knots !== this.shownKnots) {
-      this.shownKnots = s.knots;
-      this.showFit(s);
+    if (s.knots !== this.#shownKnots) {
+      this.#shownKnots = s.knots;
+      this.#showFit(s);
     }
   }
 
   /** The Hermite data of the interpolant, w.r.t. the typed times, in decimals and exactly. */
-  private showData(): void {
-    const six = this.six();
+  #showData(): void {
+    const six = this.#six();
     let ends: [Knot, Knot];
     try {
       ends = interpolateSixPoints(six.points, six.times);
     } catch {
-      DATA_ROWS.forEach((_, i) => (this.data.set(i, 0, "–"), this.data.set(i, 1, "–")));
+      DATA_ROWS.forEach((_, i) => (this.#data.set(i, 0, "–"), this.#data.set(i, 1, "–")));
       return;
     }
     const times = six.times.map((t) => num(t)).join(", ");
     const span = `The quintic through them, on t ∈ [${num(six.times[0])}, ${num(six.times[5])}]:`;
     // a refused entry is not in the answer: say whose answer it is (the values in use)
-    setText(this.span, this.shownRefused ? `Not applied: ${this.shownRefused} (see above). This answer is still for the values in use, times ${times}:` : span);
-    this.span.classList.toggle("ex-stale", this.shownRefused !== "");
+    setText(this.#span, this.#shownRefused ? `Not applied: ${this.#shownRefused} (see above). This answer is still for the values in use, times ${times}:` : span);
+    this.#span.classList.toggle("ex-stale", this.#shownRefused !== "");
     const [k0, k1] = ends;
-    [k0.p, k0.v, k0.a, k1.p, k1.v, k1.a].forEach((v, i) => this.data.set(i, 0, vec(v)));
-    const exact = exactSixPointData(six, (kind, i, stored) => standsFor(stored, this.typed.get(`${kind}${i}`)));
-    DATA_ROWS.forEach((_, i) => this.data.set(i, 1, exact ? `(${fraction(exact[i][0])}, ${fraction(exact[i][1])})` : "–"));
+    [k0.p, k0.v, k0.a, k1.p, k1.v, k1.a].forEach((v, i) => this.#data.set(i, 0, vec(v)));
+    const exact = exactSixPointData(six, (kind, i, stored) => standsFor(stored, this.#typed.get(`${kind}${i}`)));
+    DATA_ROWS.forEach((_, i) => this.#data.set(i, 1, exact ? `(${fraction(exact[i][0])}, ${fraction(exact[i][1])})` : "–"));
   }
 
   /** Whether the curve in the handles passes through the points (segment mode: at τ = (tᵢ − t₀)/(t₅ − t₀)). */
-  private showFit(s: AppState): void {
+  #showFit(s: AppState): void {
     const six = s.sixPoints;
     if (six === null) {
-      setText(this.fit, "These are the notes' points. Edit them, or load them into the handles.");
+      setText(this.#fit, "These are the notes' points. Edit them, or load them into the handles.");
       return;
     }
     if (s.mode !== "segment") {
-      setText(this.fit, "Load into handles switches to one segment through the points.");
+      setText(this.#fit, "Load into handles switches to one segment through the points.");
       return;
     }
     const spline = this.host.spline();
@@ -183,7 +183,7 @@ export class SixPointsSection implements ExerciseSection {
     });
     const scale = 1 + Math.max(...six.points.map((p) => Math.hypot(p[0], p[1])));
     setText(
-      this.fit,
+      this.#fit,
       worst <= 1e-9 * scale
         ? "The curve passes through all six points."
         : `The curve misses point ${at} by ${num(worst)}: press Load into handles.`,
