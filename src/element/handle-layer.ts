@@ -36,14 +36,17 @@ export class HandleLayer {
 
   /**
    * The buttons follow the handles of `state`. During a handle drag (`dragged`) only those of the
-   * knot being dragged (and the `focused` one) are renamed and moved — on a long chain rewriting
-   * hundreds of invisible buttons was a tenth of the frame; the gesture's end brings all up to date.
+   * knot being dragged (and the `focused` one) are renamed, and none is moved — on a long chain
+   * rewriting hundreds of invisible buttons was a tenth of the frame, and moving even one costs
+   * each frame a style recalculation and a compositing update (about 80 ms in a 2 s one-segment
+   * drag here); the canvas draws the handles and their focus ring. The gesture's end brings all
+   * up to date.
    */
   follow(state: AppState, vp: Viewport, config: StageConfig, dragged: HandleId | null, focused: HandleId | null): void {
     const ids = handleIds(state);
     if (dragged !== null && this.size === ids.length) {
       const few = ids.filter((id) => (id.knot === dragged.knot && id.path === dragged.path) || (focused !== null && sameHandle(id, focused)));
-      this.updateSome(few.map((id) => handleButton(state, id, vp, config)));
+      this.updateSome(few.map((id) => handleButton(state, id, vp, config)), false);
       return;
     }
     this.update(handleButtons(state, vp, config));
@@ -57,14 +60,14 @@ export class HandleLayer {
     this.updateSome(views);
   }
 
-  /** Renames and moves the buttons of `views` only (others stay as they are); unknown keys are skipped. */
-  updateSome(views: readonly HandleView[]): void {
+  /** Renames and (unless `move` is false) moves the buttons of `views` only (others stay as they are); unknown keys are skipped. */
+  updateSome(views: readonly HandleView[], move = true): void {
     for (const view of views) {
       const button = this.#buttons.get(view.key);
       if (!button) continue;
       if (button.getAttribute("aria-label") !== view.name) button.setAttribute("aria-label", view.name);
       const transform = translatePx(view.screen[0], view.screen[1]);
-      if (this.#transforms.get(view.key) !== transform) {
+      if (move && this.#transforms.get(view.key) !== transform) {
         button.style.transform = transform;
         this.#transforms.set(view.key, transform);
       }
