@@ -38,10 +38,11 @@ export function writeCubicCoefficients(k0: Knot, k1: Knot, out: Float64Array, of
 export class CubicHermiteSpline extends PiecewiseCurve {
   /**
    * Two or more knots, t strictly increasing, all fields finite, within the domain of
-   * `PiecewiseCurve`; `a` is not used. Throws RangeError/TypeError otherwise.
+   * `PiecewiseCurve`; `a` is not used. Throws RangeError/TypeError otherwise. `previous`: an
+   * earlier cubic spline whose segments with unchanged knots are copied (same result).
    */
-  constructor(knots: readonly Knot[]) {
-    super("CubicHermiteSpline", 3, knots, writeCubicCoefficients);
+  constructor(knots: readonly Knot[], previous: CubicHermiteSpline | null = null) {
+    super("CubicHermiteSpline", 3, knots, writeCubicCoefficients, previous);
     if (new.target === CubicHermiteSpline) Object.freeze(this);
   }
 

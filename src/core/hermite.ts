@@ -84,11 +84,12 @@ export class HermiteSpline extends PiecewiseCurve {
   /**
    * `knots`: two or more, t strictly increasing, every field finite (see `checkKnot`; a and j may
    * be given for k < 3 and are then unused), each segment within the domain of `PiecewiseCurve`;
-   * `k`: 1, 2, 3 or 4. Throws RangeError/TypeError otherwise.
+   * `k`: 1, 2, 3 or 4. Throws RangeError/TypeError otherwise. `previous`: an earlier spline (of
+   * the same k to count) whose segments with unchanged knots are copied (same result).
    */
-  constructor(knots: readonly Knot[], k: number) {
+  constructor(knots: readonly Knot[], k: number, previous: HermiteSpline | null = null) {
     const kk = requireK(k, "HermiteSpline");
-    super("HermiteSpline", 2 * kk + 1, knots, hermiteWriter(kk));
+    super("HermiteSpline", 2 * kk + 1, knots, hermiteWriter(kk), previous);
     this.k = kk;
     if (new.target === HermiteSpline) Object.freeze(this);
   }

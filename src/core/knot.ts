@@ -31,6 +31,22 @@ export function sameKnot(a: Knot, b: Knot): boolean {
   return a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1] && sameHigher(a.j, b.j) && sameHigher(a.s, b.s);
 }
 
+/**
+ * Whether `value` holds exactly `k`'s numbers (Object.is: −0 is not 0), in pairs p, v, a, and j,
+ * s exactly where k has them: then checkKnot(value) would give a copy equal to k.
+ */
+function identical(value: unknown, k: Knot): boolean {
+  if (typeof value !== "object" || value === null) return false;
+  const o = value as Record<string, unknown>;
+  return Object.is(o.t, k.t) && samePair(o.p, k.p) && samePair(o.v, k.v) && samePair(o.a, k.a) && samePair(o.j, k.j) && samePair(o.s, k.s);
+}
+
+/** `x` is absent where `mine` is, else a pair holding exactly its numbers. */
+function samePair(x: unknown, mine: Vec2 | undefined): boolean {
+  if (mine === undefined) return x === undefined;
+  return Array.isArray(x) && x.length === 2 && Object.is(x[0], mine[0]) && Object.is(x[1], mine[1]);
+}
+
 /** Two optional higher derivatives equal by value, absent counting as [0, 0]. */
 function sameHigher(a: Vec2 | undefined, b: Vec2 | undefined): boolean {
   return a === b || ((a?.[0] ?? 0) === (b?.[0] ?? 0) && (a?.[1] ?? 0) === (b?.[1] ?? 0));
@@ -58,13 +74,14 @@ export function checkKnot(value: unknown, field: string, where: string): Readonl
 
 /**
  * Checks a knot list: at least `minCount` knots, each valid (see `checkKnot`), times strictly
- * increasing. Returns a frozen array of frozen copies.
+ * increasing. Returns a frozen array of frozen copies; where `reuse[i]` (an earlier result) holds
+ * the same numbers as knot i, with the same fields present, it is that copy itself (no new one).
  */
-export function checkKnots(value: unknown, where: string, minCount = 2): readonly Readonly<Knot>[] {
+export function checkKnots(value: unknown, where: string, minCount = 2, reuse: readonly Readonly<Knot>[] = []): readonly Readonly<Knot>[] {
   const list = requireList(value, "knots", where, minCount, false);
   const out: Readonly<Knot>[] = [];
   for (let i = 0; i < list.length; i++) {
-    const k = checkKnot(list[i], `knots[${i}]`, where);
+    const k = i < reuse.length && identical(list[i], reuse[i]) ? reuse[i] : checkKnot(list[i], `knots[${i}]`, where);
     if (i > 0 && !(k.t > out[i - 1].t)) {
       throw new RangeError(
         `${where}: knots[${i}].t must be greater than knots[${i - 1}].t (got ${describe(k.t)} after ${describe(out[i - 1].t)})`,

@@ -64,13 +64,21 @@ export abstract class PiecewiseCurve {
   /** Per segment i, at i·stride: x0..xd, y0..yd about the start, then x0..xd, y0..yd about the end. */
   readonly #coeffs: Float64Array;
   readonly #stride: number;
-  readonly #views: readonly SegmentCoefficients[];
-  readonly #endViews: readonly SegmentCoefficients[];
+  /** coefficients(i) and endCoefficients(i), made at first use. */
+  readonly #views: SegmentCoefficients[] = [];
+  readonly #endViews: SegmentCoefficients[] = [];
 
-  protected constructor(name: string, degree: number, knots: readonly Knot[], write: CoefficientWriter) {
+  /**
+   * `previous`: a curve of the same class and degree built before (or null; any other is
+   * ignored). Its segments whose two knots hold exactly the same numbers (see checkKnots) are
+   * copied, not written again: a drag that moves one knot of a long chain writes two segments.
+   * The result is the same as without it (tests/unit/core/rebuild.test.ts).
+   */
+  protected constructor(name: string, degree: number, knots: readonly Knot[], write: CoefficientWriter, previous: PiecewiseCurve | null = null) {
     this.#name = name;
     this.degree = degree;
-    this.knots = checkKnots(knots, name);
+    const prev = previous instanceof PiecewiseCurve && previous.#name === name && previous.degree === degree ? previous : null;
+    this.knots = checkKnots(knots, name, 2, prev?.knots);
     const n = this.knots.length;
     this.segmentCount = n - 1;
     this.start = this.knots[0].t;
@@ -80,8 +88,11 @@ export abstract class PiecewiseCurve {
     const m = degree + 1;
     this.#stride = 4 * m;
     this.#coeffs = new Float64Array((n - 1) * this.#stride);
-    const views: SegmentCoefficients[] = [], endViews: SegmentCoefficients[] = [];
     for (let i = 0; i < n; i++) this.#times[i] = this.knots[i].t;
+    // the same number of knots (a drag): every segment copied at once, the changed ones written over
+    const whole = prev !== null && prev.knots.length === n;
+    if (whole) this.#coeffs.set(prev.#coeffs);
+    const same = (i: number): boolean => prev !== null && i < prev.knots.length && this.knots[i] === prev.knots[i];
     for (let i = 0; i + 1 < n; i++) {
       const h = this.#times[i + 1] - this.#times[i];
       if (!Number.isFinite(h)) {
@@ -91,14 +102,17 @@ export abstract class PiecewiseCurve {
       }
       this.#widths[i] = h;
       const o = i * this.#stride;
-      writeExpansions(write, this.knots[i], this.knots[i + 1], degree, this.#coeffs, o, i, name);
-      const view = (p: number): SegmentCoefficients =>
-        Object.freeze({ x: this.#coeffs.subarray(p, p + m), y: this.#coeffs.subarray(p + m, p + 2 * m) });
-      views.push(view(o));
-      endViews.push(view(o + 2 * m));
+      if (same(i) && same(i + 1)) {
+        if (!whole) this.#coeffs.set(prev!.#coeffs.subarray(o, o + this.#stride), o);
+      } else writeExpansions(write, this.knots[i], this.knots[i + 1], degree, this.#coeffs, o, i, name);
     }
-    this.#views = Object.freeze(views);
-    this.#endViews = Object.freeze(endViews);
+  }
+
+  /** Segment i's coefficients about its start (`end` false) or its end, as frozen views. */
+  #view(i: number, end: boolean): SegmentCoefficients {
+    const list = end ? this.#endViews : this.#views;
+    const m = this.degree + 1, p = i * this.#stride + (end ? 2 * m : 0);
+    return (list[i] ??= Object.freeze({ x: this.#coeffs.subarray(p, p + m), y: this.#coeffs.subarray(p + m, p + 2 * m) }));
   }
 
   #index(t: number): number {
@@ -143,7 +157,7 @@ export abstract class PiecewiseCurve {
    * about the segment's start. Read-only views into the curve's own storage: do not write.
    */
   coefficients(i: number): SegmentCoefficients {
-    return this.#views[this.#checkSegment(i, "coefficients")];
+    return this.#view(this.#checkSegment(i, "coefficients"), false);
   }
 
   /**
@@ -151,7 +165,7 @@ export abstract class PiecewiseCurve {
    * c = Σ dj u^j, so d0 = p1, d1 = v1·h, d2 = a1·h²/2 (quintic). Read-only views, no copy.
    */
   endCoefficients(i: number): SegmentCoefficients {
-    return this.#endViews[this.#checkSegment(i, "endCoefficients")];
+    return this.#view(this.#checkSegment(i, "endCoefficients"), true);
   }
 
   #checkSegment(i: number, where: string): number {

@@ -23,10 +23,11 @@ export class QuinticSpline extends PiecewiseCurve {
    * Two or more knots, t strictly increasing, all fields finite, each segment's coefficients
    * within the domain of `PiecewiseCurve`; throws RangeError/TypeError otherwise. Where h² is
    * subnormal (h < 2^−511 ≈ 1.5e-154) a·h² loses precision inside the segment, but
-   * `derivative(knot.t, k ≤ 2)` still returns the knot's own data.
+   * `derivative(knot.t, k ≤ 2)` still returns the knot's own data. `previous`: an earlier spline
+   * whose segments with unchanged knots are copied (same result, see `PiecewiseCurve`).
    */
-  constructor(knots: readonly Knot[]) {
-    super("QuinticSpline", 5, knots, writeQuinticCoefficients);
+  constructor(knots: readonly Knot[], previous: QuinticSpline | null = null) {
+    super("QuinticSpline", 5, knots, writeQuinticCoefficients, previous);
     if (new.target === QuinticSpline) Object.freeze(this);
   }
 
