@@ -26,9 +26,9 @@ export function knot(t: number, p: Vec2, v: Vec2 = [0, 0], a: Vec2 = [0, 0]): Kn
   return { t, p, v, a };
 }
 
-/** Whether two knots hold the same numbers (t, p, v, a, and j, s with absent as [0, 0], compared exactly, by value). */
+/** Whether two knots hold the same numbers (t, p, v, a, and j, s with absent as [0, 0], compared exactly, by value; one object always counts as the same). */
 export function sameKnot(a: Knot, b: Knot): boolean {
-  return a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1] && sameHigher(a.j, b.j) && sameHigher(a.s, b.s);
+  return a === b || a.t === b.t && a.p[0] === b.p[0] && a.p[1] === b.p[1] && a.v[0] === b.v[0] && a.v[1] === b.v[1] && a.a[0] === b.a[0] && a.a[1] === b.a[1] && sameHigher(a.j, b.j) && sameHigher(a.s, b.s);
 }
 
 /**
