@@ -142,7 +142,8 @@ function restore(id: string): void {
 let lastWritten = "";
 /** The page has opened (a later bad link leaves the curve as it is). */
 let opened = false;
-let pending: AppState | null = null;
+/** The state to write next, read when it is written: an input event's copy of the state is made when first read. */
+let pending: (() => AppState) | null = null;
 let idleQueued = false;
 let quietTimer: ReturnType<typeof setTimeout> | undefined;
 
@@ -154,7 +155,7 @@ const whenIdle: (f: () => void) => void = "requestIdleCallback" in globalThis ? 
  * 10–20 ms to write, which would otherwise take frames from the end of a drag. Several changes
  * before then write once; leaving or hiding the page writes at once.
  */
-function writeHashSoon(state: AppState): void {
+function writeHashSoon(state: () => AppState): void {
   pending = state;
   if (idleQueued) return;
   idleQueued = true;
@@ -168,7 +169,7 @@ function writeHashSoon(state: AppState): void {
  * An `input` (a typed value, a slider, a drag under way): written once the inputs pause for
  * 300 ms, so a drag or Play never writes mid-motion; leaving the page writes it at once.
  */
-function writeHashQuiet(state: AppState): void {
+function writeHashQuiet(state: () => AppState): void {
   pending = state;
   clearTimeout(quietTimer);
   quietTimer = setTimeout(() => {
@@ -179,7 +180,7 @@ function writeHashQuiet(state: AppState): void {
 function writePending(): void {
   const state = pending;
   pending = null;
-  if (state) writeHash(state);
+  if (state) writeHash(state());
 }
 
 /**
@@ -205,9 +206,10 @@ if (embedded) document.body.classList.add("embed");
 openPage();
 opened = true;
 applyEmbedParams(applet, location.search, byId("link-error"));
-applet.addEventListener("change", (ev) => writeHashSoon((ev as CustomEvent<AppState>).detail));
+applet.addEventListener("change", (ev) => writeHashSoon(() => (ev as CustomEvent<AppState>).detail));
+// a drag's moves: the state is read (and copied, see StateEvent) only once they pause
 applet.addEventListener("input", (ev) => {
-  if (ev instanceof CustomEvent) writeHashQuiet(ev.detail as AppState);
+  if (ev instanceof CustomEvent) writeHashQuiet(() => ev.detail as AppState);
 });
 // Pending work is written at once (synchronously) whenever the page may go: a reload right
 // after an edit keeps it. A phone may discard a tab in the background without a pagehide.
@@ -224,7 +226,8 @@ window.addEventListener("hashchange", () => {
   if (urlHash() === lastWritten) return;
   // A link followed now wins over an edit not yet written: that edit goes to its own document's
   // saved copy, not to the URL.
-  if (pending) current.save(pending, encodeHash(pending));
+  const state = pending?.();
+  if (state) current.save(state, encodeHash(state));
   pending = null;
   loadLink();
 });

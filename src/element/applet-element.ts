@@ -2,6 +2,7 @@ import type { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { AppState, HandleId, ViewState } from "../model/state";
 import { sameEdits, type CommitKind } from "../model/commit";
 import { parseState, serializeState } from "../model/parse-state";
+import { stateEvent } from "./state-event";
 import { handleKey, handleLabel, handlePosition } from "../model/handles";
 import { openState, setView } from "../model/commands";
 import { MIN_VIEW_SPAN } from "../model/limits";
@@ -294,7 +295,7 @@ export class QuinticHermiteApplet extends AppletProperties {
     else if (!this.#history.marking && sameEdits(next, this.#history.present)) this.#history.replace(next);
     else if (kind === "change" && record) this.#history.push(next);
     this.#scheduler.request();
-    if (kind !== "silent") this.dispatchEvent(new CustomEvent(kind, { detail: this.getState(), bubbles: true, composed: true }));
+    if (kind !== "silent") this.dispatchEvent(stateEvent(kind, next));
   }
 
   /**
