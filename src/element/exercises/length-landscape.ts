@@ -273,9 +273,11 @@ export class LengthLandscape {
 
   #paintShading(job: ShownMap): void {
     const L = lengthMapLayout(this.#plot.width, this.#plot.height, job.frame);
-    const side = Math.max(8, Math.round((L.rect.right - L.rect.left) / 2));
-    this.#shading.width = side;
-    this.#shading.height = side;
+    // a coarse map (mid-drag) from half as many pixels, smoothed when drawn: its 9 × 9 lengths
+    // hold no more, and shading it was a third of the map's work while dragging
+    const side = Math.max(8, Math.round((L.rect.right - L.rect.left) / (job.fine ? 2 : 3)));
+    if (this.#shading.width !== side) this.#shading.width = side;
+    if (this.#shading.height !== side) this.#shading.height = side;
     const ctx = this.#shading.getContext("2d");
     if (!ctx) return;
     const image = ctx.createImageData(side, side);
