@@ -87,7 +87,11 @@ export class Session {
 
   async reload({ focus = true } = {}) {
     await this.collectErrors();
+    // a mark on the old page: a driver that returns before the new one is there (Firefox over
+    // BiDi, on a busy machine) must not let the checks read the old page, or one mid-parse
+    await this.driver.evaluate(() => void (window.__qhOldPage = true));
     await this.driver.reload();
+    await this.waitFor("the reloaded page", () => !window.__qhOldPage && document.readyState !== "loading");
     await this.upgraded({ focus });
   }
 
