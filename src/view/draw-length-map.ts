@@ -48,6 +48,15 @@ export function shadeLengths(values: ArrayLike<number>, n: number, w: number, h:
   const out = new Uint8ClampedArray(4 * w * h);
   const low = rgb(palette.position), high = rgb(palette.background);
   const span = hi > lo ? hi - lo : 1;
+  // the BANDS + 1 colours (band k at level min(1, k / (BANDS − 1)); the last also for non-finite
+  // lengths), each pixel then one 32-bit copy: the bytes as if written channel by channel
+  const table = new Uint8ClampedArray(4 * (BANDS + 1));
+  for (let k = 0; k <= BANDS; k++) {
+    const level = Math.min(1, k / (BANDS - 1));
+    for (let ch = 0; ch < 3; ch++) table[4 * k + ch] = low[ch] + (high[ch] - low[ch]) * (0.15 + 0.85 * level);
+    table[4 * k + 3] = 255;
+  }
+  const colours = new Uint32Array(table.buffer), pixels = new Uint32Array(out.buffer);
   for (let py = 0; py < h; py++) {
     const gy = (1 - (py + 0.5) / h) * (n - 1);
     const j = Math.min(n - 2, Math.floor(gy)), fy = gy - j;
@@ -56,10 +65,8 @@ export function shadeLengths(values: ArrayLike<number>, n: number, w: number, h:
       const i = Math.min(n - 2, Math.floor(gx)), fx = gx - i;
       const a = values[j * n + i], b = values[j * n + i + 1], c = values[(j + 1) * n + i], d = values[(j + 1) * n + i + 1];
       const v = (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * c + fx * d);
-      const level = Number.isFinite(v) ? Math.min(1, Math.floor(Math.sqrt((v - lo) / span) * BANDS) / (BANDS - 1)) : 1;
-      const o = 4 * (py * w + px);
-      for (let ch = 0; ch < 3; ch++) out[o + ch] = low[ch] + (high[ch] - low[ch]) * (0.15 + 0.85 * level);
-      out[o + 3] = 255;
+      const band = Number.isFinite(v) ? Math.min(BANDS, Math.floor(Math.sqrt(Math.max(0, (v - lo) / span)) * BANDS)) : BANDS;
+      pixels[py * w + px] = colours[band];
     }
   }
   return out;
