@@ -95,6 +95,7 @@ export class QuinticHermiteApplet extends AppletProperties {
       state: () => this.#state,
       spline: () => this.#spline(),
       timeSpline: () => this.#curves.timed(this.#state),
+      cubic: () => this.#curves.cubic(this.#state.knots),
       commit: (next, kind) => this.#commit(next, kind),
       palette: () => this.#colors.palette,
       readonly: () => this.#config.readonly,

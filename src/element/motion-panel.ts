@@ -121,7 +121,7 @@ export class MotionPanel {
           return null;
         }
       };
-      c = this.#compared = { quintic, cubic: cubic ? make(() => new CubicHermiteSpline(knots, c?.cubic)) : null, septic: septic ? make(() => new HermiteSpline(timed, 3, c?.septic)) : null };
+      c = this.#compared = { quintic, cubic: cubic ? make(() => (quintic === this.host.spline() ? this.host.cubic() : new CubicHermiteSpline(knots, c?.cubic))) : null, septic: septic ? make(() => new HermiteSpline(timed, 3, c?.septic)) : null };
     }
     const p = this.host.palette();
     const out: MotionComparison[] = [];

@@ -1,4 +1,4 @@
-import type { QuinticSpline } from "../core/index";
+import type { CubicHermiteSpline, QuinticSpline } from "../core/index";
 import type { AppState, HandleId } from "../model/state";
 import type { CommitKind } from "../model/commit";
 import type { Palette } from "../view/palette";
@@ -11,6 +11,8 @@ export interface PanelHost {
   spline(): QuinticSpline;
   /** The curve as a function of the applet's time t: exercise 3's interval applied (knots at t0, t1), else spline(). */
   timeSpline(): QuinticSpline;
+  /** The cubic comparison of spline() (same p, v; built once per knots, as the stage draws it). */
+  cubic(): CubicHermiteSpline;
   commit(next: AppState, kind: CommitKind): void;
   palette(): Palette;
   readonly(): boolean;
