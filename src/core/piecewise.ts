@@ -77,7 +77,7 @@ export abstract class PiecewiseCurve {
   protected constructor(name: string, degree: number, knots: readonly Knot[], write: CoefficientWriter, previous: PiecewiseCurve | null = null) {
     this.#name = name;
     this.degree = degree;
-    const prev = previous instanceof PiecewiseCurve && previous.#name === name && previous.degree === degree ? previous : null;
+    const prev = typeof previous === "object" && previous !== null && #name in previous && previous.#name === name && previous.degree === degree ? previous : null;
     this.knots = checkKnots(knots, name, 2, prev?.knots);
     const n = this.knots.length;
     this.segmentCount = n - 1;

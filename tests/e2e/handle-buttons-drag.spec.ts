@@ -28,6 +28,7 @@ test("mid-drag the dragged handle's button is renamed, not moved; at the end it 
   const mid = await q3.boundingBox();
   expect(await q3.getAttribute("aria-label"), "the name follows the drag").not.toBe(nameBefore);
   expect(mid!.x + mid!.width / 2).toBeCloseTo(from.x, 0);
+  expect(mid!.y + mid!.height / 2).toBeCloseTo(from.y, 0);
   expect(await page.evaluate(() => (window as unknown as { styleWrites: number }).styleWrites), "no handle button moved mid-drag").toBe(0);
   await page.mouse.up();
   const p1 = (await getState(page)).knots[1].p;

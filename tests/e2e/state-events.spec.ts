@@ -1,6 +1,7 @@
 /**
  * The element's `input` and `change` events carry the state of their moment as `detail` (what
- * getState() gave then), however late a listener reads it; the copy is made when first read.
+ * getState() gave then), however late a listener reads it, and one copy per event (the element
+ * makes it when first read, see state-event.ts; this checks what listeners can rely on).
  */
 import { expect, test } from "@playwright/test";
 import { handleCenter, settle } from "./helpers";

@@ -273,7 +273,7 @@ export class LengthLandscape {
 
   #paintShading(job: ShownMap): void {
     const L = lengthMapLayout(this.#plot.width, this.#plot.height, job.frame);
-    // a coarse map (mid-drag) from half as many pixels, smoothed when drawn: its 9 × 9 lengths
+    // a coarse map (mid-drag) at two thirds of the resolution (4/9 of the pixels), smoothed when drawn: its 9 × 9 lengths
     // hold no more, and shading it was a third of the map's work while dragging
     const side = Math.max(8, Math.round((L.rect.right - L.rect.left) / (job.fine ? 2 : 3)));
     if (this.#shading.width !== side) this.#shading.width = side;

@@ -44,12 +44,21 @@ const knotList: fc.Arbitrary<Knot[]> = fc.oneof(
 /** Non-finite products (an overflow in the generator itself) become 0, so the input stays finite. */
 const fin = (w: Vec2): Vec2 => [Number.isFinite(w[0]) ? w[0] : 0, Number.isFinite(w[1]) ? w[1] : 0];
 
-/** Whether every number reachable in `value` is finite (typed arrays, arrays, plain objects). */
+/**
+ * Whether every number reachable in `value` is finite (typed arrays, arrays, plain objects) —
+ * a chain's through its public reads as well: its storage is #private, which Object.values
+ * doesn't see, so every segment's coefficients about both ends are walked.
+ */
 function allFinite(value: unknown, seen = new Set<unknown>()): boolean {
   if (typeof value === "number") return Number.isFinite(value);
   if (value === null || typeof value !== "object" || seen.has(value)) return true;
   seen.add(value);
   if (ArrayBuffer.isView(value)) return Array.from(value as Float64Array).every(Number.isFinite);
+  if (value instanceof core.PiecewiseCurve) {
+    for (let i = 0; i < value.segmentCount; i++) {
+      for (const c of [value.coefficients(i), value.endCoefficients(i)]) if (!allFinite(c.x, seen) || !allFinite(c.y, seen)) return false;
+    }
+  }
   return Object.values(value as Record<string, unknown>).every((v) => allFinite(v, seen));
 }
 

@@ -14,13 +14,29 @@ function coefficients(c: PiecewiseCurve): number[][] {
   return out;
 }
 
-/** The knots with some changed: each index in `changes` gets new p, v or a (by `field`), or −0 for a zero; j added where `jerk`. */
-function edited(ks: readonly Knot[], changes: { at: number; field: "p" | "v" | "a"; to: Vec2; jerk: boolean }[]): Knot[] {
-  const out = ks.map((k) => ({ ...k }));
-  for (const { at, field, to, jerk } of changes) {
-    const k = out[at % out.length];
+/** An edit of a chain: new p, v or a for one knot (or −0 for a zero), a jerk added, its time moved within its gaps, a knot removed or one inserted. */
+interface Change {
+  at: number;
+  field: "p" | "v" | "a";
+  to: Vec2;
+  jerk: boolean;
+  /** Moves the knot's time this share of the way to its neighbour (0: not moved; negative: towards the previous one). */
+  shift: number;
+  count: "same" | "remove" | "insert";
+}
+
+/** The knots with `changes` made, in order (a removal keeps at least two knots). */
+function edited(ks: readonly Knot[], changes: Change[]): Knot[] {
+  let out = ks.map((k) => ({ ...k }));
+  for (const { at, field, to, jerk, shift, count } of changes) {
+    const i = at % out.length;
+    const k = out[i];
     k[field] = to;
     if (jerk) k.j = [0, 0];
+    const next = shift > 0 ? out[i + 1] : out[i - 1];
+    if (shift !== 0 && next) k.t += Math.abs(shift) * (next.t - k.t);
+    if (count === "remove" && out.length > 2) out = out.filter((_, j) => j !== i);
+    if (count === "insert" && i + 1 < out.length) out.splice(i + 1, 0, { ...k, t: (k.t + out[i + 1].t) / 2 });
   }
   return out;
 }
@@ -32,18 +48,33 @@ const builders: [string, (ks: readonly Knot[], previous?: PiecewiseCurve) => Pie
 ];
 
 const changeArb = fc.array(
-  fc.record({ at: fc.nat(20), field: fc.constantFrom("p" as const, "v" as const, "a" as const), to: fc.oneof(vec(), fc.constant<Vec2>([-0, 0])), jerk: fc.boolean() }),
+  fc.record({
+    at: fc.nat(20),
+    field: fc.constantFrom("p" as const, "v" as const, "a" as const),
+    to: fc.oneof(vec(), fc.constant<Vec2>([-0, 0])),
+    jerk: fc.boolean(),
+    shift: fc.oneof({ weight: 3, arbitrary: fc.constant(0) }, { weight: 1, arbitrary: fc.double({ min: -0.5, max: 0.5, noNaN: true }) }),
+    count: fc.constantFrom("same" as const, "same" as const, "same" as const, "remove" as const, "insert" as const),
+  }),
   { maxLength: 3 },
 );
 
 describe("a chain built from an earlier one", () => {
   for (const [name, build] of builders) {
-    it(`${name}: equals the chain built afresh, exactly, for any knots changed`, () => {
+    it(`${name}: equals the chain built afresh, exactly, for any knots changed, moved, removed or inserted`, () => {
       fc.assert(
         fc.property(knotsArb(8), changeArb, (ks, changes) => {
           const next = edited(ks, changes);
-          const fresh = build(next);
-          const reused = build(next, build(ks));
+          const first = build(ks);
+          let fresh: PiecewiseCurve;
+          try {
+            fresh = build(next);
+          } catch (e) {
+            // times moved onto each other by rounding: the same error either way
+            expect(() => build(next, first)).toThrow((e as Error).message);
+            return;
+          }
+          const reused = build(next, first);
           expect(reused.knots).toEqual(fresh.knots);
           expect(Object.isFrozen(reused.knots[0])).toBe(true);
           expect(coefficients(reused)).toEqual(coefficients(fresh));
