@@ -132,5 +132,8 @@ describe("a chain built from an earlier one", () => {
     const k2 = new HermiteSpline(ks, 2);
     expect(coefficients(new HermiteSpline(ks, 3, k2))).toEqual(coefficients(new HermiteSpline(ks, 3)));
     expect(coefficients(new HermiteSpline(ks, 1, k2))).toEqual(coefficients(new HermiteSpline(ks, 1)));
+    // an object that only looks like one (its prototype, none of its fields) is ignored too
+    const fake = Object.create(QuinticSpline.prototype) as QuinticSpline;
+    expect(coefficients(new QuinticSpline(ks, fake))).toEqual(coefficients(new QuinticSpline(ks)));
   });
 });
