@@ -207,7 +207,7 @@ openPage();
 opened = true;
 applyEmbedParams(applet, location.search, byId("link-error"));
 applet.addEventListener("change", (ev) => writeHashSoon(() => (ev as CustomEvent<AppState>).detail));
-// a drag's moves: the state is read (and copied, see StateEvent) only once they pause
+// a drag's moves: the state is read (and so copied, see element/state-event.ts) only once they pause
 applet.addEventListener("input", (ev) => {
   if (ev instanceof CustomEvent) writeHashQuiet(() => ev.detail as AppState);
 });
