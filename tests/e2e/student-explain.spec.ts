@@ -1,6 +1,6 @@
 import { expect, test, type Locator, type Page } from "@playwright/test";
 import { HermiteSpline, QuinticSpline, shortestAcceleration, type Knot, type Vec2 } from "../../src/core/index";
-import { applet, getState, setState, settle, watchErrors } from "./helpers";
+import { applet, getState, handleCenter, setState, settle, watchErrors } from "./helpers";
 
 // Issue 28, as a student learning from the applet: the basis functions' derivatives and the end
 // conditions that define them, the derivatives at the cursor, exercise 5's landscape and the
@@ -226,6 +226,56 @@ test("finds exercise 5's shortest a0 on the landscape: the bottom of the bowl, b
   // one undo step per key
   await page.keyboard.press("Control+z");
   expect((await getState(page)).knots[0].a).toEqual(at);
+  errors.expectClean();
+});
+
+/** The map readout's bottom: its a0, its length, and whether it is the coarse one of a drag. */
+function bottomOf(text: string): { a: Vec2; length: number; coarse: boolean } {
+  const m = /^(≈ Bottom \(coarse, while you drag\)|Bottom of the bowl): a0 = \(([^,]+), ([^)]+)\), length ([\d.]+)\./.exec(text.replace(/−/g, "-"));
+  expect(m, `"${text}" names a bottom`).not.toBeNull();
+  return { a: [Number(m![2]), Number(m![3])], length: Number(m![4]), coarse: m![1].startsWith("≈") };
+}
+
+test("the landscape follows a drag of p1: coarse bowls while the pointer moves or holds still, the exact bottom once it is released", async ({ page }) => {
+  const errors = watchErrors(page);
+  const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] }, k1: Knot = { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] };
+  expect(await setState(page, { version: 1, mode: "segment", knots: [k0, k1] })).toBeNull();
+  await openSection(page, "Exercises");
+  const el = applet(page);
+  const map = el.getByRole("application", { name: /^Arc length over a0/ });
+  await map.scrollIntoViewIfNeeded();
+  const readout = el.locator(".map-readout");
+  await expect(readout).toHaveText(/^Bottom of the bowl: /, { timeout: 20_000 });
+  const before = bottomOf(await readout.innerText());
+  const pixels = async (): Promise<string> => map.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+  const still = await pixels();
+
+  const from = await handleCenter(page, "q3", el);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(from.x + 90, from.y - 40, { steps: 12 });
+  // held still mid-drag: the last data's coarse map still arrives (a page that gives no idle period starved it once)
+  await expect(readout).toHaveText(/^≈ Bottom \(coarse, while you drag\)/, { timeout: 5_000 });
+  const moved = (await getState(page)).knots;
+  expect(moved[1].p).not.toEqual(k1.p);
+  const best = (k: Knot[]): number => new QuinticSpline([{ ...k[0], a: shortestAcceleration(k[0], k[1], "a0") }, k[1]]).arcLength();
+  const offBest = async (): Promise<number> => {
+    const b = bottomOf(await readout.innerText());
+    return b.coarse ? Math.abs(b.length / best(moved) - 1) : Infinity;
+  };
+  // a coarse bottom is the 9 × 9 grid's lowest point (up to 2.2e-3 longer than the shortest, seen); p1 moved it 3–5 % from the first
+  await expect.poll(offBest, { timeout: 5_000 }).toBeLessThan(5e-3);
+  expect(Math.abs(before.length / best(moved) - 1), "the bowl's bottom moved with p1").toBeGreaterThan(2e-2);
+  expect(await pixels(), "the map was redrawn mid-drag").not.toEqual(still);
+
+  await page.mouse.up();
+  await expect(readout).toHaveText(/^Bottom of the bowl: /, { timeout: 20_000 });
+  const final = (await getState(page)).knots;
+  const after = bottomOf(await readout.innerText());
+  const opt = shortestAcceleration(final[0], final[1], "a0");
+  expectShown(after.a[0], opt[0], "bottom a0 x");
+  expectShown(after.a[1], opt[1], "bottom a0 y");
+  expect(Math.abs(after.length - best(final))).toBeLessThan(1e-5);
   errors.expectClean();
 });
 

@@ -29,6 +29,13 @@ const BOTTOM_TOLERANCE = 1e-8;
 const COARSE_EVERY_MS = 150;
 /** Work per idle slice at most (ms): the map is computed between frames, never in one. */
 const SLICE_MS = 6;
+/**
+ * While a drag goes on, a finished map waits for the section's next update (the side column's
+ * live tick, every 100 ms: LIVE_READOUT_MS) to be drawn, so its readout's new text is laid out
+ * with the other readouts' in one frame instead of in a layout of its own; at most this long
+ * (ms) when no update comes (a pointer held still).
+ */
+const LIVE_SHOW_MS = 120;
 
 /** The map's accessible name, before what it shows. */
 const MAP_NAME = "Arc length over a0 (arrow keys move a0, Shift for bigger steps, Home goes to the bottom)";
@@ -36,12 +43,14 @@ const MAP_NAME = "Arc length over a0 (arrow keys move a0, Shift for bigger steps
 /**
  * The idle callback, or a timer where there is none (Safari): `work(remaining)`, where
  * `remaining()` is the ms left of the slice — the idle period's, and never more than SLICE_MS.
+ * Called by its timeout (the page gave no idle period for 250 ms), the slice is SLICE_MS of its
+ * own: the idle period's time left is then 0, and a busy page would starve the map for good.
  */
 function idle(work: (remaining: () => number) => void): () => void {
   if (typeof requestIdleCallback === "function") {
     const id = requestIdleCallback((d) => {
       const end = performance.now() + SLICE_MS;
-      work(() => Math.min(d.timeRemaining(), end - performance.now()));
+      work(d.didTimeout ? () => end - performance.now() : () => Math.min(d.timeRemaining(), end - performance.now()));
     }, { timeout: 250 });
     return () => cancelIdleCallback(id);
   }
@@ -107,6 +116,8 @@ export class LengthLandscape {
   #lastCoarse = -Infinity;
   #later: ReturnType<typeof setTimeout> | null = null;
   #drawPending = false;
+  /** A finished map waiting for the next live update (see LIVE_SHOW_MS). */
+  #showLater: ReturnType<typeof setTimeout> | null = null;
   #connected = false;
 
   /** `tolerance`: within this fraction of the bottom's length, yours counts as the shortest (exercise 5's 0.1 %). */
@@ -148,7 +159,15 @@ export class LengthLandscape {
       // at rest: the fine map after a drag's coarse ones, or a new frame when a0 left the map
       this.#start(key, seg.k0, seg.k1, true);
     }
-    this.#requestDraw();
+    if (live) this.#drawNow();
+    else this.#requestDraw();
+  }
+
+  /** Draws in this frame (a live update's): what waited for it (see LIVE_SHOW_MS) is shown with the other readouts. */
+  #drawNow(): void {
+    if (this.#showLater !== null) clearTimeout(this.#showLater);
+    this.#showLater = null;
+    this.#draw();
   }
 
   /** Exercise 5's segment of the current state (see shortestSegment), or null where it has none. */
@@ -232,7 +251,8 @@ export class LengthLandscape {
       const shown: ShownMap = { ...job, frame: job.frame };
       this.#job = shown;
       this.#paintShading(shown);
-      this.#requestDraw();
+      if (!this.host.live()) this.#requestDraw();
+      else this.#showLater ??= setTimeout(() => ((this.#showLater = null), this.#requestDraw()), LIVE_SHOW_MS);
     };
     this.#pending = job;
     this.#cancel = idle(step);
