@@ -108,6 +108,24 @@ async function dragOnce(browser, url, state, key, ms, warm = 0, extra = null) {
   }
 }
 
+/**
+ * Issue 28's question, per trial (each against its own trial's floor): the arrows' and the map's
+ * drags above the floor ÷ the plain one-segment drag's, and, with `--baseline`, ÷ the baseline
+ * build's (the drag figures of an earlier build, measured in this run).
+ */
+function printExtrasAgainst(cases, runs, floorRuns) {
+  const at = (name) => cases.findIndex((c) => c.name.startsWith(name));
+  const one = at("1 segment (q3)"), base = at("1 segment (q3), baseline build");
+  const ratio = (i, j) => {
+    const perTrial = runs[i].map((x, t) => aboveFloorRatio(x.busy, runs[j][t].busy, floorRuns[t].busy));
+    return `${fmt(median(perTrial), 2)}× (${fmt(Math.min(...perTrial), 2)}–${fmt(Math.max(...perTrial), 2)}×)`;
+  };
+  const extras = [["the arrows", at("the same, c′ c″ arrows on")], ["the map in view", at("the same, exercise 5's map in view")]];
+  console.log("  above the floor, per trial, median (range):");
+  console.log(`    ÷ the plain one-segment drag: ${extras.map(([n, i]) => `${n} ${ratio(i, one)}`).join("; ")}`);
+  if (base >= 0) console.log(`    ÷ the baseline build's one-segment drag: ${[["this build's plain drag", one], ...extras].map(([n, i]) => `${n} ${ratio(i, base)}`).join("; ")}`);
+}
+
 /** The medians (and, for counts of trouble, the worst) of one case's runs. */
 function summarize(rs) {
   return summarizeRuns(
@@ -159,6 +177,7 @@ export async function runDragBench(browser, url, opts = {}) {
     { name: "1 segment (q3)", kind: "ours", run: () => dragOnce(browser, url, null, "p1", ms) },
     { name: "the same, c′ c″ arrows on", kind: "ours", run: () => dragOnce(browser, url, null, "p1", ms, 0, "arrows") },
     { name: "the same, exercise 5's map in view", kind: "ours", run: () => dragOnce(browser, url, null, "p1", ms, 0, "landscape") },
+    ...(opts.baseline ? [{ name: "1 segment (q3), baseline build", kind: "ours", run: () => dragOnce(browser, opts.baseline, null, "p1", ms) }] : []),
     { name: "200-segment chain (p100)", kind: "ours", run: () => dragOnce(browser, url, chainState(200), "p100", ms) },
     { name: "the same, not the first drag", kind: "ours", run: () => dragOnce(browser, url, chainState(200), "p100", ms, smoke ? 100 : 1000) },
     { name: `${jxg}, SVG (its default)`, kind: "peer", run: () => jsxgraphOnce(browser, url, geometry, "svg", ms) },
@@ -190,5 +209,6 @@ export async function runDragBench(browser, url, opts = {}) {
   const say = (r) => `${fmt(r.ratio, 2)}× (per trial: median ${fmt(r.perTrial, 2)}×, ${fmt(r.min, 2)}–${fmt(r.max, 2)}×), ${verdict(r.ratio <= JSXGRAPH_GOAL)}`;
   console.log(`  ratio: our one-segment drag's main-thread share above the floor ÷ ${jxg}'s (from the medians above), goal ≤ ${JSXGRAPH_GOAL}×:`);
   console.log(`    vs SVG (its default renderer): ${say(ratios.svg)}; vs its canvas renderer: ${say(ratios.canvas)}`);
+  printExtrasAgainst(cases, runs, floorRuns);
   return { results, floor, ratios };
 }

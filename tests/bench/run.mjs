@@ -23,6 +23,8 @@ import { runStartupBench } from "./startup.bench.mjs";
 const smoke = process.argv.includes("--smoke");
 const only = process.argv.find((a) => a.startsWith("--only="))?.slice(7).split(",");
 const wants = (name) => !only || only.includes(name);
+/** `--baseline=DIR`: another build's site (its index.html), whose one-segment drag joins the drag table. */
+const baselineDir = process.argv.find((a) => a.startsWith("--baseline="))?.slice(11);
 const BROWSER_BENCHES = ["drag", "startup", "scroll", "phone"];
 const work = makeWorkDir();
 const failures = [];
@@ -68,6 +70,7 @@ try {
   if (site && BROWSER_BENCHES.some(wants)) {
     const server = await serve(site);
     const zipped = await serve(site, { gzip: true }); // the phone start-up's: bytes as a host sends them
+    const baseline = baselineDir ? await serve(baselineDir) : null;
     let browser = null;
     try {
       await step("browser", async () => {
@@ -78,7 +81,7 @@ try {
       if (browser) {
         let drag = null;
         await step("drag", async () => {
-          drag = await runDragBench(browser, server.url, { smoke });
+          drag = await runDragBench(browser, server.url, { smoke, baseline: baseline?.url });
         });
         await step("startup", () => runStartupBench(browser, server.url, { smoke }));
         await step("scroll", () => runScrollBench(browser, server.url, { smoke, drag }));
@@ -88,6 +91,7 @@ try {
       await browser?.close();
       await server.close();
       await zipped.close();
+      await baseline?.close();
     }
   }
 } finally {
