@@ -6,8 +6,9 @@
  * benchmark crashed, never on slowness. `--only=core,size,drag,startup,scroll,phone` runs a subset.
  */
 import { execFileSync } from "node:child_process";
+import { existsSync } from "node:fs";
 import { cpus } from "node:os";
-import { join } from "node:path";
+import { join, resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 import { measure, BUDGET, GOAL } from "../../scripts/check-size.mjs";
 import { buildCore, buildSite, makeWorkDir } from "./build.mjs";
@@ -25,6 +26,10 @@ const only = process.argv.find((a) => a.startsWith("--only="))?.slice(7).split("
 const wants = (name) => !only || only.includes(name);
 /** `--baseline=DIR`: another build's site (its index.html), whose one-segment drag joins the drag table. */
 const baselineDir = process.argv.find((a) => a.startsWith("--baseline="))?.slice(11);
+if (baselineDir !== undefined && (baselineDir === "" || !existsSync(join(resolve(baselineDir), "index.html")))) {
+  console.error(`[bench] --baseline=${baselineDir}: no index.html there (give the folder of another build's standalone page)`);
+  process.exit(2);
+}
 const BROWSER_BENCHES = ["drag", "startup", "scroll", "phone"];
 const work = makeWorkDir();
 const failures = [];
@@ -70,7 +75,7 @@ try {
   if (site && BROWSER_BENCHES.some(wants)) {
     const server = await serve(site);
     const zipped = await serve(site, { gzip: true }); // the phone start-up's: bytes as a host sends them
-    const baseline = baselineDir ? await serve(baselineDir) : null;
+    const baseline = baselineDir ? await serve(resolve(baselineDir)) : null;
     let browser = null;
     try {
       await step("browser", async () => {

@@ -254,16 +254,21 @@ test("the landscape follows a drag of p1: coarse bowls while the pointer moves o
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   await page.mouse.move(from.x + 90, from.y - 40, { steps: 12 });
-  // held still mid-drag: the last data's coarse map still arrives (a page that gives no idle period starved it once)
   await expect(readout).toHaveText(/^≈ Bottom \(coarse, while you drag\)/, { timeout: 5_000 });
-  const moved = (await getState(page)).knots;
-  expect(moved[1].p).not.toEqual(k1.p);
   const best = (k: Knot[]): number => new QuinticSpline([{ ...k[0], a: shortestAcceleration(k[0], k[1], "a0") }, k[1]]).arcLength();
+  const midway = (await getState(page)).knots;
+  // one last jump, then held still: the coarse map of where the pointer rests still arrives (a
+  // page that gives no idle period starved it once), though no live update comes to draw it
+  await page.mouse.move(from.x + 180, from.y - 80);
+  await settle(page);
+  const moved = (await getState(page)).knots;
+  expect(moved[1].p).not.toEqual(midway[1].p);
+  expect(Math.abs(best(moved) / best(midway) - 1), "the jump moves the bowl's bottom").toBeGreaterThan(2e-2);
   const offBest = async (): Promise<number> => {
     const b = bottomOf(await readout.innerText());
     return b.coarse ? Math.abs(b.length / best(moved) - 1) : Infinity;
   };
-  // a coarse bottom is the 9 × 9 grid's lowest point (up to 2.2e-3 longer than the shortest, seen); p1 moved it 3–5 % from the first
+  // a coarse bottom is the 9 × 9 grid's lowest point (up to 2.2e-3 longer than the shortest, seen)
   await expect.poll(offBest, { timeout: 5_000 }).toBeLessThan(5e-3);
   expect(Math.abs(before.length / best(moved) - 1), "the bowl's bottom moved with p1").toBeGreaterThan(2e-2);
   expect(await pixels(), "the map was redrawn mid-drag").not.toEqual(still);
@@ -276,6 +281,28 @@ test("the landscape follows a drag of p1: coarse bowls while the pointer moves o
   expectShown(after.a[0], opt[0], "bottom a0 x");
   expectShown(after.a[1], opt[1], "bottom a0 y");
   expect(Math.abs(after.length - best(final))).toBeLessThan(1e-5);
+  errors.expectClean();
+});
+
+test("on a page that never gives an idle period, the landscape is still computed (its idle callbacks all come by their timeout)", async ({ page }) => {
+  const errors = watchErrors(page);
+  // every idle callback as the browser calls it when the page stays busy: at its timeout, with no idle time left
+  await page.addInitScript(() => {
+    window.requestIdleCallback = (cb, opts) => window.setTimeout(() => cb({ didTimeout: true, timeRemaining: () => 0 }), opts?.timeout ?? 50);
+    window.cancelIdleCallback = (id) => window.clearTimeout(id);
+  });
+  await page.reload();
+  await expect(applet(page)).toBeVisible();
+  const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] }, k1: Knot = { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] };
+  expect(await setState(page, { version: 1, mode: "segment", knots: [k0, k1] })).toBeNull();
+  await openSection(page, "Exercises");
+  const readout = applet(page).locator(".map-readout");
+  await readout.scrollIntoViewIfNeeded();
+  await expect(readout).toHaveText(/^Bottom of the bowl: /, { timeout: 30_000 });
+  const opt = shortestAcceleration(k0, k1, "a0");
+  const shown = bottomOf(await readout.innerText());
+  expectShown(shown.a[0], opt[0], "bottom a0 x");
+  expectShown(shown.a[1], opt[1], "bottom a0 y");
   errors.expectClean();
 });
 

@@ -31,9 +31,9 @@ const COARSE_EVERY_MS = 150;
 const SLICE_MS = 6;
 /**
  * While a drag goes on, a finished map waits for the section's next update (the side column's
- * live tick, every 100 ms: LIVE_READOUT_MS) to be drawn, so its readout's new text is laid out
- * with the other readouts' in one frame instead of in a layout of its own; at most this long
- * (ms) when no update comes (a pointer held still).
+ * live tick, every 100 ms: LIVE_READOUT_MS) to be drawn in that frame, so its readout's new text
+ * is laid out with the other readouts' instead of in a layout of its own; when no update comes
+ * this long (ms; a pointer held still), it is drawn in a task of its own.
  */
 const LIVE_SHOW_MS = 120;
 
@@ -97,8 +97,8 @@ function dataKey(segment: number, k0: Knot, k1: Knot): string {
  * bottom), the bottom (the grid's lowest point refined by refineStep: shortestAcceleration's a0,
  * see tests/unit/model/length-map.test.ts) and the current a0 marked. Computed off the frame, one
  * length at a time in idle slices: a coarse 9 × 9 map at most every 150 ms while a drag changes
- * the landscape, a fine 25 × 25 one and its refined bottom at rest; dragging a0 itself only moves
- * its marker.
+ * the landscape (each drawn at the next live update: see LIVE_SHOW_MS), a fine 25 × 25 one and
+ * its refined bottom at rest; dragging a0 itself only moves its marker (drawn in idle moments).
  * Press or drag on the map to set a0; the map is a focusable slider for the keyboard (arrows move
  * a0 by a grid step, Shift by five, Home to the bottom). Collapsible (see openByDefault).
  */
@@ -139,6 +139,11 @@ export class LengthLandscape {
 
   /** Keeps the map in step with the state (call every frame the section updates; cheap when nothing changed). */
   update(): void {
+    this.#refresh(true);
+  }
+
+  /** update()'s work; `drawing` false (a timer's restart of the coarse map): the drawing is left to the next update. */
+  #refresh(drawing: boolean): void {
     openByDefault(this.root);
     if (!this.#visible()) return;
     if (!this.#connected) {
@@ -159,15 +164,13 @@ export class LengthLandscape {
       // at rest: the fine map after a drag's coarse ones, or a new frame when a0 left the map
       this.#start(key, seg.k0, seg.k1, true);
     }
-    if (live) this.#drawNow();
-    else this.#requestDraw();
-  }
-
-  /** Draws in this frame (a live update's): what waited for it (see LIVE_SHOW_MS) is shown with the other readouts. */
-  #drawNow(): void {
-    if (this.#showLater !== null) clearTimeout(this.#showLater);
+    if (!drawing) return;
+    // a finished map waiting for a live update is drawn in its frame (see LIVE_SHOW_MS); a marker's move, in an idle moment
+    const waiting = this.#showLater !== null;
+    if (waiting) clearTimeout(this.#showLater!);
     this.#showLater = null;
-    this.#draw();
+    if (waiting && live) this.#draw();
+    else this.#requestDraw();
   }
 
   /** Exercise 5's segment of the current state (see shortestSegment), or null where it has none. */
@@ -201,7 +204,7 @@ export class LengthLandscape {
     const wait = this.#lastCoarse + COARSE_EVERY_MS - performance.now();
     if (wait > 0) {
       this.#drop();
-      this.#later ??= setTimeout(() => ((this.#later = null), this.update()), wait);
+      this.#later ??= setTimeout(() => ((this.#later = null), this.#refresh(false)), wait);
       return;
     }
     this.#lastCoarse = performance.now();
@@ -252,7 +255,7 @@ export class LengthLandscape {
       this.#job = shown;
       this.#paintShading(shown);
       if (!this.host.live()) this.#requestDraw();
-      else this.#showLater ??= setTimeout(() => ((this.#showLater = null), this.#requestDraw()), LIVE_SHOW_MS);
+      else this.#showLater ??= setTimeout(() => ((this.#showLater = null), this.#draw()), LIVE_SHOW_MS);
     };
     this.#pending = job;
     this.#cancel = idle(step);
