@@ -47,20 +47,49 @@ export class AccelerationLength {
    * coarse map may ask for 1e-6, several times cheaper). RangeError if a coefficient overflows.
    */
   length(ax: number, ay: number, relative = 1e-9): number {
-    const x = requireFinite(ax, "ax", "AccelerationLength.length") * this.#h2;
-    const y = requireFinite(ay, "ay", "AccelerationLength.length") * this.#h2;
+    const c = this.#load(ax, ay, "length");
+    const estimate = gaussSpeed(c, 0, 6, 5, 0, 1);
+    return this.#finite(segmentArcLength(c, 0, 6, 5, 0, 1, relative * estimate + Number.MIN_VALUE), "length");
+  }
+
+  /**
+   * L(a) by a fixed rule, for coarse maps: 8-point Gauss–Legendre on each eighth of [0, 1]
+   * (64 speeds, no root finding, no bisection: about 13× cheaper than `length` at 1e-3). Relative
+   * error within 1e-2 (2.5e-3 the worst seen over 24,300 random points of coarse maps' grids),
+   * within 1e-3 where the speed stays above a tenth of its mean (1.2e-4 seen): what it misses is
+   * a cusp's or near-cusp's kink in the speed. RangeError as `length`.
+   */
+  roughLength(ax: number, ay: number): number {
+    const c = this.#load(ax, ay, "roughLength");
+    let sum = 0;
+    for (let q = 0; q < 8; q++) sum += gaussSpeed(c, 0, 6, 5, q / 8, (q + 1) / 8);
+    return this.#finite(sum, "roughLength");
+  }
+
+  /** The segment's coefficients with the varying acceleration a = (ax, ay), written into the scratch. */
+  #load(ax: number, ay: number, what: string): Float64Array {
+    const x = requireFinite(ax, "ax", `AccelerationLength.${what}`) * this.#h2;
+    const y = requireFinite(ay, "ay", `AccelerationLength.${what}`) * this.#h2;
     const c = this.#trial;
     for (let j = 0; j < 6; j++) {
       c[j] = this.#rest[j] + this.#row[j] * x;
       c[6 + j] = this.#rest[6 + j] + this.#row[j] * y;
       if (!Number.isFinite(c[j]) || !Number.isFinite(c[6 + j])) {
-        throw new RangeError(`AccelerationLength.length: a·h² = (${describe(x)}, ${describe(y)}) overflows the segment's coefficients`);
+        throw new RangeError(`AccelerationLength.${what}: a·h² = (${describe(x)}, ${describe(y)}) overflows the segment's coefficients`);
       }
     }
-    const estimate = gaussSpeed(c, 0, 6, 5, 0, 1);
-    const length = segmentArcLength(c, 0, 6, 5, 0, 1, relative * estimate + Number.MIN_VALUE);
-    // coefficients in range can still give a speed past the double range (fuzz seed −1923366712)
-    if (!Number.isFinite(length)) throw new RangeError(`AccelerationLength.length: at a·h² = (${describe(x)}, ${describe(y)}) the length overflows the double range`);
+    this.#x = x;
+    this.#y = y;
+    return c;
+  }
+
+  /** a·h² of the last #load, for #finite's message. */
+  #x = 0;
+  #y = 0;
+
+  /** `length`, checked: coefficients in range can still give a speed past the double range (fuzz seed −1923366712). */
+  #finite(length: number, what: string): number {
+    if (!Number.isFinite(length)) throw new RangeError(`AccelerationLength.${what}: at a·h² = (${describe(this.#x)}, ${describe(this.#y)}) the length overflows the double range`);
     return length;
   }
 }

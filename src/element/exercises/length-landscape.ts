@@ -12,9 +12,11 @@ import { num, vec } from "./format";
 const COARSE = 9;
 const FINE = 25;
 /**
- * Relative accuracy of the map's lengths, coarse and fine (the core's adaptive arc length either
- * way: 1e-4 is far finer than the shading's bands, and a wild a0 at the map's rim can cost the
- * adaptive rule 10 ms at 1e-4 and 100 ms at 1e-6); of the bottom; of yours while live, at rest.
+ * Relative accuracy of the frame's scale (one length); of a fine map's lengths (the core's
+ * adaptive arc length: 1e-4 is far finer than the shading's bands, and a wild a0 at the map's rim
+ * can cost the adaptive rule 10 ms at 1e-4 and 100 ms at 1e-6; a coarse map's use the fixed rule
+ * of AccelerationLength.roughLength, 20× cheaper, within 1e-2 and mostly 1e-4); of the bottom;
+ * of yours while live, at rest.
  */
 const COARSE_ACCURACY = 1e-3;
 const FINE_ACCURACY = 1e-4;
@@ -269,12 +271,11 @@ export class LengthLandscape {
       job.frame = mapFrame(centre, job.current, FRAME_SHARE * accelerationScale(job.length.length(centre[0], centre[1], COARSE_ACCURACY), job.h));
     }
     const frame = job.frame;
-    const accuracy = job.fine ? FINE_ACCURACY : COARSE_ACCURACY;
     while (job.cells < n * n) {
       if (remaining() <= 1) return false;
       const i = job.cells % n, j = Math.floor(job.cells / n);
       const [x, y] = gridPoint(frame, n, i, j);
-      job.values[job.cells++] = job.length.length(x, y, accuracy);
+      job.values[job.cells++] = job.fine ? job.length.length(x, y, FINE_ACCURACY) : job.length.roughLength(x, y);
     }
     const half = frame.half;
     if (job.probe === null) {

@@ -39,6 +39,38 @@ describe("the length over a0", () => {
     expect(Math.abs(L1.length(5, -7) - c.arcLength())).toBeLessThan(1e-9 * c.arcLength());
   });
 
+  test("property: roughLength (coarse maps' fixed rule) is within 1e-2 of the length on a coarse map's grid, 1e-3 where the speed has no near-cusp", () => {
+    const small = fc.double({ min: -3, max: 3, noNaN: true });
+    const vec = fc.tuple(small, small);
+    fc.assert(
+      fc.property(vec, vec, vec, vec, vec, fc.double({ min: 0.3, max: 3, noNaN: true }), fc.boolean(), (p1, v0, v1, a0, a1, h, line) => {
+        const flat = (w: Vec2): Vec2 => (line ? [w[0], 0] : w);
+        const a: Knot = { t: 0, p: [0, 0], v: flat(v0), a: flat(a0) }, b: Knot = { t: h, p: flat([1 + Math.abs(p1[0]), p1[1]]), v: flat(v1), a: flat(a1) };
+        const L = new AccelerationLength(a, b, "a0");
+        const opt = shortestAcceleration(a, b, "a0");
+        const f = mapFrame(a.a, opt, 0.75 * accelerationScale(L.length(opt[0], opt[1]), h));
+        for (let i = 0; i < 9; i++) {
+          for (let j = 0; j < 9; j++) {
+            const [x, y] = gridPoint(f, 9, i, j);
+            const error = Math.abs(L.roughLength(x, y) / L.length(x, y, 1e-13) - 1);
+            // the speed sampled at 201 points: its least against its mean (a near-cusp dips towards 0)
+            const c = new QuinticSpline([{ ...a, a: [x, y] }, b]);
+            const speeds = Array.from({ length: 201 }, (_, k) => Math.hypot(...c.derivative((k / 200) * h, 1)));
+            const smooth = Math.min(...speeds) > (0.1 * speeds.reduce((s, v) => s + v, 0)) / speeds.length;
+            expect(error, `a0 = (${x}, ${y})`).toBeLessThan(smooth ? 1e-3 : 1e-2);
+          }
+        }
+      }),
+      runs(40),
+    );
+    // exercise 5's own grid, against the independent Simpson integral
+    for (const a of [[0, 0], [-11, -20], [40, -3], [-80, 60]] as Vec2[]) {
+      expect(Math.abs(new AccelerationLength(k0, k1, "a0").roughLength(a[0], a[1]) / simpsonLength(a) - 1), `a0 = ${a}`).toBeLessThan(1e-3);
+    }
+    expect(() => new AccelerationLength(k0, k1, "a0").roughLength(1e308, 0)).toThrow(/AccelerationLength\.roughLength: (at )?a·h² = /);
+    expect(() => new AccelerationLength(k0, k1, "a0").roughLength(NaN, 0)).toThrow(/AccelerationLength\.roughLength.*ax/);
+  }, propertyTimeout(60_000));
+
   test("the map's minimum is exercise 5's optimum (shortestAcceleration): within one cell, and no grid point shorter", () => {
     const opt = shortestAcceleration(k0, k1, "a0");
     const best = new AccelerationLength(k0, k1, "a0").length(opt[0], opt[1]);
