@@ -185,17 +185,24 @@ async function darkestSpot(map: Locator): Promise<{ x: number; y: number }> {
   return { x: box.x + spot.x, y: box.y + spot.y };
 }
 
-test("finds exercise 5's shortest a0 on the landscape: the bottom of the bowl, by eye and by keyboard", async ({ page }) => {
-  const errors = watchErrors(page);
-  // the notes' exercise 5: c(0) = [1, 0], c′(0) = [1, 1], c(1) = [2, 2], c′(1) = [1, −1], c″(1) = 0; a0 to find
-  const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] }, k1: Knot = { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] };
+// the notes' exercise 5: c(0) = [1, 0], c′(0) = [1, 1], c(1) = [2, 2], c′(1) = [1, −1], c″(1) = 0; a0 to find
+const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] }, k1: Knot = { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] };
+
+/** Loads exercise 5's data, opens Exercises and scrolls the map into view; resolves once its fine map (its bottom) is shown. */
+async function openLandscape(page: Page): Promise<{ el: Locator; map: Locator; readout: Locator }> {
   expect(await setState(page, { version: 1, mode: "segment", knots: [k0, k1] })).toBeNull();
   await openSection(page, "Exercises");
   const el = applet(page);
   const map = el.getByRole("application", { name: /^Arc length over a0/ });
   await map.scrollIntoViewIfNeeded();
   const readout = el.locator(".map-readout");
-  await expect(readout).toHaveText(/^Bottom of the bowl: a0 = \(/, { timeout: 20_000 });
+  await expect(readout).toHaveText(/^Bottom of the bowl: a0 = \(/, { timeout: 30_000 });
+  return { el, map, readout };
+}
+
+test("finds exercise 5's shortest a0 on the landscape: the bottom of the bowl, by eye and by keyboard", async ({ page }) => {
+  const errors = watchErrors(page);
+  const { map, readout } = await openLandscape(page);
   const opt = shortestAcceleration(k0, k1, "a0");
   const best = new QuinticSpline([{ ...k0, a: opt }, k1]).arcLength();
   const m = /a0 = \(([^,]+), ([^)]+)\), length ([\d.]+)\. Yours: a0 = \(0, 0\), length ([\d.]+), ([\d.]+) % longer/.exec((await readout.innerText()).replace(/−/g, "-"));
@@ -238,14 +245,7 @@ function bottomOf(text: string): { a: Vec2; length: number; coarse: boolean } {
 
 test("the landscape follows a drag of p1: coarse bowls while the pointer moves or holds still, the exact bottom once it is released", async ({ page }) => {
   const errors = watchErrors(page);
-  const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] }, k1: Knot = { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] };
-  expect(await setState(page, { version: 1, mode: "segment", knots: [k0, k1] })).toBeNull();
-  await openSection(page, "Exercises");
-  const el = applet(page);
-  const map = el.getByRole("application", { name: /^Arc length over a0/ });
-  await map.scrollIntoViewIfNeeded();
-  const readout = el.locator(".map-readout");
-  await expect(readout).toHaveText(/^Bottom of the bowl: /, { timeout: 20_000 });
+  const { el, map, readout } = await openLandscape(page);
   const before = bottomOf(await readout.innerText());
   const pixels = async (): Promise<string> => map.evaluate((c: HTMLCanvasElement) => c.toDataURL());
   const still = await pixels();
@@ -293,12 +293,7 @@ test("on a page that never gives an idle period, the landscape is still computed
   });
   await page.reload();
   await expect(applet(page)).toBeVisible();
-  const k0: Knot = { t: 0, p: [1, 0], v: [1, 1], a: [0, 0] }, k1: Knot = { t: 1, p: [2, 2], v: [1, -1], a: [0, 0] };
-  expect(await setState(page, { version: 1, mode: "segment", knots: [k0, k1] })).toBeNull();
-  await openSection(page, "Exercises");
-  const readout = applet(page).locator(".map-readout");
-  await readout.scrollIntoViewIfNeeded();
-  await expect(readout).toHaveText(/^Bottom of the bowl: /, { timeout: 30_000 });
+  const { readout } = await openLandscape(page);
   const opt = shortestAcceleration(k0, k1, "a0");
   const shown = bottomOf(await readout.innerText());
   expectShown(shown.a[0], opt[0], "bottom a0 x");

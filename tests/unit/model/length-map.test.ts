@@ -20,6 +20,21 @@ function simpsonLength(a: Vec2, b: Knot = k1): number {
   return s;
 }
 
+/**
+ * Random segments for the properties: knot a at the origin at t = 0, knot b at t = h, their data
+ * within ±3 and the chord at least 1 (so a length is no rounding noise); `line`: every datum on
+ * the x axis (collinear, so the bottom sits on a cusp of the length).
+ */
+const segments = (() => {
+  const small = fc.double({ min: -3, max: 3, noNaN: true });
+  const vec = fc.tuple(small, small);
+  return fc.tuple(vec, vec, vec, vec, vec, fc.double({ min: 0.3, max: 3, noNaN: true }), fc.boolean()).map(([p1, v0, v1, a0, a1, h, line]) => {
+    const flat = (w: Vec2): Vec2 => (line ? [w[0], 0] : w);
+    const a: Knot = { t: 0, p: [0, 0], v: flat(v0), a: flat(a0) }, b: Knot = { t: h, p: flat([1 + Math.abs(p1[0]), p1[1]]), v: flat(v1), a: flat(a1) };
+    return { a, b, h };
+  });
+})();
+
 function grid(f: MapFrame, n: number, relative = 1e-9): Float64Array {
   const out = new Float64Array(n * n);
   fillRows(new AccelerationLength(k0, k1, "a0"), f, n, 0, n, out, relative);
@@ -40,12 +55,8 @@ describe("the length over a0", () => {
   });
 
   test("property: roughLength (coarse maps' fixed rule) is within 1e-2 of the length on a coarse map's grid, 1e-3 where the speed has no near-cusp", () => {
-    const small = fc.double({ min: -3, max: 3, noNaN: true });
-    const vec = fc.tuple(small, small);
     fc.assert(
-      fc.property(vec, vec, vec, vec, vec, fc.double({ min: 0.3, max: 3, noNaN: true }), fc.boolean(), (p1, v0, v1, a0, a1, h, line) => {
-        const flat = (w: Vec2): Vec2 => (line ? [w[0], 0] : w);
-        const a: Knot = { t: 0, p: [0, 0], v: flat(v0), a: flat(a0) }, b: Knot = { t: h, p: flat([1 + Math.abs(p1[0]), p1[1]]), v: flat(v1), a: flat(a1) };
+      fc.property(segments, ({ a, b, h }) => {
         const L = new AccelerationLength(a, b, "a0");
         const opt = shortestAcceleration(a, b, "a0");
         const f = mapFrame(a.a, opt, 0.75 * accelerationScale(L.length(opt[0], opt[1]), h));
@@ -124,14 +135,8 @@ describe("the length over a0", () => {
   });
 
   test("property: from the map's grid, bowlBottom is never longer than shortestAcceleration's curve by over 1e-4, collinear data included", () => {
-    const small = fc.double({ min: -3, max: 3, noNaN: true });
-    const vec = fc.tuple(small, small);
     fc.assert(
-      fc.property(vec, vec, vec, vec, vec, fc.double({ min: 0.3, max: 3, noNaN: true }), fc.boolean(), (p1, v0, v1, a0, a1, h, line) => {
-        // collinear: every datum on the x axis, so the bottom sits on a cusp of the length
-        const flat = (w: Vec2): Vec2 => (line ? [w[0], 0] : w);
-        // a segment of length ≥ 1 (the chord), so the length is no rounding noise
-        const a: Knot = { t: 0, p: [0, 0], v: flat(v0), a: flat(a0) }, b: Knot = { t: h, p: flat([1 + Math.abs(p1[0]), p1[1]]), v: flat(v1), a: flat(a1) };
+      fc.property(segments, ({ a, b, h }) => {
         const opt = shortestAcceleration(a, b, "a0");
         const L = new AccelerationLength(a, b, "a0");
         const best = L.length(opt[0], opt[1], 1e-12);
