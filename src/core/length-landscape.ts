@@ -43,8 +43,9 @@ export class AccelerationLength {
   }
 
   /**
-   * L(a) for a = (ax, ay): ∫₀¹ |dc/dτ| dτ to relative accuracy ~`relative` (default 1e-9; a
-   * coarse map may ask for 1e-6, several times cheaper). RangeError if a coefficient overflows.
+   * L(a) for a = (ax, ay): ∫₀¹ |dc/dτ| dτ to relative accuracy ~`relative` (default 1e-9; a map
+   * may ask for 1e-4, several times cheaper; see roughLength for coarser still). RangeError if a
+   * coefficient overflows.
    */
   length(ax: number, ay: number, relative = 1e-9): number {
     const c = this.#load(ax, ay, "length");

@@ -15,8 +15,8 @@ const FINE = 25;
  * Relative accuracy of the frame's scale (one length); of a fine map's lengths (the core's
  * adaptive arc length: 1e-4 is far finer than the shading's bands, and a wild a0 at the map's rim
  * can cost the adaptive rule 10 ms at 1e-4 and 100 ms at 1e-6; a coarse map's use the fixed rule
- * of AccelerationLength.roughLength, 20× cheaper, within 1e-2 and mostly 1e-4); of the bottom;
- * of yours while live, at rest.
+ * of AccelerationLength.roughLength, 13× cheaper than 1e-3, within 1e-2 and, where the speed has
+ * no near-cusp, 1e-3); of the bottom; of yours while live, at rest.
  */
 const COARSE_ACCURACY = 1e-3;
 const FINE_ACCURACY = 1e-4;
