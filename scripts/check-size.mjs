@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 /**
  * Size budget of the embeddable element: gzips dist/quintic-hermite-applet.js (zlib level 9),
- * prints raw and gzipped sizes beside the budget (98.5 KB = 98.5 × 1024 bytes; the aim is 60 KB: the core's
+ * prints raw and gzipped sizes beside the budget (98.6 KB = 98.6 × 1024 bytes; the aim is 60 KB: the core's
  * range checks (issue 17) took the element from 58.6 to 61.9 KB, the course-page and exercises work
  * (issues 14 and 15) to 69.3 KB; dead code and merged repeats (issue 18) brought it back to 68.0 KB,
  * and the budget came down from 70 KB with it; print and figures (issue 25: the print redraw, the
@@ -23,6 +23,8 @@
  * frame's stage before its plots, tables and preferences computed at first use, +0.42 KB) to 99.7 KB,
  * and the budget to 99.8 KB; class members #private everywhere, which the minifier shortens (−1.8 KB),
  * and the drag work after it (issues 28 and 30: +0.3 KB) to 98.3 KB, and the budget down to 98.5 KB;
+ * exercise 5's map kept up mid-drag (issue 28: idle slices that time out, the live drawing, the
+ * coarse maps' fixed rule, +0.15 KB) to 98.5 KB, and the budget to 98.6 KB;
  * getting under 60 is open work)
  * and the goal (40 KB),
  * and exits 1 when the gzipped size is over the budget. `npm test` runs it right after the build,
@@ -34,7 +36,7 @@ import { resolve } from "node:path";
 import { gzipSync } from "node:zlib";
 
 /** The budget in bytes, gzipped: over it, `npm run size` (and so `npm test`) fails. */
-export const BUDGET = 98.5 * 1024;
+export const BUDGET = 98.6 * 1024;
 
 /** The goal in bytes, gzipped: printed beside the budget, not enforced. */
 export const GOAL = 40 * 1024;

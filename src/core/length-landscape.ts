@@ -50,7 +50,7 @@ export class AccelerationLength {
   length(ax: number, ay: number, relative = 1e-9): number {
     const c = this.#load(ax, ay, "length");
     const estimate = gaussSpeed(c, 0, 6, 5, 0, 1);
-    return this.#finite(segmentArcLength(c, 0, 6, 5, 0, 1, relative * estimate + Number.MIN_VALUE), "length");
+    return this.#finite(segmentArcLength(c, 0, 6, 5, 0, 1, relative * estimate + Number.MIN_VALUE));
   }
 
   /**
@@ -64,19 +64,20 @@ export class AccelerationLength {
     const c = this.#load(ax, ay, "roughLength");
     let sum = 0;
     for (let q = 0; q < 8; q++) sum += gaussSpeed(c, 0, 6, 5, q / 8, (q + 1) / 8);
-    return this.#finite(sum, "roughLength");
+    return this.#finite(sum);
   }
 
   /** The segment's coefficients with the varying acceleration a = (ax, ay), written into the scratch. */
   #load(ax: number, ay: number, what: string): Float64Array {
-    const x = requireFinite(ax, "ax", `AccelerationLength.${what}`) * this.#h2;
-    const y = requireFinite(ay, "ay", `AccelerationLength.${what}`) * this.#h2;
+    const where = (this.#where = `AccelerationLength.${what}`);
+    const x = requireFinite(ax, "ax", where) * this.#h2;
+    const y = requireFinite(ay, "ay", where) * this.#h2;
     const c = this.#trial;
     for (let j = 0; j < 6; j++) {
       c[j] = this.#rest[j] + this.#row[j] * x;
       c[6 + j] = this.#rest[6 + j] + this.#row[j] * y;
       if (!Number.isFinite(c[j]) || !Number.isFinite(c[6 + j])) {
-        throw new RangeError(`AccelerationLength.${what}: a·h² = (${describe(x)}, ${describe(y)}) overflows the segment's coefficients`);
+        throw new RangeError(`${where}: a·h² = (${describe(x)}, ${describe(y)}) overflows the segment's coefficients`);
       }
     }
     this.#x = x;
@@ -84,13 +85,14 @@ export class AccelerationLength {
     return c;
   }
 
-  /** a·h² of the last #load, for #finite's message. */
+  /** The last #load's method name and a·h², for #finite's message. */
+  #where = "";
   #x = 0;
   #y = 0;
 
   /** `length`, checked: coefficients in range can still give a speed past the double range (fuzz seed −1923366712). */
-  #finite(length: number, what: string): number {
-    if (!Number.isFinite(length)) throw new RangeError(`AccelerationLength.${what}: at a·h² = (${describe(this.#x)}, ${describe(this.#y)}) the length overflows the double range`);
+  #finite(length: number): number {
+    if (!Number.isFinite(length)) throw new RangeError(`${this.#where}: at a·h² = (${describe(this.#x)}, ${describe(this.#y)}) the length overflows the double range`);
     return length;
   }
 }

@@ -12,13 +12,12 @@ import { num, vec } from "./format";
 const COARSE = 9;
 const FINE = 25;
 /**
- * Relative accuracy of the frame's scale (one length); of a fine map's lengths (the core's
- * adaptive arc length: 1e-4 is far finer than the shading's bands, and a wild a0 at the map's rim
- * can cost the adaptive rule 10 ms at 1e-4 and 100 ms at 1e-6; a coarse map's use the fixed rule
- * of AccelerationLength.roughLength, 13× cheaper than 1e-3, within 1e-2 and, where the speed has
- * no near-cusp, 1e-3); of the bottom; of yours while live, at rest.
+ * Relative accuracy of a fine map's lengths (the core's adaptive arc length: 1e-4 is far finer
+ * than the shading's bands, and a wild a0 at the map's rim can cost the adaptive rule 10 ms at
+ * 1e-4 and 100 ms at 1e-6; a coarse map's lengths and the frame's scale use the fixed rule of
+ * AccelerationLength.roughLength, 13× cheaper than 1e-3, within 1e-2 and, where the speed has no
+ * near-cusp, 1e-3); of the bottom; of yours while live, at rest.
  */
-const COARSE_ACCURACY = 1e-3;
 const FINE_ACCURACY = 1e-4;
 const EXACT = 1e-10;
 const YOURS_LIVE = 1e-4;
@@ -52,7 +51,7 @@ function idle(work: (remaining: () => number) => void): () => void {
   if (typeof requestIdleCallback === "function") {
     const id = requestIdleCallback((d) => {
       const end = performance.now() + SLICE_MS;
-      work(d.didTimeout ? () => end - performance.now() : () => Math.min(d.timeRemaining(), end - performance.now()));
+      work(() => Math.min(d.didTimeout ? SLICE_MS : d.timeRemaining(), end - performance.now()));
     }, { timeout: 250 });
     return () => cancelIdleCallback(id);
   }
@@ -168,11 +167,11 @@ export class LengthLandscape {
     }
     if (!drawing) return;
     // a finished map waiting for a live update is drawn in its frame (see LIVE_SHOW_MS); a marker's move, in an idle moment
-    const waiting = this.#showLater !== null;
-    if (waiting) clearTimeout(this.#showLater!);
-    this.#showLater = null;
-    if (waiting && live) this.#draw();
-    else this.#requestDraw();
+    if (live && this.#showLater !== null) {
+      clearTimeout(this.#showLater);
+      this.#showLater = null;
+      this.#draw();
+    } else this.#requestDraw();
   }
 
   /** Exercise 5's segment of the current state (see shortestSegment), or null where it has none. */
@@ -268,7 +267,7 @@ export class LengthLandscape {
     const { n } = job;
     if (job.frame === null) {
       const { centre } = job;
-      job.frame = mapFrame(centre, job.current, FRAME_SHARE * accelerationScale(job.length.length(centre[0], centre[1], COARSE_ACCURACY), job.h));
+      job.frame = mapFrame(centre, job.current, FRAME_SHARE * accelerationScale(job.length.roughLength(centre[0], centre[1]), job.h));
     }
     const frame = job.frame;
     while (job.cells < n * n) {
