@@ -308,12 +308,14 @@ test("the motion plot, patched over its still layer while a long chain is dragge
   await settle(page);
   const atRest = await pixels();
   const rest = await stats();
-  // A freshly built layer for the same state: another palette rebuilds it, and back again.
+  // A freshly built layer for the same state: another palette rebuilds it, and back again (each
+  // build awaited: at rest a long chain's panels may catch up a task after the frame).
+  const builds = async (): Promise<number> => (await stats()).motionBuilds - rest.motionBuilds;
   await page.emulateMedia({ colorScheme: "dark" });
-  await settle(page);
+  await expect.poll(builds).toBe(1);
   await page.emulateMedia({ colorScheme: "light" });
+  await expect.poll(builds).toBe(2);
   await settle(page);
-  expect((await stats()).motionBuilds - rest.motionBuilds).toBe(2);
   const fresh = await pixels();
   expect(atRest.length).toBe(fresh.length);
   let differing = 0;
